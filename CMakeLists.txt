@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(catchopt VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: every figure the toolkit reports (solve times, sweep
+# throughput) is meant to be measured on an optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(CATCHOPT_WERROR "Treat warnings in own code as errors" OFF)
+option(CATCHOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CATCHOPT_BUILD_TESTS "Build the test suite" ON)
+option(CATCHOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CatchoptDependencies)
+include(CatchoptWarnings)
+
+add_subdirectory(core)
+add_subdirectory(problems)
+add_subdirectory(solvers)
+add_subdirectory(experiments)
+add_subdirectory(cli)
+
+if(CATCHOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CATCHOPT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

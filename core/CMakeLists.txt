@@ -1,0 +1,9 @@
+# catchopt::core: robot model (URDF), rigid-body and path dynamics, geometric
+# paths, ball flight and the closed loop. Depends on Eigen and urdfdom only
+# (and Ceres for the drag-aware ball estimator).
+file(GLOB_RECURSE CATCHOPT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(catchopt_core ${CATCHOPT_CORE_SOURCES})
+add_library(catchopt::core ALIAS catchopt_core)
+target_include_directories(catchopt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(catchopt_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)
+catchopt_target_defaults(catchopt_core)

@@ -1,0 +1,204 @@
+#include "catchopt/experiments/yaml_reader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "catchopt/core/error.hpp"
+
+namespace catchopt::experiments {
+
+struct YamlReader::Node {
+  YAML::Node value;
+};
+
+namespace {
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+}  // namespace
+
+YamlReader::YamlReader(std::shared_ptr<const Node> node, std::string path, std::shared_ptr<const std::string> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
+YamlReader::YamlReader(const YamlReader&) = default;
+YamlReader& YamlReader::operator=(const YamlReader&) = default;
+YamlReader::~YamlReader() = default;
+
+YamlReader YamlReader::fromString(const std::string& text, const std::string& source) {
+  auto name = std::make_shared<const std::string>(source);
+  try {
+    auto node = std::make_shared<Node>(Node{YAML::Load(text)});
+    if (!node->value.IsMap()) throw InputError(source + ": expected a map of keys at the top level");
+    return YamlReader(node, "", name);
+  } catch (const YAML::Exception& error) {
+    throw InputError(source + ":" + std::to_string(error.mark.line + 1) + ": malformed YAML: " + error.msg);
+  }
+}
+
+YamlReader YamlReader::fromFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path + ": cannot read the file");
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  return fromString(buffer.str(), path);
+}
+
+std::string YamlReader::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+void YamlReader::fail(const std::string& key, const std::string& message) const {
+  throw InputError(*source_ + ": " + (key.empty() ? (path_.empty() ? std::string("<top>") : path_) : keyPath(key)) +
+                   ": " + message);
+}
+
+bool YamlReader::isMap() const { return node_->value.IsMap(); }
+bool YamlReader::isSequence() const { return node_->value.IsSequence(); }
+bool YamlReader::has(const std::string& key) const { return isMap() && node_->value[key].IsDefined(); }
+
+YamlReader YamlReader::child(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required section");
+  auto node = std::make_shared<Node>(Node{node_->value[key]});
+  if (!node->value.IsMap()) fail(key, "expected a map, got " + describe(node->value));
+  return YamlReader(node, keyPath(key), source_);
+}
+
+std::optional<YamlReader> YamlReader::optionalChild(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return child(key);
+}
+
+std::vector<YamlReader> YamlReader::elements() const {
+  if (!isSequence()) fail("", "expected a list, got " + describe(node_->value));
+  std::vector<YamlReader> out;
+  for (std::size_t i = 0; i < node_->value.size(); ++i) {
+    out.push_back(YamlReader(std::make_shared<Node>(Node{node_->value[i]}), path_ + "[" + std::to_string(i) + "]",
+                             source_));
+  }
+  return out;
+}
+
+std::vector<std::string> YamlReader::keys() const {
+  std::vector<std::string> out;
+  if (!isMap()) return out;
+  for (const auto& item : node_->value) out.push_back(item.first.as<std::string>());
+  return out;
+}
+
+namespace {
+double parseDouble(const YAML::Node& node, bool& ok) {
+  ok = false;
+  if (!node.IsScalar()) return 0.0;
+  const std::string& text = node.Scalar();
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+  ok = used == text.size() && std::isfinite(value);
+  return value;
+}
+}  // namespace
+
+double YamlReader::asDouble() const {
+  bool ok = false;
+  const double value = parseDouble(node_->value, ok);
+  if (!ok) fail("", "expected a finite number, got " + describe(node_->value));
+  return value;
+}
+
+std::string YamlReader::asString() const {
+  if (!node_->value.IsScalar()) fail("", "expected a single value, got " + describe(node_->value));
+  return node_->value.Scalar();
+}
+
+std::optional<double> YamlReader::optionalDouble(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  bool ok = false;
+  const double value = parseDouble(node_->value[key], ok);
+  if (!ok) fail(key, "expected a finite number, got " + describe(node_->value[key]));
+  return value;
+}
+
+double YamlReader::getDouble(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required number");
+  return *optionalDouble(key);
+}
+
+std::optional<int> YamlReader::optionalInt(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  const YAML::Node node = node_->value[key];
+  int value = 0;
+  if (!node.IsScalar() || !YAML::convert<int>::decode(node, value)) {
+    fail(key, "expected an integer, got " + describe(node));
+  }
+  return value;
+}
+
+int YamlReader::getInt(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required integer");
+  return *optionalInt(key);
+}
+
+std::optional<bool> YamlReader::optionalBool(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  const YAML::Node node = node_->value[key];
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    fail(key, "expected true or false, got " + describe(node));
+  }
+  return value;
+}
+
+bool YamlReader::getBool(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required true/false");
+  return *optionalBool(key);
+}
+
+std::optional<std::string> YamlReader::optionalString(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  const YAML::Node node = node_->value[key];
+  if (!node.IsScalar()) fail(key, "expected a single value, got " + describe(node));
+  return node.Scalar();
+}
+
+std::string YamlReader::getString(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required value");
+  return *optionalString(key);
+}
+
+std::optional<std::vector<double>> YamlReader::optionalDoubles(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  const YAML::Node node = node_->value[key];
+  if (!node.IsSequence()) fail(key, "expected a list of numbers, got " + describe(node));
+  std::vector<double> values;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    bool ok = false;
+    values.push_back(parseDouble(node[i], ok));
+    if (!ok) fail(key, "element " + std::to_string(i) + ": expected a finite number, got " + describe(node[i]));
+  }
+  return values;
+}
+
+std::vector<double> YamlReader::getDoubles(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required list of numbers");
+  return *optionalDoubles(key);
+}
+
+void YamlReader::rejectUnknownKeys(const std::vector<std::string>& allowed) const {
+  for (const auto& key : keys()) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(key, "unknown key (allowed here: " + list + ")");
+    }
+  }
+}
+
+}  // namespace catchopt::experiments

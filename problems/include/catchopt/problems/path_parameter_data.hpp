@@ -1,0 +1,71 @@
+#pragma once
+// PathParameterData: the discretized path-parameter problem as plain numbers.
+//
+// The report's decoupled reformulation (Verscheure et al. 2009): along a path
+// q(s), with b = s'^2 and a = s'', inverse dynamics is
+//   tau = m(s) a + c(s) b + g(s)
+// and b' = 2a. On the (shrinking) grid s_i = s_begin + i ds,
+// ds = (1 - s_begin)/(N - 1), i = 0..N-1, with a_i constant on interval i and
+// b_i at grid points:
+//   b_{i+1} - b_i = 2 a_i ds,       b_0 = b_init,   b_{N-1} = b_end,  b_i >= 0
+//   tau_i = m_{i+1/2} a_i + c_{i+1/2} (b_i + b_{i+1})/2 + g_{i+1/2}   (midpoint collocation)
+//   tau_min <= tau_i <= tau_max
+//   dt_i = 2 ds / (sqrt(b_i) + sqrt(b_{i+1})),   T = sum_i dt_i <= T_catch
+//   E = sum_i sum_j (tau_ij / tau_max_j)^2 dt_i   (normalized thermal energy, s)
+//
+// Every path-parameter problem (problems/path_parameter/), the verifier and
+// the reachability analysis (solvers/reachability/) read this struct, so the
+// discretization is defined once.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+
+namespace catchopt {
+
+enum class PathObjective {
+  kTime,        ///< min T
+  kEnergy,      ///< min E
+  kTimeEnergy,  ///< min T + gamma E (Verscheure et al. 2009)
+};
+
+/// "time", "energy", "time-energy".
+std::string_view toString(PathObjective objective);
+/// Inverse of toString; nullopt for an unknown name.
+std::optional<PathObjective> pathObjectiveFromString(std::string_view name);
+
+struct PathParameterData {
+  int num_points = 0;    ///< N >= 2
+  double s_begin = 0.0;  ///< s_0 = s_now of the shrinking horizon, in [0, 1)
+  double ds = 0.0;       ///< (1 - s_begin) / (N - 1)
+
+  // Path-dynamics coefficients at the interval midpoints s_{i+1/2}:
+  // dim nq x (N - 1), column i for interval i.
+  Eigen::MatrixXd m_mid, c_mid, g_mid;
+  Eigen::MatrixXd dq_mid, ddq_mid;  ///< q'(s_{i+1/2}), q''(s_{i+1/2})
+
+  // The same at the grid points s_i: dim nq x N (verification, velocity limits).
+  Eigen::MatrixXd m_grid, c_grid, g_grid;
+  Eigen::MatrixXd dq_grid, ddq_grid;
+
+  Eigen::VectorXd tau_min, tau_max;  ///< dim nq; tau_min < tau_max
+
+  /// dim nq or empty (none): q'(s_i)^2 b_i <= velocity_limit^2 at grid points.
+  Eigen::VectorXd velocity_limit;
+  /// dim nq or empty (none): |q' a_i + q'' (b_i + b_{i+1})/2| <= acceleration_limit at midpoints.
+  Eigen::VectorXd acceleration_limit;
+
+  double b_init = 0.0;           ///< b_0 = s'(s_begin)^2 (not s'!)
+  std::optional<double> b_end = 0.0;  ///< b_{N-1}; nullopt: free
+  std::optional<double> t_catch;      ///< T <= t_catch; nullopt: no time constraint
+
+  PathObjective objective = PathObjective::kTime;
+  double gamma = 1.0;  ///< weight of E in kTimeEnergy
+
+  int numJoints() const { return static_cast<int>(tau_max.size()); }
+  int numIntervals() const { return num_points - 1; }
+  /// s_i.
+  double gridPoint(int i) const { return s_begin + i * ds; }
+};
+
+}  // namespace catchopt

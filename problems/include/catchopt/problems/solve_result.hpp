@@ -1,0 +1,55 @@
+#pragma once
+// SolveResult: what every backend returns, in one status set.
+//
+// A solver failure is a result, never an exception or an abort: the status
+// says what happened, the backend's own status is kept beside it, and the
+// verifier (verifier.hpp) may downgrade a claimed optimum that does not hold
+// up when its constraints are recomputed from the returned variables.
+
+#include <Eigen/Core>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace catchopt {
+
+enum class SolveStatus {
+  kOptimal,             ///< converged to the tolerance; verified unless noted
+  kInfeasible,          ///< the backend (or an oracle) found no feasible point
+  kIterationLimit,      ///< stopped by an iteration or time limit
+  kSolverError,         ///< numerical trouble or an internal failure
+  kInvalidProblem,      ///< the problem itself is malformed (NaN data, bad sizes)
+  kUnsupported,         ///< the backend cannot express this problem (capabilities)
+  kVerificationFailed,  ///< the backend claimed success but the verifier disagrees
+};
+
+/// "optimal", "infeasible", "iteration_limit", "solver_error",
+/// "invalid_problem", "unsupported", "verification_failed".
+std::string_view toString(SolveStatus status);
+/// Inverse of toString; nullopt for an unknown name.
+std::optional<SolveStatus> solveStatusFromString(std::string_view name);
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kSolverError;
+  std::string message;  ///< one line: why this status
+
+  std::string solver;                 ///< backend name, e.g. "ipopt"
+  std::string solver_status;          ///< the backend's own status name
+  int solver_status_code = 0;         ///< the backend's own status code
+  std::map<std::string, std::string> options;  ///< every backend option in force, as text
+
+  Eigen::VectorXd x;            ///< primal solution, dim problem.numVariables() (empty if none)
+  Eigen::VectorXd multipliers;  ///< constraint multipliers where the backend gives them (may be empty)
+  double objective_value = std::numeric_limits<double>::quiet_NaN();  ///< f(x) recomputed by the problem
+
+  int iterations = -1;
+  double setup_ms = std::numeric_limits<double>::quiet_NaN();  ///< building backend structures
+  double solve_ms = std::numeric_limits<double>::quiet_NaN();  ///< inside the backend's solve call
+
+  bool hasSolution() const { return x.size() > 0; }
+  bool isOptimal() const { return status == SolveStatus::kOptimal; }
+};
+
+}  // namespace catchopt

@@ -1,0 +1,67 @@
+#pragma once
+// Solver: the base class of every backend (one folder per backend beside
+// this header's module: solvers/ipopt, solvers/nlopt, solvers/ceres,
+// solvers/reachability).
+//
+// A backend reads a NonlinearProgram and returns a SolveResult. It declares
+// what it can solve (SolverCapabilities); solve() checks the problem against
+// them and returns kUnsupported with a clear message rather than a wrong
+// answer. Third-party headers stay in the backend's .cpp files.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "catchopt/problems/nonlinear_program.hpp"
+#include "catchopt/problems/solve_result.hpp"
+
+namespace catchopt {
+
+/// What a backend can solve and which derivatives it uses.
+struct SolverCapabilities {
+  bool general_objective = true;        ///< any smooth f (false: least squares only)
+  bool equality_constraints = true;     ///< rows with g_L == g_U
+  bool inequality_constraints = true;   ///< rows with g_L < g_U
+  bool nonlinear_constraints = true;    ///< rows whose g_k is not affine
+  bool uses_hessian = false;            ///< reads hessianValues()
+  bool uses_residuals = false;          ///< reads the residual form
+  /// Non-empty: the backend only solves problems whose name() starts with one
+  /// of these prefixes (e.g. the reachability backend: "path_parameter/time").
+  std::vector<std::string> problem_prefixes;
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+
+  /// The backend's name as used on the command line ("ipopt", ...).
+  virtual std::string name() const = 0;
+  virtual SolverCapabilities capabilities() const = 0;
+
+  /// Sets one option from text (YAML config, --solver-option key=value).
+  /// Throws InputError naming the key for an unknown key or a bad value.
+  virtual void setOption(const std::string& key, const std::string& value) = 0;
+  /// Every option with its current value, as text (recorded in results).
+  virtual std::map<std::string, std::string> options() const = 0;
+
+  /// Solves problem from x0 (dim problem.numVariables(); empty: the
+  /// problem's own starting point). Checks the problem against
+  /// capabilities() first; never throws for a solver failure.
+  SolveResult solve(const NonlinearProgram& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd());
+
+ protected:
+  /// Called with a supported problem and a start point of the right size.
+  virtual SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) = 0;
+};
+
+/// "" if the problem fits the capabilities, otherwise one line saying why not.
+std::string unsupportedReason(const SolverCapabilities& capabilities, const NonlinearProgram& problem);
+
+/// The backends built into this binary, by name.
+std::vector<std::string> availableSolvers();
+/// A new backend with default options. Throws InputError for an unknown name,
+/// listing the available ones.
+std::unique_ptr<Solver> makeSolver(const std::string& name);
+
+}  // namespace catchopt

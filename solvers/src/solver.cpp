@@ -1,0 +1,80 @@
+#include "catchopt/solvers/solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+namespace catchopt {
+
+std::string unsupportedReason(const SolverCapabilities& capabilities, const NonlinearProgram& problem) {
+  const std::string prefix = "backend cannot solve '" + problem.name() + "': ";
+  if (!capabilities.problem_prefixes.empty()) {
+    bool matches = false;
+    for (const auto& p : capabilities.problem_prefixes) {
+      if (problem.name().rfind(p, 0) == 0) matches = true;
+    }
+    if (!matches) return prefix + "it only solves problems of kind " + capabilities.problem_prefixes.front();
+  }
+  if (!capabilities.general_objective && problem.objectiveKind() != ObjectiveKind::kLeastSquares) {
+    return prefix + "it needs a least-squares objective";
+  }
+  const int m = problem.numConstraints();
+  if (m > 0) {
+    Eigen::VectorXd lower(m), upper(m);
+    problem.constraintBounds(lower, upper);
+    const std::vector<bool> linear = problem.linearConstraints();
+    for (int k = 0; k < m; ++k) {
+      const bool equality = lower[k] == upper[k];
+      if (equality && !capabilities.equality_constraints) return prefix + "it takes no equality constraints";
+      if (!equality && !capabilities.inequality_constraints) return prefix + "it takes no inequality constraints";
+      if (!linear[static_cast<std::size_t>(k)] && !capabilities.nonlinear_constraints) {
+        return prefix + "it takes no nonlinear constraints";
+      }
+    }
+  }
+  return "";
+}
+
+SolveResult Solver::solve(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
+  SolveResult result;
+  result.solver = name();
+  result.options = options();
+  const int n = problem.numVariables();
+  if (x0.size() != 0 && x0.size() != n) {
+    result.status = SolveStatus::kInvalidProblem;
+    result.message = "start point has " + std::to_string(x0.size()) + " entries, problem has " + std::to_string(n) +
+                     " variables";
+    return result;
+  }
+  if (!x0.allFinite()) {
+    result.status = SolveStatus::kInvalidProblem;
+    result.message = "start point is not finite";
+    return result;
+  }
+  if (const std::string reason = unsupportedReason(capabilities(), problem); !reason.empty()) {
+    result.status = SolveStatus::kUnsupported;
+    result.message = reason;
+    return result;
+  }
+  Eigen::VectorXd start = x0;
+  if (start.size() == 0) {
+    start.resize(n);
+    problem.startingPoint(start);
+  }
+  try {
+    result = solveImpl(problem, start);
+  } catch (const std::exception& error) {
+    // A backend that throws is a failed solve, not a crash of the caller.
+    result = SolveResult{};
+    result.status = SolveStatus::kSolverError;
+    result.message = std::string("backend threw: ") + error.what();
+  }
+  result.solver = name();
+  if (result.options.empty()) result.options = options();
+  if (result.hasSolution() && result.x.size() == n && result.x.allFinite()) {
+    result.objective_value = problem.objective(result.x);
+  }
+  return result;
+}
+
+}  // namespace catchopt
