@@ -1,4 +1,4 @@
-# One folder of tests per module; each folder's CMakeLists.txt calls
+# One folder of tests per module or backend; each folder's CMakeLists.txt calls
 # catchopt_add_test(). Test data paths come from CATCHOPT_SOURCE_DIR.
 include(GoogleTest)
 
@@ -12,8 +12,9 @@ function(catchopt_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module core problems solvers experiments cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
+file(GLOB CATCHOPT_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS CATCHOPT_TEST_DIRS)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
   endif()
 endforeach()
