@@ -1,0 +1,99 @@
+#pragma once
+// CeresSolver: the Ceres backend (Agarwal, Mierle et al., Ceres Solver),
+// for problems whose objective is a sum of squares,
+//   f(x) = residualScale() * 1/2 sum_k r_k(x)^2.
+//
+// Ceres minimises 1/2 ||F(x)||^2 under bounds on its parameters, nothing
+// more. The NonlinearProgram is mapped onto it as follows:
+//  - objective: one residual block per residual r_k, sqrt(residualScale()) r_k,
+//    depending only on the variables in row k of residualJacobianStructure();
+//    its Jacobian is the problem's exact sparse Jacobian (no autodiff), and the
+//    normal equations are solved by SPARSE_NORMAL_CHOLESKY with SuiteSparse
+//    (CHOLMOD) by default;
+//  - every variable is its own one-entry parameter block: bounds become
+//    Ceres parameter bounds, a fixed variable (x_L == x_U) is a constant block;
+//  - general constraints g_L <= g(x) <= g_U (Ceres has none) go through the
+//    Powell-Hestenes-Rockafellar augmented Lagrangian (Nocedal & Wright 2006,
+//    Sec. 17.3-17.4, Algorithm 17.4 with bound-constrained subproblems as in
+//    LANCELOT, Conn, Gould & Toint 1992): each inequality row gets a slack
+//    s_k in [g_L, g_U] (a bounded parameter), so every row is an equality
+//    c_k = g_k(x) - s_k = 0 (or g_k - g_L for an equality row), and the residual
+//    sqrt(mu) (c_k + lambda_k / mu) is added; its square is
+//    lambda_k c_k + mu/2 c_k^2 plus a constant. After each Ceres solve,
+//    lambda += mu c; mu *= penalty_growth when the violation fell by less than
+//    Options::required_decrease.
+//
+// Status: optimal only when the last Ceres solve converged and every bound
+// and constraint holds within constraint_tolerance (scaled as in NLopt:
+// tol * max(1, |bound|)); kInfeasible when the penalty reached max_penalty and
+// the violation stopped decreasing (a local statement: a stationary point of
+// the violation, as Ipopt's "locally infeasible"); kIterationLimit when the
+// outer iterations ran out otherwise; kSolverError when Ceres failed.
+// Ceres logs nothing (logging_type SILENT, no progress to stdout).
+
+#include <map>
+#include <string>
+
+#include "catchopt/solvers/solver.hpp"
+
+namespace catchopt {
+
+class CeresSolver : public Solver {
+ public:
+  struct Options {
+    /// Ceres' linear solver for the Gauss-Newton / LM step:
+    /// "sparse_normal_cholesky" (SuiteSparse CHOLMOD, for the sparse path
+    /// problems), "dense_normal_cholesky" or "dense_qr" (small dense problems).
+    std::string linear_solver = "sparse_normal_cholesky";
+    /// Ceres iterations per augmented-Lagrangian subproblem.
+    int max_inner_iterations = 500;
+    /// Ceres' function_tolerance: |d cost| / cost below it ends a subproblem.
+    double function_tolerance = 1e-14;
+    /// Ceres' gradient_tolerance (projected gradient, max norm).
+    double gradient_tolerance = 1e-12;
+    /// Ceres' parameter_tolerance: |dx| / (|x| + tol) below it ends a subproblem.
+    double parameter_tolerance = 1e-12;
+    /// mu_0 of the augmented Lagrangian.
+    double initial_penalty = 10.0;
+    /// mu <- penalty_growth * mu when the violation fell by less than required_decrease.
+    double penalty_growth = 10.0;
+    /// Upper limit of mu (beyond it the subproblems become ill-conditioned).
+    double max_penalty = 1e10;
+    /// Grow mu unless violation_new <= required_decrease * violation_old
+    /// (Nocedal & Wright's eta-test, simplified to a fixed factor), in (0, 1).
+    double required_decrease = 0.25;
+    /// Outer (multiplier-update) iterations before giving up.
+    int max_outer_iterations = 40;
+    /// Per row: the constraint holds when violated by at most
+    /// constraint_tolerance * max(1, |bound|).
+    double constraint_tolerance = 1e-7;
+    /// Threads Ceres may use to evaluate residuals and Jacobians.
+    int num_threads = 1;
+
+    bool IsValid(std::string* error) const;
+  };
+
+  CeresSolver() = default;
+  /// Throws InputError if !options.IsValid().
+  explicit CeresSolver(const Options& options);
+
+  const Options& getOptions() const { return options_; }
+  /// Throws InputError if !options.IsValid().
+  void setOptions(const Options& options);
+
+  std::string name() const override { return "ceres"; }
+  /// Least-squares objectives only; every kind of constraint (via the
+  /// augmented Lagrangian); uses the residual form, no Hessian.
+  SolverCapabilities capabilities() const override;
+  /// Keys: the field names of Options.
+  void setOption(const std::string& key, const std::string& value) override;
+  std::map<std::string, std::string> options() const override;
+
+ protected:
+  SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
+
+ private:
+  Options options_;
+};
+
+}  // namespace catchopt

@@ -1,0 +1,372 @@
+// CeresSolver::solveImpl: the residual blocks, the shared evaluation of the
+// problem at each point, and the augmented-Lagrangian outer loop (see the
+// header for the method and its references).
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "catchopt/solvers/ceres_solver.hpp"
+
+namespace catchopt {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+bool finiteBound(double value) { return std::abs(value) < kInfinity; }
+
+double rowTolerance(double tolerance, double bound) {
+  return tolerance * std::max(1.0, finiteBound(bound) ? std::abs(bound) : 1.0);
+}
+
+/// Evaluates the whole problem once per point, before Ceres asks the residual
+/// blocks for their values: the problem computes all residuals and
+/// constraints together (shared path-dynamics terms), and each block copies
+/// its own entries. Ceres writes the point into the user's parameter storage
+/// (x, slack) before calling PrepareForEvaluation().
+struct SharedEvaluation : public ceres::EvaluationCallback {
+  const NonlinearProgram& problem;
+  Eigen::VectorXd x, slack;
+  Eigen::VectorXd residuals, residual_jacobian, constraints, constraint_jacobian;
+  Eigen::VectorXd lambda;  ///< multiplier estimates, one per constraint row
+  double mu = 1.0;         ///< penalty
+  double sqrt_scale = 1.0;  ///< sqrt(residualScale())
+  bool have_values = false;
+  bool have_jacobian = false;
+
+  explicit SharedEvaluation(const NonlinearProgram& p) : problem(p) {}
+
+  void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override {
+    if (new_evaluation_point) {
+      have_values = false;
+      have_jacobian = false;
+    }
+    if (!have_values) {
+      problem.residuals(x, residuals);
+      problem.constraints(x, constraints);
+      have_values = true;
+    }
+    if (evaluate_jacobians && !have_jacobian) {
+      problem.residualJacobianValues(x, residual_jacobian);
+      problem.jacobianValues(x, constraint_jacobian);
+      have_jacobian = true;
+    }
+  }
+};
+
+/// The nonzeros of one sparse row, grouped by the (one-entry) parameter block
+/// they belong to. A column may repeat in the triplets; repeats add.
+struct SparseRow {
+  std::vector<int> columns;                  ///< distinct variables, in block order
+  std::vector<std::pair<int, int>> entries;  ///< (triplet index, block index)
+};
+
+std::vector<SparseRow> rowsOf(const SparsityPattern& pattern, int num_rows) {
+  std::vector<SparseRow> rows(static_cast<std::size_t>(num_rows));
+  for (int entry = 0; entry < pattern.size(); ++entry) {
+    const auto e = static_cast<std::size_t>(entry);
+    SparseRow& row = rows[static_cast<std::size_t>(pattern.rows[e])];
+    const int column = pattern.cols[e];
+    auto found = std::find(row.columns.begin(), row.columns.end(), column);
+    int block = static_cast<int>(found - row.columns.begin());
+    if (found == row.columns.end()) row.columns.push_back(column);
+    row.entries.emplace_back(entry, block);
+  }
+  return rows;
+}
+
+/// Guards the shared-evaluation contract: the values Ceres hands to a block
+/// must be the ones the problem was evaluated at.
+bool samePoint(const SharedEvaluation& shared, const SparseRow& row, double const* const* parameters) {
+  for (std::size_t b = 0; b < row.columns.size(); ++b) {
+    if (parameters[b][0] != shared.x[row.columns[b]]) return false;
+  }
+  return true;
+}
+
+/// sqrt(residualScale()) r_k(x).
+class ObjectiveResidual : public ceres::CostFunction {
+ public:
+  ObjectiveResidual(const SharedEvaluation& shared, int k, SparseRow row)
+      : shared_(shared), k_(k), row_(std::move(row)) {
+    set_num_residuals(1);
+    for (std::size_t b = 0; b < row_.columns.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    if (!samePoint(shared_, row_, parameters)) return false;
+    residuals[0] = shared_.sqrt_scale * shared_.residuals[k_];
+    if (!std::isfinite(residuals[0])) return false;
+    if (jacobians != nullptr) {
+      for (std::size_t b = 0; b < row_.columns.size(); ++b) {
+        if (jacobians[b] != nullptr) jacobians[b][0] = 0.0;
+      }
+      for (const auto& [entry, block] : row_.entries) {
+        if (jacobians[block] != nullptr) jacobians[block][0] += shared_.sqrt_scale * shared_.residual_jacobian[entry];
+      }
+    }
+    return true;
+  }
+
+ private:
+  const SharedEvaluation& shared_;
+  int k_;
+  SparseRow row_;
+};
+
+/// sqrt(mu) (c_k + lambda_k / mu) with c_k = g_k(x) - s_k (inequality row,
+/// slack s_k the last parameter block) or g_k(x) - g_L (equality row).
+class ConstraintResidual : public ceres::CostFunction {
+ public:
+  ConstraintResidual(const SharedEvaluation& shared, int k, SparseRow row, bool has_slack, double target)
+      : shared_(shared), k_(k), row_(std::move(row)), has_slack_(has_slack), target_(target) {
+    set_num_residuals(1);
+    for (std::size_t b = 0; b < row_.columns.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
+    if (has_slack_) mutable_parameter_block_sizes()->push_back(1);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    if (!samePoint(shared_, row_, parameters)) return false;
+    const double sqrt_mu = std::sqrt(shared_.mu);
+    const std::size_t slack_block = row_.columns.size();
+    const double target = has_slack_ ? parameters[slack_block][0] : target_;
+    residuals[0] = sqrt_mu * (shared_.constraints[k_] - target + shared_.lambda[k_] / shared_.mu);
+    if (!std::isfinite(residuals[0])) return false;
+    if (jacobians != nullptr) {
+      for (std::size_t b = 0; b < row_.columns.size(); ++b) {
+        if (jacobians[b] != nullptr) jacobians[b][0] = 0.0;
+      }
+      for (const auto& [entry, block] : row_.entries) {
+        if (jacobians[block] != nullptr) jacobians[block][0] += sqrt_mu * shared_.constraint_jacobian[entry];
+      }
+      if (has_slack_ && jacobians[slack_block] != nullptr) jacobians[slack_block][0] = -sqrt_mu;
+    }
+    return true;
+  }
+
+ private:
+  const SharedEvaluation& shared_;
+  int k_;
+  SparseRow row_;
+  bool has_slack_;
+  double target_;
+};
+
+/// Largest violation of bounds and constraint rows at x, scaled by the row
+/// tolerances (<= 1: within tolerance).
+double scaledViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& x_lower, const Eigen::VectorXd& x_upper,
+                       const Eigen::VectorXd& g, const Eigen::VectorXd& g_lower, const Eigen::VectorXd& g_upper,
+                       double tolerance) {
+  double worst = 0.0;
+  auto account = [&](double value, double lower, double upper) {
+    if (!std::isfinite(value)) {
+      worst = std::numeric_limits<double>::infinity();
+      return;
+    }
+    if (finiteBound(lower)) worst = std::max(worst, (lower - value) / rowTolerance(tolerance, lower));
+    if (finiteBound(upper)) worst = std::max(worst, (value - upper) / rowTolerance(tolerance, upper));
+  };
+  for (int i = 0; i < x.size(); ++i) account(x[i], x_lower[i], x_upper[i]);
+  for (int k = 0; k < g.size(); ++k) account(g[k], g_lower[k], g_upper[k]);
+  return worst;
+}
+
+ceres::LinearSolverType linearSolver(const std::string& name) {
+  if (name == "dense_normal_cholesky") return ceres::DENSE_NORMAL_CHOLESKY;
+  if (name == "dense_qr") return ceres::DENSE_QR;
+  return ceres::SPARSE_NORMAL_CHOLESKY;
+}
+
+}  // namespace
+
+SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
+  const auto setup_start = Clock::now();
+  SolveResult result;
+  result.options = options();
+  const int n = problem.numVariables();
+  const int m = problem.numConstraints();
+  const int num_residuals = problem.numResiduals();
+  if (!(problem.residualScale() > 0.0) || !std::isfinite(problem.residualScale())) {
+    result.status = SolveStatus::kInvalidProblem;
+    result.message = "residualScale() must be finite and > 0";
+    return result;
+  }
+
+  Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m);
+  problem.variableBounds(x_lower, x_upper);
+  problem.constraintBounds(g_lower, g_upper);
+  for (int i = 0; i < n; ++i) {
+    if (x_lower[i] > x_upper[i]) {
+      result.status = SolveStatus::kInvalidProblem;
+      result.message = "variable " + std::to_string(i) + " has lower bound above upper bound";
+      return result;
+    }
+  }
+  for (int k = 0; k < m; ++k) {
+    if (g_lower[k] > g_upper[k]) {
+      result.status = SolveStatus::kInvalidProblem;
+      result.message = "constraint " + std::to_string(k) + " has lower bound above upper bound";
+      return result;
+    }
+  }
+
+  // The callback must outlive the Ceres problem that points to it.
+  SharedEvaluation shared(problem);
+  shared.x = x0.cwiseMax(x_lower).cwiseMin(x_upper);
+  shared.sqrt_scale = std::sqrt(problem.residualScale());
+  shared.residuals.resize(num_residuals);
+  shared.residual_jacobian.resize(problem.residualJacobianStructure().size());
+  shared.constraints.resize(m);
+  shared.constraint_jacobian.resize(problem.jacobianStructure().size());
+  shared.lambda = Eigen::VectorXd::Zero(m);
+  shared.mu = options_.initial_penalty;
+  problem.constraints(shared.x, shared.constraints);
+  shared.slack = shared.constraints.cwiseMax(g_lower).cwiseMin(g_upper);
+  if (!shared.slack.allFinite()) {
+    result.status = SolveStatus::kInvalidProblem;
+    result.message = "constraints are not finite at the start point";
+    return result;
+  }
+
+  ceres::Problem::Options problem_options;
+  problem_options.evaluation_callback = &shared;
+  ceres::Problem ceres_problem(problem_options);
+
+  std::vector<SparseRow> residual_rows = rowsOf(problem.residualJacobianStructure(), num_residuals);
+  for (int k = 0; k < num_residuals; ++k) {
+    SparseRow& row = residual_rows[static_cast<std::size_t>(k)];
+    if (row.columns.empty()) continue;  // a constant residual does not move the minimiser
+    std::vector<double*> blocks;
+    for (int column : row.columns) blocks.push_back(&shared.x[column]);
+    ceres_problem.AddResidualBlock(new ObjectiveResidual(shared, k, std::move(row)), nullptr, blocks);
+  }
+  std::vector<SparseRow> constraint_rows = rowsOf(problem.jacobianStructure(), m);
+  for (int k = 0; k < m; ++k) {
+    SparseRow& row = constraint_rows[static_cast<std::size_t>(k)];
+    // A row with no variables is constant: Ceres cannot change it; it is
+    // still part of the violation checked below.
+    if (row.columns.empty()) continue;
+    const bool equality = g_lower[k] == g_upper[k];
+    std::vector<double*> blocks;
+    for (int column : row.columns) blocks.push_back(&shared.x[column]);
+    if (!equality) {
+      double* slack = &shared.slack[k];
+      blocks.push_back(slack);
+      ceres_problem.AddParameterBlock(slack, 1);
+      if (finiteBound(g_lower[k])) ceres_problem.SetParameterLowerBound(slack, 0, g_lower[k]);
+      if (finiteBound(g_upper[k])) ceres_problem.SetParameterUpperBound(slack, 0, g_upper[k]);
+    }
+    ceres_problem.AddResidualBlock(new ConstraintResidual(shared, k, std::move(row), !equality, g_lower[k]), nullptr,
+                                   blocks);
+  }
+  for (int i = 0; i < n; ++i) {
+    double* block = &shared.x[i];
+    if (!ceres_problem.HasParameterBlock(block)) continue;  // appears in no residual
+    if (x_lower[i] == x_upper[i]) {
+      ceres_problem.SetParameterBlockConstant(block);
+      continue;
+    }
+    if (finiteBound(x_lower[i])) ceres_problem.SetParameterLowerBound(block, 0, x_lower[i]);
+    if (finiteBound(x_upper[i])) ceres_problem.SetParameterUpperBound(block, 0, x_upper[i]);
+  }
+
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = linearSolver(options_.linear_solver);
+  solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  solver_options.max_num_iterations = options_.max_inner_iterations;
+  solver_options.function_tolerance = options_.function_tolerance;
+  solver_options.gradient_tolerance = options_.gradient_tolerance;
+  solver_options.parameter_tolerance = options_.parameter_tolerance;
+  solver_options.num_threads = options_.num_threads;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  std::string invalid;
+  if (!solver_options.IsValid(&invalid)) {
+    result.status = SolveStatus::kSolverError;
+    result.message = "Ceres options rejected: " + invalid;
+    return result;
+  }
+  result.setup_ms = millisecondsSince(setup_start);
+
+  const auto solve_start = Clock::now();
+  int iterations = 0;
+  double violation = std::numeric_limits<double>::infinity();
+  double previous_violation = violation;
+  int stalled_at_max_penalty = 0;
+  ceres::Solver::Summary summary;
+  result.status = SolveStatus::kIterationLimit;
+  result.message = "augmented Lagrangian: outer iterations exhausted";
+  for (int outer = 0; outer < options_.max_outer_iterations; ++outer) {
+    shared.have_values = false;
+    shared.have_jacobian = false;
+    ceres::Solve(solver_options, &ceres_problem, &summary);
+    iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE) {
+      result.status = SolveStatus::kSolverError;
+      result.message = "Ceres failed: " + summary.message;
+      break;
+    }
+    problem.constraints(shared.x, shared.constraints);
+    violation = scaledViolation(shared.x, x_lower, x_upper, shared.constraints, g_lower, g_upper,
+                                options_.constraint_tolerance);
+    // c = g - s (inequality rows) or g - g_L (equality rows); rows without
+    // variables have no multiplier.
+    Eigen::VectorXd c = shared.constraints - shared.slack;
+    for (int k = 0; k < m; ++k) {
+      if (g_lower[k] == g_upper[k]) c[k] = shared.constraints[k] - g_lower[k];
+      if (constraint_rows[static_cast<std::size_t>(k)].columns.empty()) c[k] = 0.0;
+    }
+    const bool converged = summary.termination_type == ceres::CONVERGENCE;
+    if (converged && violation <= 1.0) {
+      result.status = SolveStatus::kOptimal;
+      result.message = "augmented Lagrangian converged after " + std::to_string(outer + 1) + " outer iterations";
+      result.multipliers = shared.lambda + shared.mu * c;
+      break;
+    }
+    if (!std::isfinite(violation)) {
+      result.status = SolveStatus::kSolverError;
+      result.message = "constraints are not finite at the Ceres solution";
+      break;
+    }
+    // First-order multiplier update (Hestenes 1969, Powell 1969).
+    shared.lambda += shared.mu * c;
+    const bool at_max_penalty = shared.mu >= options_.max_penalty;
+    if (at_max_penalty && violation > 0.99 * previous_violation) {
+      ++stalled_at_max_penalty;
+    } else {
+      stalled_at_max_penalty = 0;
+    }
+    if (stalled_at_max_penalty >= 2) {
+      result.status = SolveStatus::kInfeasible;
+      result.message = "locally infeasible: constraint violation stationary at " + std::to_string(violation) +
+                       " x its tolerance under the largest penalty (not a certificate)";
+      break;
+    }
+    if (violation > options_.required_decrease * previous_violation || !converged) {
+      shared.mu = std::min(shared.mu * options_.penalty_growth, options_.max_penalty);
+    }
+    previous_violation = violation;
+  }
+  result.solve_ms = millisecondsSince(solve_start);
+  result.iterations = iterations;
+  result.solver_status = ceres::TerminationTypeToString(summary.termination_type);
+  result.solver_status_code = static_cast<int>(summary.termination_type);
+  if (result.status == SolveStatus::kIterationLimit) {
+    result.message += ", largest constraint violation " + std::to_string(violation) + " x its tolerance";
+  }
+  if (shared.x.allFinite()) result.x = shared.x;
+  return result;
+}
+
+}  // namespace catchopt
