@@ -42,11 +42,19 @@ struct SolveResult {
 
   Eigen::VectorXd x;            ///< primal solution, dim problem.numVariables() (empty if none)
   Eigen::VectorXd multipliers;  ///< constraint multipliers where the backend gives them (may be empty)
+  /// Multipliers of the lower and upper variable bounds (>= 0, dim
+  /// numVariables()) where the backend gives them (may be empty); with
+  /// multipliers they make a warm start possible.
+  Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers;
   double objective_value = std::numeric_limits<double>::quiet_NaN();  ///< f(x) recomputed by the problem
 
   int iterations = -1;
   double setup_ms = std::numeric_limits<double>::quiet_NaN();  ///< building backend structures
   double solve_ms = std::numeric_limits<double>::quiet_NaN();  ///< inside the backend's solve call
+
+  /// Named figures of an independent check of the solution (e.g. the path
+  /// verifier's "verify.max_torque_violation"); empty if none was run.
+  std::map<std::string, double> diagnostics;
 
   bool hasSolution() const { return x.size() > 0; }
   bool isOptimal() const { return status == SolveStatus::kOptimal; }

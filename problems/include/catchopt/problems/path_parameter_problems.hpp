@@ -1,0 +1,88 @@
+#pragma once
+// The path-parameter NLPs: time-optimal, energy-optimal and time-energy
+// (Verscheure et al., IEEE TAC 2009; the report's discretized problem), on the
+// grid of PathParameterData (see path_parameter_data.hpp and
+// docs/formulation.md).
+//
+// The time of interval i is dt_i = 2 ds / (sqrt(b_i) + sqrt(b_{i+1})), whose
+// derivatives are unbounded at b = 0 -- and b_{N-1} = b_end = 0 is the
+// default (the arm stops at the catch point). Two devices handle it:
+//
+//  * SqrtDevice::kSpeedVariables (default): speed variables e_i >= 0 with the
+//    convex constraint e_i^2 <= b_i and dt_i = 2 ds / (e_i + e_{i+1}).
+//    T, E and the T_catch constraint all decrease in e, so the relaxation is
+//    exact at the optimum (e_i = sqrt(b_i)); every function is smooth where
+//    e_i + e_{i+1} > 0, which holds at any point of finite T. The problem
+//    stays convex (tau^2 / y and 1 / y are jointly convex for y > 0).
+//  * SqrtDevice::kFloor: dt_i = 2 ds / (sqrt(b_i + eps) + sqrt(b_{i+1} + eps)),
+//    eps = floor_epsilon. Perturbs the optimum by O(sqrt(eps)) near b = 0
+//    (tests/problems measure it against kSpeedVariables).
+//
+// Variable layouts (x):
+//   default:                 [a_0..a_{N-2}, b_0..b_{N-1}, (e_0..e_{N-1})]
+//   eliminate_acceleration:  [b_0..b_{N-1}, (e_0..e_{N-1})],
+//                            a_i = (b_{i+1} - b_i) / (2 ds) substituted.
+// (e only with kSpeedVariables.) b_0 = b_init and b_{N-1} = b_end are fixed
+// variable bounds (lower == upper), and joint velocity limits
+// q'(s_i)^2 b_i <= qd_max^2 are upper bounds on b_i, so with
+// eliminate_acceleration every equality of the problem is a fixed-variable
+// bound and the constraints are inequalities only.
+//
+// Constraint rows, in this order:
+//   dynamics   b_{i+1} - b_i - 2 ds a_i = 0        N - 1 rows (default layout only)
+//   torque     tau_min <= m a_i + c (b_i + b_{i+1})/2 + g <= tau_max, joint-major
+//              per interval: row (i, j)              (N - 1) nq rows
+//   accel.     |q' a_i + q'' (b_i + b_{i+1})/2| <= acc_max   (N - 1) nq rows, if data has limits
+//   speed      e_i^2 - b_i <= 0 for every free b_i   (kSpeedVariables; fixed b_i give e_i <= sqrt(b_i))
+//   time       T(x) <= T_catch                       1 row, if data.t_catch
+//
+// Every objective is a sum of squares, f = 2 * 1/2 sum_k r_k^2 with
+// r = sqrt(dt_i) (time part) and sqrt(w dt_i) tau_ij / tau_max_j (energy
+// part, w = 1 or gamma), so the residual form is offered for all of them
+// (residualScale() == 2).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "catchopt/problems/path_parameter_problem.hpp"
+
+namespace catchopt {
+
+enum class SqrtDevice {
+  kSpeedVariables,  ///< e_i >= 0, e_i^2 <= b_i, dt_i = 2 ds / (e_i + e_{i+1})
+  kFloor,           ///< dt_i = 2 ds / (sqrt(b_i + eps) + sqrt(b_{i+1} + eps))
+};
+
+/// "speed_variables", "floor".
+std::string_view toString(SqrtDevice device);
+/// Inverse of toString; nullopt for an unknown name.
+std::optional<SqrtDevice> sqrtDeviceFromString(std::string_view name);
+
+struct PathProblemOptions {
+  /// How sqrt(b) is made smooth at b = 0 (see the file comment).
+  SqrtDevice device = SqrtDevice::kSpeedVariables;
+  /// eps of SqrtDevice::kFloor, in the units of b (1/s^2). 1e-6 moves the
+  /// reference optima by less than 1e-3 relative (tests/problems sweep it).
+  double floor_epsilon = 1e-6;
+  /// Variables b (and e) only, a substituted: for inequality-only backends
+  /// (NLopt MMA/CCSAQ).
+  bool eliminate_acceleration = false;
+
+  bool IsValid(std::string* error) const;
+};
+
+/// Throws InputError with one line if data is malformed: N < 2, s_begin
+/// outside [0, 1), ds inconsistent, coefficient matrices of the wrong size or
+/// not finite, tau_min >= tau_max, negative b_init / b_end, non-positive
+/// t_catch, gamma < 0 or limits of the wrong size or not positive.
+void validatePathParameterData(const PathParameterData& data);
+
+/// The problem for data.objective. Validates data and options (InputError).
+/// name(): "path_parameter/<objective>/<device>[/eliminated]", e.g.
+/// "path_parameter/time/speed_variables", "path_parameter/energy/floor".
+std::unique_ptr<PathParameterProblem> makePathParameterProblem(const PathParameterData& data,
+                                                               const PathProblemOptions& options = {});
+
+}  // namespace catchopt

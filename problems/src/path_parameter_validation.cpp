@@ -1,0 +1,88 @@
+// Validation of PathParameterData and of the problem options: every
+// path-parameter problem, the verifier and the backends trust these numbers.
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+
+namespace catchopt {
+
+std::string_view toString(SqrtDevice device) {
+  switch (device) {
+    case SqrtDevice::kSpeedVariables:
+      return "speed_variables";
+    case SqrtDevice::kFloor:
+      return "floor";
+  }
+  return "unknown";
+}
+
+std::optional<SqrtDevice> sqrtDeviceFromString(std::string_view name) {
+  if (name == "speed_variables") return SqrtDevice::kSpeedVariables;
+  if (name == "floor") return SqrtDevice::kFloor;
+  return std::nullopt;
+}
+
+bool PathProblemOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (device == SqrtDevice::kFloor && !(std::isfinite(floor_epsilon) && floor_epsilon > 0.0)) {
+    return fail("floor_epsilon must be a finite number > 0 with the floor device");
+  }
+  return true;
+}
+
+namespace {
+void require(bool condition, const std::string& message) {
+  if (!condition) throw InputError("path-parameter data: " + message);
+}
+
+void requireShape(const Eigen::MatrixXd& matrix, int rows, int cols, const char* name) {
+  std::ostringstream text;
+  text << name << " must be " << rows << " x " << cols << " and finite, got " << matrix.rows() << " x "
+       << matrix.cols();
+  require(matrix.rows() == rows && matrix.cols() == cols && matrix.allFinite(), text.str());
+}
+}  // namespace
+
+void validatePathParameterData(const PathParameterData& data) {
+  require(data.num_points >= 2, "N = " + std::to_string(data.num_points) + " must be >= 2");
+  require(std::isfinite(data.s_begin) && data.s_begin >= 0.0 && data.s_begin < 1.0, "s_begin must be in [0, 1)");
+  const double ds = (1.0 - data.s_begin) / (data.num_points - 1);
+  require(std::isfinite(data.ds) && std::abs(data.ds - ds) <= 1e-12 * std::max(1.0, ds),
+          "ds must equal (1 - s_begin) / (N - 1)");
+  const int nq = data.numJoints();
+  require(nq >= 1, "tau_max is empty");
+  require(data.tau_min.size() == nq, "tau_min and tau_max must have the same dimension");
+  require(data.tau_min.allFinite() && data.tau_max.allFinite(), "torque limits must be finite");
+  require((data.tau_min.array() < data.tau_max.array()).all(), "tau_min must be < tau_max for every joint");
+  const int K = data.numIntervals();
+  requireShape(data.m_mid, nq, K, "m_mid");
+  requireShape(data.c_mid, nq, K, "c_mid");
+  requireShape(data.g_mid, nq, K, "g_mid");
+  requireShape(data.dq_mid, nq, K, "dq_mid");
+  requireShape(data.ddq_mid, nq, K, "ddq_mid");
+  requireShape(data.m_grid, nq, K + 1, "m_grid");
+  requireShape(data.c_grid, nq, K + 1, "c_grid");
+  requireShape(data.g_grid, nq, K + 1, "g_grid");
+  requireShape(data.dq_grid, nq, K + 1, "dq_grid");
+  requireShape(data.ddq_grid, nq, K + 1, "ddq_grid");
+  require(data.velocity_limit.size() == 0 || (data.velocity_limit.size() == nq && data.velocity_limit.allFinite() &&
+                                              (data.velocity_limit.array() > 0.0).all()),
+          "velocity_limit must be empty or dim nq, finite and > 0");
+  require(data.acceleration_limit.size() == 0 ||
+              (data.acceleration_limit.size() == nq && data.acceleration_limit.allFinite() &&
+               (data.acceleration_limit.array() > 0.0).all()),
+          "acceleration_limit must be empty or dim nq, finite and > 0");
+  require(std::isfinite(data.b_init) && data.b_init >= 0.0, "b_init must be a finite number >= 0");
+  require(!data.b_end || (std::isfinite(*data.b_end) && *data.b_end >= 0.0), "b_end must be a finite number >= 0");
+  require(!data.t_catch || (std::isfinite(*data.t_catch) && *data.t_catch > 0.0),
+          "t_catch must be a finite number > 0");
+  require(std::isfinite(data.gamma) && data.gamma >= 0.0, "gamma must be a finite number >= 0");
+}
+
+}  // namespace catchopt

@@ -1,0 +1,141 @@
+// Layouts, bounds, names and input validation of the path-parameter problems.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/problems/path_verifier.hpp"
+#include "synthetic_data.hpp"
+
+namespace catchopt {
+namespace {
+
+TEST(PathProblemLayout, NamesCarryObjectiveDeviceAndLayout) {
+  PathParameterData d = testing::randomData(2, 6, 3);
+  d.objective = PathObjective::kTimeEnergy;
+  EXPECT_EQ(makePathParameterProblem(d)->name(), "path_parameter/time-energy/speed_variables");
+  d.objective = PathObjective::kEnergy;
+  PathProblemOptions options;
+  options.device = SqrtDevice::kFloor;
+  options.eliminate_acceleration = true;
+  EXPECT_EQ(makePathParameterProblem(d, options)->name(), "path_parameter/energy/floor/eliminated");
+}
+
+TEST(PathProblemLayout, SizesAndFixedBoundaryValues) {
+  PathParameterData d = testing::randomData(3, 8, 4);
+  d.b_init = 0.5;
+  d.b_end = 0.0;
+  d.t_catch = 2.0;
+  const int N = 8, K = 7, nq = 3;
+  auto p = makePathParameterProblem(d);
+  EXPECT_EQ(p->numVariables(), K + 2 * N);
+  // dynamics + torque + speed rows (free b_1..b_{N-2}) + time.
+  EXPECT_EQ(p->numConstraints(), K + K * nq + (N - 2) + 1);
+  Eigen::VectorXd lo(p->numVariables()), hi(p->numVariables());
+  p->variableBounds(lo, hi);
+  EXPECT_EQ(lo[K], 0.5);
+  EXPECT_EQ(hi[K], 0.5);
+  EXPECT_EQ(lo[K + N - 1], 0.0);
+  EXPECT_EQ(hi[K + N - 1], 0.0);
+  EXPECT_NEAR(hi[K + N], std::sqrt(0.5), 1e-15);  // e_0 <= sqrt(b_init)
+  EXPECT_EQ(hi[K + 2 * N - 1], 0.0);              // e_{N-1} <= sqrt(b_end)
+  Eigen::VectorXd x0(p->numVariables());
+  p->startingPoint(x0);
+  EXPECT_TRUE(((x0.array() >= lo.array()) && (x0.array() <= hi.array())).all());
+}
+
+TEST(PathProblemLayout, EliminatedLayoutHasOnlyInequalityRows) {
+  PathParameterData d = testing::randomData(2, 9, 5);
+  d.t_catch = 3.0;
+  for (SqrtDevice device : {SqrtDevice::kSpeedVariables, SqrtDevice::kFloor}) {
+    PathProblemOptions options;
+    options.device = device;
+    options.eliminate_acceleration = true;
+    auto p = makePathParameterProblem(d, options);
+    Eigen::VectorXd lo(p->numConstraints()), hi(p->numConstraints());
+    p->constraintBounds(lo, hi);
+    for (int k = 0; k < p->numConstraints(); ++k) EXPECT_LT(lo[k], hi[k]) << "row " << k;
+  }
+}
+
+TEST(PathProblemLayout, PackUnpackRoundTripAndObjectiveMatchesVerifier) {
+  PathParameterData d = testing::randomData(2, 10, 6);
+  d.b_init = 1.0;
+  d.objective = PathObjective::kEnergy;
+  Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(10, 1.0, 0.0);
+  const Eigen::VectorXd a = (b.tail(9) - b.head(9)) / (2.0 * d.ds);
+  for (bool eliminate : {false, true}) {
+    PathProblemOptions options;
+    options.eliminate_acceleration = eliminate;
+    auto p = makePathParameterProblem(d, options);
+    Eigen::VectorXd a2, b2;
+    const Eigen::VectorXd x = p->pack(a, b);
+    p->unpack(x, a2, b2);
+    EXPECT_LE((a2 - a).lpNorm<Eigen::Infinity>(), 1e-12);
+    EXPECT_LE((b2 - b).lpNorm<Eigen::Infinity>(), 1e-15);
+    // With e = sqrt(b) the speed-variable objective is the physical E.
+    EXPECT_NEAR(p->objective(x), verifyPathSolution(d, a, b).energy, 1e-12);
+  }
+}
+
+TEST(PathProblemLayout, VelocityLimitsBecomeBoundsOnB) {
+  PathParameterData d = testing::randomData(2, 5, 7);
+  d.velocity_limit = Eigen::Vector2d(1.0, 2.0);
+  auto p = makePathParameterProblem(d);
+  Eigen::VectorXd lo(p->numVariables()), hi(p->numVariables());
+  p->variableBounds(lo, hi);
+  for (int i = 1; i < 4; ++i) {
+    const double expected = std::min(std::pow(1.0 / d.dq_grid(0, i), 2), std::pow(2.0 / d.dq_grid(1, i), 2));
+    EXPECT_NEAR(hi[4 + i], expected, 1e-12);
+  }
+  d.b_init = 100.0;  // faster than the joint velocity limit allows
+  EXPECT_THROW(makePathParameterProblem(d), InputError);
+}
+
+TEST(PathProblemLayout, MalformedDataIsRefused) {
+  const PathParameterData good = testing::randomData(2, 6, 8);
+  EXPECT_NO_THROW(makePathParameterProblem(good));
+  auto expectRefused = [](PathParameterData d) { EXPECT_THROW(makePathParameterProblem(d), InputError); };
+  PathParameterData d = good;
+  d.num_points = 1;
+  expectRefused(d);
+  d = good;
+  d.b_init = -0.1;
+  expectRefused(d);
+  d = good;
+  d.b_init = std::nan("");
+  expectRefused(d);
+  d = good;
+  d.m_mid(0, 0) = std::nan("");
+  expectRefused(d);
+  d = good;
+  d.c_grid.resize(2, 3);
+  expectRefused(d);
+  d = good;
+  d.tau_min[1] = d.tau_max[1];
+  expectRefused(d);
+  d = good;
+  d.t_catch = 0.0;
+  expectRefused(d);
+  d = good;
+  d.gamma = -1.0;
+  expectRefused(d);
+  d = good;
+  d.ds *= 1.01;
+  expectRefused(d);
+  PathProblemOptions options;
+  options.device = SqrtDevice::kFloor;
+  options.floor_epsilon = 0.0;
+  EXPECT_THROW(makePathParameterProblem(good, options), InputError);
+}
+
+TEST(PathProblemLayout, DeviceNamesRoundTrip) {
+  for (SqrtDevice device : {SqrtDevice::kSpeedVariables, SqrtDevice::kFloor}) {
+    EXPECT_EQ(sqrtDeviceFromString(toString(device)), device);
+  }
+  EXPECT_FALSE(sqrtDeviceFromString("sqrt"));
+}
+
+}  // namespace
+}  // namespace catchopt
