@@ -1,0 +1,13 @@
+#pragma once
+// Internal: entry checks of the reachability analysis.
+
+#include "catchopt/problems/path_parameter_data.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
+
+namespace catchopt::reachability {
+
+/// Throws InputError with one line if options are invalid or data's sizes,
+/// values or limits are malformed (the checks the analysis relies on).
+void validate(const PathParameterData& data, const ReachabilityOptions& options);
+
+}  // namespace catchopt::reachability
