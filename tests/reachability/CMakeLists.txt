@@ -4,3 +4,10 @@ catchopt_add_test(test_reachability_analysis
   LIBS catchopt::solver_reachability catchopt::core)
 # The internal projection (src/half_plane.hpp) is tested against brute force.
 target_include_directories(test_reachability_analysis PRIVATE ${PROJECT_SOURCE_DIR}/solvers/reachability/src)
+
+# The backend on the IRB 120 reference problems, against Ipopt and the verifier.
+if(TARGET catchopt::solver_ipopt)
+  catchopt_add_test(test_reachability_solver
+    SOURCES test_reachability_solver.cpp
+    LIBS catchopt::solver_reachability catchopt::solver_ipopt catchopt::problems catchopt::core)
+endif()

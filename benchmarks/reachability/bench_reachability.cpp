@@ -1,0 +1,89 @@
+// Reachability analysis against Ipopt's time-optimal solve on the IRB 120
+// reference problem (tests/reachability/irb120_reference.hpp), N = 15..200.
+//
+//   BM_Feasibility         sets K, R and the verdict, coefficients given
+//   BM_TimeOptimal         + the greedy pass and certificate, coefficients given
+//   BM_TimeOptimalWithCoefficients  + buildPathParameterData (3 inverse
+//                          dynamics calls at each of the 2N - 1 midpoints and
+//                          grid points), i.e. from robot and path to answer
+//   BM_IpoptTimeOptimal    makePathParameterProblem + IpoptSolver::solve,
+//                          coefficients given
+//
+// Run: bench_reachability --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <stdexcept>
+
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/solvers/ipopt_solver.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
+#include "irb120_reference.hpp"
+
+namespace {
+
+using catchopt::testing::Irb120Reference;
+
+Irb120Reference& robot() {
+  static Irb120Reference reference;
+  return reference;
+}
+
+constexpr double kBInit = 1.0;
+
+void gridSizes(benchmark::internal::Benchmark* bench) {
+  for (const int n : {15, 25, 50, 100, 200}) bench->Arg(n);
+  bench->Unit(benchmark::kMicrosecond);
+}
+
+void BM_Feasibility(benchmark::State& state) {
+  const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
+  for (auto _ : state) {
+    catchopt::ReachabilityReport report = catchopt::analyzeReachability(data);
+    benchmark::DoNotOptimize(report.feasible);
+  }
+}
+BENCHMARK(BM_Feasibility)->Apply(gridSizes);
+
+void BM_TimeOptimal(benchmark::State& state) {
+  const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
+  double duration = 0.0;
+  for (auto _ : state) {
+    catchopt::TimeOptimalProfile profile = catchopt::computeTimeOptimalProfile(data);
+    duration = profile.duration;
+    benchmark::DoNotOptimize(duration);
+  }
+  state.counters["T_s"] = duration;
+}
+BENCHMARK(BM_TimeOptimal)->Apply(gridSizes);
+
+void BM_TimeOptimalWithCoefficients(benchmark::State& state) {
+  Irb120Reference& reference = robot();
+  const catchopt::CubicPath path = reference.path();
+  catchopt::PathParameterSettings settings;
+  settings.num_points = static_cast<int>(state.range(0));
+  settings.b_init = kBInit;
+  for (auto _ : state) {
+    const catchopt::PathParameterData data =
+        catchopt::buildPathParameterData(reference.model, reference.data, path, settings);
+    catchopt::TimeOptimalProfile profile = catchopt::computeTimeOptimalProfile(data);
+    benchmark::DoNotOptimize(profile.duration);
+  }
+}
+BENCHMARK(BM_TimeOptimalWithCoefficients)->Apply(gridSizes);
+
+void BM_IpoptTimeOptimal(benchmark::State& state) {
+  const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
+  double objective = 0.0;
+  for (auto _ : state) {
+    const auto problem = catchopt::makePathParameterProblem(data);
+    catchopt::IpoptSolver ipopt;
+    const catchopt::SolveResult result = ipopt.solve(*problem);
+    if (!result.isOptimal()) throw std::runtime_error("Ipopt failed on the reference problem: " + result.message);
+    objective = result.objective_value;
+    benchmark::DoNotOptimize(objective);
+  }
+  state.counters["T_s"] = objective;
+}
+BENCHMARK(BM_IpoptTimeOptimal)->Apply(gridSizes);
+
+}  // namespace
