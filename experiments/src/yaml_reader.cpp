@@ -67,6 +67,13 @@ YamlReader YamlReader::child(const std::string& key) const {
   return YamlReader(node, keyPath(key), source_);
 }
 
+YamlReader YamlReader::at(const std::string& key) const {
+  if (!has(key)) fail(key, "missing required key");
+  return YamlReader(std::make_shared<Node>(Node{node_->value[key]}), keyPath(key), source_);
+}
+
+bool YamlReader::isScalar() const { return node_->value.IsScalar(); }
+
 std::optional<YamlReader> YamlReader::optionalChild(const std::string& key) const {
   if (!has(key)) return std::nullopt;
   return child(key);

@@ -35,6 +35,9 @@ class YamlReader {
   /// A child map; throws InputError if absent (required) or not a map.
   YamlReader child(const std::string& key) const;
   std::optional<YamlReader> optionalChild(const std::string& key) const;
+  /// The node under key, of any kind (map, list or scalar); throws if absent.
+  YamlReader at(const std::string& key) const;
+  bool isScalar() const;
   /// Elements of a sequence node.
   std::vector<YamlReader> elements() const;
   /// Keys of a map node, in file order.

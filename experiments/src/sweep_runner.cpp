@@ -1,0 +1,350 @@
+#include "catchopt/experiments/sweep_runner.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/experiments/result_store.hpp"
+#include "catchopt/experiments/run_info.hpp"
+
+namespace catchopt::experiments {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+bool writeAll(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string errorResult(const std::string& message) {
+  return nlohmann::json{{"status", "solver_error"}, {"message", message}}.dump();
+}
+
+// The worker's side: read cell indices, answer "index \t worker_ms \t json".
+[[noreturn]] void workerMain(int command_fd, int result_fd, const std::vector<Cell>& cells, const CellRunner& run_cell) {
+  std::string buffer;
+  char chunk[256];
+  for (;;) {
+    const std::size_t newline = buffer.find('\n');
+    if (newline == std::string::npos) {
+      const ssize_t n = ::read(command_fd, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) _exit(0);  // the parent is gone or done
+      buffer.append(chunk, static_cast<std::size_t>(n));
+      continue;
+    }
+    const int index = std::stoi(buffer.substr(0, newline));
+    buffer.erase(0, newline + 1);
+    const auto start = Clock::now();
+    std::string result;
+    try {
+      result = run_cell(cells[static_cast<std::size_t>(index)]);
+      // One line per answer: a result must not contain raw newlines.
+      const auto parsed = nlohmann::json::parse(result, nullptr, false);
+      result = parsed.is_object() && parsed.contains("status") ? parsed.dump()
+                                                               : errorResult("cell runner returned no status");
+    } catch (const std::exception& error) {
+      result = errorResult(std::string("cell threw: ") + error.what());
+    } catch (...) {
+      result = errorResult("cell threw a non-standard exception");
+    }
+    char head[64];
+    std::snprintf(head, sizeof head, "%d\t%.6f\t", index, secondsSince(start) * 1e3);
+    if (!writeAll(result_fd, head + result + "\n")) _exit(0);
+  }
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int command_fd = -1;
+  int result_fd = -1;
+  int cell = -1;  ///< index into cells, -1 when idle
+  Clock::time_point started;
+  std::string buffer;
+};
+
+Worker spawnWorker(const std::vector<Cell>& cells, const CellRunner& run_cell, const std::vector<Worker>& others) {
+  int to_worker[2], from_worker[2];
+  if (::pipe(to_worker) != 0 || ::pipe(from_worker) != 0) throw std::runtime_error("pipe failed");
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive a killed sweep
+    ::signal(SIGINT, SIG_IGN);           // Ctrl-C is the parent's to handle
+    for (const auto& other : others) {
+      ::close(other.command_fd);
+      ::close(other.result_fd);
+    }
+    ::close(to_worker[1]);
+    ::close(from_worker[0]);
+    workerMain(to_worker[0], from_worker[1], cells, run_cell);
+  }
+  ::close(to_worker[0]);
+  ::close(from_worker[1]);
+  Worker worker;
+  worker.pid = pid;
+  worker.command_fd = to_worker[1];
+  worker.result_fd = from_worker[0];
+  return worker;
+}
+
+void stopWorker(Worker& worker, bool kill_it) {
+  if (worker.pid <= 0) return;
+  if (kill_it) ::kill(worker.pid, SIGKILL);
+  ::close(worker.command_fd);
+  ::close(worker.result_fd);
+  int status = 0;
+  ::waitpid(worker.pid, &status, 0);
+  worker.pid = -1;
+}
+
+std::string deathReason(pid_t pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return "worker died";
+  if (WIFSIGNALED(status)) {
+    return "worker died: signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  }
+  if (WIFEXITED(status)) return "worker exited with status " + std::to_string(WEXITSTATUS(status));
+  return "worker died";
+}
+
+class ProgressReporter {
+ public:
+  ProgressReporter(ProgressMode mode, double interval_s, long long total)
+      : mode_(mode), interval_s_(interval_s), total_(total), start_(Clock::now()), last_(start_) {
+    if (mode_ == ProgressMode::kAuto) mode_ = ::isatty(STDERR_FILENO) ? ProgressMode::kBar : ProgressMode::kLines;
+  }
+
+  void update(long long done, long long failures, bool final = false) {
+    if (mode_ == ProgressMode::kNone) return;
+    const double elapsed = secondsSince(start_);
+    const bool due = mode_ == ProgressMode::kBar ? secondsSince(last_) >= 0.1 : secondsSince(last_) >= interval_s_;
+    if (!final && !due) return;
+    last_ = Clock::now();
+    const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    char line[200];
+    if (mode_ == ProgressMode::kBar) {
+      constexpr int kWidth = 30;
+      const int filled = total_ > 0 ? static_cast<int>(kWidth * done / total_) : kWidth;
+      std::string bar(static_cast<std::size_t>(filled), '=');
+      bar.resize(kWidth, ' ');
+      std::snprintf(line, sizeof line, "\r[%s] %lld/%lld  %.1f cells/s  ETA %.0f s  failures %lld ", bar.c_str(),
+                    done, total_, rate, eta, failures);
+      std::fputs(line, stderr);
+      if (final) std::fputc('\n', stderr);
+    } else {
+      std::snprintf(line, sizeof line, "sweep: %lld/%lld cells, %.1f cells/s, ETA %.0f s, failures %lld\n", done,
+                    total_, rate, eta, failures);
+      std::fputs(line, stderr);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  ProgressMode mode_;
+  double interval_s_;
+  long long total_;
+  Clock::time_point start_, last_;
+};
+
+void prepareDatabase(ResultStore& store, const SweepSpec& spec, const SweepOptions& options) {
+  const auto stored_hash = store.meta("spec_hash");
+  if (store.count() > 0 && !options.resume) {
+    throw InputError(options.out_dir + " already holds " + std::to_string(store.count()) +
+                     " results: pass --resume to continue that sweep, or choose another --out");
+  }
+  if (stored_hash && *stored_hash != spec.specHash() && store.count() > 0) {
+    throw InputError(options.out_dir + " was made from a different version of " + spec.source_path +
+                     ": cannot resume (choose another --out)");
+  }
+  store.setMeta("spec_hash", spec.specHash());
+  store.setMeta("spec_path", spec.source_path);
+  store.setMeta("spec_text", spec.source_text);
+  store.setMeta("scenario_path", spec.scenario_path);
+}
+
+}  // namespace
+
+bool SweepOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (jobs < 0) return fail("jobs must be >= 0 (0: one per core)");
+  if (out_dir.empty()) return fail("an output folder is needed");
+  if (!(cell_timeout_s > 0.0)) return fail("cell_timeout_s must be > 0");
+  if (!(progress_interval_s > 0.0)) return fail("progress_interval_s must be > 0");
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) return fail("shard must satisfy 1 <= i <= n");
+  return true;
+}
+
+SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const CellRunner& run_cell) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("sweep options: " + error);
+  std::filesystem::create_directories(options.out_dir);
+  SweepSummary summary;
+  summary.database = (std::filesystem::path(options.out_dir) / "results.sqlite").string();
+  ResultStore store(summary.database);
+  prepareDatabase(store, spec, options);
+
+  const std::vector<Cell> cells = spec.cells();
+  const std::set<std::string> stored = store.storedKeys();
+  std::deque<int> pending;
+  for (const Cell& cell : cells) {
+    if (!options.shard.contains(cell)) continue;
+    ++summary.total;
+    if (stored.count(cell.key())) {
+      ++summary.skipped;
+    } else {
+      pending.push_back(cell.index);
+    }
+  }
+  const auto start = Clock::now();
+  const RunInfo info = currentRunInfo();
+  ProgressReporter progress(options.progress, options.progress_interval_s, summary.total);
+  long long done = summary.skipped;
+  long long failures = 0;
+  progress.update(done, failures, pending.empty());
+  if (pending.empty()) return summary;
+
+  // Workers must be forked before this process starts any thread.
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::min<int>(options.jobs > 0 ? options.jobs : hardware, static_cast<int>(pending.size()));
+  ::signal(SIGPIPE, SIG_IGN);
+  std::vector<Worker> workers;
+  for (int k = 0; k < jobs; ++k) workers.push_back(spawnWorker(cells, run_cell, workers));
+
+  auto record = [&](int index, double worker_ms, const std::string& result_json) {
+    const Cell& cell = cells[static_cast<std::size_t>(index)];
+    CellRecord row;
+    row.key = cell.key();
+    row.index = cell.index;
+    row.parameters_json = cell.toJson();
+    const auto parsed = nlohmann::json::parse(result_json, nullptr, false);
+    row.status = parsed.is_object() && parsed.contains("status") && parsed["status"].is_string()
+                     ? parsed["status"].get<std::string>()
+                     : "solver_error";
+    row.result_json = result_json;
+    row.git_revision = info.git_revision;
+    row.host = info.host;
+    row.worker_ms = worker_ms;
+    row.finished_at = utcTimestamp();
+    store.insert(row);
+    ++summary.ran;
+    ++done;
+    if (row.status != "optimal") {
+      ++summary.failed;
+      ++failures;
+    }
+  };
+  auto othersThan = [&](const Worker& self) {
+    std::vector<Worker> others;
+    for (const auto& other : workers) {
+      if (&other != &self && other.pid > 0) others.push_back(other);
+    }
+    return others;
+  };
+  auto assign = [&](Worker& worker) {
+    if (pending.empty()) return;
+    worker.cell = pending.front();
+    pending.pop_front();
+    worker.started = Clock::now();
+    if (!writeAll(worker.command_fd, std::to_string(worker.cell) + "\n")) {
+      // The worker died between cells: the cell never ran, so give it to a
+      // fresh worker instead of recording a failure.
+      const int cell = worker.cell;
+      stopWorker(worker, true);
+      worker = spawnWorker(cells, run_cell, othersThan(worker));
+      worker.cell = cell;
+      worker.started = Clock::now();
+      writeAll(worker.command_fd, std::to_string(cell) + "\n");
+    }
+  };
+  for (auto& worker : workers) assign(worker);
+
+  std::vector<pollfd> fds(workers.size());
+  for (;;) {
+    bool busy = false;
+    for (std::size_t k = 0; k < workers.size(); ++k) {
+      fds[k] = {workers[k].result_fd, POLLIN, 0};
+      busy = busy || workers[k].cell >= 0;
+    }
+    if (!busy) break;
+    ::poll(fds.data(), fds.size(), 200);
+    for (std::size_t k = 0; k < workers.size(); ++k) {
+      Worker& worker = workers[k];
+      if (worker.cell < 0) continue;
+      bool died = false;
+      if (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) {
+        char chunk[4096];
+        const ssize_t n = ::read(worker.result_fd, chunk, sizeof chunk);
+        if (n > 0) {
+          worker.buffer.append(chunk, static_cast<std::size_t>(n));
+        } else if (n == 0 || errno != EINTR) {
+          died = true;
+        }
+      }
+      const std::size_t newline = worker.buffer.find('\n');
+      if (newline != std::string::npos) {
+        const std::string line = worker.buffer.substr(0, newline);
+        worker.buffer.erase(0, newline + 1);
+        const auto tab1 = line.find('\t');
+        const auto tab2 = line.find('\t', tab1 + 1);
+        record(worker.cell, std::stod(line.substr(tab1 + 1, tab2 - tab1 - 1)), line.substr(tab2 + 1));
+        worker.cell = -1;
+        assign(worker);
+        continue;
+      }
+      std::string reason;
+      if (died) {
+        ::close(worker.command_fd);
+        ::close(worker.result_fd);
+        reason = deathReason(worker.pid);
+        worker.pid = -1;
+      } else if (secondsSince(worker.started) > options.cell_timeout_s) {
+        stopWorker(worker, true);
+        char text[64];
+        std::snprintf(text, sizeof text, "timeout after %.0f s", options.cell_timeout_s);
+        reason = text;
+      } else {
+        continue;
+      }
+      ++summary.worker_deaths;
+      record(worker.cell, secondsSince(worker.started) * 1e3, errorResult(reason));
+      worker = spawnWorker(cells, run_cell, othersThan(worker));
+      assign(worker);
+    }
+    progress.update(done, failures);
+  }
+  for (auto& worker : workers) stopWorker(worker, false);
+  progress.update(done, failures, true);
+  summary.wall_s = secondsSince(start);
+  return summary;
+}
+
+}  // namespace catchopt::experiments
