@@ -1,0 +1,15 @@
+#pragma once
+// Private to core: the drag-aware ball fit (Ceres), used by ball_estimator.cpp.
+
+#include <vector>
+
+#include "catchopt/core/ball/ball_estimator.hpp"
+
+namespace catchopt::internal {
+
+/// Nonlinear least squares over (p_ref, v_ref) at start.t through the RK4
+/// flight with drag; start is the initial guess (the drag-free estimate).
+BallEstimate fitWithDrag(const std::vector<BallObservation>& observations, const BallState& start,
+                         const BallEstimatorOptions& options);
+
+}  // namespace catchopt::internal

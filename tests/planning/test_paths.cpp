@@ -1,0 +1,130 @@
+// QuarticPath (the report's regeneration) and SplinePath.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/path/cubic_path.hpp"
+#include "catchopt/core/path/quartic_path.hpp"
+#include "catchopt/core/path/spline_path.hpp"
+
+namespace catchopt {
+namespace {
+
+struct Sample {
+  Eigen::VectorXd q, dq, ddq;
+};
+Sample at(const GeometricPath& path, double s) {
+  Sample x{Eigen::VectorXd(path.dof()), Eigen::VectorXd(path.dof()), Eigen::VectorXd(path.dof())};
+  path.evaluate(s, x.q, x.dq, x.ddq);
+  return x;
+}
+
+Eigen::VectorXd vec(std::initializer_list<double> values) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
+  int i = 0;
+  for (double value : values) v(i++) = value;
+  return v;
+}
+
+TEST(QuarticPath, MeetsItsFourConditionsExactly) {
+  const CubicPath old_path(vec({0, 0.1, -0.2}), vec({1.0, -0.5, 0.4}), vec({0, 0, 0}), vec({0, 0, 0}));
+  const Eigen::VectorXd q_new = vec({1.2, -0.4, 0.3});
+  const double s_now = 0.3;
+  const QuarticPath path = QuarticPath::regenerate(old_path, s_now, q_new, 40);
+  const Sample start = at(path, 0.0), end = at(path, 1.0), old_now = at(old_path, s_now);
+  EXPECT_LT((start.q - old_now.q).norm(), 1e-13);
+  EXPECT_LT((start.dq - (1.0 - s_now) * old_now.dq).norm(), 1e-13);
+  EXPECT_LT((end.q - q_new).norm(), 1e-13);
+  EXPECT_LT(end.dq.norm(), 1e-13);
+}
+
+TEST(QuarticPath, ReducesToTheOldPathWhenTheCatchPointStays) {
+  // Old cubic ending at rest: its remaining part is a polynomial meeting all
+  // four conditions, so the fit has zero residual and returns it.
+  const CubicPath cubic(vec({0, 0.1}), vec({1.0, -0.5}), vec({0.3, -0.2}), vec({0, 0}));
+  for (double s_now : {0.0, 0.25, 0.6}) {
+    const QuarticPath path = QuarticPath::regenerate(cubic, s_now, vec({1.0, -0.5}));
+    for (double s : {0.0, 0.1, 0.5, 0.77, 1.0}) {
+      const Sample a = at(path, s), b = at(cubic, s_now + (1.0 - s_now) * s);
+      EXPECT_LT((a.q - b.q).norm(), 1e-12);
+      EXPECT_LT((a.dq - (1.0 - s_now) * b.dq).norm(), 1e-11);
+    }
+  }
+  // Old quartic: regenerating it from itself returns itself.
+  Eigen::MatrixXd c(1, 5);
+  c << 0.1, 0.2, 0.3, 0.0, 0.0;
+  // enforce q'(1) = 0: 0.2 + 2*0.3 + 3 c3 + 4 c4 = 0 with c3 = 0 -> c4 = -0.2
+  c(0, 4) = -0.2;
+  const QuarticPath quartic(c);
+  const QuarticPath same = QuarticPath::regenerate(quartic, 0.0, at(quartic, 1.0).q, 25);
+  EXPECT_LT((same.coefficients() - c).norm(), 1e-12);
+}
+
+TEST(QuarticPath, FifthCoefficientMinimisesTheChange) {
+  // Perturbing the free direction h(s) = s^2 (1 - s)^2 (which keeps all four
+  // conditions) can only increase the fitted sum of squares.
+  const CubicPath old_path(vec({0.0}), vec({1.0}), vec({0.0}), vec({0.0}));
+  const QuarticPath path = QuarticPath::regenerate(old_path, 0.2, vec({1.3}), 30);
+  auto change = [&](double epsilon) {
+    double sum = 0.0;
+    for (int i = 0; i < 30; ++i) {
+      const double s = i / 29.0;
+      const double h = s * s * (1 - s) * (1 - s);
+      const double diff = at(path, s).q(0) + epsilon * h - at(old_path, 0.2 + 0.8 * s).q(0);
+      sum += diff * diff;
+    }
+    return sum;
+  };
+  EXPECT_LT(change(0.0), change(1e-3));
+  EXPECT_LT(change(0.0), change(-1e-3));
+}
+
+TEST(SplinePath, InterpolatesWithContinuousSecondDerivative) {
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd points(11, 2);
+  for (int k = 0; k < 11; ++k) points.row(k) << normal(random), normal(random);
+  const SplinePath spline(points);
+  for (int k = 0; k < 11; ++k) EXPECT_LT((at(spline, k / 10.0).q - points.row(k).transpose()).norm(), 1e-12);
+  for (int k = 1; k < 10; ++k) {
+    const double s = k / 10.0;
+    const Sample left = at(spline, s - 1e-9), right = at(spline, s + 1e-9);
+    // A jump would be O(1); across 2e-9 the smooth change is ~1e-6.
+    EXPECT_LT((left.dq - right.dq).norm(), 1e-5);
+    EXPECT_LT((left.ddq - right.ddq).norm(), 1e-4);
+  }
+  EXPECT_LT(at(spline, 0.0).ddq.norm(), 1e-12);  // natural ends
+  EXPECT_LT(at(spline, 1.0).ddq.norm(), 1e-12);
+  // q' is the derivative of q (central difference).
+  const double s = 0.437, h = 1e-6;
+  EXPECT_LT(((at(spline, s + h).q - at(spline, s - h).q) / (2 * h) - at(spline, s).dq).norm(), 1e-7);
+}
+
+TEST(SplinePath, ClampedSplineReproducesACubicExactly) {
+  const CubicPath cubic(vec({0, 0.1}), vec({1.0, -0.5}), vec({0.3, -0.2}), vec({-0.4, 0.6}));
+  Eigen::MatrixXd points(7, 2);
+  for (int k = 0; k < 7; ++k) points.row(k) = at(cubic, k / 6.0).q.transpose();
+  const SplinePath spline(points, vec({0.3, -0.2}), vec({-0.4, 0.6}));
+  for (double s : {0.0, 0.05, 0.33, 0.5, 0.91, 1.0}) {
+    const Sample a = at(spline, s), b = at(cubic, s);
+    EXPECT_LT((a.q - b.q).norm(), 1e-12);
+    EXPECT_LT((a.dq - b.dq).norm(), 1e-11);
+    EXPECT_LT((a.ddq - b.ddq).norm(), 1e-10);
+  }
+}
+
+TEST(Paths, BadInput) {
+  EXPECT_THROW(SplinePath(Eigen::MatrixXd::Zero(1, 3)), InputError);
+  Eigen::MatrixXd bad = Eigen::MatrixXd::Zero(4, 2);
+  bad(2, 1) = std::nan("");
+  EXPECT_THROW(SplinePath{bad}, InputError);
+  EXPECT_THROW(QuarticPath(Eigen::MatrixXd::Zero(2, 4)), InputError);
+  const CubicPath cubic(vec({0.0}), vec({1.0}), vec({0.0}), vec({0.0}));
+  EXPECT_THROW(QuarticPath::regenerate(cubic, 1.0, vec({1.0})), InputError);
+  EXPECT_THROW(QuarticPath::regenerate(cubic, 0.5, vec({1.0, 2.0})), InputError);
+  EXPECT_THROW(QuarticPath::regenerate(cubic, 0.5, vec({std::nan("")})), InputError);
+}
+
+}  // namespace
+}  // namespace catchopt
