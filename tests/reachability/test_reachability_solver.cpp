@@ -2,6 +2,7 @@
 // and the independent path verifier.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "catchopt/core/error.hpp"
@@ -118,6 +119,51 @@ TEST_F(ReferenceProblem, BInitJustInsideAndJustOutsideTheInterval) {
     EXPECT_GE(report.first_empty_stage, 0);
     EXPECT_GE(report.limiting_joint, 0);
   }
+}
+
+TEST_F(ReferenceProblem, IpoptAcceptsJustInfeasibleBInitOnlyWithinItsTolerances) {
+  // 1e-7 beyond K_0's upper end the discrete problem is infeasible, yet
+  // within Ipopt's constraint tolerance and the verifier's 1e-6 torque
+  // tolerance. Whatever Ipopt returns there must break some limit by a
+  // positive amount: a solution without any violation would refute K_0.
+  const int n = 30;
+  const double upper = analyzeReachability(robot.build(n, 0.0)).b_init_interval.upper;
+  const PathParameterData data = robot.build(n, upper * (1.0 + 1e-7));
+  ASSERT_FALSE(analyzeReachability(data).feasible);
+  const auto problem = makePathParameterProblem(data);
+  const SolveResult nlp = IpoptSolver().solve(*problem);
+  if (nlp.hasSolution()) {
+    Eigen::VectorXd a, b;
+    problem->unpack(nlp.x, a, b);
+    const PathVerification check = verifyPathSolution(data, a, b);
+    const double violation = std::max({check.max_torque_violation, check.max_dynamics_residual,
+                                       check.boundary_residual, -std::min(check.min_b, 0.0)});
+    EXPECT_GT(violation, 0.0) << toString(nlp.status);
+  }
+}
+
+TEST_F(ReferenceProblem, FloorDeviceMissesATightTimeLimitTheOracleProvesFeasible) {
+  // docs/reachability.md: with T_catch 1% above the least time the oracle
+  // proves the energy problem feasible (the greedy profile meets T_catch),
+  // but the floor device computes T with sqrt(b + eps) > sqrt(b), so its
+  // optimum runs over T_catch in exact arithmetic and fails the verifier.
+  PathParameterData data = robot.build(30);
+  const double t_min = computeTimeOptimalProfile(data).duration;
+  data.t_catch = 1.01 * t_min;
+  const TimeOptimalProfile profile = computeTimeOptimalProfile(data);
+  ASSERT_TRUE(profile.feasible && profile.optimality_certified) << profile.message;
+  data.objective = PathObjective::kEnergy;
+  PathProblemOptions floor;
+  floor.device = SqrtDevice::kFloor;
+  const auto floored = makePathParameterProblem(data, floor);
+  SolveResult nlp = IpoptSolver().solve(*floored);
+  verifyAndDowngrade(*floored, nlp);
+  EXPECT_EQ(nlp.status, SolveStatus::kVerificationFailed) << nlp.message;
+  // The default device (speed variables) solves the same problem.
+  const auto exact = makePathParameterProblem(data);
+  SolveResult good = IpoptSolver().solve(*exact);
+  verifyAndDowngrade(*exact, good);
+  EXPECT_EQ(good.status, SolveStatus::kOptimal) << good.message;
 }
 
 TEST_F(ReferenceProblem, TimeCatchConstraint) {
