@@ -24,6 +24,10 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+/// Re-solves of one subproblem after changes of the set of variables held at
+/// their bounds.
+constexpr int kMaxActiveSetPasses = 8;
+
 bool finiteBound(double value) { return std::abs(value) < kInfinity; }
 
 double rowTolerance(double tolerance, double bound) {
@@ -34,12 +38,12 @@ double rowTolerance(double tolerance, double bound) {
 /// blocks for their values: the problem computes all residuals and
 /// constraints together (shared path-dynamics terms), and each block copies
 /// its own entries. Ceres writes the point into the user's parameter storage
-/// (x, slack) before calling PrepareForEvaluation().
+/// (x) before calling PrepareForEvaluation().
 struct SharedEvaluation : public ceres::EvaluationCallback {
   const NonlinearProgram& problem;
-  Eigen::VectorXd x, slack;
+  Eigen::VectorXd x;
   Eigen::VectorXd residuals, residual_jacobian, constraints, constraint_jacobian;
-  Eigen::VectorXd lambda;  ///< multiplier estimates, one per constraint row
+  Eigen::VectorXd lambda;  ///< multiplier estimates, one per ConstraintSide
   double mu = 1.0;         ///< penalty
   double sqrt_scale = 1.0;  ///< sqrt(residualScale())
   bool have_values = false;
@@ -125,42 +129,60 @@ class ObjectiveResidual : public ceres::CostFunction {
   SparseRow row_;
 };
 
-/// sqrt(mu) (c_k + lambda_k / mu) with c_k = g_k(x) - s_k (inequality row,
-/// slack s_k the last parameter block) or g_k(x) - g_L (equality row).
+/// One side of constraint row k in the Powell-Hestenes-Rockafellar
+/// augmented Lagrangian (Rockafellar 1973; Nocedal & Wright 2006, eq. 17.65):
+///   equality (g_L == g_U):  sqrt(mu) (c + lambda / mu),          c = g_k - g_L;
+///   upper side:             sqrt(mu) max(0, c + lambda / mu),    c = g_k - g_U;
+///   lower side:             sqrt(mu) max(0, c + lambda / mu),    c = g_L - g_k;
+/// with lambda >= 0 on the inequality sides. Its square is the PHR term
+/// plus lambda^2 / (2 mu), a constant within one subproblem; it is C1, which
+/// is what Gauss-Newton needs. (Slack variables with Ceres bounds were the
+/// alternative; Ceres' projected steps stall on active slack bounds.)
+enum class Side { kEquality, kUpper, kLower };
+
+struct ConstraintSide {
+  int row;
+  Side side;
+  double bound;
+  double sign() const { return side == Side::kLower ? -1.0 : 1.0; }
+  /// c of this side from g_k.
+  double value(double g) const { return sign() * (g - bound); }
+};
+
 class ConstraintResidual : public ceres::CostFunction {
  public:
-  ConstraintResidual(const SharedEvaluation& shared, int k, SparseRow row, bool has_slack, double target)
-      : shared_(shared), k_(k), row_(std::move(row)), has_slack_(has_slack), target_(target) {
+  ConstraintResidual(const SharedEvaluation& shared, ConstraintSide side, int multiplier, SparseRow row)
+      : shared_(shared), side_(side), multiplier_(multiplier), row_(std::move(row)) {
     set_num_residuals(1);
     for (std::size_t b = 0; b < row_.columns.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
-    if (has_slack_) mutable_parameter_block_sizes()->push_back(1);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     if (!samePoint(shared_, row_, parameters)) return false;
     const double sqrt_mu = std::sqrt(shared_.mu);
-    const std::size_t slack_block = row_.columns.size();
-    const double target = has_slack_ ? parameters[slack_block][0] : target_;
-    residuals[0] = sqrt_mu * (shared_.constraints[k_] - target + shared_.lambda[k_] / shared_.mu);
-    if (!std::isfinite(residuals[0])) return false;
+    const double shifted = side_.value(shared_.constraints[side_.row]) + shared_.lambda[multiplier_] / shared_.mu;
+    if (!std::isfinite(shifted)) return false;
+    const bool active = side_.side == Side::kEquality || shifted > 0.0;
+    residuals[0] = active ? sqrt_mu * shifted : 0.0;
     if (jacobians != nullptr) {
       for (std::size_t b = 0; b < row_.columns.size(); ++b) {
         if (jacobians[b] != nullptr) jacobians[b][0] = 0.0;
       }
-      for (const auto& [entry, block] : row_.entries) {
-        if (jacobians[block] != nullptr) jacobians[block][0] += sqrt_mu * shared_.constraint_jacobian[entry];
+      if (active) {
+        const double factor = sqrt_mu * side_.sign();
+        for (const auto& [entry, block] : row_.entries) {
+          if (jacobians[block] != nullptr) jacobians[block][0] += factor * shared_.constraint_jacobian[entry];
+        }
       }
-      if (has_slack_ && jacobians[slack_block] != nullptr) jacobians[slack_block][0] = -sqrt_mu;
     }
     return true;
   }
 
  private:
   const SharedEvaluation& shared_;
-  int k_;
+  ConstraintSide side_;
+  int multiplier_;
   SparseRow row_;
-  bool has_slack_;
-  double target_;
 };
 
 /// Largest violation of bounds and constraint rows at x, scaled by the row
@@ -229,11 +251,9 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   shared.residual_jacobian.resize(problem.residualJacobianStructure().size());
   shared.constraints.resize(m);
   shared.constraint_jacobian.resize(problem.jacobianStructure().size());
-  shared.lambda = Eigen::VectorXd::Zero(m);
   shared.mu = options_.initial_penalty;
   problem.constraints(shared.x, shared.constraints);
-  shared.slack = shared.constraints.cwiseMax(g_lower).cwiseMin(g_upper);
-  if (!shared.slack.allFinite()) {
+  if (!shared.constraints.allFinite()) {
     result.status = SolveStatus::kInvalidProblem;
     result.message = "constraints are not finite at the start point";
     return result;
@@ -251,25 +271,30 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     for (int column : row.columns) blocks.push_back(&shared.x[column]);
     ceres_problem.AddResidualBlock(new ObjectiveResidual(shared, k, std::move(row)), nullptr, blocks);
   }
+  // Each finite side of each row is one PHR residual with its multiplier. A
+  // row with no variables is constant: Ceres cannot change it; it still
+  // counts in the violation checked below.
   std::vector<SparseRow> constraint_rows = rowsOf(problem.jacobianStructure(), m);
+  std::vector<ConstraintSide> sides;
   for (int k = 0; k < m; ++k) {
-    SparseRow& row = constraint_rows[static_cast<std::size_t>(k)];
-    // A row with no variables is constant: Ceres cannot change it; it is
-    // still part of the violation checked below.
+    const SparseRow& row = constraint_rows[static_cast<std::size_t>(k)];
     if (row.columns.empty()) continue;
-    const bool equality = g_lower[k] == g_upper[k];
+    std::vector<ConstraintSide> row_sides;
+    if (g_lower[k] == g_upper[k]) {
+      row_sides.push_back({k, Side::kEquality, g_lower[k]});
+    } else {
+      if (finiteBound(g_upper[k])) row_sides.push_back({k, Side::kUpper, g_upper[k]});
+      if (finiteBound(g_lower[k])) row_sides.push_back({k, Side::kLower, g_lower[k]});
+    }
     std::vector<double*> blocks;
     for (int column : row.columns) blocks.push_back(&shared.x[column]);
-    if (!equality) {
-      double* slack = &shared.slack[k];
-      blocks.push_back(slack);
-      ceres_problem.AddParameterBlock(slack, 1);
-      if (finiteBound(g_lower[k])) ceres_problem.SetParameterLowerBound(slack, 0, g_lower[k]);
-      if (finiteBound(g_upper[k])) ceres_problem.SetParameterUpperBound(slack, 0, g_upper[k]);
+    for (const ConstraintSide& side : row_sides) {
+      const int multiplier = static_cast<int>(sides.size());
+      sides.push_back(side);
+      ceres_problem.AddResidualBlock(new ConstraintResidual(shared, side, multiplier, row), nullptr, blocks);
     }
-    ceres_problem.AddResidualBlock(new ConstraintResidual(shared, k, std::move(row), !equality, g_lower[k]), nullptr,
-                                   blocks);
   }
+  shared.lambda = Eigen::VectorXd::Zero(static_cast<int>(sides.size()));
   for (int i = 0; i < n; ++i) {
     double* block = &shared.x[i];
     if (!ceres_problem.HasParameterBlock(block)) continue;  // appears in no residual
@@ -280,6 +305,60 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     if (finiteBound(x_lower[i])) ceres_problem.SetParameterLowerBound(block, 0, x_lower[i]);
     if (finiteBound(x_upper[i])) ceres_problem.SetParameterUpperBound(block, 0, x_upper[i]);
   }
+
+  // Gradient of the Ceres cost (objective plus PHR terms) at shared.x, from
+  // the same residuals and Jacobians the blocks use.
+  const SparsityPattern& residual_pattern = problem.residualJacobianStructure();
+  const SparsityPattern& constraint_pattern = problem.jacobianStructure();
+  Eigen::VectorXd cost_gradient(n), row_weight(m);
+  auto computeCostGradient = [&]() {
+    problem.residuals(shared.x, shared.residuals);
+    problem.residualJacobianValues(shared.x, shared.residual_jacobian);
+    problem.constraints(shared.x, shared.constraints);
+    problem.jacobianValues(shared.x, shared.constraint_jacobian);
+    cost_gradient.setZero();
+    for (int e = 0; e < residual_pattern.size(); ++e) {
+      const auto k = static_cast<std::size_t>(e);
+      cost_gradient[residual_pattern.cols[k]] +=
+          problem.residualScale() * shared.residuals[residual_pattern.rows[k]] * shared.residual_jacobian[e];
+    }
+    row_weight.setZero();
+    for (std::size_t j = 0; j < sides.size(); ++j) {
+      const double shifted =
+          sides[j].value(shared.constraints[sides[j].row]) + shared.lambda[static_cast<int>(j)] / shared.mu;
+      if (sides[j].side == Side::kEquality || shifted > 0.0) row_weight[sides[j].row] += shared.mu * shifted * sides[j].sign();
+    }
+    for (int e = 0; e < constraint_pattern.size(); ++e) {
+      const auto k = static_cast<std::size_t>(e);
+      cost_gradient[constraint_pattern.cols[k]] += row_weight[constraint_pattern.rows[k]] * shared.constraint_jacobian[e];
+    }
+  };
+  std::vector<char> held(static_cast<std::size_t>(n), 0);
+  auto updateActiveSet = [&]() {
+    computeCostGradient();
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      double* block = &shared.x[i];
+      if (x_lower[i] == x_upper[i] || !ceres_problem.HasParameterBlock(block)) continue;
+      const double scale_lower = 1e-10 * std::max(1.0, std::abs(x_lower[i]));
+      const double scale_upper = 1e-10 * std::max(1.0, std::abs(x_upper[i]));
+      const bool at_lower = finiteBound(x_lower[i]) && shared.x[i] <= x_lower[i] + scale_lower;
+      const bool at_upper = finiteBound(x_upper[i]) && shared.x[i] >= x_upper[i] - scale_upper;
+      const double gradient = cost_gradient[i];
+      auto& is_held = held[static_cast<std::size_t>(i)];
+      if (!is_held && ((at_lower && gradient > 0.0) || (at_upper && gradient < 0.0))) {
+        shared.x[i] = at_lower ? x_lower[i] : x_upper[i];
+        ceres_problem.SetParameterBlockConstant(block);
+        is_held = 1;
+        changed = true;
+      } else if (is_held && ((at_lower && gradient < 0.0) || (at_upper && gradient > 0.0))) {
+        ceres_problem.SetParameterBlockVariable(block);
+        is_held = 0;
+        changed = true;
+      }
+    }
+    return changed;
+  };
 
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = linearSolver(options_.linear_solver);
@@ -308,10 +387,20 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   result.status = SolveStatus::kIterationLimit;
   result.message = "augmented Lagrangian: outer iterations exhausted";
   for (int outer = 0; outer < options_.max_outer_iterations; ++outer) {
-    shared.have_values = false;
-    shared.have_jacobian = false;
-    ceres::Solve(solver_options, &ceres_problem, &summary);
-    iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    // Ceres' projected trust-region steps stall at a variable that sits on
+    // its bound with the gradient pushing outward (e.g. bounded Rosenbrock
+    // ends at x1 = 0.2524 instead of 0.25). Such variables are held at the
+    // bound (a constant block) and the subproblem re-solved; one whose
+    // gradient turns inward is released: an active-set loop on the bounds
+    // (the projected-gradient optimality test of More & Toraldo 1991).
+    for (int pass = 0; pass < kMaxActiveSetPasses; ++pass) {
+      shared.have_values = false;
+      shared.have_jacobian = false;
+      ceres::Solve(solver_options, &ceres_problem, &summary);
+      iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+      if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE) break;
+      if (!updateActiveSet()) break;
+    }
     if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE) {
       result.status = SolveStatus::kSolverError;
       result.message = "Ceres failed: " + summary.message;
@@ -320,18 +409,24 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     problem.constraints(shared.x, shared.constraints);
     violation = scaledViolation(shared.x, x_lower, x_upper, shared.constraints, g_lower, g_upper,
                                 options_.constraint_tolerance);
-    // c = g - s (inequality rows) or g - g_L (equality rows); rows without
-    // variables have no multiplier.
-    Eigen::VectorXd c = shared.constraints - shared.slack;
-    for (int k = 0; k < m; ++k) {
-      if (g_lower[k] == g_upper[k]) c[k] = shared.constraints[k] - g_lower[k];
-      if (constraint_rows[static_cast<std::size_t>(k)].columns.empty()) c[k] = 0.0;
+    // First-order multiplier update (Hestenes 1969, Powell 1969), projected
+    // onto lambda >= 0 for the inequality sides (Rockafellar 1973).
+    Eigen::VectorXd updated = shared.lambda;
+    for (std::size_t j = 0; j < sides.size(); ++j) {
+      const int index = static_cast<int>(j);
+      const double step = shared.lambda[index] + shared.mu * sides[j].value(shared.constraints[sides[j].row]);
+      updated[index] = sides[j].side == Side::kEquality ? step : std::max(0.0, step);
     }
     const bool converged = summary.termination_type == ceres::CONVERGENCE;
     if (converged && violation <= 1.0) {
       result.status = SolveStatus::kOptimal;
       result.message = "augmented Lagrangian converged after " + std::to_string(outer + 1) + " outer iterations";
-      result.multipliers = shared.lambda + shared.mu * c;
+      // Per row, in the convention grad f + J^T multipliers = 0 on the
+      // active side: + for an upper bound, - for a lower bound.
+      result.multipliers = Eigen::VectorXd::Zero(m);
+      for (std::size_t j = 0; j < sides.size(); ++j) {
+        result.multipliers[sides[j].row] += sides[j].sign() * updated[static_cast<int>(j)];
+      }
       break;
     }
     if (!std::isfinite(violation)) {
@@ -339,8 +434,7 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
       result.message = "constraints are not finite at the Ceres solution";
       break;
     }
-    // First-order multiplier update (Hestenes 1969, Powell 1969).
-    shared.lambda += shared.mu * c;
+    shared.lambda = updated;
     const bool at_max_penalty = shared.mu >= options_.max_penalty;
     if (at_max_penalty && violation > 0.99 * previous_violation) {
       ++stalled_at_max_penalty;

@@ -40,10 +40,12 @@ class NloptSolver : public Solver {
     /// The unconstrained / bound-constrained local algorithm of "auglag" and
     /// "auglag_eq": "lbfgs" (takes no constraints), "slsqp", "mma" or "ccsaq".
     std::string local_algorithm = "lbfgs";
-    /// Stop when every x_i moves by less than xtol_rel * |x_i|.
-    double xtol_rel = 1e-10;
+    /// Stop when every x_i moves by less than xtol_rel * |x_i|. (Tighter
+    /// values make L-BFGS inside AUGLAG end in NLOPT_FAILURE, its line search
+    /// failing at round-off level, on HS071 at 1e-10 / 1e-12.)
+    double xtol_rel = 1e-8;
     /// Stop when f changes by less than ftol_rel * |f|.
-    double ftol_rel = 1e-12;
+    double ftol_rel = 1e-10;
     /// Per constraint row: the tolerance given to NLopt and the one the result
     /// is checked against, as tol * max(1, |bound|) (absolute near zero,
     /// relative for large bounds such as torque limits in N m).
