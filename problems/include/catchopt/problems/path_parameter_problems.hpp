@@ -15,8 +15,10 @@
 //    e_i + e_{i+1} > 0, which holds at any point of finite T. The problem
 //    stays convex (tau^2 / y and 1 / y are jointly convex for y > 0).
 //  * SqrtDevice::kFloor: dt_i = 2 ds / (sqrt(b_i + eps) + sqrt(b_{i+1} + eps)),
-//    eps = floor_epsilon. Perturbs the optimum by O(sqrt(eps)) near b = 0
-//    (tests/problems measure it against kSpeedVariables).
+//    eps = floor_epsilon. Every dt_i comes out short by O(sqrt(eps)) near
+//    b = 0, so an active T_catch is overrun and the energy optimum moves by
+//    about 4 sqrt(eps) relative (measured in tests/ipopt); the time optimum
+//    does not move (its b is the largest profile the limits allow).
 //
 // Variable layouts (x):
 //   default:                 [a_0..a_{N-2}, b_0..b_{N-1}, (e_0..e_{N-1})]
@@ -63,8 +65,9 @@ std::optional<SqrtDevice> sqrtDeviceFromString(std::string_view name);
 struct PathProblemOptions {
   /// How sqrt(b) is made smooth at b = 0 (see the file comment).
   SqrtDevice device = SqrtDevice::kSpeedVariables;
-  /// eps of SqrtDevice::kFloor, in the units of b (1/s^2). 1e-6 moves the
-  /// reference optima by less than 1e-3 relative (tests/problems sweep it).
+  /// eps of SqrtDevice::kFloor, in the units of b (1/s^2). Measured on a
+  /// 3-joint energy case with T_catch active: 1e-6 moves E by 4e-3 relative
+  /// and overruns T_catch by 3e-3 s; 1e-8 by 4e-4 and 3e-4 s.
   double floor_epsilon = 1e-6;
   /// Variables b (and e) only, a substituted: for inequality-only backends
   /// (NLopt MMA/CCSAQ).

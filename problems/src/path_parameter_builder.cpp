@@ -1,0 +1,101 @@
+// PathParameterData from a robot, a path and the settings: the grid of the
+// shrinking horizon and the path-dynamics coefficients on it.
+#include "catchopt/problems/path_parameter_builder.hpp"
+
+#include <cmath>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/model.hpp"
+#include "catchopt/core/path_dynamics.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+
+namespace catchopt {
+
+bool PathParameterSettings::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (num_points < 2) return fail("N = " + std::to_string(num_points) + " must be >= 2");
+  if (!(std::isfinite(s_begin) && s_begin >= 0.0 && s_begin < 1.0)) return fail("s_begin must be in [0, 1)");
+  if (!(std::isfinite(b_init) && b_init >= 0.0)) return fail("b_init must be a finite number >= 0");
+  if (b_end && !(std::isfinite(*b_end) && *b_end >= 0.0)) return fail("b_end must be a finite number >= 0");
+  if (t_catch && !(std::isfinite(*t_catch) && *t_catch > 0.0)) return fail("t_catch must be a finite number > 0");
+  if (!(std::isfinite(gamma) && gamma >= 0.0)) return fail("gamma must be a finite number >= 0");
+  if (tau_min.size() != tau_max.size()) return fail("tau_min and tau_max must both be given, of one dimension");
+  if (tau_max.size() > 0) {
+    if (!tau_min.allFinite() || !tau_max.allFinite()) return fail("torque limits must be finite");
+    if (!(tau_min.array() < tau_max.array()).all()) return fail("tau_min must be < tau_max for every joint");
+  }
+  if (acceleration_limits &&
+      !(acceleration_limit.size() > 0 && acceleration_limit.allFinite() && (acceleration_limit.array() > 0.0).all())) {
+    return fail("acceleration limits are on but acceleration_limit is not given (finite, > 0)");
+  }
+  return true;
+}
+
+PathParameterData buildPathParameterData(const Model& model, Data& data, const GeometricPath& path,
+                                         const PathParameterSettings& settings) {
+  if (std::string error; !settings.IsValid(&error)) throw InputError("path-parameter settings: " + error);
+  const int nq = model.nq;
+  if (path.dof() != nq) {
+    throw InputError("the path has " + std::to_string(path.dof()) + " joints, the robot " + std::to_string(nq));
+  }
+  const int N = settings.num_points;
+  PathParameterData out;
+  out.num_points = N;
+  out.s_begin = settings.s_begin;
+  out.ds = (1.0 - settings.s_begin) / (N - 1);
+  out.b_init = settings.b_init;
+  out.b_end = settings.b_end;
+  out.t_catch = settings.t_catch;
+  out.objective = settings.objective;
+  out.gamma = settings.gamma;
+
+  if (settings.tau_max.size() > 0) {
+    if (settings.tau_max.size() != nq) throw InputError("torque limits must have dim " + std::to_string(nq));
+    out.tau_min = settings.tau_min;
+    out.tau_max = settings.tau_max;
+  } else {
+    if (!(model.effort_limit.array() > 0.0).all()) {
+      throw InputError("the robot '" + model.name + "' has no positive effort limit for every joint; give torque limits");
+    }
+    out.tau_min = -model.effort_limit;
+    out.tau_max = model.effort_limit;
+  }
+  if (settings.velocity_limits) {
+    if (!(model.velocity_limit.size() == nq && (model.velocity_limit.array() > 0.0).all())) {
+      throw InputError("velocity limits are on but the robot has no positive velocity limit for every joint");
+    }
+    out.velocity_limit = model.velocity_limit;
+  }
+  if (settings.acceleration_limits) {
+    if (settings.acceleration_limit.size() != nq) {
+      throw InputError("acceleration_limit must have dim " + std::to_string(nq));
+    }
+    out.acceleration_limit = settings.acceleration_limit;
+  }
+
+  // Midpoints s_{i+1/2} and grid points s_i, each in one computePathDynamics call.
+  const int K = N - 1;
+  Eigen::VectorXd s_mid(K), s_grid(N);
+  for (int i = 0; i < N; ++i) s_grid[i] = std::min(out.gridPoint(i), 1.0);
+  for (int i = 0; i < K; ++i) s_mid[i] = out.gridPoint(i) + 0.5 * out.ds;
+  PathDynamicsCoefficients coefficients;
+  computePathDynamics(model, data, path, s_mid, coefficients);
+  out.m_mid = coefficients.m;
+  out.c_mid = coefficients.c;
+  out.g_mid = coefficients.g;
+  out.dq_mid = coefficients.dq;
+  out.ddq_mid = coefficients.ddq;
+  computePathDynamics(model, data, path, s_grid, coefficients);
+  out.m_grid = coefficients.m;
+  out.c_grid = coefficients.c;
+  out.g_grid = coefficients.g;
+  out.dq_grid = coefficients.dq;
+  out.ddq_grid = coefficients.ddq;
+  validatePathParameterData(out);
+  return out;
+}
+
+}  // namespace catchopt
