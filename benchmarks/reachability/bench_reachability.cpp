@@ -46,13 +46,10 @@ BENCHMARK(BM_Feasibility)->Apply(gridSizes);
 
 void BM_TimeOptimal(benchmark::State& state) {
   const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
-  double duration = 0.0;
   for (auto _ : state) {
     catchopt::TimeOptimalProfile profile = catchopt::computeTimeOptimalProfile(data);
-    duration = profile.duration;
-    benchmark::DoNotOptimize(duration);
+    benchmark::DoNotOptimize(profile.duration);
   }
-  state.counters["T_s"] = duration;
 }
 BENCHMARK(BM_TimeOptimal)->Apply(gridSizes);
 
@@ -73,16 +70,13 @@ BENCHMARK(BM_TimeOptimalWithCoefficients)->Apply(gridSizes);
 
 void BM_IpoptTimeOptimal(benchmark::State& state) {
   const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
-  double objective = 0.0;
   for (auto _ : state) {
     const auto problem = catchopt::makePathParameterProblem(data);
     catchopt::IpoptSolver ipopt;
     const catchopt::SolveResult result = ipopt.solve(*problem);
     if (!result.isOptimal()) throw std::runtime_error("Ipopt failed on the reference problem: " + result.message);
-    objective = result.objective_value;
-    benchmark::DoNotOptimize(objective);
+    benchmark::DoNotOptimize(result.objective_value);
   }
-  state.counters["T_s"] = objective;
 }
 BENCHMARK(BM_IpoptTimeOptimal)->Apply(gridSizes);
 
