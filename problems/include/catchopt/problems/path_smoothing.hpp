@@ -54,8 +54,10 @@ class SplinePath;
 struct PathSmoothingSettings {
   /// Number of path points N, end points included (>= 3).
   int num_points = 50;
-  /// w_g: weight of the gravity torques [1 / (N m)^2].
-  double weight_gravity = 1.0;
+  /// w_g: weight of the gravity torques [1 / (N m)^2]. The IRB 120's
+  /// holding torques are ~20 N m (joint 2), so 0.01 weighs them like a few
+  /// rad^2 of path length; large w_g (~1) lets gravity dominate.
+  double weight_gravity = 0.01;
   /// w_d: weight of the first differences (joint "velocity" along s).
   double weight_velocity = 1.0;
   /// w_a: weight of the second differences (joint "acceleration" along s).
