@@ -62,7 +62,7 @@ TEST(CeresOptions, DefaultsAreValid) {
   EXPECT_TRUE(CeresSolver::Options().IsValid(&error)) << error;
   const auto text = CeresSolver().options();
   EXPECT_EQ(text.at("linear_solver"), "sparse_normal_cholesky");
-  EXPECT_EQ(text.size(), 12u);
+  EXPECT_EQ(text.size(), 13u);
 }
 
 TEST(CeresOptions, IsValidAndSetOptionRefuseBadValues) {

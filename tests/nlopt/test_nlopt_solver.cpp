@@ -14,6 +14,12 @@ NloptSolver withAlgorithm(const std::string& algorithm, const std::string& local
   NloptSolver solver;
   solver.setOption("algorithm", algorithm);
   solver.setOption("local_algorithm", local);
+  if (algorithm.rfind("auglag", 0) == 0) {
+    // The outer AUGLAG loop needs the looser tolerances of its L-BFGS
+    // subproblems (documented at Options::xtol_rel).
+    solver.setOption("xtol_rel", "1e-8");
+    solver.setOption("ftol_rel", "1e-10");
+  }
   return solver;
 }
 
@@ -25,7 +31,7 @@ TEST(NloptOptions, DefaultsAreValidAndDocumented) {
   const auto text = NloptSolver().options();
   EXPECT_EQ(text.at("algorithm"), "slsqp");
   EXPECT_EQ(text.at("local_algorithm"), "lbfgs");
-  EXPECT_EQ(text.size(), 7u);
+  EXPECT_EQ(text.size(), 9u);
 }
 
 TEST(NloptOptions, IsValidRejectsBadFields) {

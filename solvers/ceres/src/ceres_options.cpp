@@ -74,6 +74,7 @@ bool CeresSolver::Options::IsValid(std::string* error) const {
   if (!(required_decrease > 0.0 && required_decrease < 1.0)) return fail("required_decrease must be in (0, 1)");
   if (max_outer_iterations <= 0) return fail("max_outer_iterations must be > 0");
   if (!positiveFinite(constraint_tolerance)) return fail("constraint_tolerance must be finite and > 0");
+  if (!positiveFinite(optimality_tolerance)) return fail("optimality_tolerance must be finite and > 0");
   if (num_threads <= 0) return fail("num_threads must be > 0");
   return true;
 }
@@ -122,13 +123,15 @@ void CeresSolver::setOption(const std::string& key, const std::string& value) {
     changed.max_outer_iterations = parseInt(key, value);
   } else if (key == "constraint_tolerance") {
     changed.constraint_tolerance = parseDouble(key, value);
+  } else if (key == "optimality_tolerance") {
+    changed.optimality_tolerance = parseDouble(key, value);
   } else if (key == "num_threads") {
     changed.num_threads = parseInt(key, value);
   } else {
     throw InputError("unknown ceres option '" + key +
                      "' (known: linear_solver, max_inner_iterations, function_tolerance, gradient_tolerance, "
                      "parameter_tolerance, initial_penalty, penalty_growth, max_penalty, required_decrease, "
-                     "max_outer_iterations, constraint_tolerance, num_threads)");
+                     "max_outer_iterations, constraint_tolerance, optimality_tolerance, num_threads)");
   }
   std::string error;
   if (!changed.IsValid(&error)) throw InputError(badValue(key, value, error));
@@ -147,6 +150,7 @@ std::map<std::string, std::string> CeresSolver::options() const {
           {"required_decrease", text(options_.required_decrease)},
           {"max_outer_iterations", std::to_string(options_.max_outer_iterations)},
           {"constraint_tolerance", text(options_.constraint_tolerance)},
+          {"optimality_tolerance", text(options_.optimality_tolerance)},
           {"num_threads", std::to_string(options_.num_threads)}};
 }
 

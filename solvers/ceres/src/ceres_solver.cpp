@@ -310,7 +310,7 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   // the same residuals and Jacobians the blocks use.
   const SparsityPattern& residual_pattern = problem.residualJacobianStructure();
   const SparsityPattern& constraint_pattern = problem.jacobianStructure();
-  Eigen::VectorXd cost_gradient(n), row_weight(m);
+  Eigen::VectorXd cost_gradient(n), row_weight(m), objective_gradient(n);
   auto computeCostGradient = [&]() {
     problem.residuals(shared.x, shared.residuals);
     problem.residualJacobianValues(shared.x, shared.residual_jacobian);
@@ -382,6 +382,7 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   int iterations = 0;
   double violation = std::numeric_limits<double>::infinity();
   double previous_violation = violation;
+  double last_stationarity = std::numeric_limits<double>::infinity();
   int stalled_at_max_penalty = 0;
   ceres::Solver::Summary summary;
   result.status = SolveStatus::kIterationLimit;
@@ -417,8 +418,25 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
       const double step = shared.lambda[index] + shared.mu * sides[j].value(shared.constraints[sides[j].row]);
       updated[index] = sides[j].side == Side::kEquality ? step : std::max(0.0, step);
     }
-    const bool converged = summary.termination_type == ceres::CONVERGENCE;
-    if (converged && violation <= 1.0) {
+    // Optimality is tested here, not taken from Ceres' termination (which
+    // also stops on a stalled trust region): the projected gradient of the
+    // Lagrangian with the updated multipliers, which is the gradient of the
+    // Ceres cost at x (More & Toraldo 1991), must vanish within
+    // optimality_tolerance * max(1, |grad f|_inf) on the free variables.
+    computeCostGradient();
+    problem.objectiveGradient(shared.x, objective_gradient);
+    double stationarity = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (x_lower[i] == x_upper[i] || !ceres_problem.HasParameterBlock(&shared.x[i])) continue;
+      const double projected = std::clamp(shared.x[i] - cost_gradient[i], finiteBound(x_lower[i]) ? x_lower[i] : -kInfinity,
+                                          finiteBound(x_upper[i]) ? x_upper[i] : kInfinity);
+      stationarity = std::max(stationarity, std::abs(projected - shared.x[i]));
+    }
+    const double stationarity_limit =
+        options_.optimality_tolerance * std::max(1.0, objective_gradient.lpNorm<Eigen::Infinity>());
+    last_stationarity = stationarity;
+    const bool stationary = stationarity <= stationarity_limit;
+    if (stationary && violation <= 1.0) {
       result.status = SolveStatus::kOptimal;
       result.message = "augmented Lagrangian converged after " + std::to_string(outer + 1) + " outer iterations";
       // Per row, in the convention grad f + J^T multipliers = 0 on the
@@ -436,7 +454,7 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     }
     shared.lambda = updated;
     const bool at_max_penalty = shared.mu >= options_.max_penalty;
-    if (at_max_penalty && violation > 0.99 * previous_violation) {
+    if (at_max_penalty && violation > 1.0 && violation > 0.99 * previous_violation) {
       ++stalled_at_max_penalty;
     } else {
       stalled_at_max_penalty = 0;
@@ -447,7 +465,9 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
                        " x its tolerance under the largest penalty (not a certificate)";
       break;
     }
-    if (violation > options_.required_decrease * previous_violation || !converged) {
+    // Grow the penalty only when the violation is not falling fast enough; a
+    // subproblem that needs more iterations just continues from x.
+    if (violation > 1.0 && violation > options_.required_decrease * previous_violation) {
       shared.mu = std::min(shared.mu * options_.penalty_growth, options_.max_penalty);
     }
     previous_violation = violation;
@@ -457,7 +477,7 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   result.solver_status = ceres::TerminationTypeToString(summary.termination_type);
   result.solver_status_code = static_cast<int>(summary.termination_type);
   if (result.status == SolveStatus::kIterationLimit) {
-    result.message += ", largest constraint violation " + std::to_string(violation) + " x its tolerance";
+    result.message += ", largest constraint violation " + std::to_string(violation) + " x its tolerance, projected gradient " + std::to_string(last_stationarity);
   }
   if (shared.x.allFinite()) result.x = shared.x;
   return result;

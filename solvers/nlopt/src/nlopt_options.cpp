@@ -82,6 +82,8 @@ bool NloptSolver::Options::IsValid(std::string* error) const {
   }
   if (!(xtol_rel >= 0.0) || !std::isfinite(xtol_rel)) return fail("xtol_rel must be finite and >= 0");
   if (!(ftol_rel >= 0.0) || !std::isfinite(ftol_rel)) return fail("ftol_rel must be finite and >= 0");
+  if (!(local_xtol_rel >= 0.0) || !std::isfinite(local_xtol_rel)) return fail("local_xtol_rel must be finite and >= 0");
+  if (!(local_ftol_rel >= 0.0) || !std::isfinite(local_ftol_rel)) return fail("local_ftol_rel must be finite and >= 0");
   if (xtol_rel == 0.0 && ftol_rel == 0.0) return fail("xtol_rel and ftol_rel cannot both be 0 (no stopping test)");
   if (!(constraint_tolerance > 0.0) || !std::isfinite(constraint_tolerance)) {
     return fail("constraint_tolerance must be finite and > 0");
@@ -124,6 +126,10 @@ void NloptSolver::setOption(const std::string& key, const std::string& value) {
     changed.xtol_rel = parseDouble(key, value);
   } else if (key == "ftol_rel") {
     changed.ftol_rel = parseDouble(key, value);
+  } else if (key == "local_xtol_rel") {
+    changed.local_xtol_rel = parseDouble(key, value);
+  } else if (key == "local_ftol_rel") {
+    changed.local_ftol_rel = parseDouble(key, value);
   } else if (key == "constraint_tolerance") {
     changed.constraint_tolerance = parseDouble(key, value);
   } else if (key == "max_evaluations") {
@@ -132,7 +138,8 @@ void NloptSolver::setOption(const std::string& key, const std::string& value) {
     changed.max_time_s = parseDouble(key, value);
   } else {
     throw InputError("unknown nlopt option '" + key +
-                     "' (known: algorithm, local_algorithm, xtol_rel, ftol_rel, constraint_tolerance, "
+                     "' (known: algorithm, local_algorithm, xtol_rel, ftol_rel, local_xtol_rel, local_ftol_rel, "
+                     "constraint_tolerance, "
                      "max_evaluations, max_time_s)");
   }
   std::string error;
@@ -145,6 +152,8 @@ std::map<std::string, std::string> NloptSolver::options() const {
           {"local_algorithm", options_.local_algorithm},
           {"xtol_rel", text(options_.xtol_rel)},
           {"ftol_rel", text(options_.ftol_rel)},
+          {"local_xtol_rel", text(options_.local_xtol_rel)},
+          {"local_ftol_rel", text(options_.local_ftol_rel)},
           {"constraint_tolerance", text(options_.constraint_tolerance)},
           {"max_evaluations", std::to_string(options_.max_evaluations)},
           {"max_time_s", text(options_.max_time_s)}};

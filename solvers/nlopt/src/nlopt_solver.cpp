@@ -31,6 +31,11 @@ double rowTolerance(double tolerance, double bound) {
   return tolerance * std::max(1.0, finiteBound(bound) ? std::abs(bound) : 1.0);
 }
 
+/// NLopt is given this share of Options::constraint_tolerance, so that a
+/// point it accepts (MMA/CCSAQ stop right at their tolerance) passes the
+/// check of the result against the full tolerance.
+constexpr double kNloptToleranceShare = 0.1;
+
 /// One nonzero of the sparse Jacobian copied into a dense NLopt gradient.
 struct Scatter {
   int entry;   ///< index into jacobianValues()
@@ -244,7 +249,7 @@ SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
       equality_position[index] = static_cast<int>(adapter.equality_rows.size());
       adapter.equality_rows.push_back(k);
       adapter.equality_targets.push_back(g_lower[k]);
-      equality_tolerances.push_back(rowTolerance(options_.constraint_tolerance, g_lower[k]));
+      equality_tolerances.push_back(rowTolerance(kNloptToleranceShare * options_.constraint_tolerance, g_lower[k]));
       continue;
     }
     if (finiteBound(g_upper[k])) {
@@ -252,14 +257,14 @@ SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
       adapter.inequality_rows.push_back(k);
       adapter.inequality_signs.push_back(1.0);
       adapter.inequality_bounds.push_back(g_upper[k]);
-      inequality_tolerances.push_back(rowTolerance(options_.constraint_tolerance, g_upper[k]));
+      inequality_tolerances.push_back(rowTolerance(kNloptToleranceShare * options_.constraint_tolerance, g_upper[k]));
     }
     if (finiteBound(g_lower[k])) {
       lower_position[index] = static_cast<int>(adapter.inequality_rows.size());
       adapter.inequality_rows.push_back(k);
       adapter.inequality_signs.push_back(-1.0);
       adapter.inequality_bounds.push_back(g_lower[k]);
-      inequality_tolerances.push_back(rowTolerance(options_.constraint_tolerance, g_lower[k]));
+      inequality_tolerances.push_back(rowTolerance(kNloptToleranceShare * options_.constraint_tolerance, g_lower[k]));
     }
   }
 
@@ -311,8 +316,8 @@ SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     if (options_.max_time_s > 0.0) optimizer.set_maxtime(options_.max_time_s);
     if (options_.algorithm == "auglag" || options_.algorithm == "auglag_eq") {
       nlopt::opt local(localAlgorithm(options_.local_algorithm), static_cast<unsigned>(num_free));
-      local.set_xtol_rel(options_.xtol_rel);
-      local.set_ftol_rel(options_.ftol_rel);
+      local.set_xtol_rel(options_.local_xtol_rel);
+      local.set_ftol_rel(options_.local_ftol_rel);
       optimizer.set_local_optimizer(local);
     }
     result.setup_ms = millisecondsSince(setup_start);

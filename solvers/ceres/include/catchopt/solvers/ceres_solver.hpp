@@ -13,18 +13,22 @@
 //  - every variable is its own one-entry parameter block: bounds become
 //    Ceres parameter bounds, a fixed variable (x_L == x_U) is a constant block;
 //  - general constraints g_L <= g(x) <= g_U (Ceres has none) go through the
-//    Powell-Hestenes-Rockafellar augmented Lagrangian (Nocedal & Wright 2006,
-//    Sec. 17.3-17.4, Algorithm 17.4 with bound-constrained subproblems as in
-//    LANCELOT, Conn, Gould & Toint 1992): each inequality row gets a slack
-//    s_k in [g_L, g_U] (a bounded parameter), so every row is an equality
-//    c_k = g_k(x) - s_k = 0 (or g_k - g_L for an equality row), and the residual
-//    sqrt(mu) (c_k + lambda_k / mu) is added; its square is
-//    lambda_k c_k + mu/2 c_k^2 plus a constant. After each Ceres solve,
-//    lambda += mu c; mu *= penalty_growth when the violation fell by less than
-//    Options::required_decrease.
+//    Powell-Hestenes-Rockafellar augmented Lagrangian (Rockafellar 1973;
+//    Nocedal & Wright 2006, Sec. 17.3-17.4, eq. 17.65) with bound-constrained
+//    subproblems (as in LANCELOT, Conn, Gould & Toint 1992): each finite side
+//    of a row is c_k <= 0 (c = g_k - g_U or g_L - g_k; an equality row is
+//    c_k = g_k - g_L = 0) and adds the residual sqrt(mu) max(0, c_k +
+//    lambda_k / mu) (no max for equalities), whose square is the PHR term
+//    plus a constant. After each subproblem lambda <- max(0, lambda + mu c)
+//    (equalities: lambda + mu c), and mu *= penalty_growth when the violation
+//    fell by less than required_decrease;
+//  - variables that end a subproblem on a bound with the gradient pointing
+//    out are held there (constant block) and the subproblem re-solved: an
+//    active set on the bounds, because Ceres' projected steps stall there.
 //
-// Status: optimal only when the last Ceres solve converged and every bound
-// and constraint holds within constraint_tolerance (scaled as in NLopt:
+// Status: optimal only when the projected gradient of the Lagrangian
+// vanishes within optimality_tolerance and every bound and constraint holds
+// within constraint_tolerance (scaled as in NLopt:
 // tol * max(1, |bound|)); kInfeasible when the penalty reached max_penalty and
 // the violation stopped decreasing (a local statement: a stationary point of
 // the violation, as Ipopt's "locally infeasible"); kIterationLimit when the
@@ -45,8 +49,10 @@ class CeresSolver : public Solver {
     /// "sparse_normal_cholesky" (SuiteSparse CHOLMOD, for the sparse path
     /// problems), "dense_normal_cholesky" or "dense_qr" (small dense problems).
     std::string linear_solver = "sparse_normal_cholesky";
-    /// Ceres iterations per augmented-Lagrangian subproblem.
-    int max_inner_iterations = 500;
+    /// Ceres iterations per augmented-Lagrangian subproblem. The time-optimal
+    /// reference at N = 40 needs ~1800 in its first subproblem; at 500 the
+    /// penalty grows while the subproblem is unsolved and the run stalls.
+    int max_inner_iterations = 2000;
     /// Ceres' function_tolerance: |d cost| / cost below it ends a subproblem.
     double function_tolerance = 1e-14;
     /// Ceres' gradient_tolerance (projected gradient, max norm).
@@ -67,6 +73,12 @@ class CeresSolver : public Solver {
     /// Per row: the constraint holds when violated by at most
     /// constraint_tolerance * max(1, |bound|).
     double constraint_tolerance = 1e-7;
+    /// Stationarity: the projected gradient of the Lagrangian (free
+    /// variables, max norm) must be below optimality_tolerance *
+    /// max(1, |grad f|_inf) for an optimal status. Checked by this backend,
+    /// not taken from Ceres' termination, which also stops on a stalled trust
+    /// region.
+    double optimality_tolerance = 1e-6;
     /// Threads Ceres may use to evaluate residuals and Jacobians.
     int num_threads = 1;
 

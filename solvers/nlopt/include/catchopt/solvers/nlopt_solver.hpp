@@ -40,15 +40,22 @@ class NloptSolver : public Solver {
     /// The unconstrained / bound-constrained local algorithm of "auglag" and
     /// "auglag_eq": "lbfgs" (takes no constraints), "slsqp", "mma" or "ccsaq".
     std::string local_algorithm = "lbfgs";
-    /// Stop when every x_i moves by less than xtol_rel * |x_i|. (Tighter
-    /// values make L-BFGS inside AUGLAG end in NLOPT_FAILURE, its line search
-    /// failing at round-off level, on HS071 at 1e-10 / 1e-12.)
-    double xtol_rel = 1e-8;
+    /// Stop when every x_i moves by less than xtol_rel * |x_i|. SLSQP stops
+    /// early on the path problems with looser values (1.5 % above the optimum
+    /// of the N = 10 time-optimal reference at 1e-8 / 1e-10). For "auglag" /
+    /// "auglag_eq" use 1e-8 / 1e-10 instead: at these defaults the outer
+    /// AUGLAG loop ends in NLOPT_FAILURE on HS071.
+    double xtol_rel = 1e-12;
     /// Stop when f changes by less than ftol_rel * |f|.
-    double ftol_rel = 1e-10;
-    /// Per constraint row: the tolerance given to NLopt and the one the result
-    /// is checked against, as tol * max(1, |bound|) (absolute near zero,
-    /// relative for large bounds such as torque limits in N m).
+    double ftol_rel = 1e-14;
+    /// xtol_rel and ftol_rel of the local algorithm inside "auglag" /
+    /// "auglag_eq". Tighter values make L-BFGS end in NLOPT_FAILURE (its
+    /// line search fails at round-off level; HS071 at 1e-10 / 1e-12).
+    double local_xtol_rel = 1e-8;
+    double local_ftol_rel = 1e-10;
+    /// Per constraint row: the result is checked against tol * max(1, |bound|)
+    /// (absolute near zero, relative for large bounds such as torque limits
+    /// in N m); NLopt itself is given a tenth of it.
     double constraint_tolerance = 1e-7;
     /// Objective evaluations before giving up (NLopt's maxeval), > 0.
     int max_evaluations = 20000;
@@ -70,8 +77,7 @@ class NloptSolver : public Solver {
   /// Depends on the algorithm: "mma"/"ccsaq" take no equality rows,
   /// "auglag_eq" with "lbfgs" takes no inequality rows.
   SolverCapabilities capabilities() const override;
-  /// Keys: algorithm, local_algorithm, xtol_rel, ftol_rel,
-  /// constraint_tolerance, max_evaluations, max_time_s.
+  /// Keys: the field names of Options.
   void setOption(const std::string& key, const std::string& value) override;
   std::map<std::string, std::string> options() const override;
 
