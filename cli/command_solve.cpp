@@ -1,0 +1,129 @@
+// catchopt solve --config FILE [--objective time|energy|time-energy]
+//   [--solver NAME] [--N N] [--b-init B] [--t-catch T] [--gamma G]
+//   [--torque-limits peak|holding] [--solver-option key=value ...] [--json] [--out DIR]
+//
+// Solves the scenario's path-parameter problem once and reports the verified
+// result. Exit status: 0 when the run completed, whatever the solver's status
+// (it is in the output); 2 for bad input (one line on stderr).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/model.hpp"
+#include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/problems/path_parameter_builder.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/problems/path_verifier.hpp"
+#include "catchopt/solvers/solver.hpp"
+#include "command.hpp"
+#include "result_output.hpp"
+
+namespace catchopt::cli {
+namespace {
+
+struct SolveArguments {
+  std::string config;
+  std::optional<std::string> objective, solver, torque_limits;
+  std::optional<int> N;
+  std::optional<double> b_init, t_catch, gamma;
+  std::vector<std::string> solver_options;
+  bool json = false;
+  std::string out;
+};
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void requireFinite(const std::optional<double>& value, const char* flag) {
+  if (value && !std::isfinite(*value)) throw InputError(std::string(flag) + ": expected a finite number");
+}
+
+void run(const SolveArguments& args) {
+  experiments::Scenario scenario = experiments::loadScenario(args.config);
+  PathParameterSettings& settings = scenario.settings;
+  requireFinite(args.b_init, "--b-init");
+  requireFinite(args.t_catch, "--t-catch");
+  requireFinite(args.gamma, "--gamma");
+  if (args.objective) {
+    const auto objective = pathObjectiveFromString(*args.objective);
+    if (!objective) throw InputError("--objective: expected time, energy or time-energy, got '" + *args.objective + "'");
+    settings.objective = *objective;
+  }
+  if (args.N) settings.num_points = *args.N;
+  if (args.b_init) settings.b_init = *args.b_init;
+  if (args.t_catch) settings.t_catch = *args.t_catch;
+  if (args.gamma) settings.gamma = *args.gamma;
+  if (args.torque_limits) {
+    if (*args.torque_limits == "holding") {
+      settings.tau_max = experiments::holdingTorqueLimits();
+      settings.tau_min = -settings.tau_max;
+    } else if (*args.torque_limits == "peak") {
+      settings.tau_max.resize(0);
+      settings.tau_min.resize(0);
+    } else {
+      throw InputError("--torque-limits: expected peak or holding, got '" + *args.torque_limits + "'");
+    }
+    scenario.torque_limit_rule = *args.torque_limits;
+  }
+  if (args.solver) scenario.solver = *args.solver;
+  if (std::string error; !settings.IsValid(&error)) throw InputError(error);
+
+  std::unique_ptr<Solver> solver = makeSolver(scenario.solver);
+  experiments::applySolverOptions(scenario, *solver);
+  for (const std::string& option : args.solver_options) {
+    const auto equals = option.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw InputError("--solver-option: expected key=value, got '" + option + "'");
+    }
+    solver->setOption(option.substr(0, equals), option.substr(equals + 1));
+  }
+
+  const Model model = loadUrdf(scenario.robot_path);
+  Data data(model);
+  const auto path = experiments::makeScenarioPath(scenario);
+  StageTimes times;
+  auto start = std::chrono::steady_clock::now();
+  const PathParameterData problem_data = buildPathParameterData(model, data, *path, settings);
+  times.build_data_ms = msSince(start);
+  start = std::chrono::steady_clock::now();
+  const auto problem = makePathParameterProblem(problem_data, scenario.problem_options);
+  times.build_problem_ms = msSince(start);
+
+  SolveResult result = solver->solve(*problem);
+  const PathVerification verification = verifyAndDowngrade(*problem, result);
+  nlohmann::json summary = resultJson(*problem, result, verification, times);
+  summary["config"] = args.config;
+  summary["torque_limits"] = scenario.torque_limit_rule;
+  if (args.json) {
+    std::cout << summary.dump() << "\n";
+  } else {
+    printSummary(std::cout, *problem, result, verification, times);
+  }
+  if (!args.out.empty()) writeProfiles(args.out, *problem, result, verification, summary);
+}
+
+void setup(CLI::App& app) {
+  auto args = std::make_shared<SolveArguments>();
+  CLI::App* command = app.add_subcommand("solve", "solve a scenario's path-parameter problem once");
+  command->add_option("--config", args->config, "scenario YAML file (e.g. experiments/reference.yaml)")->required();
+  command->add_option("--objective", args->objective, "time, energy or time-energy");
+  command->add_option("--solver", args->solver, "backend name (see the build's list)");
+  command->add_option("--N", args->N, "number of grid points, >= 2");
+  command->add_option("--b-init", args->b_init, "b_0 = s'(s_begin)^2 [1/s^2], >= 0");
+  command->add_option("--t-catch", args->t_catch, "T <= T_catch [s], > 0");
+  command->add_option("--gamma", args->gamma, "weight of E in time-energy, >= 0");
+  command->add_option("--torque-limits", args->torque_limits, "peak or holding (overrides the scenario)");
+  command->add_option("--solver-option", args->solver_options, "backend option key=value (repeatable)");
+  command->add_flag("--json", args->json, "print one JSON object instead of the summary");
+  command->add_option("--out", args->out, "directory for result.json, midpoints.csv and grid.csv");
+  command->callback([args] { run(*args); });
+}
+
+const CommandRegistrar registrar(20, setup);
+
+}  // namespace
+}  // namespace catchopt::cli

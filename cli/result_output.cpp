@@ -1,0 +1,122 @@
+// JSON, summary and CSV output of a path-parameter solve.
+#include "result_output.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "catchopt/core/error.hpp"
+
+namespace catchopt::cli {
+
+namespace {
+/// JSON has no NaN or infinity: those become null.
+nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+}  // namespace
+
+nlohmann::json resultJson(const PathParameterProblem& problem, const SolveResult& result,
+                          const PathVerification& verification, const StageTimes& times) {
+  const PathParameterData& d = problem.data();
+  nlohmann::json j;
+  j["status"] = std::string(toString(result.status));
+  j["message"] = result.message;
+  j["solver"] = result.solver;
+  j["solver_status"] = result.solver_status;
+  j["solver_status_code"] = result.solver_status_code;
+  j["problem"] = problem.name();
+  j["objective"] = std::string(toString(d.objective));
+  j["N"] = d.num_points;
+  j["s_begin"] = d.s_begin;
+  j["b_init"] = d.b_init;
+  j["b_end"] = d.b_end ? nlohmann::json(*d.b_end) : nlohmann::json("free");
+  j["t_catch"] = d.t_catch ? nlohmann::json(*d.t_catch) : nlohmann::json();
+  j["gamma"] = d.gamma;
+  j["duration_s"] = number(verification.duration);
+  j["energy"] = number(verification.energy);
+  j["objective_value"] = number(verification.objective);
+  j["iterations"] = result.iterations;
+  j["solve_ms"] = number(result.solve_ms);
+  j["setup_ms"] = number(result.setup_ms);
+  j["build_data_ms"] = times.build_data_ms;
+  j["build_problem_ms"] = times.build_problem_ms;
+  j["max_torque_violation"] = number(verification.max_torque_violation);
+  j["min_b"] = number(verification.min_b);
+  nlohmann::json figures;
+  for (const auto& [key, value] : verification.figures()) figures[key] = number(value);
+  j["verification"] = figures;
+  j["verification_passed"] = verification.passed;
+  j["verification_failure"] = verification.failure;
+  j["options"] = result.options;
+  j["tau_max"] = std::vector<double>(d.tau_max.data(), d.tau_max.data() + d.tau_max.size());
+  return j;
+}
+
+void printSummary(std::ostream& out, const PathParameterProblem& problem, const SolveResult& result,
+                  const PathVerification& verification, const StageTimes& times) {
+  const PathParameterData& d = problem.data();
+  out << std::setprecision(6);
+  out << problem.name() << " with " << result.solver << ": " << toString(result.status) << " (" << result.message
+      << ")\n";
+  out << "  N = " << d.num_points << ", b_init = " << d.b_init << ", T_catch = "
+      << (d.t_catch ? std::to_string(*d.t_catch) + " s" : std::string("none")) << "\n";
+  if (!result.hasSolution()) return;
+  out << "  duration T = " << verification.duration << " s, normalized energy E = " << verification.energy
+      << " s, objective = " << verification.objective << "\n";
+  out << "  max torque violation " << verification.max_torque_violation << " Nm at midpoints ("
+      << verification.max_grid_torque_violation << " Nm at grid points, diagnostic), min b = " << verification.min_b
+      << "\n";
+  out << "  " << result.iterations << " iterations, solve " << result.solve_ms << " ms, setup " << result.setup_ms
+      << " ms, path coefficients " << times.build_data_ms << " ms, problem " << times.build_problem_ms << " ms\n";
+}
+
+void writeProfiles(const std::string& dir, const PathParameterProblem& problem, const SolveResult& result,
+                   const PathVerification& verification, const nlohmann::json& summary) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError(dir + ": cannot create the output directory (" + error.message() + ")");
+  auto open = [&](const std::string& name) {
+    std::ofstream file(std::filesystem::path(dir) / name);
+    if (!file) throw InputError(dir + "/" + name + ": cannot write");
+    file << std::setprecision(12);
+    return file;
+  };
+  {
+    std::ofstream json = open("result.json");
+    json << summary.dump(2) << "\n";
+  }
+  if (!result.hasSolution()) return;
+  const PathParameterData& d = problem.data();
+  Eigen::VectorXd a, b;
+  problem.unpack(result.x, a, b);
+  const int nq = d.numJoints(), K = d.numIntervals();
+  auto header = [nq](std::ofstream& file) {
+    file << "s,t,b,a";
+    for (int j = 1; j <= nq; ++j) file << ",tau" << j;
+    file << "\n";
+  };
+  std::ofstream mid = open("midpoints.csv");
+  header(mid);
+  double t = 0.0;
+  for (int i = 0; i < K; ++i) {
+    // t at the midpoint of a constant-a interval: the time to cover half of it.
+    const double b_mid = 0.5 * (b[i] + b[i + 1]);
+    const double speed_sum = std::sqrt(std::max(b[i], 0.0)) + std::sqrt(std::max(b_mid, 0.0));
+    const double t_mid = t + (speed_sum > 0.0 ? d.ds / speed_sum : 0.0);
+    mid << d.gridPoint(i) + 0.5 * d.ds << "," << t_mid << "," << b_mid << "," << a[i];
+    for (int j = 0; j < nq; ++j) mid << "," << verification.tau_mid(j, i);
+    mid << "\n";
+    t += verification.dt[i];
+  }
+  std::ofstream grid = open("grid.csv");
+  header(grid);
+  t = 0.0;
+  for (int i = 0; i <= K; ++i) {
+    grid << d.gridPoint(i) << "," << t << "," << b[i] << "," << a[std::min(i, K - 1)];
+    for (int j = 0; j < nq; ++j) grid << "," << verification.tau_grid(j, i);
+    grid << "\n";
+    if (i < K) t += verification.dt[i];
+  }
+}
+
+}  // namespace catchopt::cli

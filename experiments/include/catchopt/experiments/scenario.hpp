@@ -1,0 +1,81 @@
+#pragma once
+// A scenario: robot, path, path-parameter problem and solver, read from one
+// YAML file (experiments/reference.yaml is the reference). Used by
+// `catchopt solve` and `catchopt feasibility`.
+//
+//   robot: default                 # or a URDF path (relative to the YAML file)
+//   path:
+//     type: cubic                  # Hermite cubic: q(0), q(1), q'(0), q'(1)
+//     q_init: [6 numbers]          # rad
+//     q_catch: [6 numbers]         # rad
+//     tangent_factors: [0.5, 1.5]  # q'(0) = f0 (q_catch - q_init), q'(1) = f1 (...)
+//     # or dq_start: [...] and dq_end: [...] given explicitly
+//   problem:
+//     N: 50
+//     s_begin: 0
+//     b_init: 2.5                  # 1/s^2
+//     b_end: 0                     # or "free"
+//     t_catch: 0.6                 # s; or "none"
+//     objective: energy            # time | energy | time-energy
+//     gamma: 1
+//     torque_limits: peak          # peak | holding | [6 numbers] (symmetric)
+//     velocity_limits: false
+//     acceleration_limits: [...]   # optional, rad/s^2
+//     sqrt_device: speed_variables # or floor
+//     floor_epsilon: 1e-6
+//     eliminate_acceleration: false
+//   solver: ipopt
+//   ipopt: {key: value, ...}       # one section per backend, applied through
+//   nlopt: {...}                   # Solver::setOption when that backend runs
+//   ceres: {...}
+//   reachability: {...}
+//
+// Every map is read strictly: an unknown key is refused with its path.
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "catchopt/core/geometric_path.hpp"
+#include "catchopt/core/model.hpp"
+#include "catchopt/problems/path_parameter_builder.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/solvers/solver.hpp"
+
+namespace catchopt::experiments {
+
+/// The named torque-limit rules of `torque_limits:`.
+///  - "peak": the URDF's effort limits (irb120.md's peak proposal,
+///    [100, 140, 45, 15, 17, 6.3] Nm).
+///  - "holding": the tight set, tau_max_j = max(H_j, 0.2 peak_j) with H_j the
+///    largest gravity torque over the joint ranges with the 3 kg rated payload
+///    at the flange (irb120.md's table, [DER]): [20, 42.5, 17.6, 3, 3.4, 1.26] Nm.
+///  - "custom": a list in the YAML file.
+Eigen::VectorXd holdingTorqueLimits();
+
+struct Scenario {
+  std::string source;      ///< the YAML file
+  std::string robot_path;  ///< URDF file
+  Eigen::VectorXd q_init, q_catch, dq_start, dq_end;  ///< the cubic path's four conditions per joint
+  PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
+  std::string torque_limit_rule = "peak";
+  PathProblemOptions problem_options;
+  std::string solver = "ipopt";
+  /// Per backend section ("ipopt", "nlopt", "ceres", "reachability"): key -> value text.
+  std::map<std::string, std::map<std::string, std::string>> solver_options;
+};
+
+/// Reads and checks a scenario file. Throws InputError (one line, with the
+/// file and key path) for anything malformed or unknown.
+Scenario loadScenario(const std::string& yaml_path);
+/// The same from text; relative robot paths are resolved against base_dir.
+Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
+
+/// The scenario's path (a CubicPath).
+std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario);
+
+/// Applies the scenario's section for solver.name() through setOption.
+void applySolverOptions(const Scenario& scenario, Solver& solver);
+
+}  // namespace catchopt::experiments
