@@ -1,0 +1,96 @@
+// catchopt dynamics [--urdf FILE] --q ... [--qd ...] [--qdd ...] [--json]:
+// inverse dynamics, mass, gravity, Coriolis and friction terms and the flange
+// pose at one state.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "catchopt/core/dynamics.hpp"
+#include "catchopt/core/urdf.hpp"
+#include "command.hpp"
+#include "vector_arguments.hpp"
+
+namespace catchopt::cli {
+namespace {
+
+struct DynamicsArguments {
+  std::string urdf = defaultRobotPath();
+  std::string q, qd, qdd;
+  bool json = false;
+};
+
+nlohmann::json vectorJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+nlohmann::json rowsJson(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vectorJson(m.row(i).transpose()));
+  return rows;
+}
+
+void printVector(const std::string& label, const Eigen::VectorXd& v) {
+  std::cout << std::left << std::setw(10) << label << std::right;
+  for (Eigen::Index i = 0; i < v.size(); ++i) std::cout << std::setw(12) << v[i];
+  std::cout << "\n";
+}
+
+void printMatrix(const std::string& label, const Eigen::MatrixXd& m) {
+  std::cout << label << "\n";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) printVector("", m.row(i).transpose());
+}
+
+void runDynamics(const DynamicsArguments& args) {
+  const Model model = loadUrdf(args.urdf);
+  const Eigen::VectorXd q = parseVectorArgument(args.q, "--q", model.nq);
+  const Eigen::VectorXd qd =
+      args.qd.empty() ? Eigen::VectorXd::Zero(model.nq) : parseVectorArgument(args.qd, "--qd", model.nq);
+  const Eigen::VectorXd qdd =
+      args.qdd.empty() ? Eigen::VectorXd::Zero(model.nq) : parseVectorArgument(args.qdd, "--qdd", model.nq);
+  Data data(model);
+  rnea(model, data, q, qd, qdd);
+  crba(model, data, q);
+  computeGravity(model, data, q);
+  computeCoriolisMatrix(model, data, q, qd);
+  computeFriction(model, data, qd);
+  forwardKinematics(model, data, q);
+  const Eigen::Isometry3d& flange = flangePlacement(model, data);
+  if (args.json) {
+    const nlohmann::json out = {
+        {"tau", vectorJson(data.tau)},
+        {"M", rowsJson(data.M)},
+        {"g", vectorJson(data.g)},
+        {"C", rowsJson(data.C)},
+        {"friction", vectorJson(data.friction)},
+        {"flange", {{"position", vectorJson(flange.translation())}, {"rotation", rowsJson(flange.linear())}}}};
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout << std::fixed << std::setprecision(5);
+  std::cout << "tau = M qdd + C qd + g (no friction) [Nm]\n";
+  printVector("q", q);
+  printVector("qd", qd);
+  printVector("qdd", qdd);
+  printVector("tau", data.tau);
+  printVector("g", data.g);
+  printVector("friction", data.friction);
+  printMatrix("M [kg m^2]", data.M);
+  printMatrix("C [kg m^2/s]", data.C);
+  printVector("flange", flange.translation());
+  printMatrix("flange rotation", flange.linear());
+}
+
+void setupDynamics(CLI::App& app) {
+  auto args = std::make_shared<DynamicsArguments>();
+  CLI::App* command = app.add_subcommand("dynamics", "Rigid-body dynamics terms and flange pose at one state");
+  command->add_option("--urdf", args->urdf, "Robot description (URDF)")->capture_default_str();
+  command->add_option("--q", args->q, "Joint positions v1,...,vn [rad]")->required();
+  command->add_option("--qd", args->qd, "Joint velocities [rad/s] (default 0)");
+  command->add_option("--qdd", args->qdd, "Joint accelerations [rad/s^2] (default 0)");
+  command->add_flag("--json", args->json, "Print one JSON object");
+  command->callback([args] { runDynamics(*args); });
+}
+
+const CommandRegistrar registrar(11, &setupDynamics);
+
+}  // namespace
+}  // namespace catchopt::cli

@@ -1,0 +1,123 @@
+// The catchopt program's model and dynamics commands, run as a user would.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "catchopt/core/dynamics.hpp"
+#include "catchopt/core/urdf.hpp"
+
+namespace catchopt {
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out;
+};
+
+// Runs the program with the given arguments; captures stdout, or only
+// stderr when stderr_only.
+Run runCatchopt(const std::string& arguments, bool stderr_only = false) {
+  const std::string command = std::string(CATCHOPT_BINARY_DIR "/cli/catchopt ") + arguments +
+                              (stderr_only ? " 2>&1 1>/dev/null" : " 2>/dev/null");
+  Run run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+Eigen::VectorXd vectorFrom(const nlohmann::json& j) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t i = 0; i < j.size(); ++i) v[static_cast<Eigen::Index>(i)] = j[i].get<double>();
+  return v;
+}
+
+Eigen::MatrixXd matrixFrom(const nlohmann::json& rows) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows[0].size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = vectorFrom(rows[i]).transpose();
+  return m;
+}
+
+TEST(CliDynamics, JsonMatchesTheLibrary) {
+  const Run run = runCatchopt("dynamics --q 0.1,-0.4,0.3,0.2,-0.5,0.7 --qd 0.5,1,-1,0,2,-0.3 --qdd 1,2,3,-4,5,-6 --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  const Model model = loadUrdf(defaultRobotPath());
+  Data data(model);
+  Eigen::VectorXd q(6), qd(6), qdd(6);
+  q << 0.1, -0.4, 0.3, 0.2, -0.5, 0.7;
+  qd << 0.5, 1, -1, 0, 2, -0.3;
+  qdd << 1, 2, 3, -4, 5, -6;
+  rnea(model, data, q, qd, qdd);
+  EXPECT_LT((vectorFrom(out["tau"]) - data.tau).norm(), 1e-12);
+  crba(model, data, q);
+  EXPECT_LT((matrixFrom(out["M"]) - data.M).norm(), 1e-12);
+  computeGravity(model, data, q);
+  EXPECT_LT((vectorFrom(out["g"]) - data.g).norm(), 1e-12);
+  computeCoriolisMatrix(model, data, q, qd);
+  EXPECT_LT((matrixFrom(out["C"]) - data.C).norm(), 1e-12);
+  computeFriction(model, data, qd);
+  EXPECT_LT((vectorFrom(out["friction"]) - data.friction).norm(), 1e-12);
+  forwardKinematics(model, data, q);
+  EXPECT_LT((vectorFrom(out["flange"]["position"]) - flangePlacement(model, data).translation()).norm(), 1e-12);
+  EXPECT_LT((matrixFrom(out["flange"]["rotation"]) - flangePlacement(model, data).linear()).norm(), 1e-12);
+}
+
+TEST(CliDynamics, DefaultsToRestAndThePublishedFlange) {
+  const Run run = runCatchopt("dynamics --q 0,0,0,0,0,0 --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  EXPECT_LT((vectorFrom(out["tau"]) - vectorFrom(out["g"])).norm(), 1e-12);
+  EXPECT_LT((vectorFrom(out["friction"])).norm(), 1e-15);
+  EXPECT_LT((vectorFrom(out["flange"]["position"]) - Eigen::Vector3d(0.374, 0, 0.630)).norm(), 1e-12);
+}
+
+TEST(CliModel, InfoJsonListsJointsAndMasses) {
+  const Run run = runCatchopt("model info --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  ASSERT_EQ(out["joints"].size(), 6u);
+  EXPECT_EQ(out["joints"][1]["name"], "joint_2");
+  EXPECT_DOUBLE_EQ(out["joints"][1]["effort"].get<double>(), 140.0);
+  EXPECT_DOUBLE_EQ(out["joints"][5]["coulomb_friction"].get<double>(), 0.47);
+  EXPECT_NEAR(out["total_moving_mass"].get<double>(), 11.931, 1e-9);
+  const Run table = runCatchopt("model info");
+  ASSERT_EQ(table.status, 0);
+  EXPECT_NE(table.out.find("joint_6"), std::string::npos);
+}
+
+TEST(CliDynamics, BadInputExitsNonZeroWithOneLine) {
+  const char* cases[] = {
+      "dynamics --q 0,0,0,0,0 --json",                  // wrong size
+      "dynamics --q 0,0,0,0,0,0,0 --json",              // wrong size
+      "dynamics --q 0,0,nan,0,0,0 --json",              // NaN
+      "dynamics --q 0,0,0,0,0,inf --json",              // Inf
+      "dynamics --q 0,0,x,0,0,0 --json",                // not a number
+      "dynamics --q 0,0,,0,0,0 --json",                 // empty value
+      "dynamics --q 0,0,0,0,0,0 --qd 1,2 --json",       // wrong size
+      "dynamics --q 0,0,0,0,0,0 --bogus --json",        // unknown flag
+      "dynamics --json",                                // missing --q
+      "dynamics --urdf /nonexistent.urdf --q 0,0,0,0,0,0",  // missing file
+      "model info --urdf /nonexistent.urdf",
+      "model info --bogus",
+  };
+  for (const char* arguments : cases) {
+    SCOPED_TRACE(arguments);
+    const Run run = runCatchopt(arguments, true);
+    EXPECT_NE(run.status, 0);
+    EXPECT_FALSE(run.out.empty());
+    ASSERT_FALSE(run.out.empty());
+    EXPECT_EQ(run.out.find('\n'), run.out.size() - 1) << run.out;
+  }
+}
+
+}  // namespace
+}  // namespace catchopt
