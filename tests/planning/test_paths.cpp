@@ -3,10 +3,13 @@
 
 #include <random>
 
+#include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path/quartic_path.hpp"
 #include "catchopt/core/path/spline_path.hpp"
+#include "catchopt/core/urdf.hpp"
 
 namespace catchopt {
 namespace {
@@ -111,6 +114,34 @@ TEST(SplinePath, ClampedSplineReproducesACubicExactly) {
     EXPECT_LT((a.q - b.q).norm(), 1e-12);
     EXPECT_LT((a.dq - b.dq).norm(), 1e-11);
     EXPECT_LT((a.ddq - b.ddq).norm(), 1e-10);
+  }
+}
+
+// Quartic and spline paths feed the path dynamics: m(s) = M(q) q'(s) and
+// c(s) = M q'' + C(q, q') q' with the paths' own derivatives.
+TEST(Paths, FeedThePathDynamics) {
+  const Model model = loadUrdf(defaultRobotPath());
+  Data data(model);
+  Eigen::VectorXd q_catch(6);
+  q_catch << 0.0, 1.0486, -0.1952, 0.0, -1.3381, 0.0;
+  const CubicPath cubic(Eigen::VectorXd::Zero(6), q_catch, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
+  const QuarticPath quartic = QuarticPath::regenerate(cubic, 0.2, q_catch + Eigen::VectorXd::Constant(6, 0.05));
+  Eigen::MatrixXd points(9, 6);
+  for (int k = 0; k < 9; ++k) points.row(k) = at(cubic, k / 8.0).q.transpose();
+  const SplinePath spline(points);
+  Eigen::VectorXd s(3);
+  s << 0.1, 0.45, 0.8;
+  for (const GeometricPath* path : {static_cast<const GeometricPath*>(&quartic), static_cast<const GeometricPath*>(&spline)}) {
+    PathDynamicsCoefficients out;
+    computePathDynamics(model, data, *path, s, out);
+    for (int k = 0; k < 3; ++k) {
+      const Sample x = at(*path, s(k));
+      crba(model, data, x.q);
+      const Eigen::MatrixXd mass = data.M;
+      EXPECT_LT((out.m.col(k) - mass * x.dq).norm(), 1e-9);
+      computeCoriolisMatrix(model, data, x.q, x.dq);
+      EXPECT_LT((out.c.col(k) - (mass * x.ddq + data.C * x.dq)).norm(), 1e-8);
+    }
   }
 }
 
