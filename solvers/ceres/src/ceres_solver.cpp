@@ -28,6 +28,10 @@ double millisecondsSince(Clock::time_point start) {
 /// their bounds.
 constexpr int kMaxActiveSetPasses = 8;
 
+/// A violation stalled above this many row tolerances under max_penalty is
+/// reported as local infeasibility; below it, as a stalled solver.
+constexpr double kInfeasibleViolation = 1e3;
+
 bool finiteBound(double value) { return std::abs(value) < kInfinity; }
 
 double rowTolerance(double tolerance, double bound) {
@@ -460,8 +464,15 @@ SolveResult CeresSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
       stalled_at_max_penalty = 0;
     }
     if (stalled_at_max_penalty >= 2) {
-      result.status = SolveStatus::kInfeasible;
-      result.message = "locally infeasible: constraint violation stationary at " + std::to_string(violation) +
+      // A violation that stays far above the tolerance under the largest
+      // penalty is a stationary point of the violation (local
+      // infeasibility); one just above it is the ill-conditioning of a large
+      // penalty (seen on the N = 50 time-optimal reference, which Ipopt
+      // solves), so it is a solver failure, not an infeasibility claim.
+      const bool far = violation > kInfeasibleViolation;
+      result.status = far ? SolveStatus::kInfeasible : SolveStatus::kSolverError;
+      result.message = std::string(far ? "locally infeasible" : "augmented Lagrangian stalled near feasibility") +
+                       ": constraint violation stationary at " + std::to_string(violation) +
                        " x its tolerance under the largest penalty (not a certificate)";
       break;
     }

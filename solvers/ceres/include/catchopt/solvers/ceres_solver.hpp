@@ -30,9 +30,11 @@
 // vanishes within optimality_tolerance and every bound and constraint holds
 // within constraint_tolerance (scaled as in NLopt:
 // tol * max(1, |bound|)); kInfeasible when the penalty reached max_penalty and
-// the violation stopped decreasing (a local statement: a stationary point of
-// the violation, as Ipopt's "locally infeasible"); kIterationLimit when the
-// outer iterations ran out otherwise; kSolverError when Ceres failed.
+// the violation stopped decreasing more than 1000 tolerances away from
+// feasibility (a local statement: a stationary point of the violation, as
+// Ipopt's "locally infeasible"); kSolverError when it stalls closer than that
+// (ill-conditioning, not infeasibility) or Ceres failed; kIterationLimit when
+// the outer iterations ran out.
 // Ceres logs nothing (logging_type SILENT, no progress to stdout).
 
 #include <map>
