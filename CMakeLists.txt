@@ -25,6 +25,7 @@ include(CatchoptWarnings)
 add_subdirectory(core)
 add_subdirectory(problems)
 add_subdirectory(solvers)
+add_subdirectory(control)
 add_subdirectory(experiments)
 add_subdirectory(cli)
 

@@ -3,6 +3,7 @@
 # other file.
 file(GLOB CATCHOPT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(catchopt ${CATCHOPT_CLI_SOURCES})
-target_link_libraries(catchopt PRIVATE catchopt::core catchopt::problems catchopt::solvers catchopt::experiments
+target_link_libraries(catchopt PRIVATE catchopt::core catchopt::problems catchopt::solvers catchopt::experiments catchopt::control
+                                       catchopt::solver_reachability
                                        CLI11::CLI11 nlohmann_json::nlohmann_json)
 catchopt_target_defaults(catchopt)

@@ -1,0 +1,5 @@
+# Cost of one closed-loop controller step (estimate + solve + interpolation)
+# per backend and grid size, and of the path-parameter estimators.
+catchopt_add_benchmark(bench_control
+  SOURCES bench_control.cpp
+  LIBS catchopt::control catchopt::solvers catchopt::problems catchopt::core)

@@ -1,0 +1,81 @@
+// catchopt simulate --config FILE [--out DIR] [--json] [--N N] [--ts TS] [--solver NAME]
+// Runs the online shrinking-horizon closed loop against the simulated plant
+// (control/catch_simulation.hpp), writes the time series to DIR/closed_loop.csv
+// and prints the summary.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "catchopt/control/catch_simulation.hpp"
+#include "catchopt/control/closed_loop_output.hpp"
+#include "catchopt/core/error.hpp"
+#include "command.hpp"
+
+namespace catchopt::cli {
+namespace {
+
+struct SimulateArguments {
+  std::string config;
+  std::string out;
+  bool json = false;
+  int num_points = 0;
+  double sample_time = 0.0;
+  std::string solver;
+  std::string objective;
+  double first_b_init = -1.0;
+};
+
+void runSimulate(const SimulateArguments& args) {
+  CatchSimulationConfig config = loadCatchSimulationConfig(args.config);
+  if (args.num_points != 0) config.loop.num_points = args.num_points;
+  if (args.sample_time != 0.0) config.loop.sample_time = args.sample_time;
+  if (!args.solver.empty()) {
+    config.solver = args.solver;
+    config.solver_options.clear();  // the file's options belong to its own solver
+  }
+  if (!args.objective.empty()) {
+    auto objective = pathObjectiveFromString(args.objective);
+    if (!objective) throw InputError("--objective: expected time, energy or time-energy");
+    config.loop.objective = *objective;
+  }
+  if (args.first_b_init >= 0.0) config.loop.first_b_init = args.first_b_init;
+  std::string error;
+  if (!config.loop.IsValid(&error)) throw InputError("simulate: " + error);
+
+  const ClosedLoopResult result = simulateCatch(config);
+  if (!args.out.empty()) {
+    std::filesystem::create_directories(args.out);
+    const std::string csv = args.out + "/closed_loop.csv";
+    std::ofstream file(csv);
+    if (!file) throw InputError(csv + ": cannot write");
+    writeClosedLoopCsv(result, file);
+    std::ofstream summary(args.out + "/summary.json");
+    summary << closedLoopSummaryJson(result.summary) << "\n";
+  }
+  if (args.json) {
+    std::cout << closedLoopSummaryJson(result.summary, -1) << "\n";
+  } else {
+    std::cout << closedLoopSummaryJson(result.summary) << "\n";
+  }
+}
+
+void setupSimulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArguments>();
+  CLI::App* command = app.add_subcommand("simulate", "Online shrinking-horizon closed loop against a simulated arm");
+  command->add_option("--config", args->config, "Closed-loop config (YAML, see experiments/closed_loop.yaml)")
+      ->required();
+  command->add_option("--out", args->out, "Directory for closed_loop.csv and summary.json");
+  command->add_flag("--json", args->json, "Print the summary as one JSON line");
+  command->add_option("--N", args->num_points, "Points of the shrinking grid (overrides the file)");
+  command->add_option("--ts", args->sample_time, "Controller sample time [s] (overrides the file)");
+  command->add_option("--solver", args->solver, "Backend: ipopt, nlopt, ceres, reachability (overrides the file)");
+  command->add_option("--objective", args->objective, "time, energy or time-energy (overrides the file)");
+  command->add_option("--b-init", args->first_b_init, "b_init of the first solve [1/s^2] (overrides the file)");
+  command->callback([args] { runSimulate(*args); });
+}
+
+const CommandRegistrar registrar(60, &setupSimulate);
+
+}  // namespace
+}  // namespace catchopt::cli

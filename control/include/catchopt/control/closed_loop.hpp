@@ -1,0 +1,176 @@
+#pragma once
+// The online shrinking-horizon closed loop (the report's "Online Feedback",
+// "Shrinking Horizon" and "Termination Operation"), against a simulated
+// plant (core/plant/plant.hpp).
+//
+// Every sample period Ts the controller
+//  1. reads the (noisy) measured q, qd;
+//  2. estimates s_now on the path (path_estimator.hpp);
+//  3. re-solves the path-parameter problem on [s_now, 1] with N points (the
+//     shrinking grid ds = (1 - s_now) / (N - 1)), with
+//       b_init = max(0, q'(s_now) . qd / |q'(s_now)|^2)^2,
+//     the least-squares s' of qd = q' s' (min_{s'} |q' s' - qd|^2), squared
+//     because b = s'^2 (never s'); a negative s' (moving backwards) is 0;
+//     and T <= T_catch - t; warm-started from the previous solution shifted
+//     onto the new grid (b interpolated linearly in s);
+//  4. recovers the torque by the report's linear interpolation on the
+//     solution's interval containing s_now (torque_interpolation.hpp);
+//  5. sends tau, q_ref, qd_ref to the drives.
+// A failed solve (any status but optimal after the path verifier) keeps the
+// last good solution, whose interval containing s_now is then used: the
+// loop never aborts. When the new solution's first interval lasts less than
+// termination_tolerance * Ts, the termination operation (termination.hpp)
+// takes over and the arm is then held at q_end.
+//
+// A moving catch point: a target provider is asked at every camera frame;
+// when it returns a catch point that moved by more than
+// regeneration_tolerance, the path is regenerated as the report's quartic
+// from the current s_now (QuarticPath::regenerate), the stored solution is
+// mapped onto the new path's s (s_new = (s - s_now) / (1 - s_now),
+// b_new = b / (1 - s_now)^2, a_new = a / (1 - s_now)), and the loop goes on
+// towards the new q_end and T_catch.
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "catchopt/control/path_estimator.hpp"
+#include "catchopt/control/termination.hpp"
+#include "catchopt/control/torque_interpolation.hpp"
+#include "catchopt/core/ball/ball_flight.hpp"
+#include "catchopt/core/geometric_path.hpp"
+#include "catchopt/core/model.hpp"
+#include "catchopt/core/plant/plant.hpp"
+#include "catchopt/problems/path_parameter_data.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/solvers/solver.hpp"
+
+namespace catchopt {
+
+enum class ResolvePolicy {
+  kEverySample,  ///< re-solve at every sample (the default)
+  kPerInterval,  ///< the report's loop: re-solve after floor(dt_0 / Ts) samples of one solution
+};
+std::string toString(ResolvePolicy policy);
+/// "every_sample", "per_interval"; InputError otherwise.
+ResolvePolicy resolvePolicyFromString(const std::string& name);
+
+struct ClosedLoopOptions {
+  /// Controller sample time Ts [s], > 0 (250 Hz).
+  double sample_time = 4e-3;
+  /// N, points of the shrinking grid, >= 3.
+  int num_points = 15;
+  PathObjective objective = PathObjective::kEnergy;
+  /// Weight of E in PathObjective::kTimeEnergy, >= 0.
+  double gamma = 1.0;
+  /// Impose T <= T_catch - t in every solve (dropped once T_catch has passed).
+  bool time_constraint = true;
+  /// b_init of the very first solve [1/s^2], >= 0; nullopt: from the state
+  /// (0 for an arm at rest). The report starts with 2.5 or 3.
+  std::optional<double> first_b_init;
+  /// Switch to the termination operation when the first interval of a new
+  /// solution lasts less than this times Ts (> 0).
+  double termination_tolerance = 1.0;
+  TerminationAveraging averaging = TerminationAveraging::kCount;
+  ResolvePolicy resolve = ResolvePolicy::kEverySample;
+  /// Warm-start each solve from the previous solution shifted onto the new grid.
+  bool warm_start = true;
+  PathEstimatorOptions estimator;
+  InterpolationOptions interpolation;
+  PathProblemOptions problem;
+  /// Simulated time after the (last) T_catch [s], >= 0.
+  double time_after_catch = 0.2;
+  /// A catch: the tool within catch_radius [m] of the ball at its arrival
+  /// time, moving slower than rest_speed [m/s].
+  double catch_radius = 0.02;
+  double rest_speed = 0.1;
+  /// Distance of the tool tip from the flange along tool0's z [m], >= 0.
+  double tool_offset = 0.0;
+  /// Regenerate the path when the catch point moves by more than this [m], > 0.
+  double regeneration_tolerance = 0.01;
+  /// No regeneration with less than this time left before T_catch [s], >= 0.
+  double regeneration_min_time = 0.05;
+  /// Camera frame period for the target provider [s], > 0 (100 Hz).
+  double camera_period = 0.01;
+
+  bool IsValid(std::string* error) const;
+};
+
+/// A catch target: joint configuration, absolute time and ball position.
+struct CatchTarget {
+  Eigen::VectorXd q_catch;  ///< dim nq
+  double t_catch = 0.0;     ///< absolute [s]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< catch point [m]
+};
+
+/// Asked at every camera frame with the time and the measured q: a new
+/// estimate of the target, or nullopt (no estimate yet / unchanged).
+using TargetProvider = std::function<std::optional<CatchTarget>(double t, const Eigen::VectorXd& q_measured)>;
+
+struct ClosedLoopSetup {
+  const Model* controller_model = nullptr;  ///< the optimizer's model
+  PlantSimulator* plant = nullptr;          ///< reset to (q_init, 0) at t = 0
+  Eigen::VectorXd q_init;                   ///< dim nq
+  /// The initial target; nullopt: wait (holding q_init) for the provider's first.
+  std::optional<CatchTarget> target;
+  /// Path slopes q'(0), q'(1) of the initial cubic; empty: q_catch - q_init
+  /// (the straight joint-space line).
+  Eigen::VectorXd dq_start, dq_end;
+  TargetProvider provider;               ///< may be empty (fixed target)
+  std::optional<BallTrajectory> ball;    ///< true flight, for the catch check
+};
+
+/// One sample of the loop.
+struct ClosedLoopSample {
+  double t = 0.0;
+  double s_true = 0.0;       ///< projection of the true state on the path
+  double s_estimated = 0.0;  ///< the estimator's s_now from the measurement
+  Eigen::VectorXd q, qd;     ///< true state at t
+  Eigen::VectorXd q_ref, qd_ref, tau_ff, tau_applied;
+  Eigen::VectorXd qd_error;  ///< qd(t + Ts) - qd_ref: the velocity tracking error
+  double b_inter = 0.0;
+  double first_interval_dt = 0.0;  ///< dt_0 of the solution in use [s]
+  double solve_ms = 0.0;     ///< build + solve of the path-parameter problem (0: none)
+  double step_ms = 0.0;      ///< the whole controller step
+  int grid_points = 0;       ///< N of this step's solve (0: none)
+  std::string status;        ///< solve status, or "termination" / "hold" / "wait" / "fallback:<status>"
+  std::string mode;          ///< "track", "terminate", "hold", "wait"
+  /// The NLP's own torque at s_now (tau_mid of the interval in use) for the comparison plot.
+  Eigen::VectorXd tau_nlp;
+};
+
+struct ClosedLoopSummary {
+  bool caught = false;
+  double catch_position_error_m = 0.0;
+  double catch_velocity_error = 0.0;  ///< tool speed at the ball's arrival [m/s]
+  double duration_s = 0.0;            ///< start of motion to the hold at q_end
+  double energy = 0.0;                ///< integral of sum (tau_applied / tau_max)^2 over the motion [s]
+  double max_solve_ms = 0.0, p99_solve_ms = 0.0, median_solve_ms = 0.0;
+  int solves = 0;
+  int failed_solves = 0;
+  int regenerations = 0;
+  double t_catch = 0.0;               ///< the final target's arrival time [s]
+  double final_joint_error = 0.0;     ///< |q(t_catch) - q_catch| [rad]
+  bool terminated = false;            ///< the termination operation ran
+};
+
+struct ClosedLoopResult {
+  std::vector<ClosedLoopSample> samples;
+  ClosedLoopSummary summary;
+  CatchTarget final_target;
+};
+
+/// Runs the loop until the last T_catch + time_after_catch. solver: any
+/// backend (its options as set by the caller). Throws InputError for invalid
+/// options or setup (missing model/plant, wrong sizes); solver failures are
+/// counted, never thrown.
+ClosedLoopResult runClosedLoop(const ClosedLoopSetup& setup, Solver& solver, const ClosedLoopOptions& options);
+
+/// Tool tip position [m] and linear velocity [m/s] for (q, qd).
+void toolState(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+               double tool_offset, Eigen::Vector3d& position, Eigen::Vector3d& velocity);
+
+}  // namespace catchopt

@@ -1,0 +1,34 @@
+// ClosedLoopOptions::IsValid (closed_loop.hpp).
+#include <cmath>
+
+#include "catchopt/control/closed_loop.hpp"
+
+namespace catchopt {
+
+bool ClosedLoopOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!positive(sample_time)) return fail("sample_time must be > 0");
+  if (num_points < 3) return fail("num_points must be >= 3");
+  if (!nonNegative(gamma)) return fail("gamma must be >= 0");
+  if (first_b_init && !nonNegative(*first_b_init)) return fail("first_b_init must be >= 0");
+  if (!positive(termination_tolerance)) return fail("termination_tolerance must be > 0");
+  std::string inner;
+  if (!estimator.IsValid(&inner)) return fail("estimator: " + inner);
+  if (!problem.IsValid(&inner)) return fail("problem: " + inner);
+  if (!nonNegative(interpolation.slope_floor_b)) return fail("slope_floor_b must be >= 0");
+  if (!nonNegative(time_after_catch)) return fail("time_after_catch must be >= 0");
+  if (!positive(catch_radius)) return fail("catch_radius must be > 0");
+  if (!positive(rest_speed)) return fail("rest_speed must be > 0");
+  if (!nonNegative(tool_offset)) return fail("tool_offset must be >= 0");
+  if (!positive(regeneration_tolerance)) return fail("regeneration_tolerance must be > 0");
+  if (!nonNegative(regeneration_min_time)) return fail("regeneration_min_time must be >= 0");
+  if (!positive(camera_period)) return fail("camera_period must be > 0");
+  return true;
+}
+
+}  // namespace catchopt
