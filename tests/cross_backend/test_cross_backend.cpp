@@ -40,7 +40,7 @@ struct BackendCase {
 
 /// One configuration per backend and algorithm family that can take the
 /// path problems; MMA needs the inequality-only layout.
-std::vector<BackendCase> backendCases(bool with_mma) {
+std::vector<BackendCase> backendCases(bool with_mma, bool with_slsqp) {
   std::vector<BackendCase> cases;
   const std::vector<std::string> built = availableSolvers();
   auto has = [&](const std::string& name) { return std::find(built.begin(), built.end(), name) != built.end(); };
@@ -48,7 +48,7 @@ std::vector<BackendCase> backendCases(bool with_mma) {
   eliminated.eliminate_acceleration = true;
   if (has("ipopt")) cases.push_back({"ipopt", true, "ipopt", {}, {}});
   if (has("nlopt")) {
-    cases.push_back({"nlopt/slsqp", true, "nlopt", {{"algorithm", "slsqp"}}, {}});
+    if (with_slsqp) cases.push_back({"nlopt/slsqp", true, "nlopt", {{"algorithm", "slsqp"}}, {}});
     if (with_mma) {
       cases.push_back({"nlopt/mma/eliminated", false, "nlopt", {{"algorithm", "mma"}, {"max_evaluations", "500"}},
                        eliminated});
@@ -65,9 +65,10 @@ struct Outcome {
   PathVerification verification;
 };
 
-std::vector<Outcome> solveWithEveryBackend(const PathParameterData& data, bool with_mma = true) {
+std::vector<Outcome> solveWithEveryBackend(const PathParameterData& data, bool with_mma = true,
+                                           bool with_slsqp = true) {
   std::vector<Outcome> outcomes;
-  for (const BackendCase& backend : backendCases(with_mma)) {
+  for (const BackendCase& backend : backendCases(with_mma, with_slsqp)) {
     std::unique_ptr<Solver> solver = makeSolver(backend.solver);
     for (const auto& [key, value] : backend.options) solver->setOption(key, value);
     const auto problem = makePathParameterProblem(data, backend.layout);
@@ -91,8 +92,9 @@ class ReferenceProblems : public ::testing::TestWithParam<std::tuple<PathObjecti
 TEST_P(ReferenceProblems, BackendsAgreeAndPassTheVerifier) {
   const auto [objective, num_points] = GetParam();
   const PathParameterData data = referenceData(objective, num_points);
-  // MMA only at the smallest N: it takes thousands of evaluations.
-  const std::vector<Outcome> outcomes = solveWithEveryBackend(data, num_points <= 10);
+  // MMA only at the smallest N (it takes thousands of evaluations), SLSQP
+  // up to N = 20 (dense O(n^3) steps: about 10 s at N = 40).
+  const std::vector<Outcome> outcomes = solveWithEveryBackend(data, num_points <= 10, num_points <= 20);
   ASSERT_GE(outcomes.size(), 2u);
   const Outcome* first_optimal = nullptr;
   for (const Outcome& outcome : outcomes) {
