@@ -82,7 +82,7 @@ const std::vector<std::string>& resultColumns() {
   static const std::vector<std::string> columns = {
       "solver",      "objective",  "N",      "b_init",          "b_end",     "t_catch",  "solver_status",
       "objective_value", "duration_s", "energy", "iterations", "solve_ms", "setup_ms", "max_torque_violation",
-      "min_b",       "oracle_feasible"};
+      "max_relative_torque_violation", "min_b", "oracle_feasible", "oracle_min_duration_s"};
   return columns;
 }
 

@@ -1,0 +1,83 @@
+#include "scenario_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/model.hpp"
+#include "catchopt/core/urdf.hpp"
+#include "catchopt/problems/path_parameter_builder.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/problems/path_verifier.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
+#include "catchopt/solvers/solver.hpp"
+#include "result_output.hpp"
+
+namespace catchopt::cli {
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+const Model& cachedModel(const std::string& urdf_path) {
+  static std::map<std::string, Model> models;
+  auto found = models.find(urdf_path);
+  if (found == models.end()) found = models.emplace(urdf_path, loadUrdf(urdf_path)).first;
+  return found->second;
+}
+
+nlohmann::json jsonNumber(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+}  // namespace
+
+nlohmann::json solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options) {
+  if (std::string error; !scenario.settings.IsValid(&error)) throw InputError(scenario.source + ": " + error);
+  std::unique_ptr<Solver> solver = makeSolver(scenario.solver);
+  experiments::applySolverOptions(scenario, *solver);
+
+  const Model& model = cachedModel(scenario.robot_path);
+  Data data(model);
+  const auto path = experiments::makeScenarioPath(scenario);
+  StageTimes times;
+  auto start = std::chrono::steady_clock::now();
+  const PathParameterData problem_data = buildPathParameterData(model, data, *path, scenario.settings);
+  times.build_data_ms = msSince(start);
+  start = std::chrono::steady_clock::now();
+  const auto problem = makePathParameterProblem(problem_data, scenario.problem_options);
+  times.build_problem_ms = msSince(start);
+
+  SolveResult result = solver->solve(*problem);
+  const PathVerification verification = verifyAndDowngrade(*problem, result);
+  nlohmann::json summary = resultJson(*problem, result, verification, times);
+  summary["torque_limits"] = scenario.torque_limit_rule;
+  summary["max_relative_torque_violation"] = verification.max_relative_torque_violation;
+  if (options.with_oracle) {
+    // The exact verdict for the same discrete problem: K_0 decides the
+    // torque (and velocity/acceleration) limits; the greedy profile's T,
+    // the least duration the grid allows when certified, decides T_catch.
+    start = std::chrono::steady_clock::now();
+    const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_data);
+    summary["oracle_ms"] = msSince(start);
+    const ReachabilityReport& report = profile.report;
+    const BInterval& k0 = report.b_init_interval;
+    summary["oracle_feasible_torque"] = report.feasible;
+    summary["oracle_b_init_interval"] =
+        k0.empty() ? nlohmann::json::array({nullptr, nullptr}) : nlohmann::json::array({jsonNumber(k0.lower), jsonNumber(k0.upper)});
+    summary["oracle_first_empty_stage"] = report.first_empty_stage;
+    summary["oracle_limiting_joint"] = report.limiting_joint;
+    summary["oracle_min_duration_s"] = jsonNumber(profile.duration);
+    summary["oracle_certified"] = profile.optimality_certified;
+    if (!report.feasible) {
+      summary["oracle_feasible"] = false;
+    } else if (!problem_data.t_catch || !profile.exceeds_t_catch) {
+      summary["oracle_feasible"] = true;
+    } else {
+      // T_min > T_catch proves infeasibility only if T_min is certified minimal.
+      summary["oracle_feasible"] = profile.optimality_certified ? nlohmann::json(false) : nlohmann::json();
+    }
+  }
+  return summary;
+}
+
+}  // namespace catchopt::cli

@@ -1,0 +1,30 @@
+#pragma once
+// Sweep cells as edits of a scenario file.
+//
+// A cell's parameters are applied to the base scenario's YAML text by key
+// path, and the result is read by the ordinary scenario parser, so a swept
+// value is checked exactly like one written in the file (and "torque_limits:
+// holding" means the same in both). Short names stand for their key under
+// problem: (N, b_init, b_end, t_catch, objective, gamma, s_begin,
+// torque_limits, velocity_limits, sqrt_device, floor_epsilon,
+// eliminate_acceleration); "solver" is the top-level key; any dotted name is
+// a full path ("ipopt.tol", "path.tangent_factors").
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "catchopt/experiments/sweep_spec.hpp"
+
+namespace catchopt::experiments {
+
+/// The YAML key path a sweep parameter sets, e.g. "N" -> "problem.N".
+std::string scenarioKeyPath(const std::string& parameter_name);
+
+/// yaml_text with every (name, value) set (maps created where missing).
+/// Numbers that are whole are written as integers. Throws InputError if a
+/// path runs through a non-map value.
+std::string overrideScenarioText(const std::string& yaml_text,
+                                 const std::vector<std::pair<std::string, ParameterValue>>& overrides);
+
+}  // namespace catchopt::experiments

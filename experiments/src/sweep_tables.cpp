@@ -1,0 +1,147 @@
+#include "catchopt/experiments/sweep_tables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "catchopt/core/error.hpp"
+
+namespace catchopt::experiments {
+
+namespace {
+
+bool isBackendOption(const std::string& name) {
+  for (const char* prefix : {"ipopt.", "nlopt.", "ceres.", "reachability."}) {
+    if (name.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
+std::string instanceKey(const nlohmann::json& parameters) {
+  nlohmann::json instance = nlohmann::json::object();
+  if (parameters.is_object()) {
+    for (const auto& item : parameters.items()) {
+      if (item.key() != "solver" && !isBackendOption(item.key())) instance[item.key()] = item.value();
+    }
+  }
+  return instance.dump();  // nlohmann's object keeps keys sorted
+}
+
+double numberOr(const nlohmann::json& object, const char* key, double fallback) {
+  if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return fallback;
+  return object[key].get<double>();
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+struct Entry {
+  std::string instance;
+  std::string status;
+  double objective_value;
+  double solve_ms;
+  double relative_violation;
+  nlohmann::json oracle;  // true, false or null
+};
+
+}  // namespace
+
+std::vector<SolverComparisonRow> compareSolvers(const ResultStore& store) {
+  std::map<std::pair<std::string, std::string>, std::vector<Entry>> rows;  // (objective, solver)
+  std::map<std::pair<std::string, std::string>, double> best;              // (objective, instance) -> f*
+  for (const CellRecord& record : store.all()) {
+    const auto result = nlohmann::json::parse(record.result_json, nullptr, false);
+    const auto parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
+    auto text = [&](const char* key) {
+      if (result.is_object() && result.contains(key) && result[key].is_string()) return result[key].get<std::string>();
+      if (parameters.is_object() && parameters.contains(key) && parameters[key].is_string()) {
+        return parameters[key].get<std::string>();
+      }
+      return std::string("?");
+    };
+    Entry entry;
+    entry.instance = instanceKey(parameters);
+    entry.status = record.status;
+    entry.objective_value = numberOr(result, "objective_value", std::numeric_limits<double>::quiet_NaN());
+    entry.solve_ms = numberOr(result, "solve_ms", 0.0);
+    entry.relative_violation = numberOr(result, "max_relative_torque_violation", 0.0);
+    entry.oracle = result.is_object() && result.contains("oracle_feasible") ? result["oracle_feasible"] : nlohmann::json();
+    const std::string objective = text("objective");
+    if (entry.status == "optimal" && std::isfinite(entry.objective_value)) {
+      auto [it, inserted] = best.try_emplace({objective, entry.instance}, entry.objective_value);
+      if (!inserted) it->second = std::min(it->second, entry.objective_value);
+    }
+    rows[{objective, text("solver")}].push_back(std::move(entry));
+  }
+
+  std::vector<SolverComparisonRow> out;
+  for (const auto& [key, entries] : rows) {
+    SolverComparisonRow row;
+    row.objective = key.first;
+    row.solver = key.second;
+    double log_sum = 0.0;
+    std::vector<double> gaps;
+    for (const Entry& entry : entries) {
+      ++row.cells;
+      if (entry.status == "optimal") {
+        ++row.optimal;
+        row.max_relative_violation = std::max(row.max_relative_violation, entry.relative_violation);
+        const double f_best = best.at({row.objective, entry.instance});
+        if (std::isfinite(entry.objective_value)) {
+          gaps.push_back((entry.objective_value - f_best) / std::max(std::fabs(f_best), 1e-12));
+        }
+      } else if (entry.status == "infeasible") {
+        ++row.infeasible;
+      } else {
+        ++row.other;
+      }
+      log_sum += std::log(std::max(entry.solve_ms, 0.0) + kSolveTimeShiftMs);
+      if (entry.oracle.is_boolean()) {
+        ++row.oracle_cells;
+        const bool feasible = entry.oracle.get<bool>();
+        if (feasible && entry.status == "infeasible") ++row.false_infeasible;
+        if (!feasible && entry.status == "optimal") ++row.false_feasible;
+      }
+    }
+    row.shifted_geomean_solve_ms = std::exp(log_sum / row.cells) - kSolveTimeShiftMs;
+    row.median_objective_gap = median(gaps);
+    row.max_objective_gap = gaps.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                         : *std::max_element(gaps.begin(), gaps.end());
+    out.push_back(row);
+  }
+  return out;
+}
+
+void writeSolverComparison(const ResultStore& store, const std::string& markdown_path) {
+  std::ofstream out(markdown_path);
+  if (!out) throw InputError(markdown_path + ": cannot write");
+  const auto rows = compareSolvers(store);
+  out << "| objective | solver | cells | optimal | infeasible | other | success | SGM solve [ms] | median gap | "
+         "max gap | max rel. violation | false infeasible | false feasible |\n"
+      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  char line[512];
+  for (const auto& row : rows) {
+    std::snprintf(line, sizeof line,
+                  "| %s | %s | %d | %d | %d | %d | %.1f%% | %.3g | %.2e | %.2e | %.2e | %d / %d | %d / %d |\n",
+                  row.objective.c_str(), row.solver.c_str(), row.cells, row.optimal, row.infeasible, row.other,
+                  100.0 * row.optimal / std::max(1, row.cells), row.shifted_geomean_solve_ms,
+                  row.median_objective_gap, row.max_objective_gap, row.max_relative_violation, row.false_infeasible,
+                  row.oracle_cells, row.false_feasible, row.oracle_cells);
+    out << line;
+  }
+  out << "\nsuccess: share of cells verified optimal. SGM: shifted geometric mean of the backend's solve time, shift "
+      << kSolveTimeShiftMs
+      << " ms. gap: (f - f_best) / |f_best| against the best verified optimum of any backend on the same instance "
+         "(same parameters but the solver). violation: the verifier's largest torque-limit violation relative to "
+         "tau_max, over optimal cells. false infeasible / false feasible: verdicts that the exact reachability oracle "
+         "contradicts, out of the cells where it gives one.\n";
+}
+
+}  // namespace catchopt::experiments
