@@ -2,6 +2,7 @@
 //   bench_core --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <random>
 
 #include "catchopt/core/dynamics.hpp"

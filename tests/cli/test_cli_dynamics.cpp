@@ -13,17 +13,17 @@
 namespace catchopt {
 namespace {
 
-struct Run {
+struct ProgramRun {
   int status = -1;
   std::string out;
 };
 
 // Runs the program with the given arguments; captures stdout, or only
 // stderr when stderr_only.
-Run runCatchopt(const std::string& arguments, bool stderr_only = false) {
+ProgramRun runCatchopt(const std::string& arguments, bool stderr_only = false) {
   const std::string command = std::string(CATCHOPT_BINARY_DIR "/cli/catchopt ") + arguments +
                               (stderr_only ? " 2>&1 1>/dev/null" : " 2>/dev/null");
-  Run run;
+  ProgramRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   std::array<char, 4096> buffer{};
@@ -47,7 +47,7 @@ Eigen::MatrixXd matrixFrom(const nlohmann::json& rows) {
 }
 
 TEST(CliDynamics, JsonMatchesTheLibrary) {
-  const Run run = runCatchopt("dynamics --q 0.1,-0.4,0.3,0.2,-0.5,0.7 --qd 0.5,1,-1,0,2,-0.3 --qdd 1,2,3,-4,5,-6 --json");
+  const ProgramRun run = runCatchopt("dynamics --q 0.1,-0.4,0.3,0.2,-0.5,0.7 --qd 0.5,1,-1,0,2,-0.3 --qdd 1,2,3,-4,5,-6 --json");
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json out = nlohmann::json::parse(run.out);
   const Model model = loadUrdf(defaultRobotPath());
@@ -72,7 +72,7 @@ TEST(CliDynamics, JsonMatchesTheLibrary) {
 }
 
 TEST(CliDynamics, DefaultsToRestAndThePublishedFlange) {
-  const Run run = runCatchopt("dynamics --q 0,0,0,0,0,0 --json");
+  const ProgramRun run = runCatchopt("dynamics --q 0,0,0,0,0,0 --json");
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json out = nlohmann::json::parse(run.out);
   EXPECT_LT((vectorFrom(out["tau"]) - vectorFrom(out["g"])).norm(), 1e-12);
@@ -81,7 +81,7 @@ TEST(CliDynamics, DefaultsToRestAndThePublishedFlange) {
 }
 
 TEST(CliModel, InfoJsonListsJointsAndMasses) {
-  const Run run = runCatchopt("model info --json");
+  const ProgramRun run = runCatchopt("model info --json");
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json out = nlohmann::json::parse(run.out);
   ASSERT_EQ(out["joints"].size(), 6u);
@@ -89,7 +89,7 @@ TEST(CliModel, InfoJsonListsJointsAndMasses) {
   EXPECT_DOUBLE_EQ(out["joints"][1]["effort"].get<double>(), 140.0);
   EXPECT_DOUBLE_EQ(out["joints"][5]["coulomb_friction"].get<double>(), 0.47);
   EXPECT_NEAR(out["total_moving_mass"].get<double>(), 11.931, 1e-9);
-  const Run table = runCatchopt("model info");
+  const ProgramRun table = runCatchopt("model info");
   ASSERT_EQ(table.status, 0);
   EXPECT_NE(table.out.find("joint_6"), std::string::npos);
 }
@@ -111,7 +111,7 @@ TEST(CliDynamics, BadInputExitsNonZeroWithOneLine) {
   };
   for (const char* arguments : cases) {
     SCOPED_TRACE(arguments);
-    const Run run = runCatchopt(arguments, true);
+    const ProgramRun run = runCatchopt(arguments, true);
     EXPECT_NE(run.status, 0);
     EXPECT_FALSE(run.out.empty());
     ASSERT_FALSE(run.out.empty());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <random>
 
 #include "catchopt/core/dynamics.hpp"
@@ -29,6 +30,33 @@ TEST(Dynamics, RneaAtRestIsGravity) {
   computeGravity(model, data, zero);
   EXPECT_NEAR(data.g[0], 0.0, 1e-12);
   EXPECT_GT(std::abs(data.g[1]), 1.0);
+}
+
+TEST(Dynamics, GravityEnvelopeMatchesTheReferenceFigures) {
+  // irb120.md [DER]: max |g| over the joint ranges without payload is
+  // 23.48 Nm (J2), 6.47 Nm (J3), 0.09 Nm (J4), 0.08 Nm (J5); J1 and J6 carry none.
+  const Model& model = test::irb120();
+  Data data(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq), envelope = Eigen::VectorXd::Zero(model.nq);
+  const auto at = [&](int joint, int k, int n) {
+    return model.position_lower[joint] + (model.position_upper[joint] - model.position_lower[joint]) * k / n;
+  };
+  for (int a = 0; a <= 40; ++a) {
+    for (int b = 0; b <= 40; ++b) {
+      for (int c = 0; c <= 8; ++c) {
+        for (double q4 : {0.0, M_PI / 2}) {
+          q << 0.3, at(1, a, 40), at(2, b, 40), q4, at(4, c, 8), 0.0;
+          computeGravity(model, data, q);
+          envelope = envelope.cwiseMax(data.g.cwiseAbs());
+        }
+      }
+    }
+  }
+  EXPECT_LT(envelope[0], 1e-12);
+  EXPECT_NEAR(envelope[1], 23.48, 0.05);
+  EXPECT_NEAR(envelope[2], 6.47, 0.03);
+  EXPECT_NEAR(envelope[3], 0.09, 0.01);
+  EXPECT_NEAR(envelope[4], 0.08, 0.01);
 }
 
 TEST(Dynamics, RneaEqualsMassMatrixCoriolisGravity) {
