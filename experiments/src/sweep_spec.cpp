@@ -140,6 +140,14 @@ std::vector<Cell> SweepSpec::cells() const {
       if (!zip) rest /= static_cast<long long>(values.size());
       cell.values[p] = {parameters[p].name, values[pick]};
     }
+    const bool excluded = std::any_of(excludes.begin(), excludes.end(), [&](const auto& rule) {
+      return std::all_of(rule.begin(), rule.end(), [&](const auto& pair) {
+        const ParameterValue* value = cell.find(pair.first);
+        return value != nullptr && *value == pair.second;
+      });
+    });
+    if (excluded) continue;
+    cell.index = static_cast<int>(out.size());
     out.push_back(std::move(cell));
   }
   return out;
@@ -160,7 +168,7 @@ SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source
   const YamlReader root = YamlReader::fromString(yaml_text, source_path);
   root.rejectUnknownKeys({"sweep", "description"});
   const YamlReader sweep = root.child("sweep");
-  sweep.rejectUnknownKeys({"scenario", "combine", "parameters"});
+  sweep.rejectUnknownKeys({"scenario", "combine", "parameters", "exclude"});
 
   SweepSpec spec;
   spec.source_path = source_path;
@@ -195,6 +203,19 @@ SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source
                                             spec.parameters.front().name + ", " +
                                             std::to_string(parameter.values.size()) + " here)");
       }
+    }
+  }
+  if (sweep.has("exclude")) {
+    for (const YamlReader& rule : sweep.at("exclude").elements()) {
+      if (!rule.isMap()) rule.fail("", "expected a map of parameter: value");
+      std::vector<std::pair<std::string, ParameterValue>> pairs;
+      for (const std::string& name : rule.keys()) {
+        const bool known = std::any_of(spec.parameters.begin(), spec.parameters.end(),
+                                       [&](const Parameter& p) { return p.name == name; });
+        if (!known) rule.fail(name, "not a swept parameter");
+        pairs.emplace_back(name, scalarValue(rule.at(name)));
+      }
+      spec.excludes.push_back(std::move(pairs));
     }
   }
   if (spec.cellCount() > kMaxCells) sweep.fail("parameters", "more than " + std::to_string(kMaxCells) + " cells");

@@ -40,6 +40,21 @@ TEST(SweepSpec, GeneratorsProduceTheStatedValues) {
   EXPECT_DOUBLE_EQ(std::get<double>(lin[1]), 0.75);
 }
 
+TEST(SweepSpec, ExcludeDropsMatchingCellsAndRenumbers) {
+  const SweepSpec spec = parse("sweep:\n  scenario: b.yaml\n  parameters:\n    solver: [ipopt, reachability]\n"
+                               "    objective: [time, energy]\n    N: [10, 20]\n  exclude:\n"
+                               "    - {solver: reachability, objective: energy}\n");
+  const auto cells = spec.cells();
+  ASSERT_EQ(cells.size(), 6u);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    EXPECT_EQ(cells[k].index, static_cast<int>(k));
+    EXPECT_FALSE(cells[k].key().find("objective=energy") != std::string::npos &&
+                 cells[k].key().find("solver=reachability") != std::string::npos);
+  }
+  EXPECT_THROW(parse("sweep:\n  scenario: b.yaml\n  parameters:\n    N: [1]\n  exclude:\n    - {M: 1}\n"),
+               InputError);
+}
+
 TEST(SweepSpec, ZipPairsElements) {
   const SweepSpec spec = parse("sweep:\n  scenario: b.yaml\n  combine: zip\n  parameters:\n    N: [10, 20]\n"
                                "    b_init: [1, 2]\n");

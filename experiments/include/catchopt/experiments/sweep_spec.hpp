@@ -11,6 +11,8 @@
 //       b_init: {logspace: [1e-6, 1e2, 33]} # from, to, count (log-spaced)
 //       t_catch: {linspace: [0.4, 1.0, 7]}  # from, to, count
 //       seed: {range: [1, 100, 1]}          # e.g. random scenarios by seed
+//     exclude:                        # optional: drop the cells that match
+//       - {solver: reachability, objective: energy}
 //
 // Cells are the cartesian product of the value lists in file order (the last
 // parameter varies fastest), or, with combine: zip, the lists taken element
@@ -49,10 +51,13 @@ struct SweepSpec {
   std::string scenario_path;  ///< base scenario, resolved against the file's folder
   bool zip = false;
   std::vector<Parameter> parameters;
+  /// A cell is dropped when it has every (name, value) of one of these.
+  std::vector<std::vector<std::pair<std::string, ParameterValue>>> excludes;
 
-  /// Every cell in sweep order.
+  /// Every cell in sweep order, excluded ones dropped; Cell::index counts
+  /// the kept cells from 0.
   std::vector<Cell> cells() const;
-  /// Number of cells without building them.
+  /// Number of cells of the product or zip before exclusion.
   long long cellCount() const;
   /// A stable hash of source_text (FNV-1a, hex).
   std::string specHash() const;
