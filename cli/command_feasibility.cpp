@@ -1,0 +1,143 @@
+// catchopt feasibility --config FILE [--N n] [--b-init b] [--json]: the exact
+// verdict of the reachability analysis (docs/reachability.md) for a
+// scenario's grid and b_init -- feasible or not, the interval of feasible
+// b_init, and where infeasible the first empty stage and the limiting joint
+// -- with the least time T_min against the scenario's T_catch.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <string>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "catchopt/core/dynamics.hpp"
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/model.hpp"
+#include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/problems/path_parameter_builder.hpp"
+#include "command.hpp"
+#include "catchopt/solvers/solver.hpp"
+// catchopt::solvers links the backends privately, so their include folders
+// do not reach this program; the analysis is used directly, hence the path.
+#include "../solvers/reachability/include/catchopt/solvers/reachability_analysis.hpp"
+
+namespace catchopt::cli {
+namespace {
+
+struct FeasibilityArguments {
+  std::string config;
+  std::optional<int> N;
+  std::optional<double> b_init;
+  bool json = false;
+};
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// JSON has no infinity: an unbounded end is null.
+nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+void run(const FeasibilityArguments& args) {
+  experiments::Scenario scenario = experiments::loadScenario(args.config);
+  PathParameterSettings& settings = scenario.settings;
+  if (args.N) settings.num_points = *args.N;
+  if (args.b_init) {
+    if (!std::isfinite(*args.b_init)) throw InputError("--b-init: expected a finite number");
+    settings.b_init = *args.b_init;
+  }
+  if (std::string error; !settings.IsValid(&error)) throw InputError(error);
+
+  // The scenario's reachability: section sets the analysis tolerances; the
+  // backend validates them (setOption) and reports them back as text.
+  const std::unique_ptr<Solver> backend = makeSolver("reachability");
+  experiments::applySolverOptions(scenario, *backend);
+  const std::map<std::string, std::string> backend_options = backend->options();
+  ReachabilityOptions options;
+  options.interval_tolerance = std::stod(backend_options.at("interval_tolerance"));
+  options.zero_coefficient_tolerance = std::stod(backend_options.at("zero_coefficient_tolerance"));
+
+  const Model model = loadUrdf(scenario.robot_path);
+  Data data(model);
+  const auto path = experiments::makeScenarioPath(scenario);
+  auto start = std::chrono::steady_clock::now();
+  const PathParameterData problem_data = buildPathParameterData(model, data, *path, settings);
+  const double coefficients_ms = msSince(start);
+  start = std::chrono::steady_clock::now();
+  const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_data, options);
+  const double analysis_ms = msSince(start);
+  const ReachabilityReport& report = profile.report;
+
+  // Feasible: the limits admit b_init and, with T_catch, the least time
+  // meets it. A T_min above T_catch without the optimality certificate
+  // leaves the verdict open (null).
+  nlohmann::json feasible = report.feasible;
+  if (report.feasible && problem_data.t_catch.has_value()) {
+    if (!std::isfinite(profile.duration)) {
+      feasible = false;
+    } else if (profile.exceeds_t_catch) {
+      feasible = profile.optimality_certified ? nlohmann::json(false) : nlohmann::json();
+    }
+  }
+  const bool has_interval = !report.b_init_interval.empty();
+  const int joint = report.limiting_joint;
+  nlohmann::json out = {
+      {"feasible", feasible},
+      {"b_init", problem_data.b_init},
+      {"b_init_interval", has_interval ? nlohmann::json::array({report.b_init_interval.lower,
+                                                                finiteOrNull(report.b_init_interval.upper)})
+                                       : nlohmann::json()},
+      {"first_empty_stage", report.first_empty_stage >= 0 ? nlohmann::json(report.first_empty_stage) : nlohmann::json()},
+      {"limiting_joint", joint >= 0 && joint < static_cast<int>(model.joint_names.size())
+                             ? nlohmann::json(model.joint_names[static_cast<std::size_t>(joint)])
+                             : nlohmann::json()},
+      {"limiting_joint_index", joint >= 0 ? nlohmann::json(joint) : nlohmann::json()},
+      {"t_min", report.feasible ? finiteOrNull(profile.duration) : nlohmann::json()},
+      {"t_min_certified", report.feasible ? nlohmann::json(profile.optimality_certified) : nlohmann::json()},
+      {"t_catch", problem_data.t_catch ? nlohmann::json(*problem_data.t_catch) : nlohmann::json()},
+      {"N", problem_data.num_points},
+      {"s_begin", problem_data.s_begin},
+      {"message", report.feasible ? profile.message : report.message},
+      {"timing_ms", {{"coefficients", coefficients_ms}, {"analysis", analysis_ms}}},
+      {"config", args.config}};
+  if (args.json) {
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout << "feasible:          " << (feasible.is_null() ? "open" : (feasible.get<bool>() ? "yes" : "no")) << "\n"
+            << "b_init:            " << problem_data.b_init << " [1/s^2] (N = " << problem_data.num_points
+            << ", s_begin = " << problem_data.s_begin << ")\n"
+            << "b_init interval:   "
+            << (has_interval ? "[" + std::to_string(report.b_init_interval.lower) + ", " +
+                                   (std::isfinite(report.b_init_interval.upper)
+                                        ? std::to_string(report.b_init_interval.upper)
+                                        : std::string("inf")) +
+                                   "]"
+                             : std::string("empty")) << "\n";
+  if (report.first_empty_stage >= 0) {
+    std::cout << "first empty stage: " << report.first_empty_stage << "\n"
+              << "limiting joint:    " << (out["limiting_joint"].is_null() ? "none" : out["limiting_joint"].get<std::string>())
+              << "\n";
+  }
+  std::cout << out["message"].get<std::string>() << "\n"
+            << "time: coefficients " << coefficients_ms << " ms, analysis " << analysis_ms << " ms\n";
+}
+
+void setup(CLI::App& app) {
+  auto args = std::make_shared<FeasibilityArguments>();
+  CLI::App* command = app.add_subcommand(
+      "feasibility", "exact feasibility of a scenario's grid and b_init by reachability analysis");
+  command->add_option("--config", args->config, "scenario YAML file (e.g. experiments/reference.yaml)")->required();
+  command->add_option("--N", args->N, "number of grid points, >= 2 (overrides the scenario)");
+  command->add_option("--b-init", args->b_init, "b_0 = s'(s_begin)^2 [1/s^2], >= 0 (overrides the scenario)");
+  command->add_flag("--json", args->json, "print one JSON object");
+  command->callback([args] { run(*args); });
+}
+
+const CommandRegistrar registrar(21, setup);
+
+}  // namespace
+}  // namespace catchopt::cli
