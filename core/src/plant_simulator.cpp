@@ -1,5 +1,6 @@
 // The closed loop's simulated robot: mismatched model, drives' PD loop with
 // saturation, RK4 integration and seeded measurement noise (plant/plant.hpp).
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -47,6 +48,7 @@ bool PlantOptions::IsValid(std::string* error) const {
   if (!(std::isfinite(integration_step) && integration_step > 0.0)) return fail("integration_step must be > 0");
   if (kp.size() > 0 && !(kp.allFinite() && (kp.array() >= 0.0).all())) return fail("kp must be finite and >= 0");
   if (kd.size() > 0 && !(kd.allFinite() && (kd.array() >= 0.0).all())) return fail("kd must be finite and >= 0");
+  if (!(std::isfinite(damping_ratio) && damping_ratio > 0.0)) return fail("damping_ratio must be > 0");
   if (!(std::isfinite(position_noise_std) && position_noise_std >= 0.0))
     return fail("position_noise_std must be >= 0");
   if (!(std::isfinite(velocity_noise_std) && velocity_noise_std >= 0.0))
@@ -78,13 +80,22 @@ struct PlantSimulator::Impl {
   Impl(const Model& m, const PlantOptions& o) : model(m), data(model), options(o), engine(o.seed) {
     const int n = model.nq;
     kp = options.kp.size() ? options.kp : Eigen::VectorXd(10.0 * model.effort_limit);
-    kd = options.kd.size() ? options.kd : Eigen::VectorXd(0.2 * model.effort_limit);
     q = Eigen::VectorXd::Zero(n);
     qd = Eigen::VectorXd::Zero(n);
     tau = Eigen::VectorXd::Zero(n);
     tau_normalizer = model.effort_limit.cwiseMax(1e-12).cwiseInverse();
     for (Eigen::VectorXd* v : {&k1q, &k1v, &k2q, &k2v, &k3q, &k3v, &k4q, &k4v, &q_stage, &qd_stage, &rhs})
       v->setZero(n);
+    setDefaultDamping();
+  }
+
+  void setDefaultDamping() {
+    if (options.kd.size()) {
+      kd = options.kd;
+      return;
+    }
+    crba(model, data, q);
+    kd = (2.0 * options.damping_ratio * (kp.array() * data.M.diagonal().array()).sqrt()).matrix();
   }
 
   // qdd at (q, qd) under the command; also the applied torque in tau and
@@ -92,11 +103,29 @@ struct PlantSimulator::Impl {
   double acceleration(const PlantCommand& command, const Eigen::VectorXd& qs, const Eigen::VectorXd& qds,
                       Eigen::VectorXd& qdd) {
     drivesTorque(model, kp, kd, options.saturate, command, qs, qds, tau);
-    computeFriction(model, data, qds);
-    rhs = tau - data.friction;
+    rhs = tau - model.viscous_friction.cwiseProduct(qds);  // Coulomb: after the step (see coulombStep)
     forwardDynamics(model, data, qs, qds, rhs);
     qdd = data.qdd;
     return tau.cwiseProduct(tau_normalizer).squaredNorm();
+  }
+
+  // Coulomb friction as an implicit (time-stepping) impulse after the smooth
+  // RK4 step (operator splitting, first order in h): each joint's velocity
+  // is reduced by at most h Fs_j (M^-1)_jj and never reversed, so a joint
+  // whose net torque stays below Fs sticks. The joints are decoupled through
+  // the diagonal of M^-1 (an approximation of the coupled friction impulse).
+  void coulombStep(double h) {
+    if (!(model.coulomb_friction.array() > 0.0).any()) return;
+    crba(model, data, q);
+    data.work_matrix = data.M.inverse();
+    for (int j = 0; j < model.nq; ++j) {
+      const double dv = h * model.coulomb_friction[j] * data.work_matrix(j, j);
+      if (std::abs(qd[j]) <= dv) {
+        qd[j] = 0.0;
+      } else {
+        qd[j] -= qd[j] > 0.0 ? dv : -dv;
+      }
+    }
   }
 
   void step(const PlantCommand& command, double h) {
@@ -118,6 +147,7 @@ struct PlantSimulator::Impl {
     const double e4 = acceleration(command, q_stage, qd_stage, k4v);
     q += h / 6.0 * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
     qd += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    coulombStep(h);
     energy += h / 6.0 * (e1 + 2.0 * e2 + 2.0 * e3 + e4);
     t += h;
   }
@@ -146,6 +176,7 @@ void PlantSimulator::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, 
   impl_->q = q;
   impl_->qd = qd;
   impl_->t = t;
+  impl_->setDefaultDamping();
   impl_->energy = 0.0;
 }
 

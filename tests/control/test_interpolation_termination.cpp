@@ -114,7 +114,10 @@ TEST(Termination, BringsTheArmToRestAtTheEnd) {
   const auto steps = planTermination(model, data, tau, dt, 4e-3, q_now, qd_now, q_end);
   for (const auto& step : steps) plant.advance({step.tau, step.q_ref, step.qd_ref}, 4e-3);
   for (int k = 0; k < 100; ++k) plant.advance({steps.back().tau, steps.back().q_ref, steps.back().qd_ref}, 4e-3);
-  EXPECT_LT((plant.q() - q_end).cwiseAbs().maxCoeff(), 2e-3);
+  // At rest within the stiction band of the PD loop, |q - q_end| ~ Fs / Kp
+  // (0.075 tau_max / (10 tau_max / rad) = 7.5 mrad per joint, up to 1.5x
+  // through the coupling of the joints).
+  EXPECT_LT((plant.q() - q_end).cwiseAbs().maxCoeff(), 1.15e-2);
   EXPECT_LT(plant.qd().cwiseAbs().maxCoeff(), 1e-2);
 }
 

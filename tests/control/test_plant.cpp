@@ -64,10 +64,37 @@ TEST(Plant, GravityFeedForwardHoldsTheArm) {
   plant.reset(q, Eigen::VectorXd::Zero(6));
   plant.advance({data.g, q, Eigen::VectorXd::Zero(6)}, 0.2);
   EXPECT_LT((plant.q() - q).norm(), 1e-9);
-  // Without it the arm falls.
-  plant.reset(q, Eigen::VectorXd::Zero(6));
-  plant.advance({Eigen::VectorXd::Zero(6), q, Eigen::VectorXd::Zero(6)}, 0.2);
-  EXPECT_GT((plant.q() - q).norm(), 1e-2);
+  // Without it the arm falls (friction removed: Coulomb friction would hold
+  // the joints whose gravity torque is below Fs).
+  PlantSimulator free_plant(frictionless(), options);
+  free_plant.reset(q, Eigen::VectorXd::Zero(6));
+  free_plant.advance({Eigen::VectorXd::Zero(6), q, Eigen::VectorXd::Zero(6)}, 0.2);
+  EXPECT_GT((free_plant.q() - q).norm(), 1e-2);
+}
+
+TEST(Plant, CoulombFrictionStopsAJointWithoutReversingIt) {
+  ModelScaling scaling;
+  scaling.viscous_friction_scale = 0.0;
+  const Model model = scaledModel(loadUrdf(defaultRobotPath()), scaling);
+  Data data(model);
+  PlantOptions options;
+  options.kp = Eigen::VectorXd::Zero(6);
+  options.kd = Eigen::VectorXd::Zero(6);
+  PlantSimulator plant(model, options);
+  Eigen::VectorXd q(6), qd = Eigen::VectorXd::Zero(6);
+  q << 0.0, 0.3, 0.2, 0.0, 0.4, 0.0;
+  qd[5] = 0.5;  // the wrist spins; gravity is compensated
+  computeGravity(model, data, q);
+  plant.reset(q, qd);
+  double previous = qd[5];
+  for (int k = 0; k < 50; ++k) {
+    plant.advance({data.g, q, Eigen::VectorXd::Zero(6)}, 1e-3);
+    EXPECT_GE(plant.qd()[5], 0.0);       // never reversed
+    EXPECT_LE(plant.qd()[5], previous);  // only slowed down
+    previous = plant.qd()[5];
+    computeGravity(model, data, plant.q());
+  }
+  EXPECT_EQ(plant.qd()[5], 0.0);  // Fs / M_66 stops it within milliseconds
 }
 
 TEST(Plant, ScaledModelScalesMassesAndRefusesBadScales) {

@@ -8,8 +8,13 @@
 // The drive's PD loop runs at the integration rate (an analogue-like inner
 // loop much faster than the controller's sample time), while tau_ff, q_ref
 // and qd_ref are held constant over each controller sample (zero-order
-// hold). Integration is classical fourth-order Runge-Kutta with a fixed step;
-// the saturated, friction-laden right-hand side is evaluated at every stage.
+// hold). Integration is classical fourth-order Runge-Kutta with a fixed step
+// for the smooth part (saturated drives, viscous friction); Coulomb friction
+// follows each step as an implicit impulse that can stop a joint but never
+// reverse it (time-stepping friction, Stewart, SIAM Review 42, 2000). A bare
+// Fs sgn(qd) inside RK4 makes the IRB 120's wrist (M_66 ~ 3e-5 kg m^2, no
+// armature in the model) flip its velocity by Fs h / M_66 ~ 4 rad/s every
+// step: a numerical artefact, not friction.
 //
 // Model-plant mismatch is built with scaledModel(): a second Model whose link
 // masses, inertias and friction differ from the controller's.
@@ -48,9 +53,14 @@ struct PlantOptions {
   /// Empty: 10 * effort_limit per rad (full torque at 0.1 rad error: the
   /// feed-forward torque does the work, the PD loop corrects).
   Eigen::VectorXd kp;
-  /// Derivative gains [Nm s/rad], dim nq, >= 0. Empty: 0.2 * effort_limit
-  /// (well damped for the IRB 120's wrist and stable at the RK4 step).
+  /// Derivative gains [Nm s/rad], dim nq, >= 0. Empty: damping ratio
+  /// damping_ratio per joint, kd_j = 2 zeta sqrt(kp_j M_jj(q)) at the reset
+  /// configuration. A gain fixed in units of the torque limit would not do:
+  /// the IRB 120's wrist link inertia (M_66 ~ 3e-5 kg m^2, no armature in
+  /// the model) makes kd / M_66 so large that explicit RK4 goes unstable.
   Eigen::VectorXd kd;
+  /// zeta of the default kd, > 0.
+  double damping_ratio = 0.7;
   /// Clip the applied torque to +-effort_limit (the drives' peak torque).
   bool saturate = true;
   /// Standard deviation of the noise added to measured q [rad] and qd

@@ -1,0 +1,12 @@
+# Velocity error of joint 5 (qd5(t + Ts) - qd_ref5) for three settings.
+set terminal pngcairo size 900,500
+set output 'tracking_error.png'
+set datafile separator ','
+set key autotitle columnhead
+set xlabel 't [s]'; set ylabel 'joint 5 velocity error [rad/s]'
+set title 'Tracking error, joint 5'
+set grid
+plot 'n15_ts4/closed_loop.csv' using 't':'qd_err5' with lines lw 1.5 title 'N = 15, Ts = 4 ms', \
+     'n30_ts4/closed_loop.csv' using 't':'qd_err5' with lines lw 1.5 title 'N = 30, Ts = 4 ms', \
+     'n15_ts1/closed_loop.csv' using 't':'qd_err5' with lines lw 1.5 lc rgb 'black' title 'N = 15, Ts = 1 ms', \
+     'n15_ts4_per_interval/closed_loop.csv' using 't':'qd_err5' with lines dt 2 title 'N = 15, Ts = 4 ms, per-interval re-solve'

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Regenerates results/closed_loop/ (CSV, summaries, PNG plots) from a built
+# catchopt binary:  scripts/make_closed_loop_results.sh [BUILD_DIR]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$root/build}"
+bin="$build/cli/catchopt"
+out="$root/results/closed_loop"
+cfg="$root/experiments/closed_loop.yaml"
+moving="$root/experiments/closed_loop_moving.yaml"
+[ -x "$bin" ] || { echo "no catchopt binary at $bin" >&2; exit 2; }
+mkdir -p "$out"
+
+run() {  # name, args...
+  local name="$1"; shift
+  "$bin" simulate --out "$out/$name" --json "$@" > "$out/$name.json"
+  echo "$name: $(cat "$out/$name.json")"
+}
+
+# Tracking error: N = 15 / 30 at 4 ms, N = 15 at 1 ms.
+run n15_ts4 --config "$cfg" --N 15 --ts 0.004
+run n30_ts4 --config "$cfg" --N 30 --ts 0.004
+run n15_ts1 --config "$cfg" --N 15 --ts 0.001
+# The report's per-interval loop (re-solve after floor(dt_0 / Ts) samples).
+sed 's/resolve: every_sample/resolve: per_interval/' "$cfg" > "$out/per_interval.yaml"
+run n15_ts4_per_interval --config "$out/per_interval.yaml" --N 15 --ts 0.004
+# First-step error against b_init: 2.5 vs 3 and a sweep.
+for b in 0 0.5 1 1.5 2 2.5 3 4 6 10; do
+  run "binit_$b" --config "$cfg" --N 15 --ts 0.004 --b-init "$b"
+done
+# Moving catch point.
+run moving --config "$moving"
+# Time-optimal (reachability) beside energy-optimal (ipopt).
+run time_optimal --config "$cfg" --objective time --solver reachability
+run energy_optimal --config "$cfg" --objective energy --solver ipopt
+# Backends in the loop.
+for s in ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
+
+# First-step velocity error of joint 5 per b_init: |qd_err5| of the first sample.
+{
+  echo "b_init first_step_qd_err5 max_abs_qd_err5"
+  for b in 0 0.5 1 1.5 2 2.5 3 4 6 10; do
+    awk -F, -v b="$b" 'NR==1{for(i=1;i<=NF;i++) if($i=="qd_err5") c=i; next}
+      NR==2{first=$c} {v=$c<0?-$c:$c; if(v>m) m=v} END{printf "%s %g %g\n", b, (first<0?-first:first), m}' \
+      "$out/binit_$b/closed_loop.csv"
+  done
+} > "$out/binit_sweep.dat"
+
+cd "$out"
+for gp in "$root"/results/closed_loop/*.gp; do gnuplot "$gp"; done
+echo "results in $out"
