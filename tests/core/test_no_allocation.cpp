@@ -19,7 +19,9 @@ std::atomic<long> g_allocations{0};
 }  // namespace
 
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// Declared here (from sanitizer/allocator_interface.h, not always installed).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 namespace {
 void countAllocation(const volatile void*, std::size_t) { ++g_allocations; }
 void ignoreFree(const volatile void*) {}
