@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   g++ cmake make pkg-config
   libeigen3-dev coinor-libipopt-dev libceres-dev libsuitesparse-dev
-  libnlopt-cxx-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
+  libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev
   gnuplot-nox
 )
