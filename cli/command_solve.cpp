@@ -20,6 +20,7 @@
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
 #include "result_output.hpp"
+#include "scenario_run.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -31,12 +32,9 @@ struct SolveArguments {
   std::optional<double> b_init, t_catch, gamma;
   std::vector<std::string> solver_options;
   bool json = false;
+  bool oracle = false;
   std::string out;
 };
-
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 void requireFinite(const std::optional<double>& value, const char* flag) {
   if (value && !std::isfinite(*value)) throw InputError(std::string(flag) + ": expected a finite number");
@@ -72,38 +70,18 @@ void run(const SolveArguments& args) {
   if (args.solver) scenario.solver = *args.solver;
   if (std::string error; !settings.IsValid(&error)) throw InputError(error);
 
-  std::unique_ptr<Solver> solver = makeSolver(scenario.solver);
-  experiments::applySolverOptions(scenario, *solver);
-  for (const std::string& option : args.solver_options) {
-    const auto equals = option.find('=');
-    if (equals == std::string::npos || equals == 0) {
-      throw InputError("--solver-option: expected key=value, got '" + option + "'");
-    }
-    solver->setOption(option.substr(0, equals), option.substr(equals + 1));
-  }
-
-  const Model model = loadUrdf(scenario.robot_path);
-  Data data(model);
-  const auto path = experiments::makeScenarioPath(scenario);
-  StageTimes times;
-  auto start = std::chrono::steady_clock::now();
-  const PathParameterData problem_data = buildPathParameterData(model, data, *path, settings);
-  times.build_data_ms = msSince(start);
-  start = std::chrono::steady_clock::now();
-  const auto problem = makePathParameterProblem(problem_data, scenario.problem_options);
-  times.build_problem_ms = msSince(start);
-
-  SolveResult result = solver->solve(*problem);
-  const PathVerification verification = verifyAndDowngrade(*problem, result);
-  nlohmann::json summary = resultJson(*problem, result, verification, times);
+  ScenarioRunOptions options;
+  options.with_oracle = args.oracle;
+  options.solver_options = args.solver_options;
+  ScenarioSolve solve = solveScenario(scenario, options);
+  nlohmann::json& summary = solve.summary;
   summary["config"] = args.config;
-  summary["torque_limits"] = scenario.torque_limit_rule;
   if (args.json) {
     std::cout << summary.dump() << "\n";
   } else {
-    printSummary(std::cout, *problem, result, verification, times);
+    printSummary(std::cout, *solve.problem, solve.result, solve.verification, solve.times);
   }
-  if (!args.out.empty()) writeProfiles(args.out, *problem, result, verification, summary);
+  if (!args.out.empty()) writeProfiles(args.out, *solve.problem, solve.result, solve.verification, summary);
 }
 
 void setup(CLI::App& app) {
@@ -119,6 +97,7 @@ void setup(CLI::App& app) {
   command->add_option("--torque-limits", args->torque_limits, "peak or holding (overrides the scenario)");
   command->add_option("--solver-option", args->solver_options, "backend option key=value (repeatable)");
   command->add_flag("--json", args->json, "print one JSON object instead of the summary");
+  command->add_flag("--oracle", args->oracle, "add the reachability oracle's exact verdict (oracle_* fields)");
   command->add_option("--out", args->out, "directory for result.json, midpoints.csv and grid.csv");
   command->callback([args] { run(*args); });
 }

@@ -91,9 +91,10 @@ void runSweepCommand(const SweepArguments& args) {
   options.progress = progressMode(args.progress);
   options.out_dir = args.out.empty() ? "results/" + std::filesystem::path(args.spec).stem().string() : args.out;
 
-  const ScenarioRunOptions run_options{!args.no_oracle};
+  ScenarioRunOptions run_options;
+  run_options.with_oracle = !args.no_oracle;
   const auto summary = experiments::runSweep(spec, options, [&](const experiments::Cell& cell) {
-    return solveScenario(scenarioFor(base_text, spec, cell.values), run_options).dump();
+    return solveScenario(scenarioFor(base_text, spec, cell.values), run_options).summary.dump();
   });
 
   experiments::ResultStore store(summary.database);

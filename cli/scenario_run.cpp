@@ -31,27 +31,50 @@ const Model& cachedModel(const std::string& urdf_path) {
 nlohmann::json jsonNumber(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 }  // namespace
 
-nlohmann::json solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options) {
+ScenarioSolve solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options) {
   if (std::string error; !scenario.settings.IsValid(&error)) throw InputError(scenario.source + ": " + error);
   std::unique_ptr<Solver> solver = makeSolver(scenario.solver);
   experiments::applySolverOptions(scenario, *solver);
+  for (const std::string& option : options.solver_options) {
+    const auto equals = option.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw InputError("--solver-option: expected key=value, got '" + option + "'");
+    }
+    solver->setOption(option.substr(0, equals), option.substr(equals + 1));
+  }
 
   const Model& model = cachedModel(scenario.robot_path);
   Data data(model);
   const auto path = experiments::makeScenarioPath(scenario);
-  StageTimes times;
+  ScenarioSolve out;
+  StageTimes& times = out.times;
   auto start = std::chrono::steady_clock::now();
   const PathParameterData problem_data = buildPathParameterData(model, data, *path, scenario.settings);
   times.build_data_ms = msSince(start);
   start = std::chrono::steady_clock::now();
-  const auto problem = makePathParameterProblem(problem_data, scenario.problem_options);
+  out.problem = makePathParameterProblem(problem_data, scenario.problem_options);
   times.build_problem_ms = msSince(start);
 
-  SolveResult result = solver->solve(*problem);
-  const PathVerification verification = verifyAndDowngrade(*problem, result);
-  nlohmann::json summary = resultJson(*problem, result, verification, times);
+  out.result = solver->solve(*out.problem);
+  out.verification = verifyAndDowngrade(*out.problem, out.result);
+  const PathVerification& verification = out.verification;
+  nlohmann::json& summary = out.summary;
+  summary = resultJson(*out.problem, out.result, verification, times);
   summary["torque_limits"] = scenario.torque_limit_rule;
   summary["max_relative_torque_violation"] = verification.max_relative_torque_violation;
+  // Active means the optimum uses (almost) all the time it is given.
+  if (problem_data.t_catch && std::isfinite(verification.duration)) {
+    summary["t_catch_active"] = verification.duration >= *problem_data.t_catch * (1.0 - 1e-4);
+  }
+  auto list = [](const auto& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  summary["q_catch"] = list(scenario.q_catch);
+  if (scenario.ball) {
+    summary["ball_position"] = list(scenario.ball->position);
+    summary["ball_velocity"] = list(scenario.ball->velocity);
+    summary["catch_point"] = list(scenario.ball->catch_point);
+    summary["ball_t_catch"] = scenario.ball->t_catch;
+    if (scenario.ball->random_seed) summary["ball_random_seed"] = *scenario.ball->random_seed;
+  }
   if (options.with_oracle) {
     // The exact verdict for the same discrete problem: K_0 decides the
     // torque (and velocity/acceleration) limits; the greedy profile's T,
@@ -77,7 +100,7 @@ nlohmann::json solveScenario(const experiments::Scenario& scenario, const Scenar
       summary["oracle_feasible"] = profile.optimality_certified ? nlohmann::json(false) : nlohmann::json();
     }
   }
-  return summary;
+  return out;
 }
 
 }  // namespace catchopt::cli

@@ -1,9 +1,16 @@
 #pragma once
-// One verified solve of a scenario, as a JSON result: what a sweep cell
-// runs. The robot model is loaded once per process and URDF path.
+// One verified solve of a scenario: what `catchopt solve` prints and what a
+// sweep cell stores. The robot model is loaded once per process and URDF.
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/problems/path_parameter_problem.hpp"
+#include "catchopt/problems/path_verifier.hpp"
+#include "catchopt/problems/solve_result.hpp"
+#include "result_output.hpp"
 
 namespace catchopt::cli {
 
@@ -11,10 +18,22 @@ struct ScenarioRunOptions {
   /// Also run the reachability oracle on the same PathParameterData and
   /// record its exact verdict ("oracle_feasible", "oracle_b_init_interval").
   bool with_oracle = true;
+  /// Backend options "key=value" applied after the scenario's own section.
+  std::vector<std::string> solver_options;
 };
 
-/// resultJson() of the solve (see result_output.hpp), plus "torque_limits",
-/// "oracle_*" and "oracle_ms". Throws InputError for a bad scenario.
-nlohmann::json solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options = {});
+struct ScenarioSolve {
+  std::unique_ptr<PathParameterProblem> problem;
+  SolveResult result;
+  PathVerification verification;
+  StageTimes times;
+  /// resultJson() plus "torque_limits", "t_catch_active", "q_catch", the
+  /// ball's figures for a ball scenario, and the oracle's "oracle_*".
+  nlohmann::json summary;
+};
+
+/// Throws InputError for a bad scenario or solver option; a failed solve is
+/// a result with its status.
+ScenarioSolve solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options = {});
 
 }  // namespace catchopt::cli

@@ -10,6 +10,7 @@
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
+#include "scenario_ball.hpp"
 
 namespace catchopt::experiments {
 
@@ -31,13 +32,20 @@ Eigen::VectorXd vectorOf(const YamlReader& node, const std::string& key, int siz
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-void readPath(const YamlReader& path, Scenario& scenario) {
+// Reads the path; with a ball section q_catch comes from the catch point,
+// so the tangents (multiples of q_catch - q_init) are set after readBall.
+void readPath(const YamlReader& path, Scenario& scenario, const std::optional<YamlReader>& ball) {
   path.rejectUnknownKeys({"type", "q_init", "q_catch", "tangent_factors", "dq_start", "dq_end"});
   const std::string type = path.optionalString("type").value_or("cubic");
   if (type != "cubic") path.fail("type", "only 'cubic' is supported here, got '" + type + "'");
   scenario.q_init = vectorOf(path, "q_init", -1);
   const int nq = static_cast<int>(scenario.q_init.size());
-  scenario.q_catch = vectorOf(path, "q_catch", nq);
+  if (ball) {
+    if (path.has("q_catch")) path.fail("q_catch", "comes from the ball section's catch point: leave it out");
+    readBall(*ball, scenario);
+  } else {
+    scenario.q_catch = vectorOf(path, "q_catch", nq);
+  }
   const Eigen::VectorXd delta = scenario.q_catch - scenario.q_init;
   const bool explicit_tangents = path.has("dq_start") || path.has("dq_end");
   if (explicit_tangents && path.has("tangent_factors")) {
@@ -67,7 +75,11 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
   } else {
     s.b_end = problem.optionalDouble("b_end").value_or(0.0);
   }
-  if (problem.optionalString("t_catch") == std::optional<std::string>("none") || !problem.has("t_catch")) {
+  const std::optional<std::string> t_catch = problem.has("t_catch") ? problem.optionalString("t_catch") : std::nullopt;
+  if (t_catch == std::optional<std::string>("ball") || (!t_catch && scenario.ball)) {
+    if (!scenario.ball) problem.fail("t_catch", "'ball' needs a ball section");
+    s.t_catch = scenario.ball->t_catch;
+  } else if (!t_catch || *t_catch == "none") {
     s.t_catch.reset();
   } else {
     s.t_catch = problem.getDouble("t_catch");
@@ -124,7 +136,7 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
   const YamlReader root = YamlReader::fromString(yaml_text, source);
-  std::vector<std::string> allowed = {"robot", "path", "problem", "solver"};
+  std::vector<std::string> allowed = {"robot", "path", "problem", "solver", "ball"};
   allowed.insert(allowed.end(), kBackendSections.begin(), kBackendSections.end());
   root.rejectUnknownKeys(allowed);
   Scenario scenario;
@@ -136,7 +148,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source, 
     std::filesystem::path path(robot);
     scenario.robot_path = path.is_absolute() ? robot : (std::filesystem::path(base_dir) / path).string();
   }
-  readPath(root.child("path"), scenario);
+  readPath(root.child("path"), scenario, root.optionalChild("ball"));
   readProblem(root.child("problem"), scenario);
   scenario.solver = root.optionalString("solver").value_or("ipopt");
   for (const std::string& section : kBackendSections) {

@@ -49,6 +49,9 @@ struct Entry {
   double solve_ms;
   double relative_violation;
   nlohmann::json oracle;  // true, false or null
+  double duration;
+  double energy;
+  nlohmann::json t_catch_active;  // true, false or null
 };
 
 }  // namespace
@@ -73,6 +76,10 @@ std::vector<SolverComparisonRow> compareSolvers(const ResultStore& store) {
     entry.solve_ms = numberOr(result, "solve_ms", 0.0);
     entry.relative_violation = numberOr(result, "max_relative_torque_violation", 0.0);
     entry.oracle = result.is_object() && result.contains("oracle_feasible") ? result["oracle_feasible"] : nlohmann::json();
+    entry.duration = numberOr(result, "duration_s", std::numeric_limits<double>::quiet_NaN());
+    entry.energy = numberOr(result, "energy", std::numeric_limits<double>::quiet_NaN());
+    entry.t_catch_active =
+        result.is_object() && result.contains("t_catch_active") ? result["t_catch_active"] : nlohmann::json();
     const std::string objective = text("objective");
     if (entry.status == "optimal" && std::isfinite(entry.objective_value)) {
       auto [it, inserted] = best.try_emplace({objective, entry.instance}, entry.objective_value);
@@ -87,11 +94,17 @@ std::vector<SolverComparisonRow> compareSolvers(const ResultStore& store) {
     row.objective = key.first;
     row.solver = key.second;
     double log_sum = 0.0;
-    std::vector<double> gaps;
+    std::vector<double> gaps, durations, energies;
     for (const Entry& entry : entries) {
       ++row.cells;
       if (entry.status == "optimal") {
         ++row.optimal;
+        if (std::isfinite(entry.duration)) durations.push_back(entry.duration);
+        if (std::isfinite(entry.energy)) energies.push_back(entry.energy);
+        if (entry.t_catch_active.is_boolean()) {
+          ++row.t_catch_cells;
+          if (entry.t_catch_active.get<bool>()) ++row.t_catch_active;
+        }
         row.max_relative_violation = std::max(row.max_relative_violation, entry.relative_violation);
         const double f_best = best.at({row.objective, entry.instance});
         if (std::isfinite(entry.objective_value)) {
@@ -112,6 +125,8 @@ std::vector<SolverComparisonRow> compareSolvers(const ResultStore& store) {
     }
     row.shifted_geomean_solve_ms = std::exp(log_sum / row.cells) - kSolveTimeShiftMs;
     row.median_objective_gap = median(gaps);
+    row.median_duration_s = median(durations);
+    row.median_energy_s = median(energies);
     row.max_objective_gap = gaps.empty() ? std::numeric_limits<double>::quiet_NaN()
                                          : *std::max_element(gaps.begin(), gaps.end());
     out.push_back(row);
@@ -136,12 +151,21 @@ void writeSolverComparison(const ResultStore& store, const std::string& markdown
                   row.oracle_cells, row.false_feasible, row.oracle_cells);
     out << line;
   }
+  out << "\n| objective | solver | optimal | median T [s] | median E [s] | T_catch active |\n"
+      << "|---|---|---:|---:|---:|---:|\n";
+  for (const auto& row : rows) {
+    std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %d / %d |\n", row.objective.c_str(),
+                  row.solver.c_str(), row.optimal, row.median_duration_s, row.median_energy_s, row.t_catch_active,
+                  row.t_catch_cells);
+    out << line;
+  }
   out << "\nsuccess: share of cells verified optimal. SGM: shifted geometric mean of the backend's solve time, shift "
       << kSolveTimeShiftMs
       << " ms. gap: (f - f_best) / |f_best| against the best verified optimum of any backend on the same instance "
          "(same parameters but the solver). violation: the verifier's largest torque-limit violation relative to "
          "tau_max, over optimal cells. false infeasible / false feasible: verdicts that the exact reachability oracle "
-         "contradicts, out of the cells where it gives one.\n";
+         "contradicts, out of the cells where it gives one. T, E: medians over the optimal cells. T_catch active: optimal "
+         "cells whose duration reaches T_catch (within 1e-4 relative), out of those with a T_catch.\n";
 }
 
 }  // namespace catchopt::experiments

@@ -24,6 +24,14 @@
 //     sqrt_device: speed_variables # or floor
 //     floor_epsilon: 1e-6
 //     eliminate_acceleration: false
+//   ball:                          # optional: q_catch and T_catch from a throw
+//     position: [2, 0, 0]          # m, at t = 0 (base frame)
+//     velocity: [-3.15, 0, 2.86]   # m/s
+//     # or random_seed: 7          # a random catchable throw (scenario_ball.cpp)
+//     workspace_radius: 0.58       # m
+//     tool_offset: 0               # m along tool0's z axis
+//   (with ball:, path.q_catch is left out, and problem.t_catch may be "ball":
+//   the time from the throw to the catch point)
 //   solver: ipopt
 //   ipopt: {key: value, ...}       # one section per backend, applied through
 //   nlopt: {...}                   # Solver::setOption when that backend runs
@@ -35,6 +43,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "catchopt/core/geometric_path.hpp"
@@ -54,6 +63,17 @@ namespace catchopt::experiments {
 ///  - "custom": a list in the YAML file.
 Eigen::VectorXd holdingTorqueLimits();
 
+/// The throw a ball scenario was made from, and what the catch-point
+/// heuristic and the inverse kinematics made of it.
+struct BallThrow {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< at t = 0 [m]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< at t = 0 [m/s]
+  std::optional<int> random_seed;  ///< set when the throw was drawn at random
+  int draws = 1;                   ///< throws drawn until one was catchable
+  Eigen::Vector3d catch_point = Eigen::Vector3d::Zero();
+  double t_catch = 0.0;  ///< flight time to the catch point [s]
+};
+
 struct Scenario {
   std::string source;      ///< the YAML file
   std::string robot_path;  ///< URDF file
@@ -61,6 +81,7 @@ struct Scenario {
   PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
   std::string torque_limit_rule = "peak";
   PathProblemOptions problem_options;
+  std::optional<BallThrow> ball;  ///< set for a ball scenario
   std::string solver = "ipopt";
   /// Per backend section ("ipopt", "nlopt", "ceres", "reachability"): key -> value text.
   std::map<std::string, std::map<std::string, std::string>> solver_options;

@@ -35,6 +35,14 @@ struct SolverComparisonRow {
   int false_feasible = 0;
   /// Cells with an oracle verdict.
   int oracle_cells = 0;
+  /// Medians over the optimal cells of the duration T [s] and the
+  /// normalized energy E [s]; NaN if none.
+  double median_duration_s = 0.0;
+  double median_energy_s = 0.0;
+  /// Optimal cells with a T_catch constraint, and those where it is active
+  /// (T >= (1 - 1e-4) T_catch).
+  int t_catch_cells = 0;
+  int t_catch_active = 0;
 };
 
 /// Shift of the shifted geometric mean [ms].
