@@ -9,6 +9,6 @@ sweep:
     torque_limits: [peak, holding]
     objective: [time, energy]
     solver: [ipopt, nlopt, ceres, reachability]
-    b_init: {logspace: [1e-6, 1e2, 33]}
+    b_init: {logspace: [1e-6, 1e2, 17]}
   exclude:
     - {solver: reachability, objective: energy}

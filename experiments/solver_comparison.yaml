@@ -10,7 +10,7 @@ sweep:
     torque_limits: [peak, holding]
     objective: [time, energy]
     solver: [ipopt, nlopt, ceres, reachability]
-    N: [15, 30, 50, 100]
+    N: [15, 30, 50]
     b_init: {logspace: [1e-4, 10, 6]}
   exclude:
     - {solver: reachability, objective: energy}
