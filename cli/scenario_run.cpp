@@ -87,6 +87,8 @@ ScenarioSolve solveScenario(const experiments::Scenario& scenario, const Scenari
     summary["oracle_feasible_torque"] = report.feasible;
     summary["oracle_b_init_interval"] =
         k0.empty() ? nlohmann::json::array({nullptr, nullptr}) : nlohmann::json::array({jsonNumber(k0.lower), jsonNumber(k0.upper)});
+    summary["oracle_b_init_lower"] = k0.empty() ? nlohmann::json() : jsonNumber(k0.lower);
+    summary["oracle_b_init_upper"] = k0.empty() ? nlohmann::json() : jsonNumber(k0.upper);
     summary["oracle_first_empty_stage"] = report.first_empty_stage;
     summary["oracle_limiting_joint"] = report.limiting_joint;
     summary["oracle_min_duration_s"] = jsonNumber(profile.duration);

@@ -82,7 +82,8 @@ const std::vector<std::string>& resultColumns() {
   static const std::vector<std::string> columns = {
       "solver",      "objective",  "N",      "b_init",          "b_end",     "t_catch",  "solver_status",
       "objective_value", "duration_s", "energy", "iterations", "solve_ms", "setup_ms", "max_torque_violation",
-      "max_relative_torque_violation", "min_b", "oracle_feasible", "oracle_min_duration_s"};
+      "max_relative_torque_violation", "min_b", "oracle_feasible", "oracle_min_duration_s",
+      "oracle_b_init_lower", "oracle_b_init_upper"};
   return columns;
 }
 
@@ -109,6 +110,14 @@ ResultStore::ResultStore(const std::string& path) : impl_(std::make_unique<Impl>
     for (const auto& column : resultColumns()) sql += ", \"" + column + "\"";
     sql += ", git_revision TEXT, host TEXT, worker_ms REAL, finished_at TEXT);";
     execute(impl_->db, sql);
+    // A database written before a figure got its column gains the column
+    // (empty for the old rows), so old sweeps still resume and merge.
+    std::set<std::string> present;
+    Statement columns(impl_->db, "PRAGMA table_info(cells)");
+    while (columns.step()) present.insert(columns.text(1));
+    for (const auto& column : resultColumns()) {
+      if (!present.count(column)) execute(impl_->db, "ALTER TABLE cells ADD COLUMN \"" + column + "\"");
+    }
   } catch (const InputError& error) {
     throw InputError(path + ": not a catchopt results database (" + error.what() + ")");
   }

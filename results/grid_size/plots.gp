@@ -1,9 +1,11 @@
 # Plots of the grid-size sweep: gnuplot -e "dir='results/grid_size'" results/grid_size/plots.gp
 load "results/sweep_common.gp"
 file = dir."/results.csv"
+if (!exists("what")) what = "reference path"
+if (!exists("name")) name = "grid_size"
 do for [limits in "peak holding"] {
-  set output dir."/grid_size_".limits.".png"
-  set multiplot layout 2,2 title "Grid size, reference path, ".limits." torque limits (verified optima only)"
+  set output dir."/".name."_".limits.".png"
+  set multiplot layout 2,2 title "Grid size, ".what.", ".limits." torque limits (verified optima only)"
   set xlabel "N (grid points)"
   set logscale x
   set title "time-optimal duration T"

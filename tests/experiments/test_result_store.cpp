@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sqlite3.h>
+
 #include <fstream>
 
 #include "catchopt/core/error.hpp"
@@ -65,6 +67,34 @@ TEST(ResultStore, MergeJoinsDisjointDatabasesAndRefusesForeignSpecs) {
     foreign.setMeta("spec_hash", "0000");
   }
   EXPECT_THROW(merged.mergeFrom((folder / "f.sqlite").string()), InputError);
+}
+
+TEST(ResultStore, ADatabaseFromBeforeAColumnExistedGainsItAndTakesNewCells) {
+  const auto folder = testing::scratchFolder("migrate");
+  const std::string path = (folder / "r.sqlite").string();
+  {
+    // The cells table as an older version wrote it: fewer figure columns.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    const char* sql =
+        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
+        "INSERT INTO meta VALUES('schema_version', '1');"
+        "CREATE TABLE cells(cell_key TEXT PRIMARY KEY, cell_index INTEGER NOT NULL, parameters TEXT NOT NULL,"
+        " status TEXT NOT NULL, result TEXT NOT NULL, solver, objective_value, git_revision TEXT, host TEXT,"
+        " worker_ms REAL, finished_at TEXT);"
+        "INSERT INTO cells VALUES('a=0', 0, '{}', 'optimal', '{}', 'ipopt', 1.0, 'r', 'h', 1.0, 't');";
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  ResultStore store(path);
+  const SweepSpec spec = testing::syntheticSpec(2, 2);
+  store.insert(makeRecord(spec.cells()[1]));
+  EXPECT_EQ(store.count(), 2);
+  store.exportCsv((folder / "r.csv").string());
+  std::ifstream csv(folder / "r.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("min_b"), std::string::npos);
 }
 
 TEST(ResultStore, RefusesAFileThatIsNotADatabase) {
