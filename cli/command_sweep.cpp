@@ -102,10 +102,12 @@ void runSweepCommand(const SweepArguments& args) {
   store.exportCsv(csv);
   const std::string table = (std::filesystem::path(options.out_dir) / "summary.md").string();
   experiments::writeSolverComparison(store, table);
+  const std::string cells = (std::filesystem::path(options.out_dir) / "cells.md").string();
+  experiments::writeCellTable(store, cells);
   std::cout << "sweep " << spec.source_path << ": " << summary.total << " cells in this shard, " << summary.skipped
             << " already stored, " << summary.ran << " run (" << summary.failed << " not optimal, "
             << summary.worker_deaths << " worker deaths) in " << summary.wall_s << " s\n"
-            << "  database: " << summary.database << "\n  table:    " << csv << "\n  summary:  " << table << "\n";
+            << "  database: " << summary.database << "\n  table:    " << csv << "\n  summary:  " << table << "\n  cells:    " << cells << "\n";
   if (summary.ran > 0 && summary.wall_s > 0.0) {
     const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
     std::cout << "  throughput: " << static_cast<double>(summary.ran) / summary.wall_s / std::max(1, jobs)

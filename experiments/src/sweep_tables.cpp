@@ -168,4 +168,50 @@ void writeSolverComparison(const ResultStore& store, const std::string& markdown
          "cells whose duration reaches T_catch (within 1e-4 relative), out of those with a T_catch.\n";
 }
 
+void writeCellTable(const ResultStore& store, const std::string& markdown_path, int max_rows) {
+  std::ofstream out(markdown_path);
+  if (!out) throw InputError(markdown_path + ": cannot write");
+  const std::vector<CellRecord> records = store.all();
+  std::vector<std::string> names;
+  for (const auto& record : records) {
+    const auto parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
+    if (!parameters.is_object()) continue;
+    for (const auto& item : parameters.items()) {
+      if (std::find(names.begin(), names.end(), item.key()) == names.end()) names.push_back(item.key());
+    }
+  }
+  out << "|";
+  for (const auto& name : names) out << ' ' << name << " |";
+  out << " status | T [s] | E [s] | objective | iterations | solve [ms] | oracle |\n|";
+  for (std::size_t k = 0; k < names.size() + 7; ++k) out << "---|";
+  out << "\n";
+  auto cell = [](const nlohmann::json& object, const std::string& key) -> std::string {
+    if (!object.is_object() || !object.contains(key) || object[key].is_null()) return "";
+    const auto& value = object[key];
+    if (value.is_string()) return value.get<std::string>();
+    if (value.is_boolean()) return value.get<bool>() ? "feasible" : "infeasible";
+    if (value.is_number_integer()) return std::to_string(value.get<long long>());
+    if (value.is_number()) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.6g", value.get<double>());
+      return text;
+    }
+    return value.dump();
+  };
+  int rows = 0;
+  for (const auto& record : records) {
+    if (rows++ == max_rows) {
+      out << "\n(" << records.size() - static_cast<std::size_t>(max_rows) << " more cells in results.csv)\n";
+      break;
+    }
+    const auto parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
+    const auto result = nlohmann::json::parse(record.result_json, nullptr, false);
+    out << "|";
+    for (const auto& name : names) out << ' ' << cell(parameters, name) << " |";
+    out << ' ' << record.status << " | " << cell(result, "duration_s") << " | " << cell(result, "energy") << " | "
+        << cell(result, "objective_value") << " | " << cell(result, "iterations") << " | " << cell(result, "solve_ms")
+        << " | " << cell(result, "oracle_feasible") << " |\n";
+  }
+}
+
 }  // namespace catchopt::experiments

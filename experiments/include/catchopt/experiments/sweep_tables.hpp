@@ -55,4 +55,8 @@ std::vector<SolverComparisonRow> compareSolvers(const ResultStore& store);
 /// Writes the comparison as a markdown table (with a note on the columns).
 void writeSolverComparison(const ResultStore& store, const std::string& markdown_path);
 
+/// Writes one markdown row per cell (its parameters, status, T, E, objective,
+/// iterations, solve time, oracle verdict), at most max_rows rows.
+void writeCellTable(const ResultStore& store, const std::string& markdown_path, int max_rows = 500);
+
 }  // namespace catchopt::experiments
