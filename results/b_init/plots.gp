@@ -10,10 +10,10 @@ do for [limits in "peak holding"] {
   stats file using (strcol("param_torque_limits") eq limits ? column("oracle_b_init_upper") : NaN) nooutput
   k0 = STATS_max
   set output dir."/b_init_".limits.".png"
-  set multiplot layout 2,2 title "b_init sensitivity, reference path, N = 30, ".limits." torque limits"
-  set xlabel "b_init = s'(0)^2 [1/s^2]"
+  set multiplot layout 2,2 title "b_init sensitivity, reference path, N = 30, ".limits." torque limits" noenhanced
+  set xlabel "b_init = s'(0)^2 [1/s^2]" noenhanced
   set object 1 rect from graph 0, graph 0 to first k0, graph 1 fc rgb "#e8f4e8" behind
-  set title sprintf("time-optimal T (oracle: feasible for b_init <= %.4g, shaded)", k0)
+  set title sprintf("time-optimal T (oracle: feasible for b_init <= %.4g, shaded)", k0) noenhanced
   set ylabel "T [s]"
   plot for [s in solvers] file using (column("b_init")):(row(s, "time", limits) && ok(0) ? column("duration_s") : NaN) \
        with linespoints title s
