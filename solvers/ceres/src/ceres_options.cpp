@@ -4,47 +4,23 @@
 #include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/solvers/option_text.hpp"
 #include "catchopt/solvers/ceres_solver.hpp"
 
 namespace catchopt {
 
 namespace {
 
+// Text parsing shared by every backend (option_text.hpp), named for this one.
+double parseDouble(const std::string& key, const std::string& value) { return parseOptionDouble("ceres", key, value); }
+int parseInt(const std::string& key, const std::string& value) { return parseOptionInt("ceres", key, value); }
+[[maybe_unused]] bool parseBool(const std::string& key, const std::string& value) {
+  return parseOptionBool("ceres", key, value);
+}
+std::string text(double value) { return optionText(value); }
+
 std::string badValue(const std::string& key, const std::string& value, const std::string& why) {
   return "ceres option '" + key + "': bad value '" + value + "' (" + why + ")";
-}
-
-double parseDouble(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double parsed = 0.0;
-  try {
-    parsed = std::stod(value, &used);
-  } catch (const std::exception&) {
-    throw InputError(badValue(key, value, "expected a number"));
-  }
-  if (used != value.size() || !std::isfinite(parsed)) throw InputError(badValue(key, value, "expected a finite number"));
-  return parsed;
-}
-
-int parseInt(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  long parsed = 0;
-  try {
-    parsed = std::stol(value, &used);
-  } catch (const std::exception&) {
-    throw InputError(badValue(key, value, "expected an integer"));
-  }
-  if (used != value.size() || parsed > 1000000000L || parsed < -1000000000L) {
-    throw InputError(badValue(key, value, "expected an integer"));
-  }
-  return static_cast<int>(parsed);
-}
-
-std::string text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
 }
 
 bool positiveFinite(double value) { return value > 0.0 && std::isfinite(value); }

@@ -6,57 +6,27 @@
 #include <vector>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/solvers/option_text.hpp"
 #include "catchopt/solvers/ipopt_solver.hpp"
 
 namespace catchopt {
 
 namespace {
+
+// Text parsing shared by every backend (option_text.hpp), named for this one.
+double parseDouble(const std::string& key, const std::string& value) { return parseOptionDouble("ipopt", key, value); }
+int parseInt(const std::string& key, const std::string& value) { return parseOptionInt("ipopt", key, value); }
+[[maybe_unused]] bool parseBool(const std::string& key, const std::string& value) {
+  return parseOptionBool("ipopt", key, value);
+}
+std::string text(double value) { return optionText(value); }
+
 bool oneOf(const std::string& value, const std::vector<std::string>& allowed) {
   return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
 }
 
 bool positive(double value) { return std::isfinite(value) && value > 0.0; }
 
-std::string text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
-
-double parseDouble(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double parsed = 0.0;
-  try {
-    parsed = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(parsed)) {
-    throw InputError("ipopt option " + key + ": expected a finite number, got '" + value + "'");
-  }
-  return parsed;
-}
-
-int parseInt(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  long parsed = 0;
-  try {
-    parsed = std::stol(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || parsed < -2147483647L || parsed > 2147483647L) {
-    throw InputError("ipopt option " + key + ": expected an integer, got '" + value + "'");
-  }
-  return static_cast<int>(parsed);
-}
-
-bool parseBool(const std::string& key, const std::string& value) {
-  if (value == "true" || value == "yes" || value == "1") return true;
-  if (value == "false" || value == "no" || value == "0") return false;
-  throw InputError("ipopt option " + key + ": expected true or false, got '" + value + "'");
-}
 }  // namespace
 
 bool IpoptSolver::Options::IsValid(std::string* error) const {
