@@ -51,6 +51,27 @@ SolveResult Solver::solve(const NonlinearProgram& problem, const Eigen::VectorXd
     result.message = "start point is not finite";
     return result;
   }
+  // Inverted bounds make a problem invalid for every backend: checked once here.
+  {
+    const int m = problem.numConstraints();
+    Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m);
+    problem.variableBounds(x_lower, x_upper);
+    problem.constraintBounds(g_lower, g_upper);
+    for (int i = 0; i < n; ++i) {
+      if (x_lower[i] > x_upper[i]) {
+        result.status = SolveStatus::kInvalidProblem;
+        result.message = "variable " + std::to_string(i) + " has lower bound above upper bound";
+        return result;
+      }
+    }
+    for (int k = 0; k < m; ++k) {
+      if (g_lower[k] > g_upper[k]) {
+        result.status = SolveStatus::kInvalidProblem;
+        result.message = "constraint " + std::to_string(k) + " has lower bound above upper bound";
+        return result;
+      }
+    }
+  }
   if (const std::string reason = unsupportedReason(capabilities(), problem); !reason.empty()) {
     result.status = SolveStatus::kUnsupported;
     result.message = reason;
