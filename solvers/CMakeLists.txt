@@ -7,7 +7,7 @@ target_include_directories(catchopt_solver_base PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(catchopt_solver_base PUBLIC catchopt::problems)
 catchopt_target_defaults(catchopt_solver_base)
 
-set(CATCHOPT_BACKENDS ipopt nlopt ceres reachability)
+set(CATCHOPT_BACKENDS ipopt nlopt ceres reachability ipm)
 set(CATCHOPT_BACKEND_TARGETS "")
 foreach(backend IN LISTS CATCHOPT_BACKENDS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${backend}/CMakeLists.txt)

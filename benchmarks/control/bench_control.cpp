@@ -3,12 +3,16 @@
 // shrinking-horizon problem on [s_now, 1], solve it warm-started from the
 // previous step's solution shifted onto the new grid, interpolate the torque.
 // The state lies on the previous solution's profile one sample (4 ms) later.
+// BM_ClosedLoopRun runs the whole shipped closed loop
+// (experiments/closed_loop.yaml) and reports the median, 99th percentile
+// and largest CPU time of its solves: the figures to hold against Ts = 4 ms.
 //
 //   bench_control --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/control/path_estimator.hpp"
 #include "catchopt/control/torque_interpolation.hpp"
 #include "catchopt/core/ball/catch_plan.hpp"
@@ -47,7 +51,7 @@ Scene& scene() {
   return s;
 }
 
-const char* kBackends[] = {"ipopt", "nlopt", "ceres", "reachability"};
+const char* kBackends[] = {"ipopt", "nlopt", "ceres", "reachability", "ipm"};
 
 PathParameterSettings settingsAt(int N, double s_now, double b_init, double remaining, PathObjective objective) {
   PathParameterSettings settings;
@@ -103,7 +107,12 @@ void BM_ControllerStep(benchmark::State& state) {
     b[0] = data.b_init;
     b[N - 1] = 0.0;
     for (int i = 0; i + 1 < N; ++i) a[i] = (b[i + 1] - b[i]) / (2.0 * data.ds);
-    SolveResult result = solver->solve(*problem, problem->pack(a, b));
+    // As the loop does: the previous multipliers with the shifted profile
+    // (used by the backends with a dual warm start).
+    SolveResult warm = r0;
+    warm.x = problem->pack(a, b);
+    solver->setWarmStart(warm);
+    SolveResult result = solver->solve(*problem, warm.x);
     verifyAndDowngrade(*problem, result);
     if (!result.isOptimal()) {
       ++failures;
@@ -118,7 +127,7 @@ void BM_ControllerStep(benchmark::State& state) {
   state.SetLabel(backend + (objective == PathObjective::kTime ? "/time" : "/energy"));
 }
 BENCHMARK(BM_ControllerStep)
-    ->ArgsProduct({{0, 1, 2, 3}, {15, 30, 50}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {15, 30, 50}})
     ->ArgNames({"backend", "N"})
     ->Unit(benchmark::kMillisecond);
 
@@ -147,6 +156,30 @@ void BM_EstimatorBackend(benchmark::State& state) {
   state.SetLabel(backend);
 }
 BENCHMARK(BM_EstimatorBackend)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The whole shipped closed loop (energy-optimal, T <= T_catch, mismatched
+// plant) per backend and N; counters: CPU time per solve over the run.
+void BM_ClosedLoopRun(benchmark::State& state) {
+  const char* backends[] = {"ipopt", "ceres", "ipm"};
+  const std::string backend = backends[state.range(0)];
+  CatchSimulationConfig config = loadCatchSimulationConfig(std::string(CATCHOPT_SOURCE_DIR) + "/experiments/closed_loop.yaml");
+  config.loop.num_points = static_cast<int>(state.range(1));
+  config.solver = backend;
+  config.solver_options.clear();
+  ClosedLoopSummary summary;
+  for (auto _ : state) summary = simulateCatch(config).summary;
+  state.counters["median_solve_cpu_ms"] = summary.median_solve_cpu_ms;
+  state.counters["p99_solve_cpu_ms"] = summary.p99_solve_cpu_ms;
+  state.counters["max_solve_cpu_ms"] = summary.max_solve_cpu_ms;
+  state.counters["solves"] = summary.solves;
+  state.counters["failed"] = summary.failed_solves;
+  state.SetLabel(backend + (summary.caught ? "/caught" : "/missed"));
+}
+BENCHMARK(BM_ClosedLoopRun)
+    ->ArgsProduct({{0, 1, 2}, {15, 30, 50}})
+    ->ArgNames({"backend", "N"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace catchopt

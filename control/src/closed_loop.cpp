@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <utility>
 
 #include "catchopt/core/dynamics.hpp"
@@ -21,12 +22,23 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
+double cpuMsSince(std::clock_t start) { return 1e3 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
+
+// Median, 99th percentile (nearest rank) and maximum of values (not empty).
+void percentiles(std::vector<double> values, double& median, double& p99, double& max) {
+  std::sort(values.begin(), values.end());
+  max = values.back();
+  median = values[values.size() / 2];
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(values.size())));
+  p99 = values[std::min(values.size() - 1, rank - 1)];
+}
 
 // The last good solution, in the current path's s.
 struct StoredSolution {
   bool valid = false;
   Eigen::VectorXd s, a, b, dt;
   Eigen::MatrixXd tau_mid;  // nq x (N - 1)
+  SolveResult result;       // its primal-dual point, for Solver::setWarmStart
 
   int intervalAt(double s_now) const {
     const int intervals = static_cast<int>(a.size());
@@ -104,7 +116,7 @@ class LoopRunner {
   double t_motion_start_ = -1.0, t_hold_ = -1.0, energy_at_hold_ = 0.0;
   bool catch_checked_ = false;
   ClosedLoopResult result_;
-  std::vector<double> solve_times_;
+  std::vector<double> solve_times_, solve_cpu_times_;
 };
 
 void LoopRunner::startPath(const CatchTarget& target, const Eigen::VectorXd& q_from) {
@@ -152,6 +164,7 @@ double LoopRunner::estimate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
 
 bool LoopRunner::solve(double s_now, double b_init, double t, ClosedLoopSample& sample) {
   const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   PathParameterSettings settings;
   settings.num_points = options_.num_points;
   settings.s_begin = s_now;
@@ -179,6 +192,18 @@ bool LoopRunner::solve(double s_now, double b_init, double t, ClosedLoopSample& 
       b[N - 1] = 0.0;
       for (int i = 0; i + 1 < N; ++i) a[i] = (b[i + 1] - b[i]) / (2.0 * data.ds);
       x0 = problem->pack(a, b);
+      // The multipliers of the previous step belong to the same grid
+      // indices on a slightly shorter horizon: a good dual start for an
+      // interior-point backend (the primal start is the shifted profile).
+      if (stored_.result.x.size() == x0.size()) {
+        SolveResult warm = stored_.result;
+        warm.x = x0;
+        solver_.setWarmStart(warm);
+      } else {
+        solver_.clearWarmStart();
+      }
+    } else {
+      solver_.clearWarmStart();
     }
     result = solver_.solve(*problem, x0);
   } catch (const InputError& error) {
@@ -190,7 +215,10 @@ bool LoopRunner::solve(double s_now, double b_init, double t, ClosedLoopSample& 
   PathVerification verification;
   if (problem && result.hasSolution()) verification = verifyAndDowngrade(*problem, result);
   sample.solve_ms = msSince(start);
+  sample.solve_cpu_ms = cpuMsSince(cpu_start);
   solve_times_.push_back(sample.solve_ms);
+  solve_cpu_times_.push_back(sample.solve_cpu_ms);
+  if (sample.solve_ms > 1e3 * options_.sample_time) ++result_.summary.solves_over_sample_time;
   ++result_.summary.solves;
   if (!result.isOptimal()) {
     ++result_.summary.failed_solves;
@@ -205,6 +233,7 @@ bool LoopRunner::solve(double s_now, double b_init, double t, ClosedLoopSample& 
   for (int i = 0; i < N; ++i) stored_.s[i] = problem->data().gridPoint(i);
   stored_.tau_mid = verification.tau_mid;
   stored_.dt = verification.dt;
+  stored_.result = std::move(result);
   return true;
 }
 
@@ -370,12 +399,8 @@ ClosedLoopResult LoopRunner::run() {
   summary.energy = t_hold_ >= 0.0 ? energy_at_hold_ : plant_.normalizedEnergy();
   summary.t_catch = target_.t_catch;
   if (!solve_times_.empty()) {
-    std::vector<double> sorted = solve_times_;
-    std::sort(sorted.begin(), sorted.end());
-    summary.max_solve_ms = sorted.back();
-    summary.median_solve_ms = sorted[sorted.size() / 2];
-    const std::size_t p99 = std::min(sorted.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * sorted.size())) - 1);
-    summary.p99_solve_ms = sorted[p99];
+    percentiles(solve_times_, summary.median_solve_ms, summary.p99_solve_ms, summary.max_solve_ms);
+    percentiles(solve_cpu_times_, summary.median_solve_cpu_ms, summary.p99_solve_cpu_ms, summary.max_solve_cpu_ms);
   }
   result_.final_target = target_;
   return std::move(result_);

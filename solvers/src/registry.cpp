@@ -19,6 +19,9 @@
 #ifdef CATCHOPT_WITH_REACHABILITY
 #include "catchopt/solvers/reachability_solver.hpp"
 #endif
+#ifdef CATCHOPT_WITH_IPM
+#include "catchopt/solvers/ipm_solver.hpp"
+#endif
 
 namespace catchopt {
 
@@ -38,6 +41,9 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
 #endif
 #ifdef CATCHOPT_WITH_REACHABILITY
       {"reachability", [] { return std::make_unique<ReachabilitySolver>(); }},
+#endif
+#ifdef CATCHOPT_WITH_IPM
+      {"ipm", [] { return std::make_unique<InteriorPointSolver>(); }},
 #endif
   };
   return factories;

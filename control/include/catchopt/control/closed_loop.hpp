@@ -76,7 +76,9 @@ struct ClosedLoopOptions {
   double termination_tolerance = 1.0;
   TerminationAveraging averaging = TerminationAveraging::kCount;
   ResolvePolicy resolve = ResolvePolicy::kEverySample;
-  /// Warm-start each solve from the previous solution shifted onto the new grid.
+  /// Warm-start each solve from the previous solution shifted onto the new
+  /// grid, with its multipliers where the backend takes a dual warm start
+  /// (Solver::setWarmStart: ipopt, ipm).
   bool warm_start = true;
   PathEstimatorOptions estimator;
   InterpolationOptions interpolation;
@@ -133,7 +135,10 @@ struct ClosedLoopSample {
   Eigen::VectorXd qd_error;  ///< qd(t + Ts) - qd_ref: the velocity tracking error
   double b_inter = 0.0;
   double first_interval_dt = 0.0;  ///< dt_0 of the solution in use [s]
-  double solve_ms = 0.0;     ///< build + solve of the path-parameter problem (0: none)
+  double solve_ms = 0.0;     ///< build + solve of the path-parameter problem, wall time (0: none)
+  /// The same in CPU time of the process: on a shared machine the wall time
+  /// also counts the time other programs held the core.
+  double solve_cpu_ms = 0.0;
   double step_ms = 0.0;      ///< the whole controller step
   int grid_points = 0;       ///< N of this step's solve (0: none)
   std::string status;        ///< solve status, or "termination" / "hold" / "wait" / "fallback:<status>"
@@ -148,7 +153,10 @@ struct ClosedLoopSummary {
   double catch_velocity_error = 0.0;  ///< tool speed at the ball's arrival [m/s]
   double duration_s = 0.0;            ///< start of motion to the hold at q_end
   double energy = 0.0;                ///< integral of sum (tau_applied / tau_max)^2 over the motion [s]
-  double max_solve_ms = 0.0, p99_solve_ms = 0.0, median_solve_ms = 0.0;
+  double max_solve_ms = 0.0, p99_solve_ms = 0.0, median_solve_ms = 0.0;  ///< wall time per solve
+  double max_solve_cpu_ms = 0.0, p99_solve_cpu_ms = 0.0, median_solve_cpu_ms = 0.0;  ///< CPU time per solve
+  /// Solves whose wall time exceeded the sample time Ts (missed deadlines).
+  int solves_over_sample_time = 0;
   int solves = 0;
   int failed_solves = 0;
   int regenerations = 0;

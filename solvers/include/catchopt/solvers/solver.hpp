@@ -45,6 +45,18 @@ class Solver {
   /// Every option with its current value, as text (recorded in results).
   virtual std::map<std::string, std::string> options() const = 0;
 
+  /// Primal-dual warm start for the next solve: previous.x is the start
+  /// point (solve()'s x0 is then ignored) and its multipliers seed the
+  /// duals, when the backend can use them and the sizes match the next
+  /// problem. A shrinking-horizon loop re-solves nearly the same problem
+  /// every sample, and an interior-point method started at mu ~ 0 from the
+  /// previous primal-dual point needs a few iterations instead of a cold
+  /// start's tens. Backends without a dual warm start ignore it (the
+  /// default) and use x0 as usual.
+  virtual void setWarmStart(const SolveResult& previous) { (void)previous; }
+  /// Forgets a warm start given with setWarmStart().
+  virtual void clearWarmStart() {}
+
   /// Solves problem from x0 (dim problem.numVariables(); empty: the
   /// problem's own starting point). Checks the problem against
   /// capabilities() first; never throws for a solver failure.

@@ -91,8 +91,8 @@ class IpoptSolver : public Solver {
   /// Keeps previous.x, multipliers and bound multipliers for the next solve
   /// (used when Options::warm_start and the sizes match the next problem;
   /// previous.x is then the start point and solve()'s x0 is ignored).
-  void setWarmStart(const SolveResult& previous);
-  void clearWarmStart();
+  void setWarmStart(const SolveResult& previous) override;
+  void clearWarmStart() override;
 
   std::string name() const override { return "ipopt"; }
   SolverCapabilities capabilities() const override;

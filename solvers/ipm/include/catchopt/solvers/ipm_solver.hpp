@@ -1,0 +1,95 @@
+#pragma once
+// InteriorPointSolver: a sparse primal-dual interior-point method for a
+// general smooth NonlinearProgram, after Waechter and Biegler, "On the
+// implementation of an interior-point filter line-search algorithm for
+// large-scale nonlinear programming" (Math. Prog. 106, 2006; "WB06" below)
+// and Nocedal and Wright, "Numerical Optimization", 2nd ed., ch. 19.
+//
+// Inequality rows get slacks s (g(x) - s = 0, g_L <= s <= g_U), bounds a
+// log barrier, and each Newton step solves the symmetric quasi-definite KKT
+// system [[W + Sigma + delta_w I, A^T], [A, -delta_c I]] with Eigen's
+// SimplicialLDLT (pattern analysed once per problem). The step is
+// globalized by an l1 merit function with a second-order correction; the
+// barrier parameter follows WB06's monotone rule. See docs/ipm.md.
+//
+// Statuses: converged -> optimal; converged to a stationary point of the
+// constraint violation with violation bounded away from zero -> infeasible;
+// max_iter or max_cpu_time -> iteration_limit; a failed factorization, a
+// line search that cannot progress while feasible, or non-finite values ->
+// solver_error. It prints nothing.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "catchopt/solvers/solver.hpp"
+
+namespace catchopt {
+
+class InteriorPointSolver : public Solver {
+ public:
+  /// Keys of setOption() follow each field.
+  struct Options {
+    /// "tol": tolerance of the scaled optimality error (WB06 eq. 5), > 0.
+    double tolerance = 1e-8;
+    /// "constr_viol_tol": largest absolute constraint violation of an
+    /// optimum, > 0 (as the Ipopt backend: the path verifier checks 1e-7).
+    double constraint_violation_tolerance = 1e-8;
+    /// "max_iter", >= 0.
+    int max_iterations = 500;
+    /// "max_cpu_time" [s], > 0 (wall time of the solve call).
+    double max_cpu_time_s = 60.0;
+    /// "mu_init": barrier parameter of a cold start, > 0.
+    double mu_init = 0.1;
+    /// "bound_push": a cold start is pushed at least this far (relative)
+    /// inside its bounds (WB06 sec. 3.6, kappa_1 = kappa_2), in (0, 0.5).
+    double bound_push = 1e-2;
+    /// "nlp_scaling": scale the objective and constraint rows so that no
+    /// gradient entry at the start exceeds 100 (WB06 sec. 3.8).
+    bool nlp_scaling = true;
+    /// "warm_start": when a previous result was given with setWarmStart(),
+    /// start from its primal point and multipliers with warm_start_mu_init.
+    bool warm_start = true;
+    /// "warm_start_bound_push": how far a warm start is pushed inside its
+    /// bounds (absolute), > 0.
+    double warm_start_bound_push = 1e-6;
+    /// "warm_start_mu_init": barrier parameter of a warm start, > 0.
+    double warm_start_mu_init = 1e-6;
+
+    bool IsValid(std::string* error) const;
+  };
+
+  InteriorPointSolver();
+  /// Throws InputError if !options.IsValid().
+  explicit InteriorPointSolver(const Options& options);
+  ~InteriorPointSolver() override;
+  InteriorPointSolver(const InteriorPointSolver&) = delete;
+  InteriorPointSolver& operator=(const InteriorPointSolver&) = delete;
+
+  const Options& getOptions() const { return options_; }
+  /// Throws InputError if !options.IsValid().
+  void setOptions(const Options& options);
+
+  /// Keeps previous.x, multipliers and bound multipliers for the next solve
+  /// (used when Options::warm_start and the sizes match the next problem;
+  /// previous.x is then the start point and solve()'s x0 is ignored).
+  void setWarmStart(const SolveResult& previous) override;
+  void clearWarmStart() override;
+
+  std::string name() const override { return "ipm"; }
+  SolverCapabilities capabilities() const override;
+  /// Keys: tol, constr_viol_tol, max_iter, max_cpu_time, mu_init,
+  /// bound_push, nlp_scaling, warm_start, warm_start_bound_push,
+  /// warm_start_mu_init. Unknown key or bad value: InputError naming it.
+  void setOption(const std::string& key, const std::string& value) override;
+  std::map<std::string, std::string> options() const override;
+
+ protected:
+  SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
+
+ private:
+  Options options_;
+  SolveResult warm_start_;  ///< empty x: none
+};
+
+}  // namespace catchopt
