@@ -8,7 +8,7 @@ sweep:
   parameters:
     torque_limits: [peak, holding]
     objective: [time, energy]
-    solver: [ipopt, nlopt, ceres, reachability]
+    solver: [ipopt, nlopt, ceres, reachability, ipm]
     N: [5, 10, 15, 20, 30, 40, 50, 75, 100, 150, 200]
   exclude:
     - {solver: reachability, objective: energy}

@@ -30,11 +30,13 @@ for b in 0 0.5 1 1.5 2 2.5 3 4 6 10; do
 done
 # Moving catch point.
 run moving --config "$moving"
-# Time-optimal (reachability) beside energy-optimal (ipopt).
+# Time-optimal (reachability) beside energy-optimal (the config's ipm).
 run time_optimal --config "$cfg" --objective time --solver reachability
-run energy_optimal --config "$cfg" --objective energy --solver ipopt
-# Backends in the loop.
-for s in ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
+run energy_optimal --config "$cfg" --objective energy
+# Backends in the loop (the report's termination tolerance, 1, in a second set).
+for s in ipm ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
+sed 's/termination_tolerance: 0.25/termination_tolerance: 1.0/' "$cfg" > "$out/report_termination.yaml"
+run report_termination --config "$out/report_termination.yaml" --N 15 --ts 0.004
 
 # First-step velocity error of joint 5 per b_init: |qd_err5| of the first sample.
 {
@@ -45,6 +47,19 @@ for s in ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; d
       "$out/binit_$b/closed_loop.csv"
   done
 } > "$out/binit_sweep.dat"
+
+# One table of every run's summary (summary.md).
+python3 - "$out" > "$out/summary.md" <<'PY'
+import json, pathlib, sys
+out = pathlib.Path(sys.argv[1])
+print("| run | caught | pos. error [mm] | tool speed at T_catch [m/s] | duration [s] | energy [s] | failed/solves | regenerations | median / p99 / max solve, CPU [ms] | solves over Ts (wall) |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for f in sorted(out.glob("*.json")):
+    d = json.loads(f.read_text())
+    print(f"| {f.stem} | {d['caught']} | {1e3*d['catch_position_error_m']:.1f} | {d['catch_velocity_error']:.3f} | "
+          f"{d['duration_s']:.3f} | {d['energy']:.4f} | {d['failed_solves']}/{d['solves']} | {d['regenerations']} | "
+          f"{d['median_solve_cpu_ms']:.2f} / {d['p99_solve_cpu_ms']:.2f} / {d['max_solve_cpu_ms']:.2f} | {d['solves_over_sample_time']} |")
+PY
 
 cd "$out"
 for gp in "$root"/results/closed_loop/*.gp; do gnuplot "$gp"; done

@@ -1,6 +1,10 @@
 // The closed loop end to end: a perfect model reaches the catch point, a
-// forced solver failure is survived, bad configurations are refused.
+// forced solver failure is survived, backends and warm starts do not change
+// the run, bad configurations are refused.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
 
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/core/error.hpp"
@@ -35,6 +39,47 @@ TEST(ClosedLoop, PerfectModelReachesTheCatchPoint) {
   EXPECT_TRUE(summary.caught);
   EXPECT_LE(summary.duration_s, summary.t_catch + 1e-9);
   EXPECT_GT(summary.energy, 0.0);
+}
+
+// Largest joint-position difference between two runs, sample by sample.
+double largestPositionGap(const ClosedLoopResult& a, const ClosedLoopResult& b) {
+  if (a.samples.size() != b.samples.size()) return std::numeric_limits<double>::infinity();
+  double gap = 0.0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k)
+    gap = std::max(gap, (a.samples[k].q - b.samples[k].q).lpNorm<Eigen::Infinity>());
+  return gap;
+}
+
+// The loop's outcome is the problem's, not the backend's: the interior-point
+// backend and Ipopt (both to 1e-10) drive the arm along the same trajectory.
+TEST(ClosedLoop, IpmAndIpoptDriveTheSameRun) {
+  CatchSimulationConfig ipopt_config = perfect();
+  ipopt_config.solver_options = {{"tol", "1e-10"}};
+  CatchSimulationConfig ipm_config = perfect();
+  ipm_config.solver = "ipm";
+  ipm_config.solver_options = {{"tol", "1e-10"}};
+  const ClosedLoopResult with_ipopt = simulateCatch(ipopt_config);
+  const ClosedLoopResult with_ipm = simulateCatch(ipm_config);
+  EXPECT_EQ(with_ipm.summary.failed_solves, 0);
+  EXPECT_EQ(with_ipm.summary.solves, with_ipopt.summary.solves);
+  EXPECT_TRUE(with_ipm.summary.caught);
+  EXPECT_LT(largestPositionGap(with_ipm, with_ipopt), 1e-6);
+  EXPECT_NEAR(with_ipm.summary.energy, with_ipopt.summary.energy, 1e-6 * with_ipopt.summary.energy);
+}
+
+// The primal-dual warm start (previous multipliers, shifted profile) only
+// changes where each solve starts, never where it ends.
+TEST(ClosedLoop, WarmStartDoesNotChangeTheRun) {
+  CatchSimulationConfig warm = perfect();
+  warm.solver = "ipm";
+  warm.solver_options = {{"tol", "1e-10"}};
+  CatchSimulationConfig cold = warm;
+  cold.loop.warm_start = false;
+  const ClosedLoopResult warm_run = simulateCatch(warm);
+  const ClosedLoopResult cold_run = simulateCatch(cold);
+  EXPECT_EQ(warm_run.summary.failed_solves, 0);
+  EXPECT_EQ(cold_run.summary.failed_solves, 0);
+  EXPECT_LT(largestPositionGap(warm_run, cold_run), 1e-6);
 }
 
 // Fails the calls in [first, last] (counting from 0) with a solver error,

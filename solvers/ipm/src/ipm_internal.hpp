@@ -56,6 +56,25 @@ struct SlackProblem {
   void jacobianTransposeTimes(const Eigen::VectorXd& y, Eigen::VectorXd& out) const;
 };
 
+/// The iterate (w, y, z_L, z_U) and the quantities evaluated at it.
+struct Iterate {
+  Eigen::VectorXd w, y, z_lower, z_upper;
+  double objective = 0.0;
+  Eigen::VectorXd gradient, c, jty;  // dim nw, m, nw
+};
+
+/// Distance of w to each bound (inf where absent), dim nw.
+void slacks(const SlackProblem& p, const Eigen::VectorXd& w, Eigen::VectorXd& to_lower, Eigen::VectorXd& to_upper);
+/// Barrier objective phi_mu(w) = sigma_f f - mu sum log(distances); +inf
+/// outside the bounds or where f is not finite.
+double barrierObjective(const SlackProblem& p, const Eigen::VectorXd& w, double objective, double mu);
+/// Largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v (WB06 eq. 15), v > 0.
+double fractionToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv, double tau);
+/// A start value pushed inside its bounds: relative push (cold, WB06 eqs. 14)
+/// or absolute (warm).
+double pushInside(double value, double lower, double upper, bool has_lower, bool has_upper, double push,
+                  bool relative);
+
 /// Result of one factorization attempt.
 enum class FactorStatus { kOk, kWrongInertia, kSingular };
 

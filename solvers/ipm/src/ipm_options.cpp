@@ -1,55 +1,14 @@
 // InteriorPointSolver::Options: validation and the text form used by setOption().
 #include <cmath>
-#include <sstream>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/ipm_solver.hpp"
+#include "catchopt/solvers/option_text.hpp"
 
 namespace catchopt {
 
 namespace {
 bool positive(double value) { return std::isfinite(value) && value > 0.0; }
-
-std::string text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
-
-double parseDouble(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double parsed = 0.0;
-  try {
-    parsed = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(parsed)) {
-    throw InputError("ipm option " + key + ": expected a finite number, got '" + value + "'");
-  }
-  return parsed;
-}
-
-int parseInt(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  long parsed = 0;
-  try {
-    parsed = std::stol(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || parsed < -2147483647L || parsed > 2147483647L) {
-    throw InputError("ipm option " + key + ": expected an integer, got '" + value + "'");
-  }
-  return static_cast<int>(parsed);
-}
-
-bool parseBool(const std::string& key, const std::string& value) {
-  if (value == "true" || value == "yes" || value == "1") return true;
-  if (value == "false" || value == "no" || value == "0") return false;
-  throw InputError("ipm option " + key + ": expected true or false, got '" + value + "'");
-}
 }  // namespace
 
 bool InteriorPointSolver::Options::IsValid(std::string* error) const {
@@ -71,25 +30,25 @@ bool InteriorPointSolver::Options::IsValid(std::string* error) const {
 void InteriorPointSolver::setOption(const std::string& key, const std::string& value) {
   Options next = options_;
   if (key == "tol") {
-    next.tolerance = parseDouble(key, value);
+    next.tolerance = parseOptionDouble("ipm", key, value);
   } else if (key == "constr_viol_tol") {
-    next.constraint_violation_tolerance = parseDouble(key, value);
+    next.constraint_violation_tolerance = parseOptionDouble("ipm", key, value);
   } else if (key == "max_iter") {
-    next.max_iterations = parseInt(key, value);
+    next.max_iterations = parseOptionInt("ipm", key, value);
   } else if (key == "max_cpu_time") {
-    next.max_cpu_time_s = parseDouble(key, value);
+    next.max_cpu_time_s = parseOptionDouble("ipm", key, value);
   } else if (key == "mu_init") {
-    next.mu_init = parseDouble(key, value);
+    next.mu_init = parseOptionDouble("ipm", key, value);
   } else if (key == "bound_push") {
-    next.bound_push = parseDouble(key, value);
+    next.bound_push = parseOptionDouble("ipm", key, value);
   } else if (key == "nlp_scaling") {
-    next.nlp_scaling = parseBool(key, value);
+    next.nlp_scaling = parseOptionBool("ipm", key, value);
   } else if (key == "warm_start") {
-    next.warm_start = parseBool(key, value);
+    next.warm_start = parseOptionBool("ipm", key, value);
   } else if (key == "warm_start_bound_push") {
-    next.warm_start_bound_push = parseDouble(key, value);
+    next.warm_start_bound_push = parseOptionDouble("ipm", key, value);
   } else if (key == "warm_start_mu_init") {
-    next.warm_start_mu_init = parseDouble(key, value);
+    next.warm_start_mu_init = parseOptionDouble("ipm", key, value);
   } else {
     std::string known;
     for (const auto& [name, current] : options()) known += (known.empty() ? "" : ", ") + name;
@@ -102,16 +61,16 @@ void InteriorPointSolver::setOption(const std::string& key, const std::string& v
 
 std::map<std::string, std::string> InteriorPointSolver::options() const {
   return {
-      {"tol", text(options_.tolerance)},
-      {"constr_viol_tol", text(options_.constraint_violation_tolerance)},
+      {"tol", optionText(options_.tolerance)},
+      {"constr_viol_tol", optionText(options_.constraint_violation_tolerance)},
       {"max_iter", std::to_string(options_.max_iterations)},
-      {"max_cpu_time", text(options_.max_cpu_time_s)},
-      {"mu_init", text(options_.mu_init)},
-      {"bound_push", text(options_.bound_push)},
+      {"max_cpu_time", optionText(options_.max_cpu_time_s)},
+      {"mu_init", optionText(options_.mu_init)},
+      {"bound_push", optionText(options_.bound_push)},
       {"nlp_scaling", options_.nlp_scaling ? "true" : "false"},
       {"warm_start", options_.warm_start ? "true" : "false"},
-      {"warm_start_bound_push", text(options_.warm_start_bound_push)},
-      {"warm_start_mu_init", text(options_.warm_start_mu_init)},
+      {"warm_start_bound_push", optionText(options_.warm_start_bound_push)},
+      {"warm_start_mu_init", optionText(options_.warm_start_mu_init)},
   };
 }
 

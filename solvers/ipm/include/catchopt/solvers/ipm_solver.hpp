@@ -8,15 +8,22 @@
 // Inequality rows get slacks s (g(x) - s = 0, g_L <= s <= g_U), bounds a
 // log barrier, and each Newton step solves the symmetric quasi-definite KKT
 // system [[W + Sigma + delta_w I, A^T], [A, -delta_c I]] with Eigen's
-// SimplicialLDLT (pattern analysed once per problem). The step is
-// globalized by an l1 merit function with a second-order correction; the
-// barrier parameter follows WB06's monotone rule. See docs/ipm.md.
+// SimplicialLDLT (pattern analysed once per problem; inertia from D). The
+// step is globalized by WB06's filter line search with a second-order
+// correction, and a line search that cannot progress enters WB06's
+// feasibility restoration phase (minimum l1 violation near the current
+// point, solved by the same iteration). The barrier parameter follows
+// WB06's monotone rule. Why our own: on the online loop's small, very
+// sparse problems Ipopt's per-iteration cost (mostly inside MUMPS) is
+// several milliseconds; this backend's whole warm-started solve is below
+// one millisecond at N = 15 (docs/backends.md has the measurements).
 //
-// Statuses: converged -> optimal; converged to a stationary point of the
-// constraint violation with violation bounded away from zero -> infeasible;
-// max_iter or max_cpu_time -> iteration_limit; a failed factorization, a
-// line search that cannot progress while feasible, or non-finite values ->
-// solver_error. It prints nothing.
+// Statuses: converged -> optimal; the restoration phase converged to a
+// point of locally minimal violation above the tolerance -> infeasible
+// (a local certificate, as Ipopt's); max_iter or max_cpu_time ->
+// iteration_limit; a failed factorization, a restoration phase that does
+// not converge, a line search that cannot progress, or non-finite values
+// -> solver_error. It prints nothing.
 
 #include <map>
 #include <memory>
