@@ -102,6 +102,7 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
   auto optimalityError = [&](const Iterate& at, double barrier, double* constraint_part) {
     slacks(p, at.w, to_lower, to_upper);
     dual_residual = at.gradient + at.jty - at.z_lower + at.z_upper;
+    for (int i = 0; i < nw; ++i) dual_residual[i] += boundDamping(p, i, barrier);
     for (int i = 0; i < n; ++i) {
       if (p.fixed[static_cast<std::size_t>(i)]) dual_residual[i] = 0.0;
     }
@@ -219,7 +220,7 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
       sigma[i] = (p.has_lower[u] ? it.z_lower[i] / to_lower[i] : 0.0) +
                  (p.has_upper[u] ? it.z_upper[i] / to_upper[i] : 0.0);
       barrier_gradient[i] = it.gradient[i] - (p.has_lower[u] ? mu / to_lower[i] : 0.0) +
-                            (p.has_upper[u] ? mu / to_upper[i] : 0.0);
+                            (p.has_upper[u] ? mu / to_upper[i] : 0.0) + boundDamping(p, i, mu);
       if (p.fixed[u]) barrier_gradient[i] = 0.0;
     }
     rhs.head(nw) = -(barrier_gradient + it.jty);

@@ -24,6 +24,12 @@ void slacks(const SlackProblem& p, const Eigen::VectorXd& w, Eigen::VectorXd& to
 
 /// Barrier objective phi_mu(w) = sigma_f f - mu sum log(distances); +inf
 /// outside the bounds or where f is not finite.
+double boundDamping(const SlackProblem& p, int i, double mu) {
+  const auto u = static_cast<std::size_t>(i);
+  if (p.has_lower[u] == p.has_upper[u]) return 0.0;
+  return p.has_lower[u] ? kBoundDamping * mu : -kBoundDamping * mu;
+}
+
 double barrierObjective(const SlackProblem& p, const Eigen::VectorXd& w, double objective, double mu) {
   if (!std::isfinite(objective)) return kInf;
   double value = objective;
@@ -33,11 +39,13 @@ double barrierObjective(const SlackProblem& p, const Eigen::VectorXd& w, double 
       const double d = w[i] - p.w_lower[i];
       if (!(d > 0.0)) return kInf;
       value -= mu * std::log(d);
+      if (!p.has_upper[u]) value += kBoundDamping * mu * d;
     }
     if (p.has_upper[u]) {
       const double d = p.w_upper[i] - w[i];
       if (!(d > 0.0)) return kInf;
       value -= mu * std::log(d);
+      if (!p.has_lower[u]) value += kBoundDamping * mu * d;
     }
   }
   return value;

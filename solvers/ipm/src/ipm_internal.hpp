@@ -65,8 +65,16 @@ struct Iterate {
 
 /// Distance of w to each bound (inf where absent), dim nw.
 void slacks(const SlackProblem& p, const Eigen::VectorXd& w, Eigen::VectorXd& to_lower, Eigen::VectorXd& to_upper);
-/// Barrier objective phi_mu(w) = sigma_f f - mu sum log(distances); +inf
-/// outside the bounds or where f is not finite.
+/// Weight kappa_d of the linear damping term of a one-sided bound (WB06
+/// sec. 3.7): without it the barrier of a variable bounded on one side only
+/// pushes it away without limit along directions of zero curvature.
+constexpr double kBoundDamping = 1e-5;
+/// d/dw_i of the damping term: +kappa_d mu (lower bound only), -kappa_d mu
+/// (upper bound only), 0 otherwise.
+double boundDamping(const SlackProblem& p, int i, double mu);
+/// Barrier objective phi_mu(w) = sigma_f f - mu sum log(distances) + the
+/// damping of one-sided bounds; +inf outside the bounds or where f is not
+/// finite.
 double barrierObjective(const SlackProblem& p, const Eigen::VectorXd& w, double objective, double mu);
 /// Largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v (WB06 eq. 15), v > 0.
 double fractionToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv, double tau);
