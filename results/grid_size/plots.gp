@@ -1,5 +1,6 @@
 # Plots of the grid-size sweep: gnuplot -e "dir='results/grid_size'" results/grid_size/plots.gp
 load "results/sweep_common.gp"
+solvers = "ipopt nlopt ceres reachability ipm"
 file = dir."/results.csv"
 if (!exists("what")) what = "reference path"
 if (!exists("name")) name = "grid_size"
@@ -14,7 +15,7 @@ do for [limits in "peak holding"] {
        with linespoints title s
   set title "energy-optimal normalized energy E"
   set ylabel "E [s]"
-  plot for [s in "ipopt nlopt ceres"] file using (column("N")):(row(s, "energy", limits) && ok(0) ? column("energy") : NaN) \
+  plot for [s in "ipopt nlopt ceres ipm"] file using (column("N")):(row(s, "energy", limits) && ok(0) ? column("energy") : NaN) \
        with linespoints title s
   set title "solve time, time-optimal"
   set ylabel "solve [ms]"
@@ -22,7 +23,7 @@ do for [limits in "peak holding"] {
   plot for [s in solvers] file using (column("N")):(row(s, "time", limits) ? column("solve_ms") : NaN) \
        with linespoints title s
   set title "solve time, energy-optimal"
-  plot for [s in "ipopt nlopt ceres"] file using (column("N")):(row(s, "energy", limits) ? column("solve_ms") : NaN) \
+  plot for [s in "ipopt nlopt ceres ipm"] file using (column("N")):(row(s, "energy", limits) ? column("solve_ms") : NaN) \
        with linespoints title s
   unset logscale y
   unset multiplot
