@@ -27,7 +27,11 @@ controller:
   num_points: 15                             # N of the shrinking grid
   objective: energy                          # time | energy | time-energy
   time_constraint: true                      # T <= T_catch - t
-  termination_tolerance: 1.0                 # terminate when dt_0 < this * Ts
+  # Terminate when dt_0 < this * Ts. The report used 1; with sub-millisecond
+  # solves the loop can keep re-solving until the first interval is a quarter
+  # of a sample, which shortens the blind termination phase whose error grows
+  # (see results/closed_loop/README.md).
+  termination_tolerance: 0.25
   averaging: count                           # termination: count (report) | duration
   resolve: per_interval                      # every_sample | per_interval (report's loop)
   warm_start: true
@@ -38,6 +42,4 @@ controller:
   catch_radius: 0.02                         # [m]
   rest_speed: 0.1                            # [m/s]
 solver:
-  name: ipopt
-  options:
-    tol: "1e-8"
+  name: ipm                                  # sparse interior point: < 4 ms per solve (docs/backends.md)
