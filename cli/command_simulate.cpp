@@ -69,7 +69,7 @@ void setupSimulate(CLI::App& app) {
   command->add_flag("--json", args->json, "Print the summary as one JSON line");
   command->add_option("--N", args->num_points, "Points of the shrinking grid (overrides the file)");
   command->add_option("--ts", args->sample_time, "Controller sample time [s] (overrides the file)");
-  command->add_option("--solver", args->solver, "Backend: ipopt, nlopt, ceres, reachability (overrides the file)");
+  command->add_option("--solver", args->solver, "Backend: ipm, ipopt, nlopt, ceres, reachability (overrides the file)");
   command->add_option("--objective", args->objective, "time, energy or time-energy (overrides the file)");
   command->add_option("--b-init", args->first_b_init, "b_init of the first solve [1/s^2] (overrides the file)");
   command->callback([args] { runSimulate(*args); });
