@@ -37,7 +37,7 @@ TEST(IpmRestoration, ViolatedStartOfAFeasibleProblemIsRestored) {
   const ipm::RestorationOutcome outcome =
       ipm::restoreFeasibility(problem, Eigen::VectorXd::Ones(2), start, 0.1, settings);
   ASSERT_EQ(outcome.kind, ipm::RestorationOutcome::Kind::kFeasiblePoint) << outcome.message;
-  EXPECT_LE(outcome.violation, settings.constraint_violation_tolerance);
+  EXPECT_LE(outcome.violation, settings.options.constraint_violation_tolerance);
   Eigen::VectorXd lower(4), upper(4);
   problem.variableBounds(lower, upper);
   EXPECT_TRUE(((outcome.x - lower).array() >= 0.0).all() && ((upper - outcome.x).array() >= 0.0).all());

@@ -37,16 +37,16 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
     const auto u = static_cast<std::size_t>(i);
     it.w[i] = p.fixed[u] ? p.w_lower[i]
                          : pushInside(x0[i], p.w_lower[i], p.w_upper[i], p.has_lower[u], p.has_upper[u],
-                                      settings.warm ? settings.warm_bound_push : settings.bound_push, !settings.warm);
+                                      settings.warm ? settings.options.warm_start_bound_push : settings.options.bound_push, !settings.warm);
   }
-  if (settings.scaling) p.computeScaling(it.w.head(n));
+  if (settings.options.nlp_scaling) p.computeScaling(it.w.head(n));
   problem.constraints(it.w.head(n), p.g);
   for (int k = 0; k < m; ++k) {
     const int j = p.slack_of_row[static_cast<std::size_t>(k)];
     if (j < 0) continue;
     const auto u = static_cast<std::size_t>(j);
     it.w[j] = pushInside(p.row_scale[k] * p.g[k], p.w_lower[j], p.w_upper[j], p.has_lower[u], p.has_upper[u],
-                         settings.warm ? settings.warm_bound_push : settings.bound_push, !settings.warm);
+                         settings.warm ? settings.options.warm_start_bound_push : settings.options.bound_push, !settings.warm);
   }
   if (!it.w.allFinite()) {
     outcome.kind = IpmOutcome::Kind::kError;
@@ -55,7 +55,7 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
   }
   double mu = settings.mu_init;
   if (settings.warm) {
-    const double push = settings.warm_bound_push;
+    const double push = settings.options.warm_start_bound_push;
     for (int k = 0; k < m; ++k) it.y[k] = multipliers[k] * p.objective_scale / p.row_scale[k];
     for (int i = 0; i < n; ++i) {
       it.z_lower[i] = std::max(lower_bound_multipliers[i] * p.objective_scale, push);
@@ -145,7 +145,7 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
     return outcome;
   }
 
-  const double tol = settings.tolerance;
+  const double tol = settings.options.tolerance;
   // Below WB06's tol / 10: the duality gap at the barrier floor is about
   // mu times the number of bounds (~14 N here), and the termination test
   // below asks for a gap of tol relative to f.
@@ -191,18 +191,18 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
     // relative to f: it bounds how far f is above the optimum of a convex
     // problem, and with ~14 N bounds a complementarity of tol each would
     // leave the objective off by ~1e-6 relative.
-    if (error <= tol && unscaledViolation(it) <= settings.constraint_violation_tolerance &&
+    if (error <= tol && unscaledViolation(it) <= settings.options.constraint_violation_tolerance &&
         dualityGap(it) <= tol * std::max(1.0, std::abs(it.objective))) {
       return finish(IpmOutcome::Kind::kOptimal, "converged: scaled error " + std::to_string(error) +
                                                     (restorations > 0 ? ", " + std::to_string(restorations) +
                                                                             " restoration phases"
                                                                       : std::string{}));
     }
-    if (iteration >= settings.max_iterations) {
+    if (iteration >= settings.options.max_iterations) {
       return finish(IpmOutcome::Kind::kIterationLimit, "iteration limit " + std::to_string(iteration));
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-    if (elapsed > settings.max_time_s) return finish(IpmOutcome::Kind::kTimeLimit, "time limit");
+    if (elapsed > settings.options.max_cpu_time_s) return finish(IpmOutcome::Kind::kTimeLimit, "time limit");
 
     // Monotone barrier update (WB06 eq. 7), several decreases at once allowed.
     constexpr double kKappaEpsilon = 10.0, kKappaMu = 0.2, kThetaMu = 1.5;
@@ -360,10 +360,10 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
     // An iteration that was ever nearly feasible has found the feasible set:
     // no probe then.
     const bool violation_stalled = iteration - best_violation_iteration >= 25 && alpha < 1e-4 &&
-                                   best_violation > std::sqrt(settings.constraint_violation_tolerance);
+                                   best_violation > std::sqrt(settings.options.constraint_violation_tolerance);
     const bool line_search_stuck = (!accepted || alpha < 1e-8) && failed_line_searches >= 2;
     if ((line_search_stuck || violation_stalled) && settings.allow_restoration && m > 0 &&
-        violation_now > std::sqrt(settings.constraint_violation_tolerance)) {
+        violation_now > std::sqrt(settings.options.constraint_violation_tolerance)) {
       best_violation_iteration = iteration;
       if (restorations >= settings.max_restorations) {
         return finish(IpmOutcome::Kind::kError, "line search failed after " + std::to_string(restorations) +
@@ -372,7 +372,7 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
       }
       ++restorations;
       IpmSettings inner = settings;
-      inner.max_time_s = std::max(0.0, settings.max_time_s - std::chrono::duration<double>(
+      inner.options.max_cpu_time_s = std::max(0.0, settings.options.max_cpu_time_s - std::chrono::duration<double>(
                                                                  std::chrono::steady_clock::now() - start_time)
                                                                  .count());
       const RestorationOutcome restored = restoreFeasibility(problem, p.row_scale, it.w.head(n), mu, inner);
@@ -398,7 +398,7 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
           if (j < 0) continue;
           const auto u = static_cast<std::size_t>(j);
           it.w[j] = pushInside(p.row_scale[k] * p.g[k], p.w_lower[j], p.w_upper[j], p.has_lower[u], p.has_upper[u],
-                               settings.warm_bound_push, false);
+                               settings.options.warm_start_bound_push, false);
         }
         it.y.setZero();
         slacks(p, it.w, to_lower, to_upper);

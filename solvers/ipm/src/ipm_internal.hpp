@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "catchopt/problems/nonlinear_program.hpp"
+#include "catchopt/solvers/ipm_solver.hpp"
 
 namespace catchopt::ipm {
 
@@ -120,16 +121,11 @@ struct IpmOutcome {
   Eigen::VectorXd x, multipliers, lower_bound_multipliers, upper_bound_multipliers;
 };
 
+/// The user's options plus what one run of the iteration needs besides.
 struct IpmSettings {
-  double tolerance = 1e-8;
-  double constraint_violation_tolerance = 1e-8;
-  int max_iterations = 500;
-  double max_time_s = 60.0;
-  double mu_init = 0.1;
-  double bound_push = 1e-2;
-  bool scaling = true;
-  bool warm = false;
-  double warm_bound_push = 1e-6;
+  InteriorPointSolver::Options options;
+  bool warm = false;     ///< start from given multipliers (warm_start_* options apply)
+  double mu_init = 0.1;  ///< options.mu_init or options.warm_start_mu_init
   /// A failed line search enters the restoration phase (off inside it).
   bool allow_restoration = true;
   /// Restoration phases allowed per solve before the iteration gives up.

@@ -157,7 +157,7 @@ RestorationOutcome restoreFeasibility(const NonlinearProgram& problem, const Eig
   inner.warm = false;
   // The current point is already inside its bounds: push only a little so
   // that the restoration starts where the main iteration stopped.
-  inner.bound_push = 1e-8;
+  inner.options.bound_push = 1e-8;
   inner.mu_init = std::max(mu, 1e-8);
   const Eigen::VectorXd none;
   const IpmOutcome result = runInteriorPoint(restoration, inner, start, none, none, none);
@@ -172,10 +172,10 @@ RestorationOutcome restoreFeasibility(const NonlinearProgram& problem, const Eig
     outcome.message = "restoration phase did not converge: " + result.message;
     return outcome;
   }
-  if (outcome.violation <= settings.constraint_violation_tolerance) {
+  if (outcome.violation <= settings.options.constraint_violation_tolerance) {
     outcome.kind = RestorationOutcome::Kind::kFeasiblePoint;
     outcome.message = "restored";
-  } else if (outcome.violation > std::sqrt(settings.constraint_violation_tolerance)) {
+  } else if (outcome.violation > std::sqrt(settings.options.constraint_violation_tolerance)) {
     outcome.kind = RestorationOutcome::Kind::kLocallyInfeasible;
     outcome.message = "the constraint violation has a local minimum " + std::to_string(outcome.violation) +
                       " (restoration phase converged)";

@@ -34,13 +34,7 @@ SolverCapabilities InteriorPointSolver::capabilities() const {
 SolveResult InteriorPointSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
   const int n = problem.numVariables(), m = problem.numConstraints();
   ipm::IpmSettings settings;
-  settings.tolerance = options_.tolerance;
-  settings.constraint_violation_tolerance = options_.constraint_violation_tolerance;
-  settings.max_iterations = options_.max_iterations;
-  settings.max_time_s = options_.max_cpu_time_s;
-  settings.bound_push = options_.bound_push;
-  settings.scaling = options_.nlp_scaling;
-  settings.warm_bound_push = options_.warm_start_bound_push;
+  settings.options = options_;
   const SolveResult& warm = warm_start_;
   settings.warm = options_.warm_start && warm.x.size() == n && warm.x.allFinite() && warm.multipliers.size() == m &&
                   warm.multipliers.allFinite() && warm.lower_bound_multipliers.size() == n &&
