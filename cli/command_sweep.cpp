@@ -43,13 +43,6 @@ std::string readText(const std::string& path) {
   return buffer.str();
 }
 
-experiments::Scenario scenarioFor(const std::string& base_text, const experiments::SweepSpec& spec,
-                                  const std::vector<std::pair<std::string, experiments::ParameterValue>>& values) {
-  const std::string text = experiments::overrideScenarioText(base_text, values);
-  const std::string folder = std::filesystem::path(spec.scenario_path).parent_path().string();
-  return experiments::parseScenario(text, spec.scenario_path, folder);
-}
-
 // Every value of every parameter is checked once here, in the parent, so a
 // typo is one clear line before any worker starts, not a column of failures.
 void checkEveryValue(const std::string& base_text, const experiments::SweepSpec& spec) {
@@ -60,7 +53,7 @@ void checkEveryValue(const std::string& base_text, const experiments::SweepSpec&
       probe.values = {{parameter.name, value}};
       if (!seen.insert(probe.key()).second) continue;
       try {
-        const experiments::Scenario scenario = scenarioFor(base_text, spec, probe.values);
+        const experiments::Scenario scenario = experiments::cellScenario(base_text, spec, probe.values);
         makeSolver(scenario.solver);
         if (std::string error; !scenario.settings.IsValid(&error)) throw InputError(error);
       } catch (const InputError& error) {
@@ -94,7 +87,7 @@ void runSweepCommand(const SweepArguments& args) {
   ScenarioRunOptions run_options;
   run_options.with_oracle = !args.no_oracle;
   const auto summary = experiments::runSweep(spec, options, [&](const experiments::Cell& cell) {
-    return solveScenario(scenarioFor(base_text, spec, cell.values), run_options).summary.dump();
+    return solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
   });
 
   experiments::ResultStore store(summary.database);

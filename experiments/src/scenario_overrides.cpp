@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "catchopt/core/error.hpp"
 
@@ -69,6 +70,13 @@ std::string overrideScenarioText(const std::string& yaml_text,
   YAML::Emitter out;
   out << root;
   return out.c_str();
+}
+
+Scenario cellScenario(const std::string& base_text, const SweepSpec& spec,
+                      const std::vector<std::pair<std::string, ParameterValue>>& values) {
+  const std::string text = overrideScenarioText(base_text, values);
+  const std::string folder = std::filesystem::path(spec.scenario_path).parent_path().string();
+  return parseScenario(text, spec.scenario_path, folder);
 }
 
 }  // namespace catchopt::experiments

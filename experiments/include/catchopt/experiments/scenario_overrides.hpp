@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
 
 namespace catchopt::experiments {
@@ -26,5 +27,11 @@ std::string scenarioKeyPath(const std::string& parameter_name);
 /// path runs through a non-map value.
 std::string overrideScenarioText(const std::string& yaml_text,
                                  const std::vector<std::pair<std::string, ParameterValue>>& overrides);
+
+/// The scenario of one sweep cell: the base scenario's text (spec.scenario_path)
+/// with the cell's values set, read as if it were that file (relative robot
+/// paths resolve against its folder). Throws InputError like parseScenario.
+Scenario cellScenario(const std::string& base_text, const SweepSpec& spec,
+                      const std::vector<std::pair<std::string, ParameterValue>>& values);
 
 }  // namespace catchopt::experiments
