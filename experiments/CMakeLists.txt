@@ -7,3 +7,8 @@ target_link_libraries(catchopt_experiments PUBLIC catchopt::core catchopt::probl
                                            PRIVATE yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3)
 catchopt_target_defaults(catchopt_experiments)
 target_compile_definitions(catchopt_experiments PRIVATE CATCHOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# catchopt::reproduce (catchopt reproduce): the report's findings re-created.
+# A library of its own because it also needs the closed loop (control links
+# experiments, so experiments cannot link control).
+add_subdirectory(reproduce)

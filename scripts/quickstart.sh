@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs catchopt's main job on its
-# default configuration: time- against energy-optimal motion on the
-# reference scenario for both torque-limit sets (experiments/quickstart.yaml),
-# every result verified, stored in results/quickstart/ and summarized.
+# Installs what is missing, builds, and re-creates the report's findings on
+# our model in a few minutes: `catchopt reproduce --quick` writes
+# results/report-quick/REPORT.md (the report's claim, ours, agree / differ,
+# links to every table, plot and experiment file). The full run, committed
+# in results/report/, is `catchopt reproduce --out results/report`.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
-out="${OUT:-$root/results/quickstart}"
+out="${OUT:-$root/results/report-quick}"
 
 "$root/scripts/install_deps.sh"
 BUILD_DIR="$build_dir" "$root/scripts/build.sh"
@@ -14,9 +15,6 @@ catchopt="$build_dir/cli/catchopt"
 
 "$catchopt" model info
 echo
-# --resume: a second run reuses the stored, verified results.
-"$catchopt" sweep "$root/experiments/quickstart.yaml" --out "$out" --resume --progress lines
+"$catchopt" reproduce --quick --out "$out"
 echo
-cat "$out/cells.md"
-echo
-echo "catchopt: results in $out (results.sqlite, results.csv, cells.md, summary.md)"
+echo "catchopt: the report re-created in $out/REPORT.md"

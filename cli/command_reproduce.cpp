@@ -1,0 +1,62 @@
+// catchopt reproduce [--quick] [--out DIR] [--jobs K] [--only ID ...] [--progress lines|none]
+// Re-creates every finding of the report the toolkit can and writes
+// DIR/REPORT.md (catchopt/reproduce/reproduce.hpp). Exits 1 if a finding
+// failed (the others are still in the report), 2 for bad input.
+#include <cstdlib>
+#include <iostream>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/reproduce/reproduce.hpp"
+#include "command.hpp"
+
+namespace catchopt::cli {
+namespace {
+
+struct ReproduceArguments {
+  reproduce::ReproduceOptions options;
+  std::string progress = "lines";
+};
+
+void runReproduceCommand(const ReproduceArguments& args) {
+  reproduce::ReproduceOptions options = args.options;
+  if (args.progress == "lines") {
+    options.progress = &std::cerr;
+  } else if (args.progress == "none") {
+    options.progress = nullptr;
+  } else {
+    throw InputError("--progress: expected lines or none, got '" + args.progress + "'");
+  }
+  const reproduce::ReproduceSummary summary = reproduce::runReproduce(options);
+  int agree = 0, partly = 0, differ = 0;
+  for (const auto& finding : summary.findings) {
+    agree += finding.verdict == reproduce::Verdict::kAgree;
+    partly += finding.verdict == reproduce::Verdict::kPartly;
+    differ += finding.verdict == reproduce::Verdict::kDiffer;
+  }
+  std::cout << "reproduce: " << summary.findings.size() << " findings (" << agree << " agree, " << partly << " partly, "
+            << differ << " differ, " << summary.failed << " failed) in " << static_cast<int>(summary.wall_s + 0.5)
+            << " s\n  report: " << summary.report_path << "\n";
+  if (summary.failed > 0) {
+    std::cout.flush();
+    std::cerr << "catchopt: " << summary.failed << " finding(s) failed, see " << summary.report_path << "\n";
+    std::exit(1);
+  }
+}
+
+void setupReproduce(CLI::App& app) {
+  auto args = std::make_shared<ReproduceArguments>();
+  CLI::App* command =
+      app.add_subcommand("reproduce", "Re-create the report's findings and write REPORT.md beside the report's own");
+  command->add_flag("--quick", args->options.quick, "Fewer cells and runs (a minute or two on 2 cores)");
+  command->add_option("--out", args->options.out_dir, "Folder of REPORT.md and its files")->capture_default_str();
+  command->add_option("--jobs", args->options.jobs, "Worker processes (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--only", args->options.only, "Run only these findings (ids: see REPORT.md; repeatable)");
+  command->add_option("--progress", args->progress, "lines (to stderr) or none")->capture_default_str();
+  command->callback([args] { runReproduceCommand(*args); });
+}
+
+const CommandRegistrar registrar(90, &setupReproduce);
+
+}  // namespace
+}  // namespace catchopt::cli

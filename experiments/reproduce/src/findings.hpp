@@ -1,0 +1,45 @@
+#pragma once
+// The findings, one function per finding or group of findings that share
+// their runs. Each returns its findings in report order; an exception
+// thrown by one is recorded by the driver as the failure of each member.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reproduce_support.hpp"
+
+namespace catchopt::reproduce {
+
+struct FindingGroup {
+  /// (id, title) of each member, in report order.
+  std::vector<std::pair<std::string, std::string>> members;
+  std::function<std::vector<Finding>(const Context&)> run;
+};
+
+/// Every group, in report order.
+const std::vector<FindingGroup>& findingGroups();
+
+// reproduce_time_energy.cpp
+std::vector<Finding> timeAgainstEnergy(const Context& context);
+// reproduce_feasibility.cpp
+std::vector<Finding> feasibilityAgainstN(const Context& context);
+std::vector<Finding> bInitFeasibility(const Context& context);
+// reproduce_random_catch.cpp
+std::vector<Finding> timeConstraintActivity(const Context& context);
+// reproduce_closed_loop.cpp (runs in reproduce_closed_loop_runs.cpp)
+std::vector<Finding> closedLoopFindings(const Context& context);
+// reproduce_path_smoothing.cpp
+std::vector<Finding> pathSmoothing(const Context& context);
+// reproduce_solver_comparison.cpp
+std::vector<Finding> solverComparison(const Context& context);
+
+/// fn(), or, if it throws, the failed finding `id` (title from findingGroups()).
+Finding guarded(const std::string& id, const std::function<Finding()>& fn);
+/// A failed finding: id, its title from findingGroups(), the reason.
+Finding failedFinding(const std::string& id, const std::string& reason);
+
+/// A finding with its id, title and the report's claim filled in.
+Finding startFinding(const std::string& id, const std::string& title, const std::string& report_claim);
+
+}  // namespace catchopt::reproduce

@@ -1,0 +1,173 @@
+#include "reproduce_support.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/experiments/result_store.hpp"
+#include "catchopt/experiments/scenario_overrides.hpp"
+#include "catchopt/experiments/sweep_runner.hpp"
+#include "catchopt/experiments/sweep_spec.hpp"
+#include "catchopt/experiments/sweep_tables.hpp"
+#include "scenario_run.hpp"
+
+namespace catchopt::reproduce {
+
+namespace {
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+experiments::SweepOptions sweepOptions(const Context& context, const fs::path& folder) {
+  experiments::SweepOptions options;
+  options.jobs = context.options->jobs;
+  options.out_dir = folder.string();
+  options.cell_timeout_s = 600.0;
+  // The full run may take many minutes: the sweeps' own progress lines show it.
+  options.progress = context.options->progress ? experiments::ProgressMode::kLines : experiments::ProgressMode::kNone;
+  options.progress_interval_s = 15.0;
+  return options;
+}
+
+SweepRun readBack(const fs::path& folder, double wall_s) {
+  SweepRun run;
+  run.folder = folder;
+  run.wall_s = wall_s;
+  experiments::ResultStore store((folder / "results.sqlite").string());
+  for (const auto& record : store.all()) {
+    SweepCell cell;
+    cell.parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
+    cell.result = nlohmann::json::parse(record.result_json, nullptr, false);
+    cell.status = record.status;
+    run.cells.push_back(std::move(cell));
+  }
+  store.exportCsv((folder / "results.csv").string());
+  return run;
+}
+}  // namespace
+
+void Context::progress(const std::string& line) const {
+  if (options->progress) *options->progress << "reproduce: " << line << std::endl;
+}
+
+fs::path Context::experiment(const std::string& relative) const { return source_dir / "experiments" / relative; }
+
+fs::path Context::freshFolder(const std::string& id) const {
+  const fs::path folder = out_dir / id;
+  std::error_code error;
+  fs::remove_all(folder, error);
+  fs::create_directories(folder, error);
+  if (error) throw InputError(folder.string() + ": cannot create the folder (" + error.message() + ")");
+  return folder;
+}
+
+Link Context::link(const std::string& label, const fs::path& file) const {
+  return {label, fs::relative(fs::absolute(file), out_dir).generic_string()};
+}
+
+SweepRun runScenarioSweep(const Context& context, const fs::path& spec_path, const fs::path& folder) {
+  const experiments::SweepSpec spec = experiments::loadSweepSpec(spec_path.string());
+  const std::string base_text = readText(spec.scenario_path);
+  cli::ScenarioRunOptions run_options;
+  run_options.with_oracle = true;
+  const auto start = std::chrono::steady_clock::now();
+  experiments::runSweep(spec, sweepOptions(context, folder), [&](const experiments::Cell& cell) {
+    return cli::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
+  });
+  SweepRun run = readBack(folder, secondsSince(start));
+  experiments::ResultStore store((folder / "results.sqlite").string());
+  experiments::writeSolverComparison(store, (folder / "summary.md").string());
+  experiments::writeCellTable(store, (folder / "cells.md").string());
+  return run;
+}
+
+SweepRun runJobs(const Context& context, const std::string& description, const std::vector<std::string>& names,
+                 const fs::path& anchor_file, const fs::path& folder,
+                 const std::function<std::string(const std::string& name)>& run_job) {
+  // The jobs are the cells of a one-parameter sweep, so they get the
+  // runner's worker processes, timeouts and database for free. The anchor
+  // (the experiment file the jobs read) stands in as the sweep's scenario.
+  std::string text = "description: " + description + "\nsweep:\n  scenario: " + anchor_file.string() +
+                     "\n  parameters:\n    job: [";
+  for (std::size_t k = 0; k < names.size(); ++k) text += (k ? ", " : "") + names[k];
+  text += "]\n";
+  const experiments::SweepSpec spec = experiments::parseSweepSpec(text, (folder / "jobs.yaml").string());
+  writeText(folder / "jobs.yaml", text);
+  const auto start = std::chrono::steady_clock::now();
+  experiments::runSweep(spec, sweepOptions(context, folder), [&](const experiments::Cell& cell) {
+    const auto* value = cell.find("job");
+    return run_job(value && std::holds_alternative<std::string>(*value) ? std::get<std::string>(*value) : "");
+  });
+  return readBack(folder, secondsSince(start));
+}
+
+Link drawPlot(const Context& context, const fs::path& folder, const std::string& script_name,
+              const std::string& script, const std::string& png_name, const fs::path& data_file,
+              const std::string& label) {
+  writeText(folder / script_name, script);
+  if (!context.gnuplot) return context.link(label + " (data; plot not drawn: gnuplot not found)", data_file);
+  const std::string command = "cd '" + folder.string() + "' && gnuplot '" + script_name + "' >gnuplot.log 2>&1";
+  const int status = std::system(command.c_str());
+  if (status != 0 || !fs::exists(folder / png_name)) {
+    return context.link(label + " (data; plot not drawn: gnuplot failed, see gnuplot.log)", data_file);
+  }
+  fs::remove(folder / "gnuplot.log");
+  return context.link(label, folder / png_name);
+}
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+std::string number(double value) {
+  if (!std::isfinite(value)) return value > 0 ? "inf" : "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+std::string datum(double value) { return std::isfinite(value) ? number(value) : std::string{"NaN"}; }
+
+double numberOr(const nlohmann::json& object, const std::string& key, double fallback) {
+  if (!object.is_object()) return fallback;
+  const auto found = object.find(key);
+  return found != object.end() && found->is_number() ? found->get<double>() : fallback;
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw InputError(file.string() + ": cannot write the file");
+}
+
+double median(std::vector<double> values) { return percentile(std::move(values), 50.0); }
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  if (p == 50.0 && values.size() % 2 == 0) {
+    return 0.5 * (values[values.size() / 2 - 1] + values[values.size() / 2]);
+  }
+  // Nearest rank: the smallest value with at least p % of the values at or below it.
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
+  const auto index = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
+  return values[index];
+}
+
+}  // namespace catchopt::reproduce

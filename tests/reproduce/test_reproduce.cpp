@@ -1,0 +1,206 @@
+// `catchopt reproduce --quick` end to end through the built program: every
+// section present, every link resolving, and figures of the report checked
+// against solves made here, independently of the run. Plus bad input and a
+// failing finding through the library.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_overrides.hpp"
+#include "catchopt/reproduce/reproduce.hpp"
+#include "scenario_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kProgram = CATCHOPT_BINARY_DIR "/cli/catchopt";
+
+struct CommandRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream file(path);
+  return std::string(std::istreambuf_iterator<char>(file), {});
+}
+
+CommandRun run(const std::string& arguments, const fs::path& folder) {
+  const std::string out = (folder / "stdout.txt").string(), err = (folder / "stderr.txt").string();
+  const std::string command = kProgram + " " + arguments + " >" + out + " 2>" + err;
+  CommandRun result;
+  const int raw = std::system(command.c_str());
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.out = slurp(out);
+  result.err = slurp(err);
+  return result;
+}
+
+fs::path scratch(const std::string& name) {
+  const auto folder = fs::temp_directory_path() / ("catchopt_reproduce_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+// The report's findings the issue asks for, by anchor and heading (written
+// out here, not taken from the library, so a dropped finding fails).
+const std::vector<std::pair<std::string, std::string>> kSections = {
+    {"time_vs_energy", "Time-optimal against energy-optimal motion"},
+    {"feasibility_vs_n", "Feasibility against N for the report's ball"},
+    {"b_init_feasibility", "b_init and feasibility"},
+    {"time_constraint_activity", "time constraint's activity"},
+    {"tracking_error", "Tracking error against N and Ts"},
+    {"b_init_tracking", "against b_init (2.5 against 3)"},
+    {"moving_catch_point", "A changing catch point tracked"},
+    {"path_smoothing", "path-smoothing heuristic"},
+    {"solver_comparison", "the solver comparison"},
+    {"closed_loop_timing", "solve times against the 4 ms budget"},
+};
+
+/// The text of one finding's section (from its anchor to the next).
+std::string section(const std::string& report, const std::string& id) {
+  const std::string anchor = "<a id=\"" + id + "\"></a>";
+  const auto begin = report.find(anchor);
+  if (begin == std::string::npos) return "";
+  const auto end = report.find("<a id=\"", begin + anchor.size());
+  return report.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+/// T and E of the reference scenario solved here, with the given limits and objective.
+std::pair<double, double> referenceSolve(const std::string& limits, const std::string& objective) {
+  const std::string path = CATCHOPT_SOURCE_DIR "/experiments/reference.yaml";
+  const std::string text = slurp(path);
+  const std::string edited = catchopt::experiments::overrideScenarioText(
+      text, {{"torque_limits", catchopt::experiments::ParameterValue(limits)},
+             {"objective", catchopt::experiments::ParameterValue(objective)}});
+  const auto scenario = catchopt::experiments::parseScenario(edited, path, CATCHOPT_SOURCE_DIR "/experiments");
+  catchopt::cli::ScenarioRunOptions options;
+  options.with_oracle = false;
+  const auto solve = catchopt::cli::solveScenario(scenario, options);
+  EXPECT_EQ(solve.summary["status"], "optimal");
+  return {solve.summary["duration_s"].get<double>(), solve.summary["energy"].get<double>()};
+}
+
+TEST(ReproduceCommand, QuickRunWritesEverySectionWithResolvingLinksAndRightFigures) {
+  const auto folder = scratch("quick");
+  const fs::path out = folder / "report";
+  const CommandRun result = run("reproduce --quick --out " + out.string() + " --progress lines", folder);
+  ASSERT_EQ(result.status, 0) << result.out << result.err;
+  EXPECT_NE(result.out.find("REPORT.md"), std::string::npos) << result.out;
+  const std::string report = slurp(out / "REPORT.md");
+  ASSERT_FALSE(report.empty());
+
+  for (const char* heading : {"## How this was made", "## Summary", "- Mode: quick", "- Machine: ", "- Build: "}) {
+    EXPECT_NE(report.find(heading), std::string::npos) << heading;
+  }
+  for (const auto& [id, title] : kSections) {
+    const std::string text = section(report, id);
+    ASSERT_FALSE(text.empty()) << "no section " << id;
+    EXPECT_NE(text.find(title), std::string::npos) << id;
+    for (const char* part : {"**Report:**", "**Ours:**", "### Differences and why", "Experiment files:"}) {
+      EXPECT_NE(text.find(part), std::string::npos) << id << " lacks " << part;
+    }
+    // A verdict from the rule, never a failure, and an experiment file linked.
+    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\*\*Verdict: (agree|partly|differ)\*\* \(rule: )"))) << id;
+    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\]\([^)]*experiments/[^)]*\.yaml\))"))) << id;
+    EXPECT_NE(report.find("](#" + id + ")"), std::string::npos) << id << " missing from the summary table";
+  }
+
+  // Every relative link resolves to a file beside REPORT.md or in the tree.
+  const std::regex link(R"(\]\(([^)#][^)]*)\))");
+  int links = 0;
+  for (auto it = std::sregex_iterator(report.begin(), report.end(), link); it != std::sregex_iterator(); ++it) {
+    const std::string target = (*it)[1].str();
+    EXPECT_TRUE(fs::is_regular_file(out / target)) << target;
+    ++links;
+  }
+  EXPECT_GE(links, 30);
+
+  // Time- against energy-optimal: the table's figures against solves made here.
+  const std::string energy = section(report, "time_vs_energy");
+  for (const char* limits : {"peak", "holding"}) {
+    const std::regex row(std::string(R"(\| ours, )") + limits +
+                         R"( limits \| ([0-9.]+) \| ([0-9.]+) \| ([0-9.]+) \| ([0-9.]+) \|)");
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(energy, match, row)) << limits;
+    const auto [time_t, time_e] = referenceSolve(limits, "time");
+    const auto [energy_t, energy_e] = referenceSolve(limits, "energy");
+    EXPECT_NEAR(std::stod(match[1].str()), time_t, 6e-5) << limits;
+    EXPECT_NEAR(std::stod(match[2].str()), time_e, 6e-5) << limits;
+    EXPECT_NEAR(std::stod(match[3].str()), energy_t, 6e-5) << limits;
+    EXPECT_NEAR(std::stod(match[4].str()), energy_e, 6e-5) << limits;
+    // The physics the verdict rests on: the time optimum is faster and dearer.
+    EXPECT_LT(time_t, energy_t);
+    EXPECT_GT(time_e, energy_e);
+  }
+
+  // The b_init interval against the oracle run here on the report's ball.
+  const std::string b_init = section(report, "b_init_feasibility");
+  std::smatch interval;
+  ASSERT_TRUE(std::regex_search(b_init, interval, std::regex(R"(peak \[([0-9.e+-]+), ([0-9.e+-]+)\])")));
+  auto ball = catchopt::experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/report_ball.yaml");
+  ball.solver = "reachability";
+  ball.settings.objective = catchopt::PathObjective::kTime;
+  const auto oracle = catchopt::cli::solveScenario(ball).summary;
+  EXPECT_NEAR(std::stod(interval[1].str()), oracle["oracle_b_init_lower"].get<double>(), 1e-3);
+  const double upper = oracle["oracle_b_init_upper"].get<double>();
+  EXPECT_NEAR(std::stod(interval[2].str()), upper, 1e-3 * upper);
+
+  // The plots are drawn when gnuplot is there, else the report says so.
+  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  EXPECT_EQ(fs::exists(out / "time_vs_energy" / "time_vs_energy.png"), gnuplot);
+  EXPECT_EQ(report.find("plot not drawn") == std::string::npos, gnuplot);
+  if (!HasFailure()) fs::remove_all(folder);
+}
+
+TEST(ReproduceCommand, BadInputIsOneLineAndExitTwo) {
+  const auto folder = scratch("bad");
+  const CommandRun unknown = run("reproduce --bogus", folder);
+  EXPECT_EQ(unknown.status, 2);
+  const CommandRun only = run("reproduce --only nothing --out " + (folder / "o").string(), folder);
+  EXPECT_EQ(only.status, 2);
+  EXPECT_NE(only.err.find("unknown finding 'nothing'"), std::string::npos) << only.err;
+  // A file where the folder should be: it cannot be created.
+  std::ofstream(folder / "file") << "x";
+  const CommandRun unwritable = run("reproduce --quick --out " + (folder / "file" / "report").string(), folder);
+  EXPECT_EQ(unwritable.status, 2);
+  EXPECT_NE(unwritable.err.find("cannot create the folder"), std::string::npos) << unwritable.err;
+  EXPECT_EQ(std::count(unwritable.err.begin(), unwritable.err.end(), '\n'), 1) << unwritable.err;
+  if (!HasFailure()) fs::remove_all(folder);
+}
+
+TEST(ReproduceLibrary, AFailingFindingIsRecordedAndTheOthersKept) {
+  const auto folder = scratch("failing");
+  // A copy of the experiments with one finding's file broken.
+  fs::create_directories(folder / "src" / "experiments");
+  fs::copy(CATCHOPT_SOURCE_DIR "/experiments", folder / "src" / "experiments", fs::copy_options::recursive);
+  std::ofstream(folder / "src" / "experiments" / "report" / "time_vs_energy.yaml") << "sweep: {scenario: nowhere.yaml}\n";
+  catchopt::reproduce::ReproduceOptions options;
+  options.out_dir = (folder / "out").string();
+  options.source_dir = (folder / "src").string();
+  options.only = {"time_vs_energy", "path_smoothing"};
+  options.jobs = 1;
+  const auto summary = catchopt::reproduce::runReproduce(options);
+  ASSERT_EQ(summary.findings.size(), 2u);
+  EXPECT_EQ(summary.failed, 1);
+  EXPECT_EQ(summary.findings[0].id, "time_vs_energy");
+  EXPECT_EQ(summary.findings[0].verdict, catchopt::reproduce::Verdict::kFailed);
+  EXPECT_FALSE(summary.findings[0].failure.empty());
+  EXPECT_EQ(summary.findings[1].id, "path_smoothing");
+  EXPECT_NE(summary.findings[1].verdict, catchopt::reproduce::Verdict::kFailed) << summary.findings[1].failure;
+  const std::string report = slurp(folder / "out" / "REPORT.md");
+  EXPECT_NE(report.find("**Verdict: failed: "), std::string::npos);
+  EXPECT_NE(report.find("large_gravity.csv"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(folder);
+}
+
+}  // namespace
