@@ -11,3 +11,7 @@ target_link_libraries(catchopt_reproduce PUBLIC catchopt::core
 catchopt_target_defaults(catchopt_reproduce)
 target_compile_definitions(catchopt_reproduce PRIVATE CATCHOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       CATCHOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+if(CATCHOPT_SANITIZE)
+  # REPORT.md says so: timings of a sanitizer build are not comparable.
+  target_compile_definitions(catchopt_reproduce PRIVATE CATCHOPT_SANITIZED=1)
+endif()

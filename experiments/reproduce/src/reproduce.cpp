@@ -155,6 +155,7 @@ ReproduceSummary runReproduce(const ReproduceOptions& options) {
     for (Finding& finding : findings) {
       if (!wanted(finding.id)) continue;
       finding.wall_s = group_s;
+      finding.shared_runs = group.members.size() > 1;
       context.progress(finding.id + ": " + toString(finding.verdict) + " (" + std::to_string(static_cast<int>(group_s + 0.5)) +
                        " s)" + (finding.failure.empty() ? "" : ": " + finding.failure));
       if (finding.verdict == Verdict::kFailed) ++summary.failed;

@@ -8,6 +8,12 @@
 namespace catchopt::reproduce {
 
 namespace {
+#ifdef CATCHOPT_SANITIZED
+constexpr const char* kSanitizerNote = " with AddressSanitizer and UBSan (solve times several times those of a plain build)";
+#else
+constexpr const char* kSanitizerNote = "";
+#endif
+
 std::string loadAverage() {
   std::ifstream file("/proc/loadavg");
   double one = 0.0, five = 0.0, fifteen = 0.0;
@@ -49,8 +55,8 @@ void writeSection(std::ostream& out, const Finding& f, int number) {
   for (const Link& link : f.outputs) out << " " << markdownLink(link) << ";";
   out << "\n\nExperiment files:";
   for (const Link& link : f.experiments) out << " " << markdownLink(link) << ";";
-  out << "\n\n(" << fixed(f.wall_s, 1) << " s of wall time for this finding"
-      << (f.wall_s > 0.0 ? ", shared with the findings run alongside it" : "") << ")\n\n";
+  out << "\n\n(" << fixed(f.wall_s, 1) << " s of wall time"
+      << (f.shared_runs ? " for the runs this finding shares with the other closed-loop findings" : "") << ")\n\n";
 }
 }  // namespace
 
@@ -81,7 +87,7 @@ std::string writeReport(const Context& context, const ReportHeader& header, cons
       << fixed(summary.wall_s, 1) << " s\n"
       << "- Machine: " << info.host << "; load average (1, 5, 15 min) " << (header.load_start.empty() ? "unknown" : header.load_start)
       << " at the start, " << (loadAverage().empty() ? "unknown" : loadAverage()) << " at the end\n"
-      << "- Build: " << CATCHOPT_BUILD_TYPE << "; source revision " << info.git_revision << "\n"
+      << "- Build: " << CATCHOPT_BUILD_TYPE << kSanitizerNote << "; source revision " << info.git_revision << "\n"
       << "- Plots: " << (context.gnuplot ? "drawn with gnuplot" : "not drawn (gnuplot not found): the links point to the data and the .gp scripts are beside it")
       << "\n"
       << "- Timing: every solve time is wall clock on this machine, shared with other work; it grows with the load "

@@ -63,7 +63,8 @@ struct Finding {
   std::vector<Link> outputs;      ///< tables, plots, data, databases written
   std::vector<Link> experiments;  ///< experiment files used
   std::string failure;            ///< the reason, when verdict is kFailed
-  double wall_s = 0.0;            ///< time the finding took
+  double wall_s = 0.0;            ///< time the finding (or its group's shared runs) took
+  bool shared_runs = false;       ///< wall_s covers runs shared with other findings
 };
 
 struct ReproduceSummary {
