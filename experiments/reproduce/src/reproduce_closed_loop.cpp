@@ -174,8 +174,10 @@ Finding solveTimes(const Context& context, const Runs& runs, const fs::path& fol
                            "4 ms sample).");
   std::string table = "| run | backend | objective | N | Ts [ms] | solves | median [ms] | p99 [ms] | max [ms] | "
                       "within Ts |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  bool energy_real_time = false, any_energy = false;
-  std::string energy_backends;
+  bool energy_real_time = false;
+  // Per backend, its fastest energy-optimal run (the lowest median): the
+  // best case each backend reached in this loop.
+  std::map<std::string, std::pair<double, double>> best;  // backend -> (median, p99)
   for (const auto& [name, run] : runs) {
     if (run.value("status", "") == "solver_error") continue;
     const double ts_ms = 1e3 * numberOr(run, "sample_time");
@@ -184,27 +186,31 @@ Finding solveTimes(const Context& context, const Runs& runs, const fs::path& fol
              std::to_string(run.value("N", 0)) + " | " + fixed(ts_ms, 0) + " | " + std::to_string(run.value("solves_timed", 0)) +
              " | " + fixed(numberOr(run, "solve_ms_median"), 2) + " | " + fixed(p99, 2) + " | " +
              fixed(numberOr(run, "solve_ms_max"), 2) + " | " + std::to_string(run.value("solves_within_ts", 0)) + " |\n";
-    if (run.value("objective", "") != "time") {
-      any_energy = true;
-      if (energy_backends.find(run.value("solver", "")) == std::string::npos) {
-        energy_backends += (energy_backends.empty() ? "" : ", ") + run.value("solver", "");
-      }
-      if (p99 <= ts_ms) energy_real_time = true;
-    }
+    if (run.value("objective", "") == "time") continue;
+    if (p99 <= ts_ms) energy_real_time = true;
+    const double run_median = numberOr(run, "solve_ms_median");
+    const auto found = best.find(run.value("solver", ""));
+    if (found == best.end() || run_median < found->second.first) best[run.value("solver", "")] = {run_median, p99};
   }
-  if (!any_energy) throw std::runtime_error("no energy-optimal closed-loop run to time");
+  if (best.empty()) throw std::runtime_error("no energy-optimal closed-loop run to time");
   const auto& time_run = runOf(runs, "time_optimal");
-  const auto& base = runOf(runs, "n15_ts4");
   f.verdict = energy_real_time ? Verdict::kDiffer : Verdict::kAgree;
-  f.ours = "energy-optimal (" + energy_backends + "): median " + fixed(numberOr(base, "solve_ms_median"), 1) +
-           " ms, p99 " + fixed(numberOr(base, "solve_ms_p99"), 1) + " ms per solve at N = 15; time-optimal (" +
-           time_run.value("solver", "") + "): median " + fixed(numberOr(time_run, "solve_ms_median"), 3) + " ms";
+  std::string per_backend;
+  for (const auto& [backend, figures] : best) {
+    per_backend += (per_backend.empty() ? "" : ", ") + backend + " " + fixed(figures.first, 1) + " ms (p99 " +
+                   fixed(figures.second, 1) + ")";
+  }
+  f.ours = "energy-optimal, median solve per step in each backend's fastest run: " + per_backend +
+           "; time-optimal (" + time_run.value("solver", "") + "): median " +
+           fixed(numberOr(time_run, "solve_ms_median"), 3) + " ms";
   f.rule = "agree if, in every energy-optimal run, the 99th percentile of the per-step solve time (build + solve, "
            "wall clock) exceeds the sample time Ts; differ if one run stays within Ts";
   f.explanation = "Wall-clock times on this machine, read from each run's per-sample solve_ms (closed_loop.csv); they rise "
                   "with the machine's load (see the load average in the header). The backend of each run is the one its "
-                  "config names (solver: in the YAML), not fixed here. The exact time-optimal backend keeps within the "
-                  "budget; the energy-optimal NLP does not on this machine.";
+                  "config names (solver: in the YAML), not fixed here. The time-optimal run (" + time_run.value("solver", "") +
+                  ") " + (numberOr(time_run, "solve_ms_p99") <= 1e3 * numberOr(time_run, "sample_time") ? "keeps" : "does not keep") +
+                  " within the budget; " + (energy_real_time ? "at least one energy-optimal run keeps within it too."
+                                                             : "no energy-optimal run does, on this machine.");
   if (context.quick()) f.quick_note = "--quick leaves out the energy-optimal runs with Ceres and NLopt (the full run has them).";
   f.details.push_back(table);
   std::string plot = "plot ";
