@@ -68,7 +68,7 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
   f.details.push_back(table);
   const std::string script =
       "set terminal pngcairo size 1000,500 noenhanced\nset output 'tracking_error.png'\nset datafile separator ','\n"
-      "set key autotitle columnhead\nset xlabel 't [s]'; set ylabel 'joint 5 velocity error [rad/s]'\n"
+      "set key autotitle columnhead bottom left\nset xlabel 't [s]'; set ylabel 'joint 5 velocity error [rad/s]'\n"
       "set title 'Tracking error of joint 5, qd5(t + Ts) - qd_ref5'\nset grid\n"
       "plot " + csvOf("n15_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 15, Ts = 4 ms', \\\n     " +
       csvOf("n30_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 30, Ts = 4 ms', \\\n     " + csvOf(short_ts) +

@@ -189,8 +189,8 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
   f.details.push_back(table);
   writeText(folder / "b_init_feasibility.dat", data);
   std::string script = "set terminal pngcairo size 900,500 noenhanced\nset output 'b_init_feasibility.png'\nset grid\n"
-                       "set logscale x\nset xlabel 'b_init [1/s^2]'; set ylabel 'least duration T_min [s]'\n"
-                       "set key top right\nset title 'Report ball, N = 50: exact least duration against b_init; "
+                       "set logscale x\nset format x '%g'\nset xlabel 'b_init [1/s^2]'; set ylabel 'least duration T_min [s]'\n"
+                       "set key bottom left\nset title 'Report ball, N = 50: exact least duration against b_init; "
                        "dotted: upper ends of K_0'\n";
   for (const double upper : uppers) {
     if (std::isfinite(upper)) {
