@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "catchopt/experiments/scenario.hpp"
@@ -75,6 +74,36 @@ std::string section(const std::string& report, const std::string& id) {
   return report.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
 }
 
+// Plain string scanning rather than std::regex, whose GCC 12 headers trip
+// -Wmaybe-uninitialized in the sanitizer build.
+
+/// Every Markdown link target "](target)" in text, in order.
+std::vector<std::string> linkTargets(const std::string& text) {
+  std::vector<std::string> targets;
+  for (auto at = text.find("]("); at != std::string::npos; at = text.find("](", at + 2)) {
+    const auto end = text.find(')', at + 2);
+    if (end == std::string::npos) break;
+    targets.push_back(text.substr(at + 2, end - at - 2));
+  }
+  return targets;
+}
+
+/// The numbers in the table cells after `prefix` on its line ("| a | b |" -> a, b).
+std::vector<double> rowNumbers(const std::string& text, const std::string& prefix) {
+  std::vector<double> values;
+  const auto begin = text.find(prefix);
+  if (begin == std::string::npos) return values;
+  std::istringstream cells(text.substr(begin + prefix.size(), text.find('\n', begin) - begin - prefix.size()));
+  for (std::string cell; std::getline(cells, cell, '|');) {
+    try {
+      values.push_back(std::stod(cell));
+    } catch (const std::exception&) {
+      break;
+    }
+  }
+  return values;
+}
+
 /// T and E of the reference scenario solved here, with the given limits and objective.
 std::pair<double, double> referenceSolve(const std::string& limits, const std::string& objective) {
   const std::string path = CATCHOPT_SOURCE_DIR "/experiments/reference.yaml";
@@ -110,16 +139,24 @@ TEST(ReproduceCommand, QuickRunWritesEverySectionWithResolvingLinksAndRightFigur
       EXPECT_NE(text.find(part), std::string::npos) << id << " lacks " << part;
     }
     // A verdict from the rule, never a failure, and an experiment file linked.
-    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\*\*Verdict: (agree|partly|differ)\*\* \(rule: )"))) << id;
-    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\]\([^)]*experiments/[^)]*\.yaml\))"))) << id;
+    const std::string marker = "**Verdict: ";
+    const auto verdict = text.find(marker);
+    ASSERT_NE(verdict, std::string::npos) << id;
+    const auto word_begin = verdict + marker.size();
+    const std::string word = text.substr(word_begin, text.find("**", word_begin) - word_begin);
+    EXPECT_TRUE(word == "agree" || word == "partly" || word == "differ") << id << ": " << word;
+    EXPECT_EQ(text.compare(word_begin + word.size(), 10, "** (rule: "), 0) << id;
+    const auto targets = linkTargets(text);
+    EXPECT_TRUE(std::any_of(targets.begin(), targets.end(), [](const std::string& t) {
+      return t.find("experiments/") != std::string::npos && t.size() > 5 && t.substr(t.size() - 5) == ".yaml";
+    })) << id;
     EXPECT_NE(report.find("](#" + id + ")"), std::string::npos) << id << " missing from the summary table";
   }
 
   // Every relative link resolves to a file beside REPORT.md or in the tree.
-  const std::regex link(R"(\]\(([^)#][^)]*)\))");
   int links = 0;
-  for (auto it = std::sregex_iterator(report.begin(), report.end(), link); it != std::sregex_iterator(); ++it) {
-    const std::string target = (*it)[1].str();
+  for (const std::string& target : linkTargets(report)) {
+    if (target.empty() || target[0] == '#') continue;
     EXPECT_TRUE(fs::is_regular_file(out / target)) << target;
     ++links;
   }
@@ -128,16 +165,14 @@ TEST(ReproduceCommand, QuickRunWritesEverySectionWithResolvingLinksAndRightFigur
   // Time- against energy-optimal: the table's figures against solves made here.
   const std::string energy = section(report, "time_vs_energy");
   for (const char* limits : {"peak", "holding"}) {
-    const std::regex row(std::string(R"(\| ours, )") + limits +
-                         R"( limits \| ([0-9.]+) \| ([0-9.]+) \| ([0-9.]+) \| ([0-9.]+) \|)");
-    std::smatch match;
-    ASSERT_TRUE(std::regex_search(energy, match, row)) << limits;
+    const std::vector<double> row = rowNumbers(energy, std::string("| ours, ") + limits + " limits |");
+    ASSERT_GE(row.size(), 4u) << limits;
     const auto [time_t, time_e] = referenceSolve(limits, "time");
     const auto [energy_t, energy_e] = referenceSolve(limits, "energy");
-    EXPECT_NEAR(std::stod(match[1].str()), time_t, 6e-5) << limits;
-    EXPECT_NEAR(std::stod(match[2].str()), time_e, 6e-5) << limits;
-    EXPECT_NEAR(std::stod(match[3].str()), energy_t, 6e-5) << limits;
-    EXPECT_NEAR(std::stod(match[4].str()), energy_e, 6e-5) << limits;
+    EXPECT_NEAR(row[0], time_t, 6e-5) << limits;
+    EXPECT_NEAR(row[1], time_e, 6e-5) << limits;
+    EXPECT_NEAR(row[2], energy_t, 6e-5) << limits;
+    EXPECT_NEAR(row[3], energy_e, 6e-5) << limits;
     // The physics the verdict rests on: the time optimum is faster and dearer.
     EXPECT_LT(time_t, energy_t);
     EXPECT_GT(time_e, energy_e);
@@ -145,15 +180,20 @@ TEST(ReproduceCommand, QuickRunWritesEverySectionWithResolvingLinksAndRightFigur
 
   // The b_init interval against the oracle run here on the report's ball.
   const std::string b_init = section(report, "b_init_feasibility");
-  std::smatch interval;
-  ASSERT_TRUE(std::regex_search(b_init, interval, std::regex(R"(peak \[([0-9.e+-]+), ([0-9.e+-]+)\])")));
+  const auto at = b_init.find("peak [");
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream interval(b_init.substr(at + 6));
+  double lower = -1.0, upper_shown = -1.0;
+  char comma = 0;
+  interval >> lower >> comma >> upper_shown;
+  ASSERT_EQ(comma, ',');
   auto ball = catchopt::experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/report_ball.yaml");
   ball.solver = "reachability";
   ball.settings.objective = catchopt::PathObjective::kTime;
   const auto oracle = catchopt::cli::solveScenario(ball).summary;
-  EXPECT_NEAR(std::stod(interval[1].str()), oracle["oracle_b_init_lower"].get<double>(), 1e-3);
+  EXPECT_NEAR(lower, oracle["oracle_b_init_lower"].get<double>(), 1e-3);
   const double upper = oracle["oracle_b_init_upper"].get<double>();
-  EXPECT_NEAR(std::stod(interval[2].str()), upper, 1e-3 * upper);
+  EXPECT_NEAR(upper_shown, upper, 1e-3 * upper);
 
   // The plots are drawn when gnuplot is there, else the report says so.
   const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;

@@ -67,11 +67,15 @@ ReportHeader startReportHeader(const ReproduceOptions& options) {
   for (const std::string& id : options.only) header.command += " --only " + id;
   header.started = experiments::utcTimestamp();
   header.load_start = loadAverage();
+  // Taken before the findings replace their folders: a committed report in
+  // the tree would otherwise mark every run "-dirty".
+  const experiments::RunInfo& info = experiments::currentRunInfo();
+  header.revision = info.git_revision;
+  header.host = info.host;
   return header;
 }
 
 std::string writeReport(const Context& context, const ReportHeader& header, const ReproduceSummary& summary) {
-  const experiments::RunInfo& info = experiments::currentRunInfo();
   std::ostringstream out;
   out << "# The report's findings re-created on catchopt's model\n\n"
       << "The report: X. Fu, \"Saving Energy Catching A Ball: An Application of Shrinking Horizon Optimal Control to "
@@ -85,9 +89,9 @@ std::string writeReport(const Context& context, const ReportHeader& header, cons
       << "\n"
       << "- Started: " << header.started << "; written: " << experiments::utcTimestamp() << "; wall time "
       << fixed(summary.wall_s, 1) << " s\n"
-      << "- Machine: " << info.host << "; load average (1, 5, 15 min) " << (header.load_start.empty() ? "unknown" : header.load_start)
+      << "- Machine: " << header.host << "; load average (1, 5, 15 min) " << (header.load_start.empty() ? "unknown" : header.load_start)
       << " at the start, " << (loadAverage().empty() ? "unknown" : loadAverage()) << " at the end\n"
-      << "- Build: " << CATCHOPT_BUILD_TYPE << kSanitizerNote << "; source revision " << info.git_revision << "\n"
+      << "- Build: " << CATCHOPT_BUILD_TYPE << kSanitizerNote << "; source revision " << header.revision << "\n"
       << "- Plots: " << (context.gnuplot ? "drawn with gnuplot" : "not drawn (gnuplot not found): the links point to the data and the .gp scripts are beside it")
       << "\n"
       << "- Timing: every solve time is wall clock on this machine, shared with other work; it grows with the load "

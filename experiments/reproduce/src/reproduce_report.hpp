@@ -12,6 +12,8 @@ struct ReportHeader {
   std::string command;     ///< the equivalent command line
   std::string started;     ///< UTC timestamp
   std::string load_start;  ///< /proc/loadavg's 1, 5, 15 min averages ("" if unknown)
+  std::string revision;    ///< git describe of the source tree before this run wrote anything
+  std::string host;        ///< host name and core count
 };
 
 ReportHeader startReportHeader(const ReproduceOptions& options);
