@@ -1,7 +1,7 @@
 set terminal pngcairo size 1000,500 noenhanced
 set output 'tracking_error.png'
 set datafile separator ','
-set key autotitle columnhead
+set key autotitle columnhead bottom left
 set xlabel 't [s]'; set ylabel 'joint 5 velocity error [rad/s]'
 set title 'Tracking error of joint 5, qd5(t + Ts) - qd_ref5'
 set grid

@@ -1,7 +1,7 @@
 set terminal pngcairo size 1000,800 noenhanced
 set output 'path_smoothing.png'
 set datafile separator ','
-set key autotitle columnhead
+set key autotitle columnhead outside right
 set grid
 set multiplot layout 2,1
 set xlabel 's'; set ylabel 'q [rad]'
