@@ -7,7 +7,7 @@ sweep:
   parameters:
     torque_limits: [peak, holding]
     objective: [time, energy]
-    solver: [ipopt, nlopt, ceres, reachability]
+    solver: [ipopt, nlopt, ceres, reachability, ipm]
     N: [15]
     b_init: [0.01, 1, 10]
   exclude:

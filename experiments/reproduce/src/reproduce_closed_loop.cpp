@@ -172,23 +172,24 @@ Finding solveTimes(const Context& context, const Runs& runs, const fs::path& fol
   Finding f = startFinding("closed_loop_timing", "Beyond the report: the closed loop's solve times against the 4 ms budget",
                            "\"The proposed method is still too slow for real-time applications\" (250 Hz: one solve per "
                            "4 ms sample).");
-  std::string table = "| run | backend | objective | N | Ts [ms] | solves | median [ms] | p99 [ms] | max [ms] | "
-                      "within Ts |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string table = "| run | backend | objective | N | Ts [ms] | solves | CPU median [ms] | CPU p99 [ms] | CPU max [ms] | "
+                      "wall median [ms] | wall p99 [ms] | within Ts (wall) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool energy_real_time = false;
-  // Per backend, its fastest energy-optimal run (the lowest median): the
+  // Per backend, its fastest energy-optimal run (the lowest CPU median): the
   // best case each backend reached in this loop.
-  std::map<std::string, std::pair<double, double>> best;  // backend -> (median, p99)
+  std::map<std::string, std::pair<double, double>> best;  // backend -> (CPU median, CPU p99)
   for (const auto& [name, run] : runs) {
     if (run.value("status", "") == "solver_error") continue;
     const double ts_ms = 1e3 * numberOr(run, "sample_time");
-    const double p99 = numberOr(run, "solve_ms_p99");
+    const double p99 = numberOr(run, "solve_cpu_ms_p99");
     table += "| " + name + " | " + run.value("solver", "") + " | " + run.value("objective", "") + " | " +
              std::to_string(run.value("N", 0)) + " | " + fixed(ts_ms, 0) + " | " + std::to_string(run.value("solves_timed", 0)) +
-             " | " + fixed(numberOr(run, "solve_ms_median"), 2) + " | " + fixed(p99, 2) + " | " +
-             fixed(numberOr(run, "solve_ms_max"), 2) + " | " + std::to_string(run.value("solves_within_ts", 0)) + " |\n";
+             " | " + fixed(numberOr(run, "solve_cpu_ms_median"), 2) + " | " + fixed(p99, 2) + " | " +
+             fixed(numberOr(run, "solve_cpu_ms_max"), 2) + " | " + fixed(numberOr(run, "solve_ms_median"), 2) + " | " +
+             fixed(numberOr(run, "solve_ms_p99"), 2) + " | " + std::to_string(run.value("solves_within_ts", 0)) + " |\n";
     if (run.value("objective", "") == "time") continue;
     if (p99 <= ts_ms) energy_real_time = true;
-    const double run_median = numberOr(run, "solve_ms_median");
+    const double run_median = numberOr(run, "solve_cpu_ms_median");
     const auto found = best.find(run.value("solver", ""));
     if (found == best.end() || run_median < found->second.first) best[run.value("solver", "")] = {run_median, p99};
   }
@@ -197,34 +198,37 @@ Finding solveTimes(const Context& context, const Runs& runs, const fs::path& fol
   f.verdict = energy_real_time ? Verdict::kDiffer : Verdict::kAgree;
   std::string per_backend;
   for (const auto& [backend, figures] : best) {
-    per_backend += (per_backend.empty() ? "" : ", ") + backend + " " + fixed(figures.first, 1) + " ms (p99 " +
-                   fixed(figures.second, 1) + ")";
+    per_backend += (per_backend.empty() ? "" : ", ") + backend + " " + fixed(figures.first, 2) + " ms (p99 " +
+                   fixed(figures.second, 2) + ")";
   }
-  f.ours = "energy-optimal, median solve per step in each backend's fastest run: " + per_backend +
+  f.ours = "energy-optimal, median CPU time per solve in each backend's fastest run: " + per_backend +
            "; time-optimal (" + time_run.value("solver", "") + "): median " +
-           fixed(numberOr(time_run, "solve_ms_median"), 3) + " ms";
-  f.rule = "agree if, in every energy-optimal run, the 99th percentile of the per-step solve time (build + solve, "
-           "wall clock) exceeds the sample time Ts; differ if one run stays within Ts";
-  f.explanation = "Wall-clock times on this machine, read from each run's per-sample solve_ms (closed_loop.csv); they rise "
-                  "with the machine's load (see the load average in the header). The backend of each run is the one its "
-                  "config names (solver: in the YAML), not fixed here. The time-optimal run (" + time_run.value("solver", "") +
-                  ") " + (numberOr(time_run, "solve_ms_p99") <= 1e3 * numberOr(time_run, "sample_time") ? "keeps" : "does not keep") +
-                  " within the budget; " + (energy_real_time ? "at least one energy-optimal run keeps within it too."
+           fixed(numberOr(time_run, "solve_cpu_ms_median"), 3) + " ms";
+  f.rule = "agree (too slow, as the report says) if, in every energy-optimal run, the 99th percentile of the per-step "
+           "solve time (build + solve, CPU time of the process) exceeds the sample time Ts; differ (real time) if one "
+           "run stays within Ts";
+  f.explanation = std::string("CPU times of the process, read from each run's per-sample solve_cpu_ms (closed_loop.csv); "
+                  "the wall times beside them also count the time other programs held the core and rise with the "
+                  "machine's load (see the load average in the header). The backend of each run is the one its "
+                  "config names (solver: in the YAML), not fixed here. The time-optimal run (") + time_run.value("solver", "") +
+                  ") " + (numberOr(time_run, "solve_cpu_ms_p99") <= 1e3 * numberOr(time_run, "sample_time") ? "keeps" : "does not keep") +
+                  " within the budget; " + (energy_real_time ? "so does at least one energy-optimal run: the scheme the report "
+                                                               "found too slow keeps up with 250 Hz here."
                                                              : "no energy-optimal run does, on this machine.");
-  if (context.quick()) f.quick_note = "--quick leaves out the energy-optimal runs with Ceres and NLopt (the full run has them).";
+  if (context.quick()) f.quick_note = "--quick leaves out the energy-optimal runs with Ipopt, Ceres and NLopt (the full run has them).";
   f.details.push_back(table);
   std::string plot = "plot ";
   bool first = true;
   for (const auto& [name, run] : runs) {
     if (run.value("status", "") == "solver_error") continue;
     plot += std::string(first ? "" : ", \\\n     ") + csvOf(name) +
-            " using 't':(column('solve_ms') > 0 ? column('solve_ms') : NaN) with points pt 7 ps 0.4 title '" + name + " (" +
+            " using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title '" + name + " (" +
             run.value("solver", "") + ")'";
     first = false;
   }
   const std::string script = "set terminal pngcairo size 1000,550 noenhanced\nset output 'solve_times.png'\n"
                              "set datafile separator ','\nset logscale y\nset grid\nset key outside right\n"
-                             "set xlabel 't [s]'; set ylabel 'solve time per step [ms, wall]'\n"
+                             "set xlabel 't [s]'; set ylabel 'solve time per step [ms, CPU]'\n"
                              "set title 'Per-step solve time against the 4 ms sample (dashed)'\n"
                              "set arrow from graph 0, first 4 to graph 1, first 4 nohead dt 2 lw 2\n" + plot + "\n";
   f.outputs.push_back(drawPlot(context, folder, "solve_times.gp", script, "solve_times.png",

@@ -21,6 +21,7 @@ std::vector<ClosedLoopRunSpec> closedLoopRunSpecs(bool quick) {
                   "time-optimal loop, exact reachability backend"});
   if (!quick) {
     // The other NLP backends in the same loop, for the solve-time table.
+    runs.push_back({"backend_ipopt", "closed_loop.yaml", 0, 0.0, -1.0, "ipopt", "", "energy-optimal loop, Ipopt"});
     runs.push_back({"backend_ceres", "closed_loop.yaml", 0, 0.0, -1.0, "ceres", "", "energy-optimal loop, Ceres"});
     runs.push_back({"backend_nlopt", "closed_loop.yaml", 0, 0.0, -1.0, "nlopt", "", "energy-optimal loop, NLopt (SLSQP)"});
   }
@@ -72,7 +73,7 @@ std::string runClosedLoopJob(const Context& context, const ClosedLoopRunSpec& sp
   double track_sum = 0.0, track_max = 0.0, overall_max = 0.0;
   int track_count = 0;
   double termination_start = std::nan("");
-  std::vector<double> solve_ms;
+  std::vector<double> solve_ms, solve_cpu_ms;
   int within_ts = 0;
   for (const ClosedLoopSample& sample : result.samples) {
     const double error5 = sample.qd_error.size() > kJoint5 ? std::abs(sample.qd_error(kJoint5)) : 0.0;
@@ -85,6 +86,7 @@ std::string runClosedLoopJob(const Context& context, const ClosedLoopRunSpec& sp
     if (sample.mode == "terminate" && std::isnan(termination_start)) termination_start = sample.t;
     if (sample.solve_ms > 0.0) {
       solve_ms.push_back(sample.solve_ms);
+      solve_cpu_ms.push_back(sample.solve_cpu_ms);
       if (sample.solve_ms <= 1e3 * config.loop.sample_time) ++within_ts;
     }
   }
@@ -98,6 +100,9 @@ std::string runClosedLoopJob(const Context& context, const ClosedLoopRunSpec& sp
   out["solve_ms_median"] = median(solve_ms);
   out["solve_ms_p99"] = percentile(solve_ms, 99.0);
   out["solve_ms_max"] = percentile(solve_ms, 100.0);
+  out["solve_cpu_ms_median"] = median(solve_cpu_ms);
+  out["solve_cpu_ms_p99"] = percentile(solve_cpu_ms, 99.0);
+  out["solve_cpu_ms_max"] = percentile(solve_cpu_ms, 100.0);
   out["solves_timed"] = static_cast<int>(solve_ms.size());
   out["solves_within_ts"] = within_ts;
   out["status"] = result.summary.failed_solves == 0 ? "optimal" : "failed_solves";

@@ -51,10 +51,16 @@ std::vector<Finding> solverComparison(const Context& context) {
            " verdicts contradicted by the exact oracle";
   f.rule = "agree with the report's conclusion if even the fastest backend on the energy-optimal instances has a "
            "shifted geometric mean solve time above the 4 ms sample; differ if one is within it";
-  f.explanation = "Where backends converge they agree (the gap columns), and the exact reachability backend answers the "
-                  "time-optimal problem orders of magnitude faster than any NLP. For the report's own objective "
-                  "(energy) no backend here solves within one 4 ms sample on this machine, which is the report's "
-                  "conclusion. Solve times are wall clock on a shared machine: upper bounds.";
+  f.explanation = std::string("Where backends converge they agree (the gap columns), and the exact reachability backend "
+                              "answers the time-optimal problem orders of magnitude faster than any NLP. ") +
+                  (fastest_energy_ms > kBudgetMs
+                       ? "For the report's own objective (energy) no backend here solves within one 4 ms sample on this "
+                         "machine, even from a cold start, which is the report's conclusion. "
+                       : "For the report's own objective (energy) " + fastest_energy +
+                             " solves within one 4 ms sample on this machine even from a cold start (the closed loop "
+                             "warm-starts every solve and is faster still): the \"more efficient solver\" the report "
+                             "asks for. ") +
+                  "Solve times are wall clock on a shared machine: upper bounds.";
   if (context.quick()) {
     f.quick_note = "--quick compares on 12 instances (N = 15, b_init = 0.01, 1, 10, both limit sets) instead of the 72 of "
                    "experiments/solver_comparison.yaml.";
