@@ -47,7 +47,7 @@ void setupReproduce(CLI::App& app) {
   auto args = std::make_shared<ReproduceArguments>();
   CLI::App* command =
       app.add_subcommand("reproduce", "Re-create the report's findings and write REPORT.md beside the report's own");
-  command->add_flag("--quick", args->options.quick, "Fewer cells and runs (a minute or two on 2 cores)");
+  command->add_flag("--quick", args->options.quick, "Fewer cells and runs (seconds on 2 cores; docs/reproduce.md)");
   command->add_option("--out", args->options.out_dir, "Folder of REPORT.md and its files")->capture_default_str();
   command->add_option("--jobs", args->options.jobs, "Worker processes (default: one per core)")
       ->check(CLI::NonNegativeNumber);

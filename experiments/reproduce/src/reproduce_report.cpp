@@ -94,8 +94,9 @@ std::string writeReport(const Context& context, const ReportHeader& header, cons
       << "- Build: " << CATCHOPT_BUILD_TYPE << kSanitizerNote << "; source revision " << header.revision << "\n"
       << "- Plots: " << (context.gnuplot ? "drawn with gnuplot" : "not drawn (gnuplot not found): the links point to the data and the .gp scripts are beside it")
       << "\n"
-      << "- Timing: every solve time is wall clock on this machine, shared with other work; it grows with the load "
-         "average above. Only the relation to the 4 ms budget is read from it.\n\n";
+      << "- Timing: the sweeps' solve times are wall clock on this machine, shared with other work, and grow with "
+         "the load average above; the closed loop's are CPU time of the process (wall time beside them). Only the "
+         "relation to the 4 ms budget is read from them.\n\n";
   out << "## Summary\n\n| # | finding | report | ours | verdict | link |\n|---|---|---|---|---|---|\n";
   int number = 0;
   for (const Finding& f : summary.findings) {
