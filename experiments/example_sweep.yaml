@@ -1,5 +1,5 @@
 description: >
-  The quick start's job: the report's comparison of time- against
+  A small example sweep (8 cells, the examples of docs/cli.md): the report's comparison of time- against
   energy-optimal motion on the reference scenario (N = 50, b_init = 2.5,
   T_catch = 0.6 s), for both torque-limit sets, solved by Ipopt and, for the
   time-optimal problem, by the exact reachability backend; every result
