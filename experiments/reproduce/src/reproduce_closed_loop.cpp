@@ -37,7 +37,11 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
   const auto& fast = runOf(runs, short_ts);
   const double e_base = numberOr(base, "track_rms_qd_err5"), e_fine = numberOr(fine, "track_rms_qd_err5"),
                e_fast = numberOr(fast, "track_rms_qd_err5");
-  const bool grid_helps = e_fine < e_base, sample_helps = e_fast < e_base;
+  // A change of less than 5 % of the RMS error is within what a different
+  // noise seed or plant mismatch moves it by: not counted as lowering it.
+  constexpr double kMeaningfulDecrease = 0.05;
+  const bool grid_helps = e_fine < (1.0 - kMeaningfulDecrease) * e_base,
+             sample_helps = e_fast < (1.0 - kMeaningfulDecrease) * e_base;
   f.verdict = grid_helps && sample_helps ? Verdict::kAgree
               : grid_helps || sample_helps ? Verdict::kPartly
                                            : Verdict::kDiffer;
@@ -45,17 +49,26 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
   f.ours = "RMS joint-5 velocity error while tracking: " + fixed(e_base, 3) + " rad/s (N = 15, Ts = 4 ms), " +
            fixed(e_fine, 3) + " (N = 30), " + fixed(e_fast, 3) + " (" + ts_text + ")";
   f.rule = "agree if both the finer grid and the shorter sample lower the RMS of |qd5(t + Ts) - qd_ref5| over the "
-           "tracking samples (before the termination operation), partly if one does, differ if neither";
-  auto change = [&](double e) { return fixed(100.0 * (e / e_base - 1.0), 0) + " %"; };
+           "tracking samples (before the termination operation) by at least 5 %, partly if one does, differ if neither";
+  auto change = [&](double e) { return fixed(100.0 * (e / e_base - 1.0), 1) + " %"; };
+  // Where is each run's largest error: in the termination phase (the whole
+  // run's maximum above the tracking maximum) or while tracking?
+  int end_peaks = 0;
+  for (const auto* run : {&base, &fine, &fast})
+    end_peaks += numberOr(*run, "max_qd_err5") > numberOr(*run, "track_max_qd_err5") ? 1 : 0;
+  const std::string peaks_text =
+      end_peaks == 3 ? "the largest error of every run is in that blind final phase"
+      : end_peaks == 0 ? "the largest error of every run is while tracking, not in the final phase"
+                       : "the largest error is in that blind final phase in " + std::to_string(end_peaks) + " of the 3 runs";
   f.explanation = std::string(grid_helps ? "The finer grid lowers the tracking error" : "The finer grid does not lower the tracking error") +
                   " (" + change(e_fine) + "); " + (sample_helps ? "the shorter sample lowers it" : "the shorter sample does not lower it") +
                   " (" + change(e_fast) + ")" +
-                  ". With N = 30 the first interval drops below Ts sooner, so the termination operation starts at t = " +
-                  fixed(numberOr(fine, "termination_start_s"), 3) + " s against " +
-                  fixed(numberOr(base, "termination_start_s"), 3) +
-                  " s for N = 15; the largest error of every run is in that blind final phase (" +
-                  fixed(numberOr(base, "max_qd_err5"), 2) + ", " + fixed(numberOr(fine, "max_qd_err5"), 2) + ", " +
-                  fixed(numberOr(fast, "max_qd_err5"), 2) + " rad/s), as the report says of its monotonically growing end part.";
+                  ". The termination operation starts at t = " + fixed(numberOr(fine, "termination_start_s"), 3) +
+                  " s for N = 30 against " + fixed(numberOr(base, "termination_start_s"), 3) +
+                  " s for N = 15 (with more points the first interval drops below the termination threshold sooner); " +
+                  peaks_text + " (whole-run maxima " + fixed(numberOr(base, "max_qd_err5"), 2) + ", " +
+                  fixed(numberOr(fine, "max_qd_err5"), 2) + ", " + fixed(numberOr(fast, "max_qd_err5"), 2) +
+                  " rad/s), the report's growing end part.";
   std::string table = "| run | N | Ts [ms] | RMS error, tracking [rad/s] | max error, tracking | max error, whole run | "
                       "termination from [s] | caught | position error at T_catch [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto* run : {&base, &fine, &fast}) {
