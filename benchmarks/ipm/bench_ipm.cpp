@@ -5,6 +5,8 @@
 //   bench_ipm --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "../common/reference_scenario.hpp"
+
 #include <memory>
 
 #include "catchopt/core/model.hpp"
@@ -18,24 +20,8 @@
 namespace catchopt {
 namespace {
 
-struct Reference {
-  experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
-  Model model = loadUrdf(scenario.robot_path);
-  Data data{model};
-  std::unique_ptr<GeometricPath> path = experiments::makeScenarioPath(scenario);
-
-  PathParameterData problemData(int N, PathObjective objective) {
-    PathParameterSettings s = scenario.settings;
-    s.num_points = N;
-    s.objective = objective;
-    return buildPathParameterData(model, data, *path, s);
-  }
-};
-
-Reference& reference() {
-  static Reference instance;
-  return instance;
-}
+using benchmarks::reference;
+using Reference = benchmarks::ReferenceScenario;
 
 template <typename SolverType>
 void solveBenchmark(benchmark::State& state, PathObjective objective, bool warm) {

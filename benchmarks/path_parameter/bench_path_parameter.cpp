@@ -4,6 +4,8 @@
 //   bench_path_parameter --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "../common/reference_scenario.hpp"
+
 #include <memory>
 
 #include "catchopt/core/model.hpp"
@@ -16,24 +18,8 @@
 namespace catchopt {
 namespace {
 
-struct Reference {
-  experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
-  Model model = loadUrdf(scenario.robot_path);
-  Data data{model};
-  std::unique_ptr<GeometricPath> path = experiments::makeScenarioPath(scenario);
-
-  PathParameterSettings settings(int N, PathObjective objective) const {
-    PathParameterSettings s = scenario.settings;
-    s.num_points = N;
-    s.objective = objective;
-    return s;
-  }
-};
-
-Reference& reference() {
-  static Reference instance;
-  return instance;
-}
+using benchmarks::reference;
+using Reference = benchmarks::ReferenceScenario;
 
 void BM_BuildPathCoefficients(benchmark::State& state) {
   Reference& ref = reference();
