@@ -64,6 +64,35 @@ std::vector<Link> sweepLinks(const Context& context, const fs::path& folder) {
   return {context.link("cells.md", folder / "cells.md"), context.link("summary.md", folder / "summary.md"),
           context.link("results.csv", folder / "results.csv"), context.link("results.sqlite", folder / "results.sqlite")};
 }
+// The oracle's verdict, T_min and Ipopt's energy status per value of one
+// swept parameter and torque-limit set: the Markdown table, the gnuplot data
+// (value, then per set [feasible flag] and T_min) and the scenario's T_catch.
+struct OracleTable {
+  std::string table, data;
+  double t_catch = std::nan("");
+};
+
+OracleTable oracleTable(const SweepRun& run, const std::string& parameter, const std::string& header,
+                        bool feasible_flags) {
+  OracleTable out;
+  out.table = std::string{header};
+  for (const double value : valuesOf(run, parameter)) {
+    out.table += "| " + number(value);
+    out.data += number(value);
+    for (const char* limits : kLimitSets) {
+      const SweepCell* exact = findCell(run, limits, "reachability", parameter, value);
+      const SweepCell* ipopt = findCell(run, limits, "ipopt", parameter, value);
+      const double t_min = exact ? numberOr(exact->result, "oracle_min_duration_s") : std::nan("");
+      if (exact) out.t_catch = numberOr(exact->result, "t_catch", out.t_catch);
+      out.table += " | " + oracleVerdict(exact) + " | " + fixed(t_min, 4) + " | " + (ipopt ? ipopt->status : "-");
+      if (feasible_flags) out.data += std::string(" ") + (oracleVerdict(exact) == "feasible" ? "1" : "0");
+      out.data += std::string{" "} + datum(t_min);
+    }
+    out.table += " |\n";
+    out.data += "\n";
+  }
+  return out;
+}
 }  // namespace
 
 std::vector<Finding> feasibilityAgainstN(const Context& context) {
@@ -74,24 +103,14 @@ std::vector<Finding> feasibilityAgainstN(const Context& context) {
   const fs::path spec = context.experiment(context.quick() ? "report/feasibility_n_quick.yaml" : "report/feasibility_n.yaml");
   const SweepRun run = runScenarioSweep(context, spec, folder);
   const std::vector<double> grid = valuesOf(run, "N");
-  std::string table = "| N | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | holding: T_min [s] | "
-                      "holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n";
-  std::string data = "# N peak_feasible peak_T_min holding_feasible holding_T_min\n";
-  double t_catch = std::nan("");
-  for (const double n : grid) {
-    table += "| " + number(n);
-    data += number(n);
-    for (const char* limits : kLimitSets) {
-      const SweepCell* exact = findCell(run, limits, "reachability", "N", n);
-      const SweepCell* ipopt = findCell(run, limits, "ipopt", "N", n);
-      const double t_min = exact ? numberOr(exact->result, "oracle_min_duration_s") : std::nan("");
-      if (exact) t_catch = numberOr(exact->result, "t_catch", t_catch);
-      table += " | " + oracleVerdict(exact) + " | " + fixed(t_min, 4) + " | " + (ipopt ? ipopt->status : "-");
-      data += std::string(" ") + (oracleVerdict(exact) == "feasible" ? "1" : "0") + " " + datum(t_min);
-    }
-    table += " |\n";
-    data += "\n";
-  }
+  const OracleTable oracle =
+      oracleTable(run, "N",
+                  "| N | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | holding: T_min [s] | "
+                  "holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n",
+                  true);
+  const std::string& table = oracle.table;
+  const std::string data = std::string{"# N peak_feasible peak_T_min holding_feasible holding_T_min\n"} + oracle.data;
+  const double t_catch = oracle.t_catch;
   int best = 0;
   std::string per_set;
   for (const char* limits : kLimitSets) {
@@ -141,24 +160,14 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
       context.experiment(context.quick() ? "report/b_init_feasibility_quick.yaml" : "report/b_init_feasibility.yaml");
   const SweepRun run = runScenarioSweep(context, spec, folder);
   const std::vector<double> values = valuesOf(run, "b_init");
-  std::string table = "| b_init [1/s^2] | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | "
-                      "holding: T_min [s] | holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n";
-  std::string data = "# b_init peak_T_min holding_T_min\n";
-  double t_catch = std::nan("");
-  for (const double b : values) {
-    table += "| " + number(b);
-    data += number(b);
-    for (const char* limits : kLimitSets) {
-      const SweepCell* exact = findCell(run, limits, "reachability", "b_init", b);
-      const SweepCell* ipopt = findCell(run, limits, "ipopt", "b_init", b);
-      const double t_min = exact ? numberOr(exact->result, "oracle_min_duration_s") : std::nan("");
-      if (exact) t_catch = numberOr(exact->result, "t_catch", t_catch);
-      table += " | " + oracleVerdict(exact) + " | " + fixed(t_min, 4) + " | " + (ipopt ? ipopt->status : "-");
-      data += std::string{" "} + datum(t_min);
-    }
-    table += " |\n";
-    data += "\n";
-  }
+  const OracleTable oracle =
+      oracleTable(run, "b_init",
+                  "| b_init [1/s^2] | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | "
+                  "holding: T_min [s] | holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n",
+                  false);
+  const std::string& table = oracle.table;
+  const std::string data = std::string{"# b_init peak_T_min holding_T_min\n"} + oracle.data;
+  const double t_catch = oracle.t_catch;
   int best = 0;
   std::string per_set, intervals;
   std::vector<double> uppers;
