@@ -25,13 +25,13 @@ nlohmann::json resultJson(const PathParameterProblem& problem, const SolveResult
   j["solver_status"] = result.solver_status;
   j["solver_status_code"] = result.solver_status_code;
   j["problem"] = problem.name();
-  j["objective"] = std::string(toString(d.objective));
+  j["objective"] = std::string(toString(problem.objectiveSpec().kind));
   j["N"] = d.num_points;
   j["s_begin"] = d.s_begin;
   j["b_init"] = d.b_init;
   j["b_end"] = d.b_end ? nlohmann::json(*d.b_end) : nlohmann::json("free");
   j["t_catch"] = d.t_catch ? nlohmann::json(*d.t_catch) : nlohmann::json();
-  j["gamma"] = d.gamma;
+  j["gamma"] = problem.objectiveSpec().gamma;
   j["duration_s"] = number(verification.duration);
   j["energy"] = number(verification.energy);
   j["objective_value"] = number(verification.objective);

@@ -52,7 +52,7 @@ ScenarioSolve solveScenario(const experiments::Scenario& scenario, const Scenari
   const PathParameterData problem_data = buildPathParameterData(model, data, *path, scenario.settings);
   times.build_data_ms = msSince(start);
   start = std::chrono::steady_clock::now();
-  out.problem = makePathParameterProblem(problem_data, scenario.problem_options);
+  out.problem = makePathParameterProblem(problem_data, scenario.settings.objectiveSpec(), scenario.problem_options);
   times.build_problem_ms = msSince(start);
 
   out.result = solver->solve(*out.problem);

@@ -43,7 +43,7 @@ void solveReference(benchmark::State& state, const std::string& solver_name,
   const PathParameterData& data = cachedData(objective, num_points);
   PathProblemOptions layout;
   layout.eliminate_acceleration = eliminate;
-  const auto problem = makePathParameterProblem(data, layout);
+  const auto problem = makePathParameterProblem(data, {objective}, layout);
   std::unique_ptr<Solver> solver = makeSolver(solver_name);
   for (const auto& [key, value] : options) solver->setOption(key, value);
   SolveResult result;

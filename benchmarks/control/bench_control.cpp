@@ -75,7 +75,7 @@ void BM_ControllerStep(benchmark::State& state) {
   // The previous step: the solution at s0 = 0.3 with the b of a cold solve at 0.
   const double s0 = 0.3, ts = 4e-3;
   auto data0 = buildPathParameterData(sc.model, sc.data, *sc.path, settingsAt(N, 0.0, 0.0, sc.t_catch, objective));
-  auto problem0 = makePathParameterProblem(data0, problem_options);
+  auto problem0 = makePathParameterProblem(data0, {objective}, problem_options);
   SolveResult r0 = solver->solve(*problem0);
   if (!r0.isOptimal()) {
     state.SkipWithError(("initial solve: " + std::string(toString(r0.status)) + " " + r0.message).c_str());
@@ -101,7 +101,7 @@ void BM_ControllerStep(benchmark::State& state) {
     const double speed = dq.dot(qd) / dq.squaredNorm();
     auto data = buildPathParameterData(sc.model, sc.data, *sc.path,
                                        settingsAt(N, estimate.s, speed * speed, sc.t_catch - elapsed, objective));
-    auto problem = makePathParameterProblem(data, problem_options);
+    auto problem = makePathParameterProblem(data, {objective}, problem_options);
     Eigen::VectorXd b(N), a(N - 1);
     for (int i = 0; i < N; ++i) b[i] = std::max(0.0, bAt(data.gridPoint(i)));
     b[0] = data.b_init;

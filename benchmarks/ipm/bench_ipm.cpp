@@ -26,7 +26,7 @@ using Reference = benchmarks::ReferenceScenario;
 template <typename SolverType>
 void solveBenchmark(benchmark::State& state, PathObjective objective, bool warm) {
   const PathParameterData d = reference().problemData(static_cast<int>(state.range(0)), objective);
-  const auto problem = makePathParameterProblem(d);
+  const auto problem = makePathParameterProblem(d, {objective});
   SolverType solver;
   const SolveResult result = solver.solve(*problem);
   if (!result.isOptimal()) {

@@ -31,14 +31,14 @@ void BM_BuildProblem(benchmark::State& state) {
   Reference& ref = reference();
   const PathParameterData d =
       buildPathParameterData(ref.model, ref.data, *ref.path, ref.settings(static_cast<int>(state.range(0)), PathObjective::kEnergy));
-  for (auto _ : state) benchmark::DoNotOptimize(makePathParameterProblem(d));
+  for (auto _ : state) benchmark::DoNotOptimize(makePathParameterProblem(d, {PathObjective::kEnergy}));
 }
 
 void solveBenchmark(benchmark::State& state, PathObjective objective, bool warm) {
   Reference& ref = reference();
   const PathParameterData d =
       buildPathParameterData(ref.model, ref.data, *ref.path, ref.settings(static_cast<int>(state.range(0)), objective));
-  const auto problem = makePathParameterProblem(d);
+  const auto problem = makePathParameterProblem(d, {objective});
   IpoptSolver solver;
   SolveResult result = solver.solve(*problem);
   if (!result.isOptimal()) {

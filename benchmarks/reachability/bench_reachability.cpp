@@ -71,7 +71,7 @@ BENCHMARK(BM_TimeOptimalWithCoefficients)->Apply(gridSizes);
 void BM_IpoptTimeOptimal(benchmark::State& state) {
   const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
   for (auto _ : state) {
-    const auto problem = catchopt::makePathParameterProblem(data);
+    const auto problem = catchopt::makePathParameterProblem(data, {catchopt::PathObjective::kTime});
     catchopt::IpoptSolver ipopt;
     const catchopt::SolveResult result = ipopt.solve(*problem);
     if (!result.isOptimal()) throw std::runtime_error("Ipopt failed on the reference problem: " + result.message);

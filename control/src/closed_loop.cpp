@@ -180,7 +180,7 @@ bool LoopRunner::solve(double s_now, double b_init, double t, ClosedLoopSample& 
   std::unique_ptr<PathParameterProblem> problem;
   try {
     const PathParameterData data = buildPathParameterData(model_, data_, *path_, settings);
-    problem = makePathParameterProblem(data, options_.problem);
+    problem = makePathParameterProblem(data, settings.objectiveSpec(), options_.problem);
     Eigen::VectorXd x0;
     if (options_.warm_start && stored_.valid) {
       // Shift the previous solution onto the new grid: b interpolated in s,

@@ -49,8 +49,6 @@ PathParameterData buildPathParameterData(const Model& model, Data& data, const G
   out.b_init = settings.b_init;
   out.b_end = settings.b_end;
   out.t_catch = settings.t_catch;
-  out.objective = settings.objective;
-  out.gamma = settings.gamma;
 
   if (settings.tau_max.size() > 0) {
     if (settings.tau_max.size() != nq) throw InputError("torque limits must have dim " + std::to_string(nq));

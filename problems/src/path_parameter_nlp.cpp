@@ -1,5 +1,6 @@
 // The path-parameter NLP: layout, sparsity and exact derivatives.
-// Formulation: docs/formulation.md; layouts and rows: path_parameter_problems.hpp.
+// Formulation: docs/formulation.md; layouts and rows: path_parameter_problems.hpp;
+// the path rows come from the constraint objects (constraint.hpp).
 #include "path_parameter_nlp.hpp"
 
 #include <cmath>
@@ -13,65 +14,120 @@ namespace catchopt {
 
 namespace detail {
 
-PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathProblemOptions& options)
-    : data_(data), options_(options) {
-  validatePathParameterData(data_);
+PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathObjectiveSpec& objective,
+                                   PathConstraintSet constraints, const PathProblemOptions& options)
+    : data_(data), objective_(objective), constraints_(std::move(constraints)), options_(options) {
   if (std::string error; !options_.IsValid(&error)) throw InputError("path-parameter problem options: " + error);
+  if (std::string error; !objective_.IsValid(&error)) throw InputError("path-parameter objective: " + error);
+  for (const auto& constraint : constraints_) {
+    if (constraint == nullptr) throw InputError("path-parameter problem: a constraint of the set is null");
+  }
+  const int N = data_.num_points;
+  b_lower_.resize(std::max(N, 0));
+  b_upper_.resize(std::max(N, 0));
+  checkAndBound(data_, b_lower_, b_upper_);
+  b_lower_next_.resize(N);
+  b_upper_next_.resize(N);
+  structureOf(data_, structure_);
   nq_ = data_.numJoints();
   num_intervals_ = data_.numIntervals();
-  const int N = data_.num_points;
-  const int K = num_intervals_;
   eliminated_ = options_.eliminate_acceleration;
   speed_variables_ = options_.device == SqrtDevice::kSpeedVariables;
-  switch (data_.objective) {
-    case PathObjective::kTime:
-      alpha_ = 1.0;
-      beta_ = 0.0;
-      break;
-    case PathObjective::kEnergy:
-      alpha_ = 0.0;
-      beta_ = 1.0;
-      break;
-    case PathObjective::kTimeEnergy:
-      alpha_ = 1.0;
-      beta_ = data_.gamma;
-      break;
-  }
-  name_ = "path_parameter/" + std::string(toString(data_.objective)) + "/" + std::string(toString(options_.device)) +
+  alpha_ = objective_.timeWeight();
+  beta_ = objective_.energyWeight();
+  name_ = "path_parameter/" + std::string(toString(objective_.kind)) + "/" + std::string(toString(options_.device)) +
           (eliminated_ ? "/eliminated" : "");
+  layOut();
+  buildStructure();
+  fillNumbers();
+}
 
+void PathParameterNlp::structureOf(const PathParameterData& data, Structure& out) const {
+  out.num_points = data.num_points;
+  out.num_joints = data.numJoints();
+  out.b_end = data.b_end.has_value();
+  out.t_catch = data.t_catch.has_value();
+  out.rows_per_interval.resize(constraints_.size());
+  out.bounds_points.resize(constraints_.size());
+  out.limits_time.resize(constraints_.size());
+  for (std::size_t c = 0; c < constraints_.size(); ++c) {
+    out.rows_per_interval[c] = constraints_[c]->rowsPerInterval(data);
+    out.bounds_points[c] = constraints_[c]->boundsPoints(data) ? 1 : 0;
+    out.limits_time[c] = constraints_[c]->limitsTotalTime(data) ? 1 : 0;
+  }
+}
+
+bool PathParameterNlp::sameStructure(const PathParameterData& data) const {
+  const Structure& s = structure_;
+  if (data.num_points != s.num_points || data.numJoints() != s.num_joints || data.b_end.has_value() != s.b_end ||
+      data.t_catch.has_value() != s.t_catch) {
+    return false;
+  }
+  for (std::size_t c = 0; c < constraints_.size(); ++c) {
+    if (constraints_[c]->rowsPerInterval(data) != s.rows_per_interval[c] ||
+        constraints_[c]->boundsPoints(data) != (s.bounds_points[c] != 0) ||
+        constraints_[c]->limitsTotalTime(data) != (s.limits_time[c] != 0)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void PathParameterNlp::checkAndBound(const PathParameterData& data, Eigen::VectorXd& lower,
+                                     Eigen::VectorXd& upper) const {
+  validatePathParameterData(data);
+  for (const auto& constraint : constraints_) {
+    if (const std::string reason = constraint->invalidReason(data); !reason.empty()) {
+      throw InputError("path-parameter data: " + reason);
+    }
+  }
+  const int N = data.num_points;
+  for (int i = 0; i < N; ++i) {
+    const PointBound bound = pointBound(constraints_, data, i);
+    lower[i] = bound.lower;
+    upper[i] = bound.upper;
+  }
+  if (data.b_init > upper[0] * (1.0 + 1e-12)) {
+    throw InputError("b_init = " + std::to_string(data.b_init) + " exceeds the joint velocity limit at s_begin (b <= " +
+                     std::to_string(upper[0]) + ")");
+  }
+  if (data.b_end && *data.b_end > upper[N - 1] * (1.0 + 1e-12)) {
+    throw InputError("b_end = " + std::to_string(*data.b_end) + " exceeds the joint velocity limit at s = 1 (b <= " +
+                     std::to_string(upper[N - 1]) + ")");
+  }
+}
+
+bool PathParameterNlp::update(const PathParameterData& data) {
+  if (!sameStructure(data)) return false;
+  checkAndBound(data, b_lower_next_, b_upper_next_);  // throws before anything changes
+  data_ = data;  // same sizes: no allocation
+  b_lower_.swap(b_lower_next_);
+  b_upper_.swap(b_upper_next_);
+  fillNumbers();
+  return true;
+}
+
+void PathParameterNlp::layOut() {
+  const int N = data_.num_points;
+  const int K = num_intervals_;
   b_offset_ = eliminated_ ? 0 : K;
   e_offset_ = speed_variables_ ? b_offset_ + N : -1;
   num_variables_ = b_offset_ + N + (speed_variables_ ? N : 0);
 
-  // Joint velocity limits |q'(s_i)| s' <= qd_max are the bounds b_i <= (qd_max / q')^2.
-  b_upper_ = Eigen::VectorXd::Constant(N, kInfinity);
-  if (data_.velocity_limit.size() == nq_) {
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < nq_; ++j) {
-        const double dq = std::abs(data_.dq_grid(j, i));
-        if (dq > 0.0) b_upper_[i] = std::min(b_upper_[i], std::pow(data_.velocity_limit[j] / dq, 2));
-      }
-    }
-  }
-  if (data_.b_init > b_upper_[0] * (1.0 + 1e-12)) {
-    throw InputError("b_init = " + std::to_string(data_.b_init) + " exceeds the joint velocity limit at s_begin (b <= " +
-                     std::to_string(b_upper_[0]) + ")");
-  }
-  if (data_.b_end && *data_.b_end > b_upper_[N - 1] * (1.0 + 1e-12)) {
-    throw InputError("b_end = " + std::to_string(*data_.b_end) + " exceeds the joint velocity limit at s = 1 (b <= " +
-                     std::to_string(b_upper_[N - 1]) + ")");
-  }
-
   int row = 0;
   dynamics_row_ = row;
   if (!eliminated_) row += K;
-  torque_row_ = row;
-  row += K * nq_;
-  if (data_.acceleration_limit.size() == nq_) {
-    accel_row_ = row;
-    row += K * nq_;
+  path_row_ = row;
+  rows_per_interval_ = rowsPerInterval(constraints_, data_);
+  const int num_path_rows = K * rows_per_interval_;
+  row += num_path_rows;
+  row_interval_.reserve(static_cast<std::size_t>(num_path_rows));
+  for (const auto& constraint : constraints_) {
+    const int count = constraint->rowsPerInterval(data_);
+    for (int i = 0; i < K; ++i) row_interval_.insert(row_interval_.end(), static_cast<std::size_t>(count), i);
   }
+  rows_.resize(static_cast<std::size_t>(num_path_rows));
+  scratch_rows_.resize(static_cast<std::size_t>(rows_per_interval_));
   if (speed_variables_) {
     speed_row_ = row;
     for (int i = 1; i < N; ++i) {
@@ -80,32 +136,20 @@ PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathProb
     }
     row += static_cast<int>(speed_rows_b_.size());
   }
-  if (data_.t_catch) time_row_ = row++;
+  if (totalTimeLimit(constraints_, data_)) time_row_ = row++;
   num_constraints_ = row;
 
-  const double ds = data_.ds;
-  const Eigen::ArrayXd inv_tau_max2 = data_.tau_max.array().square().inverse();
+  terms_.tau.resize(nq_);
   intervals_.resize(static_cast<std::size_t>(K));
   for (int i = 0; i < K; ++i) {
     Interval& in = intervals_[static_cast<std::size_t>(i)];
-    const Eigen::VectorXd m = data_.m_mid.col(i), c = data_.c_mid.col(i);
-    const Eigen::VectorXd dq = data_.dq_mid.col(i), ddq = data_.ddq_mid.col(i);
     if (!eliminated_) {
       in.index = {i, bIndex(i), bIndex(i + 1), 0, 0};
       in.num_tau = 3;
-      in.tau_coef.resize(nq_, 3);
-      in.tau_coef << m, 0.5 * c, 0.5 * c;
-      in.acc_coef.resize(nq_, 3);
-      in.acc_coef << dq, 0.5 * ddq, 0.5 * ddq;
       in.speed = {1, 2};
     } else {
-      // a_i = (b_{i+1} - b_i) / (2 ds) substituted.
       in.index = {bIndex(i), bIndex(i + 1), 0, 0, 0};
       in.num_tau = 2;
-      in.tau_coef.resize(nq_, 2);
-      in.tau_coef << -m / (2.0 * ds) + 0.5 * c, m / (2.0 * ds) + 0.5 * c;
-      in.acc_coef.resize(nq_, 2);
-      in.acc_coef << -dq / (2.0 * ds) + 0.5 * ddq, dq / (2.0 * ds) + 0.5 * ddq;
       in.speed = {0, 1};
     }
     in.num_local = in.num_tau;
@@ -115,15 +159,81 @@ PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathProb
       in.speed = {in.num_local, in.num_local + 1};
       in.num_local += 2;
     }
-    in.hess_p = 2.0 * in.tau_coef.transpose() * inv_tau_max2.matrix().asDiagonal() * in.tau_coef;
+    in.tau_coef.resize(nq_, in.num_tau);
+    in.weighted.resize(in.num_tau, nq_);
+    in.hess_p.resize(in.num_tau, in.num_tau);
   }
-  buildStructure();
+  row_coef_.resize(num_path_rows, eliminated_ ? 2 : 3);
+}
+
+void PathParameterNlp::fillInterval(int i) {
+  Interval& in = intervals_[static_cast<std::size_t>(i)];
+  const double ds = data_.ds;
+  if (!eliminated_) {
+    in.tau_coef.col(0) = data_.m_mid.col(i);
+    in.tau_coef.col(1) = 0.5 * data_.c_mid.col(i);
+    in.tau_coef.col(2) = 0.5 * data_.c_mid.col(i);
+  } else {
+    // a_i = (b_{i+1} - b_i) / (2 ds) substituted.
+    in.tau_coef.col(0) = -data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
+    in.tau_coef.col(1) = data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
+  }
+  // hess_p = 2 tau_coef^T diag(1 / tau_max^2) tau_coef, in two steps so that
+  // no temporary is allocated.
+  in.weighted = 2.0 * in.tau_coef.transpose() * data_.tau_max.array().square().inverse().matrix().asDiagonal();
+  in.hess_p.noalias() = in.weighted.lazyProduct(in.tau_coef);
+}
+
+void PathParameterNlp::fillNumbers() {
+  const int K = num_intervals_;
+  const double ds = data_.ds;
+  for (int i = 0; i < K; ++i) fillInterval(i);
+
+  // The path rows, kind by kind, interval-major, and their coefficients in the layout.
+  std::size_t k = 0;
+  for (const auto& constraint : constraints_) {
+    const int count = constraint->rowsPerInterval(data_);
+    if (count == 0) continue;
+    const std::span<IntervalRow> rows(scratch_rows_.data(), static_cast<std::size_t>(count));
+    for (int i = 0; i < K; ++i) {
+      constraint->intervalRows(data_, i, rows);
+      for (const IntervalRow& row : rows) {
+        rows_[k] = row;
+        const auto r = static_cast<Eigen::Index>(k++);
+        if (!eliminated_) {
+          row_coef_.row(r) << row.a, row.b0, row.b1;
+        } else {
+          row_coef_(r, 0) = row.b0 - row.a / (2.0 * ds);
+          row_coef_(r, 1) = row.b1 + row.a / (2.0 * ds);
+        }
+      }
+    }
+  }
+  const std::optional<double> limit = totalTimeLimit(constraints_, data_);
+  time_limit_ = limit ? *limit : kInfinity;
+
+  // Constant Jacobian values, in buildStructure()'s order.
+  int v = 0;
+  if (!eliminated_) {
+    for (int i = 0; i < K; ++i) {
+      jacobian_constant_[v++] = -2.0 * ds;
+      jacobian_constant_[v++] = -1.0;
+      jacobian_constant_[v++] = 1.0;
+    }
+  }
+  for (Eigen::Index r = 0; r < row_coef_.rows(); ++r) {
+    for (Eigen::Index l = 0; l < row_coef_.cols(); ++l) jacobian_constant_[v++] = row_coef_(r, l);
+  }
+  for (std::size_t s = 0; s < speed_rows_b_.size(); ++s) {
+    jacobian_constant_[v++] = -1.0;
+    jacobian_constant_[v++] = 0.0;
+  }
+  for (; v < jacobian_constant_.size(); ++v) jacobian_constant_[v] = 0.0;  // the time row
 }
 
 void PathParameterNlp::buildStructure() {
   const int N = data_.num_points;
   const int K = num_intervals_;
-  const double ds = data_.ds;
 
   // Hessian of the Lagrangian: the union of the interval blocks (the speed
   // rows' e_i^2 and the time row fall inside them).
@@ -147,45 +257,33 @@ void PathParameterNlp::buildStructure() {
   }
   for (int i : speed_rows_b_) speed_hess_pos_.push_back(entry(eIndex(i), eIndex(i)));
 
-  // Constraint Jacobian: the linear rows first (constant values), then the
-  // speed rows and the time row.
-  std::vector<double> constant;
-  auto add = [&](int r, int c, double value) {
+  // Constraint Jacobian: the linear rows first (constant values, see
+  // fillNumbers()), then the speed rows and the time row.
+  auto add = [&](int r, int c) {
     jacobian_.rows.push_back(r);
     jacobian_.cols.push_back(c);
-    constant.push_back(value);
   };
   if (!eliminated_) {
     for (int i = 0; i < K; ++i) {
-      add(dynamics_row_ + i, i, -2.0 * ds);
-      add(dynamics_row_ + i, bIndex(i), -1.0);
-      add(dynamics_row_ + i, bIndex(i + 1), 1.0);
+      add(dynamics_row_ + i, i);
+      add(dynamics_row_ + i, bIndex(i));
+      add(dynamics_row_ + i, bIndex(i + 1));
     }
   }
-  for (int i = 0; i < K; ++i) {
-    const Interval& in = intervals_[static_cast<std::size_t>(i)];
-    for (int j = 0; j < nq_; ++j) {
-      for (int l = 0; l < in.num_tau; ++l) add(torque_row_ + i * nq_ + j, in.index[static_cast<std::size_t>(l)], in.tau_coef(j, l));
-    }
-  }
-  if (accel_row_ >= 0) {
-    for (int i = 0; i < K; ++i) {
-      const Interval& in = intervals_[static_cast<std::size_t>(i)];
-      for (int j = 0; j < nq_; ++j) {
-        for (int l = 0; l < in.num_tau; ++l) add(accel_row_ + i * nq_ + j, in.index[static_cast<std::size_t>(l)], in.acc_coef(j, l));
-      }
-    }
+  for (std::size_t k = 0; k < row_interval_.size(); ++k) {
+    const Interval& in = intervals_[static_cast<std::size_t>(row_interval_[k])];
+    for (int l = 0; l < in.num_tau; ++l) add(path_row_ + static_cast<int>(k), in.index[static_cast<std::size_t>(l)]);
   }
   jacobian_speed_begin_ = jacobian_.size();
   for (std::size_t k = 0; k < speed_rows_b_.size(); ++k) {
-    add(speed_row_ + static_cast<int>(k), bIndex(speed_rows_b_[k]), -1.0);
-    add(speed_row_ + static_cast<int>(k), eIndex(speed_rows_b_[k]), 0.0);
+    add(speed_row_ + static_cast<int>(k), bIndex(speed_rows_b_[k]));
+    add(speed_row_ + static_cast<int>(k), eIndex(speed_rows_b_[k]));
   }
   jacobian_time_begin_ = jacobian_.size();
   if (time_row_ >= 0) {
-    for (int v = 0; v < N; ++v) add(time_row_, speed_variables_ ? eIndex(v) : bIndex(v), 0.0);
+    for (int v = 0; v < N; ++v) add(time_row_, speed_variables_ ? eIndex(v) : bIndex(v));
   }
-  jacobian_constant_ = Eigen::Map<const Eigen::VectorXd>(constant.data(), static_cast<Eigen::Index>(constant.size()));
+  jacobian_constant_.resize(jacobian_.size());
 
   // Residuals, per interval: sqrt(alpha dt_i), then sqrt(beta dt_i) tau_ij / tau_max_j.
   int r = 0;
@@ -255,19 +353,26 @@ void PathParameterNlp::evaluateInterval(int i, const Eigen::Ref<const Eigen::Vec
   out.d2h(s0, s1) = out.d2h(s1, s0) = 2.0 * two_ds / w3 * dw[0] * dw[1];
 }
 
+double PathParameterNlp::pathRowValue(int k, const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  const Interval& in = intervals_[static_cast<std::size_t>(row_interval_[static_cast<std::size_t>(k)])];
+  double value = rows_[static_cast<std::size_t>(k)].offset;
+  for (int l = 0; l < in.num_tau; ++l) value += row_coef_(k, l) * x[in.index[static_cast<std::size_t>(l)]];
+  return value;
+}
+
 void PathParameterNlp::variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const {
   const int N = data_.num_points;
   lower.setConstant(-kInfinity);
   upper.setConstant(kInfinity);
   for (int i = 0; i < N; ++i) {
-    lower[bIndex(i)] = 0.0;
+    lower[bIndex(i)] = b_lower_[i];
     upper[bIndex(i)] = b_upper_[i];
   }
   lower[bIndex(0)] = upper[bIndex(0)] = data_.b_init;
   if (data_.b_end) lower[bIndex(N - 1)] = upper[bIndex(N - 1)] = *data_.b_end;
   if (speed_variables_) {
     for (int i = 0; i < N; ++i) {
-      lower[eIndex(i)] = 0.0;
+      lower[eIndex(i)] = 0.0;  // e_i^2 <= b_i is exact at the optimum whatever b_i's lower bound
       upper[eIndex(i)] = upper[bIndex(i)] >= kInfinity ? kInfinity : std::sqrt(upper[bIndex(i)]);
     }
   }
@@ -279,13 +384,9 @@ void PathParameterNlp::constraintBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen
     lower.segment(dynamics_row_, K).setZero();
     upper.segment(dynamics_row_, K).setZero();
   }
-  for (int i = 0; i < K; ++i) {
-    lower.segment(torque_row_ + i * nq_, nq_) = data_.tau_min;
-    upper.segment(torque_row_ + i * nq_, nq_) = data_.tau_max;
-    if (accel_row_ >= 0) {
-      lower.segment(accel_row_ + i * nq_, nq_) = -data_.acceleration_limit;
-      upper.segment(accel_row_ + i * nq_, nq_) = data_.acceleration_limit;
-    }
+  for (std::size_t k = 0; k < rows_.size(); ++k) {
+    lower[path_row_ + static_cast<int>(k)] = rows_[k].lower;
+    upper[path_row_ + static_cast<int>(k)] = rows_[k].upper;
   }
   for (std::size_t k = 0; k < speed_rows_b_.size(); ++k) {
     lower[speed_row_ + static_cast<int>(k)] = -kInfinity;
@@ -293,25 +394,26 @@ void PathParameterNlp::constraintBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen
   }
   if (time_row_ >= 0) {
     lower[time_row_] = -kInfinity;
-    upper[time_row_] = *data_.t_catch;
+    upper[time_row_] = time_limit_;
   }
 }
 
 void PathParameterNlp::startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const {
   // A smooth profile between the boundary values with a bump of b_ref in the
-  // middle: b_ref = 1 (the whole path in about 1 s) or, with T_catch, the
-  // constant speed that takes 0.8 T_catch. The problem is convex, so the
+  // middle: b_ref = 1 (the whole path in about 1 s) or, with a time limit,
+  // the constant speed that takes 0.8 of it. The problem is convex, so the
   // start only affects the iteration count.
   const int N = data_.num_points;
   const double length = 1.0 - data_.s_begin;
   double b_ref = 1.0;
-  if (data_.t_catch) b_ref = std::pow(length / (0.8 * *data_.t_catch), 2);
+  if (time_row_ >= 0) b_ref = std::pow(length / (0.8 * time_limit_), 2);
   const double b_last = data_.b_end ? *data_.b_end : b_ref;
   Eigen::VectorXd b(N);
   for (int i = 0; i < N; ++i) {
     const double sigma = static_cast<double>(i) / (N - 1);
     b[i] = (1.0 - sigma) * data_.b_init + sigma * b_last + 4.0 * sigma * (1.0 - sigma) * b_ref;
     b[i] = std::min(b[i], 0.9 * b_upper_[i]);
+    if (b_lower_[i] > 0.0) b[i] = std::max(b[i], std::min(b_lower_[i] + 0.1 * (b_upper_[i] - b_lower_[i]), b_upper_[i]));
   }
   b[0] = data_.b_init;
   if (data_.b_end) b[N - 1] = *data_.b_end;
@@ -320,7 +422,7 @@ void PathParameterNlp::startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const {
 }
 
 double PathParameterNlp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   double f = 0.0;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 0, t);
@@ -332,7 +434,7 @@ double PathParameterNlp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) c
 void PathParameterNlp::objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>& x,
                                          Eigen::Ref<Eigen::VectorXd> gradient) const {
   gradient.setZero();
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 1, t);
     const Interval& in = intervals_[static_cast<std::size_t>(i)];
@@ -345,25 +447,22 @@ void PathParameterNlp::objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>
 
 void PathParameterNlp::constraints(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const {
   const int K = num_intervals_;
-  IntervalTerms t;
-  double total_time = 0.0;
-  for (int i = 0; i < K; ++i) {
-    if (!eliminated_) values[dynamics_row_ + i] = x[bIndex(i + 1)] - x[bIndex(i)] - 2.0 * data_.ds * x[i];
-    evaluateInterval(i, x, 0, t);
-    values.segment(torque_row_ + i * nq_, nq_) = t.tau;
-    total_time += t.h;
-    if (accel_row_ >= 0) {
-      const Interval& in = intervals_[static_cast<std::size_t>(i)];
-      auto acc = values.segment(accel_row_ + i * nq_, nq_);
-      acc.setZero();
-      for (int l = 0; l < in.num_tau; ++l) acc += in.acc_coef.col(l) * x[in.index[static_cast<std::size_t>(l)]];
-    }
+  if (!eliminated_) {
+    for (int i = 0; i < K; ++i) values[dynamics_row_ + i] = x[bIndex(i + 1)] - x[bIndex(i)] - 2.0 * data_.ds * x[i];
   }
+  for (int k = 0; k < static_cast<int>(rows_.size()); ++k) values[path_row_ + k] = pathRowValue(k, x);
   for (std::size_t k = 0; k < speed_rows_b_.size(); ++k) {
     const int i = speed_rows_b_[k];
     values[speed_row_ + static_cast<int>(k)] = x[eIndex(i)] * x[eIndex(i)] - x[bIndex(i)];
   }
-  if (time_row_ >= 0) values[time_row_] = total_time;
+  if (time_row_ >= 0) {
+    double total_time = 0.0;
+    for (int i = 0; i < K; ++i) {
+      evaluateInterval(i, x, 0, terms_);
+      total_time += terms_.h;
+    }
+    values[time_row_] = total_time;
+  }
 }
 
 void PathParameterNlp::jacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -375,7 +474,7 @@ void PathParameterNlp::jacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x
   if (time_row_ >= 0) {
     auto row = values.segment(jacobian_time_begin_, data_.num_points);
     row.setZero();
-    IntervalTerms t;
+    IntervalTerms& t = terms_;
     for (int i = 0; i < num_intervals_; ++i) {
       evaluateInterval(i, x, 1, t);
       const Interval& in = intervals_[static_cast<std::size_t>(i)];
@@ -390,7 +489,7 @@ void PathParameterNlp::hessianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                                      Eigen::Ref<Eigen::VectorXd> values) const {
   values.setZero();
   const double time_multiplier = time_row_ >= 0 ? multipliers[time_row_] : 0.0;
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 2, t);
     const Interval& in = intervals_[static_cast<std::size_t>(i)];
@@ -417,7 +516,7 @@ std::vector<bool> PathParameterNlp::linearConstraints() const {
 }
 
 void PathParameterNlp::residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const {
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   int r = 0;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 0, t);
@@ -432,7 +531,7 @@ void PathParameterNlp::residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eig
 
 void PathParameterNlp::residualJacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                                               Eigen::Ref<Eigen::VectorXd> values) const {
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   int k = 0;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 1, t);
@@ -481,8 +580,16 @@ void PathParameterNlp::unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen:
 }  // namespace detail
 
 std::unique_ptr<PathParameterProblem> makePathParameterProblem(const PathParameterData& data,
+                                                               const PathObjectiveSpec& objective,
                                                                const PathProblemOptions& options) {
-  return std::make_unique<detail::PathParameterNlp>(data, options);
+  return makePathParameterProblem(data, objective, defaultPathConstraints(), options);
+}
+
+std::unique_ptr<PathParameterProblem> makePathParameterProblem(const PathParameterData& data,
+                                                               const PathObjectiveSpec& objective,
+                                                               PathConstraintSet constraints,
+                                                               const PathProblemOptions& options) {
+  return std::make_unique<detail::PathParameterNlp>(data, objective, std::move(constraints), options);
 }
 
 }  // namespace catchopt

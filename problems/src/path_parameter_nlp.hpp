@@ -1,12 +1,19 @@
 #pragma once
 // PathParameterNlp: the one implementation behind makePathParameterProblem
-// (every objective x sqrt device x layout). Private to problems/src.
+// (every objective x sqrt device x layout x constraint set). Private to
+// problems/src.
 //
 // Every term of the objective is a function of the few variables of one
 // interval i (a_i, b_i, b_{i+1}, e_i, e_{i+1}): phi_i = (alpha + beta P_i) h_i
 // with P_i = sum_j tau_ij^2 / tau_max_j^2 and h_i = dt_i = 2 ds / w_i, w_i the
 // speed sum of the device. The derivatives are assembled from those small
 // dense blocks (see evaluateInterval()).
+//
+// The linear path rows come from the constraint objects (constraint.hpp) as
+// canonical rows in (a_i, b_i, b_{i+1}), mapped onto the layout once per
+// update. Every buffer is sized in the constructor: update() and every
+// evaluation allocate nothing. The evaluations share one scratch workspace,
+// so one problem serves one thread at a time.
 
 #include <array>
 #include <string>
@@ -21,7 +28,8 @@ inline constexpr int kMaxLocal = 5;
 
 class PathParameterNlp final : public PathParameterProblem {
  public:
-  PathParameterNlp(const PathParameterData& data, const PathProblemOptions& options);
+  PathParameterNlp(const PathParameterData& data, const PathObjectiveSpec& objective, PathConstraintSet constraints,
+                   const PathProblemOptions& options);
 
   std::string name() const override { return name_; }
   int numVariables() const override { return num_variables_; }
@@ -49,6 +57,9 @@ class PathParameterNlp final : public PathParameterProblem {
                               Eigen::Ref<Eigen::VectorXd> values) const override;
 
   const PathParameterData& data() const override { return data_; }
+  const PathObjectiveSpec& objectiveSpec() const override { return objective_; }
+  const PathConstraintSet& pathConstraints() const override { return constraints_; }
+  bool update(const PathParameterData& data) override;
   Eigen::VectorXd pack(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b) const override;
   void unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const override;
@@ -60,8 +71,8 @@ class PathParameterNlp final : public PathParameterProblem {
     int num_local = 0;
     int num_tau = 0;                     ///< tau (and a) depend on local[0 .. num_tau)
     std::array<int, 2> speed{};          ///< local positions of the two speed variables
-    Eigen::MatrixXd tau_coef;            ///< nq x num_tau: dtau/dlocal
-    Eigen::MatrixXd acc_coef;            ///< nq x num_tau: d(qdd)/dlocal
+    Eigen::MatrixXd tau_coef;            ///< nq x num_tau: dtau/dlocal (the energy's torque)
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weighted;  ///< 2 tau_coef^T diag(1/tau_max^2)
     Eigen::MatrixXd hess_p;              ///< num_tau x num_tau: d2 P / dlocal2 (constant)
     std::array<int, kMaxLocal * kMaxLocal> hess_pos{};  ///< (l, m), l >= m -> Hessian entry
   };
@@ -70,21 +81,42 @@ class PathParameterNlp final : public PathParameterProblem {
   struct IntervalTerms {
     double h = 0.0;
     double p = 0.0;
-    Eigen::VectorXd tau;  ///< nq torques (sized once per caller)
+    Eigen::VectorXd tau;  ///< nq torques (sized once)
     Eigen::Matrix<double, kMaxLocal, 1> dh = Eigen::Matrix<double, kMaxLocal, 1>::Zero();
     Eigen::Matrix<double, kMaxLocal, 1> dp = Eigen::Matrix<double, kMaxLocal, 1>::Zero();
     Eigen::Matrix<double, kMaxLocal, kMaxLocal> d2h = Eigen::Matrix<double, kMaxLocal, kMaxLocal>::Zero();
   };
 
+  /// What update() must find unchanged.
+  struct Structure {
+    int num_points = 0, num_joints = 0;
+    bool b_end = false, t_catch = false;
+    std::vector<int> rows_per_interval;  ///< per constraint
+    std::vector<char> bounds_points, limits_time;
+  };
+  void structureOf(const PathParameterData& data, Structure& out) const;
+  bool sameStructure(const PathParameterData& data) const;
+
+  void layOut();
+  void buildStructure();
+  /// Checks data (InputError) and writes its b bounds into lower, upper.
+  void checkAndBound(const PathParameterData& data, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Every number that follows from data_: interval maps, path rows, Jacobian constants.
+  void fillNumbers();
+  void fillInterval(int i);
+
   void evaluateInterval(int i, const Eigen::Ref<const Eigen::VectorXd>& x, int order, IntervalTerms& out) const;
   double speedSum(double v0, double v1, double* dw, double* d2w) const;
+  double pathRowValue(int k, const Eigen::Ref<const Eigen::VectorXd>& x) const;
   int bIndex(int i) const { return b_offset_ + i; }
   int eIndex(int i) const { return e_offset_ + i; }
-  void buildStructure();
 
   PathParameterData data_;
+  PathObjectiveSpec objective_;
+  PathConstraintSet constraints_;
   PathProblemOptions options_;
   std::string name_;
+  Structure structure_;
   int nq_ = 0, num_intervals_ = 0;
   bool eliminated_ = false, speed_variables_ = false;
   double alpha_ = 0.0, beta_ = 0.0;  ///< weights of T and E in the objective
@@ -92,15 +124,23 @@ class PathParameterNlp final : public PathParameterProblem {
   int num_variables_ = 0, num_constraints_ = 0, num_residuals_ = 0;
 
   // Constraint rows.
-  int dynamics_row_ = 0, torque_row_ = 0, accel_row_ = -1, speed_row_ = -1, time_row_ = -1;
+  int dynamics_row_ = 0, path_row_ = 0, speed_row_ = -1, time_row_ = -1;
+  int rows_per_interval_ = 0;     ///< path rows per interval, over every kind
+  std::vector<int> row_interval_;  ///< interval of each path row
+  std::vector<IntervalRow> rows_;  ///< the canonical path rows, in row order
+  Eigen::MatrixXd row_coef_;       ///< path rows x num_tau: coefficients of the interval's a/b variables
+  std::vector<IntervalRow> scratch_rows_;
   std::vector<int> speed_rows_b_;  ///< grid index of each speed row (free b_i)
-  Eigen::VectorXd b_upper_;        ///< velocity-limit bound on b_i (kInfinity: none)
+  Eigen::VectorXd b_lower_, b_upper_;  ///< the kinds' bounds on b_i (0 and kInfinity: none)
+  Eigen::VectorXd b_lower_next_, b_upper_next_;  ///< update()'s scratch
+  double time_limit_ = kInfinity;
 
   std::vector<Interval> intervals_;
   SparsityPattern jacobian_, hessian_, residual_jacobian_;
   Eigen::VectorXd jacobian_constant_;  ///< values of the linear rows; nonlinear ones follow
   int jacobian_speed_begin_ = 0, jacobian_time_begin_ = 0;
   std::vector<int> speed_hess_pos_;    ///< Hessian entry (e_i, e_i) of each speed row
+  mutable IntervalTerms terms_;        ///< evaluation scratch
 };
 
 }  // namespace catchopt::detail

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/problems/constraint.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 
 namespace catchopt {
@@ -37,29 +38,31 @@ bool PathProblemOptions::IsValid(std::string* error) const {
 }
 
 namespace {
-void require(bool condition, const std::string& message) {
-  if (!condition) throw InputError("path-parameter data: " + message);
-}
+// The checks build their message only when they fail: update() validates
+// every sample and must not allocate.
+[[noreturn]] void refuse(const std::string& message) { throw InputError("path-parameter data: " + message); }
 
 void requireShape(const Eigen::MatrixXd& matrix, int rows, int cols, const char* name) {
+  if (matrix.rows() == rows && matrix.cols() == cols && matrix.allFinite()) return;
   std::ostringstream text;
   text << name << " must be " << rows << " x " << cols << " and finite, got " << matrix.rows() << " x "
        << matrix.cols();
-  require(matrix.rows() == rows && matrix.cols() == cols && matrix.allFinite(), text.str());
+  refuse(text.str());
 }
 }  // namespace
 
 void validatePathParameterData(const PathParameterData& data) {
-  require(data.num_points >= 2, "N = " + std::to_string(data.num_points) + " must be >= 2");
-  require(std::isfinite(data.s_begin) && data.s_begin >= 0.0 && data.s_begin < 1.0, "s_begin must be in [0, 1)");
+  if (data.num_points < 2) refuse("N = " + std::to_string(data.num_points) + " must be >= 2");
+  if (!(std::isfinite(data.s_begin) && data.s_begin >= 0.0 && data.s_begin < 1.0)) refuse("s_begin must be in [0, 1)");
   const double ds = (1.0 - data.s_begin) / (data.num_points - 1);
-  require(std::isfinite(data.ds) && std::abs(data.ds - ds) <= 1e-12 * std::max(1.0, ds),
-          "ds must equal (1 - s_begin) / (N - 1)");
+  if (!(std::isfinite(data.ds) && std::abs(data.ds - ds) <= 1e-12 * std::max(1.0, ds))) {
+    refuse("ds must equal (1 - s_begin) / (N - 1)");
+  }
   const int nq = data.numJoints();
-  require(nq >= 1, "tau_max is empty");
-  require(data.tau_min.size() == nq, "tau_min and tau_max must have the same dimension");
-  require(data.tau_min.allFinite() && data.tau_max.allFinite(), "torque limits must be finite");
-  require((data.tau_min.array() < data.tau_max.array()).all(), "tau_min must be < tau_max for every joint");
+  if (nq < 1) refuse("tau_max is empty");
+  if (data.tau_min.size() != nq) refuse("tau_min and tau_max must have the same dimension");
+  if (!(data.tau_min.allFinite() && data.tau_max.allFinite())) refuse("torque limits must be finite");
+  if (!(data.tau_min.array() < data.tau_max.array()).all()) refuse("tau_min must be < tau_max for every joint");
   const int K = data.numIntervals();
   requireShape(data.m_mid, nq, K, "m_mid");
   requireShape(data.c_mid, nq, K, "c_mid");
@@ -71,18 +74,14 @@ void validatePathParameterData(const PathParameterData& data) {
   requireShape(data.g_grid, nq, K + 1, "g_grid");
   requireShape(data.dq_grid, nq, K + 1, "dq_grid");
   requireShape(data.ddq_grid, nq, K + 1, "ddq_grid");
-  require(data.velocity_limit.size() == 0 || (data.velocity_limit.size() == nq && data.velocity_limit.allFinite() &&
-                                              (data.velocity_limit.array() > 0.0).all()),
-          "velocity_limit must be empty or dim nq, finite and > 0");
-  require(data.acceleration_limit.size() == 0 ||
-              (data.acceleration_limit.size() == nq && data.acceleration_limit.allFinite() &&
-               (data.acceleration_limit.array() > 0.0).all()),
-          "acceleration_limit must be empty or dim nq, finite and > 0");
-  require(std::isfinite(data.b_init) && data.b_init >= 0.0, "b_init must be a finite number >= 0");
-  require(!data.b_end || (std::isfinite(*data.b_end) && *data.b_end >= 0.0), "b_end must be a finite number >= 0");
-  require(!data.t_catch || (std::isfinite(*data.t_catch) && *data.t_catch > 0.0),
-          "t_catch must be a finite number > 0");
-  require(std::isfinite(data.gamma) && data.gamma >= 0.0, "gamma must be a finite number >= 0");
+  for (const auto& constraint : defaultPathConstraints()) {
+    if (const std::string reason = constraint->invalidReason(data); !reason.empty()) refuse(reason);
+  }
+  if (!(std::isfinite(data.b_init) && data.b_init >= 0.0)) refuse("b_init must be a finite number >= 0");
+  if (data.b_end && !(std::isfinite(*data.b_end) && *data.b_end >= 0.0)) refuse("b_end must be a finite number >= 0");
+  if (data.t_catch && !(std::isfinite(*data.t_catch) && *data.t_catch > 0.0)) {
+    refuse("t_catch must be a finite number > 0");
+  }
 }
 
 }  // namespace catchopt

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace catchopt {
@@ -20,7 +19,7 @@ bool VerificationTolerances::IsValid(std::string* error) const {
 }
 
 std::map<std::string, double> PathVerification::figures() const {
-  return {
+  std::map<std::string, double> figures = {
       {"max_torque_violation", max_torque_violation},
       {"max_relative_torque_violation", max_relative_torque_violation},
       {"max_grid_torque_violation", max_grid_torque_violation},
@@ -36,33 +35,23 @@ std::map<std::string, double> PathVerification::figures() const {
       {"t_catch_violation", t_catch_violation},
       {"passed", passed ? 1.0 : 0.0},
   };
+  for (const ConstraintCheck& check : constraint_checks) {
+    if (check.report_absolute) figures.emplace("max_" + check.name + "_violation", check.max_violation);
+    figures.emplace("max_relative_" + check.name + "_violation", check.max_relative_violation);
+  }
+  return figures;
 }
 
 namespace {
-/// Violation of lo <= value <= hi (0 inside).
-double violation(double value, double lo, double hi) { return std::max({0.0, lo - value, value - hi}); }
-}  // namespace
 
-PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                    const VerificationTolerances& tolerances) {
+// T, E and the torques from (a, b) with the exact sqrt(b); the grid torques
+// are a diagnostic of the collocation (the file comment).
+void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                   PathVerification& v) {
   const int N = data.num_points;
   const int K = data.numIntervals();
   const int nq = data.numJoints();
-  if (a.size() != K || b.size() != N) {
-    throw std::invalid_argument("verifyPathSolution: a must have dim N - 1 = " + std::to_string(K) + " and b dim N = " +
-                                std::to_string(N));
-  }
-  PathVerification v;
-  std::ostringstream failure;
-  auto fail = [&](const std::string& text) {
-    if (failure.tellp() == 0) failure << text;
-  };
-  if (!a.allFinite() || !b.allFinite()) {
-    v.failure = "the solution is not finite";
-    return v;
-  }
   const Eigen::ArrayXd limit_scale = data.tau_min.array().abs().max(data.tau_max.array().abs());
-
   v.tau_mid.resize(nq, K);
   v.tau_grid.resize(nq, N);
   v.dt.resize(K);
@@ -78,19 +67,6 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
     v.dt[i] = speed_sum > 0.0 ? 2.0 * data.ds / speed_sum : std::numeric_limits<double>::infinity();
     v.duration += v.dt[i];
     v.energy += (v.tau_mid.col(i).array() / data.tau_max.array()).square().sum() * v.dt[i];
-    for (int j = 0; j < nq; ++j) {
-      const double excess = violation(v.tau_mid(j, i), data.tau_min[j], data.tau_max[j]);
-      v.max_torque_violation = std::max(v.max_torque_violation, excess);
-      v.max_relative_torque_violation = std::max(v.max_relative_torque_violation, excess / limit_scale[j]);
-    }
-    if (data.acceleration_limit.size() == nq) {
-      for (int j = 0; j < nq; ++j) {
-        const double qdd = data.dq_mid(j, i) * a[i] + data.ddq_mid(j, i) * b_mid;
-        const double limit = data.acceleration_limit[j];
-        v.max_relative_acceleration_violation =
-            std::max(v.max_relative_acceleration_violation, violation(qdd, -limit, limit) / limit);
-      }
-    }
   }
   // Grid points: both one-sided accelerations (a jumps there).
   for (int i = 0; i < N; ++i) {
@@ -99,36 +75,79 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
       const Eigen::VectorXd tau = data.m_grid.col(i) * a[interval] + data.c_grid.col(i) * b[i] + data.g_grid.col(i);
       if (side == 0) v.tau_grid.col(i) = tau;
       for (int j = 0; j < nq; ++j) {
-        const double excess = violation(tau[j], data.tau_min[j], data.tau_max[j]);
+        const double excess = boundViolation(tau[j], data.tau_min[j], data.tau_max[j]);
         v.max_grid_torque_violation = std::max(v.max_grid_torque_violation, excess);
         v.max_relative_grid_torque_violation = std::max(v.max_relative_grid_torque_violation, excess / limit_scale[j]);
-      }
-    }
-    if (data.velocity_limit.size() == nq) {
-      for (int j = 0; j < nq; ++j) {
-        const double qd = std::abs(data.dq_grid(j, i)) * std::sqrt(std::max(b[i], 0.0));
-        v.max_relative_velocity_violation =
-            std::max(v.max_relative_velocity_violation, std::max(0.0, qd - data.velocity_limit[j]) / data.velocity_limit[j]);
       }
     }
   }
   v.boundary_residual = std::abs(b[0] - data.b_init);
   if (data.b_end) v.boundary_residual = std::max(v.boundary_residual, std::abs(b[N - 1] - *data.b_end));
-  if (data.t_catch) v.t_catch_violation = std::max(0.0, v.duration - *data.t_catch);
-  switch (data.objective) {
-    case PathObjective::kTime:
-      v.objective = v.duration;
-      break;
-    case PathObjective::kEnergy:
-      v.objective = v.energy;
-      break;
-    case PathObjective::kTimeEnergy:
-      v.objective = v.duration + data.gamma * v.energy;
-      break;
-  }
+}
 
-  if (v.max_relative_torque_violation > tolerances.torque_relative) {
-    fail("torque limit violated at a midpoint by " + std::to_string(v.max_torque_violation) + " Nm");
+// The worst violation of one kind's interval rows and point bounds.
+ConstraintCheck checkKind(const PathConstraint& constraint, const PathParameterData& data, const Eigen::VectorXd& a,
+                          const Eigen::VectorXd& b) {
+  ConstraintCheck check;
+  check.name = std::string(constraint.name());
+  check.report_absolute = constraint.reportsAbsoluteViolation();
+  auto take = [&check](const ConstraintViolation& violation) {
+    check.max_violation = std::max(check.max_violation, violation.absolute);
+    check.max_relative_violation = std::max(check.max_relative_violation, violation.relative);
+  };
+  if (constraint.rowsPerInterval(data) > 0) {
+    for (int i = 0; i < data.numIntervals(); ++i) take(constraint.intervalViolation(data, i, a[i], b[i], b[i + 1]));
+  }
+  if (constraint.boundsPoints(data)) {
+    for (int i = 0; i < data.num_points; ++i) take(constraint.pointViolation(data, i, b[i]));
+  }
+  return check;
+}
+
+// The named figures of the built-in kinds (kept for result records).
+void fillNamedFigures(const ConstraintCheck& check, PathVerification& v) {
+  if (check.name == "torque") {
+    v.max_torque_violation = check.max_violation;
+    v.max_relative_torque_violation = check.max_relative_violation;
+  } else if (check.name == "velocity") {
+    v.max_relative_velocity_violation = check.max_relative_violation;
+  } else if (check.name == "acceleration") {
+    v.max_relative_acceleration_violation = check.max_relative_violation;
+  }
+}
+
+}  // namespace
+
+PathVerification verifyPathSolution(const PathConstraintSet& constraints, const PathParameterData& data,
+                                    const PathObjectiveSpec& objective, const Eigen::VectorXd& a,
+                                    const Eigen::VectorXd& b, const VerificationTolerances& tolerances) {
+  const int N = data.num_points;
+  const int K = data.numIntervals();
+  if (a.size() != K || b.size() != N) {
+    throw std::invalid_argument("verifyPathSolution: a must have dim N - 1 = " + std::to_string(K) + " and b dim N = " +
+                                std::to_string(N));
+  }
+  PathVerification v;
+  if (!a.allFinite() || !b.allFinite()) {
+    v.failure = "the solution is not finite";
+    return v;
+  }
+  measureMotion(data, a, b, v);
+  v.objective = objective.value(v.duration, v.energy);
+
+  std::string failure;
+  auto fail = [&failure](const std::string& text) {
+    if (failure.empty()) failure = text;
+  };
+  for (const auto& constraint : constraints) {
+    if (constraint->rowsPerInterval(data) > 0 || constraint->boundsPoints(data)) {
+      const ConstraintCheck check = checkKind(*constraint, data, a, b);
+      if (check.max_relative_violation > constraint->verificationTolerance(tolerances)) {
+        fail(constraint->failureMessage(data, {check.max_violation, check.max_relative_violation}, v.duration));
+      }
+      fillNamedFigures(check, v);
+      v.constraint_checks.push_back(check);
+    }
   }
   if (v.min_b < -tolerances.negative_b) fail("b < 0 (min b = " + std::to_string(v.min_b) + ")");
   if (v.max_dynamics_residual > tolerances.dynamics) {
@@ -137,15 +156,24 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
   if (v.boundary_residual > tolerances.dynamics) {
     fail("boundary condition missed by " + std::to_string(v.boundary_residual));
   }
-  if (v.max_relative_velocity_violation > tolerances.limit_relative) fail("joint velocity limit violated");
-  if (v.max_relative_acceleration_violation > tolerances.limit_relative) fail("joint acceleration limit violated");
   if (!std::isfinite(v.duration)) fail("the motion never ends (b_i = b_{i+1} = 0 on an interval)");
-  if (data.t_catch && v.t_catch_violation > tolerances.limit_relative * *data.t_catch) {
-    fail("T = " + std::to_string(v.duration) + " s exceeds T_catch = " + std::to_string(*data.t_catch) + " s");
+  for (const auto& constraint : constraints) {
+    if (!constraint->limitsTotalTime(data)) continue;
+    const ConstraintViolation violation = constraint->totalTimeViolation(data, v.duration);
+    v.t_catch_violation = std::max(v.t_catch_violation, violation.absolute);
+    if (violation.relative > constraint->verificationTolerance(tolerances)) {
+      fail(constraint->failureMessage(data, violation, v.duration));
+    }
   }
-  v.failure = failure.str();
+  v.failure = failure;
   v.passed = v.failure.empty();
   return v;
+}
+
+PathVerification verifyPathSolution(const PathParameterData& data, const PathObjectiveSpec& objective,
+                                    const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                    const VerificationTolerances& tolerances) {
+  return verifyPathSolution(defaultPathConstraints(), data, objective, a, b, tolerances);
 }
 
 PathVerification verifyAndDowngrade(const PathParameterProblem& problem, SolveResult& result,
@@ -153,7 +181,8 @@ PathVerification verifyAndDowngrade(const PathParameterProblem& problem, SolveRe
   if (!result.hasSolution() || result.x.size() != problem.numVariables()) return {};
   Eigen::VectorXd a, b;
   problem.unpack(result.x, a, b);
-  PathVerification verification = verifyPathSolution(problem.data(), a, b, tolerances);
+  PathVerification verification =
+      verifyPathSolution(problem.pathConstraints(), problem.data(), problem.objectiveSpec(), a, b, tolerances);
   for (const auto& [key, value] : verification.figures()) result.diagnostics["verify." + key] = value;
   result.objective_value = verification.objective;
   if (result.status == SolveStatus::kOptimal && !verification.passed) {

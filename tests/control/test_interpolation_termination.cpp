@@ -39,7 +39,7 @@ TEST(Interpolation, ReproducesTheNlpTorqueAtGridPoints) {
   for (int i = 0; i < N; ++i) b[i] = 1.5 + 2.0 * std::sin(0.4 * i) * (N - 1 - i) / (N - 1.0) + 0.01 * i;
   b[N - 1] = 0.0;
   for (int i = 0; i + 1 < N; ++i) a[i] = (b[i + 1] - b[i]) / (2.0 * problem_data.ds);
-  const PathVerification verification = verifyPathSolution(problem_data, a, b);
+  const PathVerification verification = verifyPathSolution(problem_data, settings.objectiveSpec(), a, b);
   Eigen::VectorXd q(6), dq(6), ddq(6);
   InterpolatedCommand out;
   for (int k = 0; k + 1 < N; ++k) {

@@ -55,7 +55,6 @@ inline PathParameterData doubleIntegratorData(int num_points, double length, dou
   d.tau_max = Eigen::VectorXd::Constant(1, tau_max);
   d.b_init = 0.0;
   d.b_end = 0.0;
-  d.objective = PathObjective::kTime;
   return d;
 }
 

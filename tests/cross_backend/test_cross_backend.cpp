@@ -65,13 +65,14 @@ struct Outcome {
   PathVerification verification;
 };
 
-std::vector<Outcome> solveWithEveryBackend(const PathParameterData& data, bool with_mma = true,
+std::vector<Outcome> solveWithEveryBackend(const PathParameterData& data, const PathObjectiveSpec& objective,
+                                           bool with_mma = true,
                                            bool with_slsqp = true) {
   std::vector<Outcome> outcomes;
   for (const BackendCase& backend : backendCases(with_mma, with_slsqp)) {
     std::unique_ptr<Solver> solver = makeSolver(backend.solver);
     for (const auto& [key, value] : backend.options) solver->setOption(key, value);
-    const auto problem = makePathParameterProblem(data, backend.layout);
+    const auto problem = makePathParameterProblem(data, objective, backend.layout);
     Outcome outcome{backend.label, backend.required, solver->solve(*problem), {}};
     outcome.verification = verifyAndDowngrade(*problem, outcome.result);
     outcomes.push_back(std::move(outcome));
@@ -94,7 +95,7 @@ TEST_P(ReferenceProblems, BackendsAgreeAndPassTheVerifier) {
   const PathParameterData data = referenceData(objective, num_points);
   // MMA only at the smallest N (it takes thousands of evaluations), SLSQP
   // up to N = 20 (dense O(n^3) steps: about 10 s at N = 40).
-  const std::vector<Outcome> outcomes = solveWithEveryBackend(data, num_points <= 10, num_points <= 20);
+  const std::vector<Outcome> outcomes = solveWithEveryBackend(data, {objective}, num_points <= 10, num_points <= 20);
   ASSERT_GE(outcomes.size(), 2u);
   const Outcome* first_optimal = nullptr;
   for (const Outcome& outcome : outcomes) {
@@ -128,7 +129,7 @@ TEST(CrossBackend, DoubleIntegratorReachesTheBangBangTime) {
   const double length = 0.8, inertia = 0.5, tau_max = 2.0;
   const double expected = 2.0 * std::sqrt(length / (tau_max / inertia));
   const PathParameterData data = doubleIntegratorData(21, length, inertia, tau_max);
-  for (const Outcome& outcome : solveWithEveryBackend(data)) {
+  for (const Outcome& outcome : solveWithEveryBackend(data, {PathObjective::kTime})) {
     SCOPED_TRACE(outcome.label);
     EXPECT_NE(outcome.result.status, SolveStatus::kVerificationFailed) << outcome.result.message;
     if (!outcome.required && outcome.result.status != SolveStatus::kOptimal) continue;
@@ -145,7 +146,7 @@ TEST(CrossBackend, TorqueLimitBelowGravityIsNeverOptimal) {
   PathParameterData data = doubleIntegratorData(11, 0.8, 0.5, 1.0);
   data.g_mid.setConstant(5.0);
   data.g_grid.setConstant(5.0);
-  for (const Outcome& outcome : solveWithEveryBackend(data)) {
+  for (const Outcome& outcome : solveWithEveryBackend(data, {PathObjective::kTime})) {
     SCOPED_TRACE(outcome.label);
     std::cout << "[ infeasible ] " << outcome.label << ": " << toString(outcome.result.status) << " ("
               << outcome.result.message << ")\n";
@@ -168,7 +169,7 @@ TEST(CrossBackend, RefusalsAreStatusesWithReasons) {
   // The default path layout has the dynamics equalities: MMA refuses it too,
   // and takes the eliminated layout (checked in ReferenceProblems).
   const PathParameterData data = referenceData(PathObjective::kTime, 10);
-  EXPECT_EQ(mma->solve(*makePathParameterProblem(data)).status, SolveStatus::kUnsupported);
+  EXPECT_EQ(mma->solve(*makePathParameterProblem(data, {PathObjective::kTime})).status, SolveStatus::kUnsupported);
 }
 
 TEST(CrossBackend, Hs071AgreesBetweenGeneralBackends) {

@@ -15,8 +15,8 @@
 namespace catchopt {
 namespace {
 
-SolveResult solveVerified(Solver& solver, const PathParameterData& data) {
-  auto problem = makePathParameterProblem(data);
+SolveResult solveVerified(Solver& solver, const PathParameterData& data, const PathObjectiveSpec& objective) {
+  auto problem = makePathParameterProblem(data, objective);
   SolveResult result = solver.solve(*problem);
   verifyAndDowngrade(*problem, result);
   return result;
@@ -26,7 +26,7 @@ TEST(IpmPath, DoubleIntegratorTimeOptimumIsTheBangBangTime) {
   constexpr double kL = 0.8, kInertia = 0.5, kTauMax = 2.0;
   const double optimum = 2.0 * std::sqrt(kL * kInertia / kTauMax);  // 2 sqrt(L / a_max)
   InteriorPointSolver solver;
-  const SolveResult result = solveVerified(solver, testing::doubleIntegratorData(21, kL, kInertia, kTauMax));
+  const SolveResult result = solveVerified(solver, testing::doubleIntegratorData(21, kL, kInertia, kTauMax), {PathObjective::kTime});
   ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
   EXPECT_NEAR(result.objective_value, optimum, 1e-6);
 }
@@ -41,8 +41,8 @@ TEST(IpmPath, ReferenceProblemsAgreeWithIpopt) {
       // the time-optimal value at N = 30 (the objective is steep near b = 0);
       // at 1e-10 it agrees with its own tighter solves to ~1e-8.
       ipopt.setOption("tol", "1e-10");
-      const SolveResult ours = solveVerified(ipm, data);
-      const SolveResult reference = solveVerified(ipopt, data);
+      const SolveResult ours = solveVerified(ipm, data, {objective});
+      const SolveResult reference = solveVerified(ipopt, data, {objective});
       SCOPED_TRACE(std::string(objective == PathObjective::kTime ? "time" : "energy") + " N = " +
                    std::to_string(num_points));
       ASSERT_EQ(reference.status, SolveStatus::kOptimal) << reference.message;
@@ -57,7 +57,7 @@ TEST(IpmPath, TorqueLimitBelowGravityIsInfeasible) {
   d.g_mid.setConstant(3.0);  // 1.5 tau_max: the motor cannot even hold the arm
   d.g_grid.setConstant(3.0);
   InteriorPointSolver solver;
-  const SolveResult result = solveVerified(solver, d);
+  const SolveResult result = solveVerified(solver, d, {PathObjective::kTime});
   EXPECT_EQ(result.status, SolveStatus::kInfeasible) << result.message;
 }
 
@@ -68,12 +68,12 @@ TEST(IpmPath, WarmStartedResolveTakesFewerIterations) {
   shifted.tau_max *= 0.99;
   shifted.tau_min *= 0.99;
   InteriorPointSolver solver;
-  const SolveResult cold = solveVerified(solver, data);
+  const SolveResult cold = solveVerified(solver, data, {PathObjective::kEnergy});
   ASSERT_EQ(cold.status, SolveStatus::kOptimal) << cold.message;
-  const SolveResult cold_shifted = solveVerified(solver, shifted);
+  const SolveResult cold_shifted = solveVerified(solver, shifted, {PathObjective::kEnergy});
   ASSERT_EQ(cold_shifted.status, SolveStatus::kOptimal) << cold_shifted.message;
   solver.setWarmStart(cold);
-  const SolveResult warm = solveVerified(solver, shifted);
+  const SolveResult warm = solveVerified(solver, shifted, {PathObjective::kEnergy});
   ASSERT_EQ(warm.status, SolveStatus::kOptimal) << warm.message;
   EXPECT_LT(warm.iterations, cold_shifted.iterations);
   EXPECT_NEAR(warm.objective_value, cold_shifted.objective_value, 1e-6 * std::abs(cold_shifted.objective_value));

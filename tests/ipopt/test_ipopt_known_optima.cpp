@@ -19,9 +19,10 @@ constexpr double kL = 0.8, kInertia = 0.5, kTauMax = 2.0;
 // Joint a_max = tau_max / I = 4 rad/s^2; T* = 2 sqrt(L / a_max).
 const double kTimeOptimum = 2.0 * std::sqrt(kL * kInertia / kTauMax);
 
-SolveResult solveVerified(const PathParameterData& data, const PathProblemOptions& options = {},
+SolveResult solveVerified(const PathParameterData& data, const PathObjectiveSpec& objective,
+                          const PathProblemOptions& options = {},
                           PathVerification* verification = nullptr) {
-  auto problem = makePathParameterProblem(data, options);
+  auto problem = makePathParameterProblem(data, objective, options);
   IpoptSolver solver;
   SolveResult result = solver.solve(*problem);
   const PathVerification v = verifyAndDowngrade(*problem, result);
@@ -35,7 +36,7 @@ TEST(IpoptKnownOptimum, TimeOptimalIsExactWhenTheSwitchIsAGridPoint) {
   // optimum equals the continuous one.
   for (int N : {11, 31}) {
     PathVerification v;
-    const SolveResult r = solveVerified(testing::lineData(N, kL, kInertia, kTauMax), {}, &v);
+    const SolveResult r = solveVerified(testing::lineData(N, kL, kInertia, kTauMax), {PathObjective::kTime}, {}, &v);
     ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
     EXPECT_NEAR(r.objective_value, kTimeOptimum, 1e-6 * kTimeOptimum) << "N = " << N;
     EXPECT_NEAR(v.max_torque_violation, 0.0, 1e-6);
@@ -49,7 +50,7 @@ TEST(IpoptKnownOptimum, TimeOptimalConvergesAtSecondOrderOtherwise) {
   //     = T* + ds^2 / (4 sqrt(a_path)) + O(ds^3)   (docs/formulation.md).
   std::vector<double> errors, steps;
   for (int N : {8, 16, 32, 64}) {
-    const SolveResult r = solveVerified(testing::lineData(N, kL, kInertia, kTauMax));
+    const SolveResult r = solveVerified(testing::lineData(N, kL, kInertia, kTauMax), {PathObjective::kTime});
     ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
     const double ds = 1.0 / (N - 1);
     const double a_path = kTauMax / (kInertia * kL);
@@ -74,10 +75,9 @@ TEST(IpoptKnownOptimum, EnergyOptimalApproachesMinimumEffortRestToRest) {
   double previous_error = 1e9;
   for (int N : {25, 50, 100}) {
     PathParameterData d = testing::lineData(N, kL, kInertia, kTauMax);
-    d.objective = PathObjective::kEnergy;
     d.t_catch = t_catch;
     PathVerification v;
-    const SolveResult r = solveVerified(d, {}, &v);
+    const SolveResult r = solveVerified(d, {PathObjective::kEnergy}, {}, &v);
     ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
     EXPECT_NEAR(v.duration, t_catch, 1e-6) << "T_catch must be active";
     const double error = std::abs(r.objective_value - exact) / exact;
@@ -91,7 +91,7 @@ TEST(IpoptKnownOptimum, TorqueLimitBelowGravityIsInfeasible) {
   PathParameterData d = testing::lineData(20, kL, kInertia, kTauMax);
   d.g_mid.setConstant(1.5 * kTauMax);  // the motor cannot even hold the arm
   d.g_grid.setConstant(1.5 * kTauMax);
-  const SolveResult r = solveVerified(d);
+  const SolveResult r = solveVerified(d, {PathObjective::kTime});
   EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.message;
 }
 
@@ -102,11 +102,10 @@ TEST(IpoptDevices, FloorConvergesToSpeedVariablesAsEpsilonShrinks) {
   // shrinks, and an active T_catch is overrun by a vanishing amount.
   for (PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
     PathParameterData d = testing::randomData(3, 30, 21);
-    d.objective = objective;
     d.b_init = 0.5;
     d.b_end = 0.0;
     if (objective == PathObjective::kEnergy) d.t_catch = 2.5;
-    const SolveResult reference = solveVerified(d);
+    const SolveResult reference = solveVerified(d, {objective});
     ASSERT_EQ(reference.status, SolveStatus::kOptimal) << reference.message;
     double previous_gap = 1e9, previous_overrun = 1e9;
     for (double eps : {1e-2, 1e-4, 1e-6, 1e-8}) {
@@ -114,7 +113,7 @@ TEST(IpoptDevices, FloorConvergesToSpeedVariablesAsEpsilonShrinks) {
       options.device = SqrtDevice::kFloor;
       options.floor_epsilon = eps;
       PathVerification v;
-      const SolveResult r = solveVerified(d, options, &v);
+      const SolveResult r = solveVerified(d, {objective}, options, &v);
       ASSERT_TRUE(r.status == SolveStatus::kOptimal ||
                   (r.status == SolveStatus::kVerificationFailed && v.t_catch_violation > 0.0))
           << r.message << " eps = " << eps;
@@ -140,13 +139,11 @@ TEST(IpoptDevices, FloorConvergesToSpeedVariablesAsEpsilonShrinks) {
 TEST(IpoptDevices, EveryDeviceAndLayoutFindsTheSameOptimum) {
   for (PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
     PathParameterData d = testing::randomData(2, 25, 31);
-    d.objective = objective;
-    d.gamma = 0.5;
     d.b_init = 0.3;
     d.t_catch = 3.0;
     d.velocity_limit = Eigen::Vector2d(1.5, 1.5);
     d.acceleration_limit = Eigen::Vector2d(6.0, 6.0);
-    const SolveResult reference = solveVerified(d);
+    const SolveResult reference = solveVerified(d, {objective, 0.5});
     ASSERT_EQ(reference.status, SolveStatus::kOptimal) << reference.message;
     for (SqrtDevice device : {SqrtDevice::kSpeedVariables, SqrtDevice::kFloor}) {
       for (bool eliminate : {false, true}) {
@@ -154,7 +151,7 @@ TEST(IpoptDevices, EveryDeviceAndLayoutFindsTheSameOptimum) {
         options.device = device;
         options.floor_epsilon = 1e-9;
         options.eliminate_acceleration = eliminate;
-        const SolveResult r = solveVerified(d, options);
+        const SolveResult r = solveVerified(d, {objective, 0.5}, options);
         ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
         EXPECT_NEAR(r.objective_value, reference.objective_value, 1e-5 * reference.objective_value)
             << toString(objective) << " " << toString(device) << (eliminate ? " eliminated" : "");

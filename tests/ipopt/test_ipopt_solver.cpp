@@ -14,7 +14,6 @@ namespace {
 
 PathParameterData energyCase(int N = 30) {
   PathParameterData d = testing::randomData(3, N, 41);
-  d.objective = PathObjective::kEnergy;
   d.b_init = 0.5;
   d.t_catch = 2.0;
   return d;
@@ -60,7 +59,7 @@ TEST(IpoptOptions, UnknownKeysAndBadValuesAreRefusedByName) {
 }
 
 TEST(IpoptSolver, PrintsNothingByDefault) {
-  auto problem = makePathParameterProblem(energyCase());
+  auto problem = makePathParameterProblem(energyCase(), {PathObjective::kEnergy});
   IpoptSolver solver;
   ::testing::internal::CaptureStdout();
   const SolveResult r = solver.solve(*problem);
@@ -70,7 +69,7 @@ TEST(IpoptSolver, PrintsNothingByDefault) {
 }
 
 TEST(IpoptSolver, ReportsIpoptStatusBesideTheNormalizedOne) {
-  auto problem = makePathParameterProblem(energyCase());
+  auto problem = makePathParameterProblem(energyCase(), {PathObjective::kEnergy});
   IpoptSolver solver;
   SolveResult r = solver.solve(*problem);
   EXPECT_EQ(r.status, SolveStatus::kOptimal);
@@ -91,7 +90,7 @@ TEST(IpoptSolver, ReportsIpoptStatusBesideTheNormalizedOne) {
 }
 
 TEST(IpoptSolver, LimitedMemoryHessianFindsTheSameOptimum) {
-  auto problem = makePathParameterProblem(energyCase());
+  auto problem = makePathParameterProblem(energyCase(), {PathObjective::kEnergy});
   IpoptSolver exact;
   IpoptSolver lbfgs;
   lbfgs.setOption("hessian_approximation", "limited-memory");
@@ -102,7 +101,7 @@ TEST(IpoptSolver, LimitedMemoryHessianFindsTheSameOptimum) {
 }
 
 TEST(IpoptSolver, WarmStartFromTheOptimumConvergesInFewerIterations) {
-  auto problem = makePathParameterProblem(energyCase());
+  auto problem = makePathParameterProblem(energyCase(), {PathObjective::kEnergy});
   IpoptSolver solver;
   const SolveResult cold = solver.solve(*problem);
   ASSERT_EQ(cold.status, SolveStatus::kOptimal);
@@ -113,7 +112,7 @@ TEST(IpoptSolver, WarmStartFromTheOptimumConvergesInFewerIterations) {
   EXPECT_LT(warm.iterations, cold.iterations);
   EXPECT_NEAR(warm.objective_value, cold.objective_value, 1e-6 * cold.objective_value);
   // A warm start of another size is ignored, not misused.
-  auto bigger = makePathParameterProblem(energyCase(40));
+  auto bigger = makePathParameterProblem(energyCase(40), {PathObjective::kEnergy});
   const SolveResult other = solver.solve(*bigger);
   EXPECT_EQ(other.status, SolveStatus::kOptimal);
   EXPECT_EQ(other.diagnostics.at("ipopt.warm_start"), 0.0);

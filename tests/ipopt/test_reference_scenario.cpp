@@ -101,7 +101,7 @@ TEST(ReferenceScenario, EveryObjectiveSolvesToAVerifiedOptimum) {
   for (PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
     PathParameterSettings settings = s.settings;
     settings.objective = objective;
-    const auto problem = makePathParameterProblem(buildPathParameterData(model, data, *path, settings));
+    const auto problem = makePathParameterProblem(buildPathParameterData(model, data, *path, settings), settings.objectiveSpec());
     IpoptSolver solver;
     experiments::applySolverOptions(s, solver);
     SolveResult r = solver.solve(*problem);

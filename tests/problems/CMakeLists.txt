@@ -1,3 +1,7 @@
 catchopt_add_test(test_path_parameter_problems
   SOURCES test_derivatives.cpp test_problem_layout.cpp test_verifier.cpp
   LIBS catchopt::problems)
+# Own program: it replaces malloc to count allocations in update() and the evaluations.
+catchopt_add_test(test_problem_update
+  SOURCES test_problem_update.cpp
+  LIBS catchopt::problems catchopt::core)

@@ -32,8 +32,6 @@ class DerivativeTest : public ::testing::TestWithParam<Case> {
   void SetUp() override {
     const auto [objective, device, eliminate, t_catch, limits] = GetParam();
     data_ = testing::randomData(3, 7, 11);
-    data_.objective = objective;
-    data_.gamma = 0.7;
     data_.b_init = 0.8;
     data_.b_end = 0.0;
     if (t_catch) data_.t_catch = 1.5;
@@ -45,7 +43,7 @@ class DerivativeTest : public ::testing::TestWithParam<Case> {
     options.device = device;
     options.floor_epsilon = 1e-3;
     options.eliminate_acceleration = eliminate;
-    problem_ = makePathParameterProblem(data_, options);
+    problem_ = makePathParameterProblem(data_, {objective, 0.7}, options);
   }
 
   // A random point strictly inside the domain (b, e > 0), ignoring bounds.

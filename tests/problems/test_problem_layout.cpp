@@ -13,13 +13,13 @@ namespace {
 
 TEST(PathProblemLayout, NamesCarryObjectiveDeviceAndLayout) {
   PathParameterData d = testing::randomData(2, 6, 3);
-  d.objective = PathObjective::kTimeEnergy;
-  EXPECT_EQ(makePathParameterProblem(d)->name(), "path_parameter/time-energy/speed_variables");
-  d.objective = PathObjective::kEnergy;
+  EXPECT_EQ(makePathParameterProblem(d, {PathObjective::kTimeEnergy})->name(),
+            "path_parameter/time-energy/speed_variables");
   PathProblemOptions options;
   options.device = SqrtDevice::kFloor;
   options.eliminate_acceleration = true;
-  EXPECT_EQ(makePathParameterProblem(d, options)->name(), "path_parameter/energy/floor/eliminated");
+  EXPECT_EQ(makePathParameterProblem(d, {PathObjective::kEnergy}, options)->name(),
+            "path_parameter/energy/floor/eliminated");
 }
 
 TEST(PathProblemLayout, SizesAndFixedBoundaryValues) {
@@ -28,7 +28,7 @@ TEST(PathProblemLayout, SizesAndFixedBoundaryValues) {
   d.b_end = 0.0;
   d.t_catch = 2.0;
   const int N = 8, K = 7, nq = 3;
-  auto p = makePathParameterProblem(d);
+  auto p = makePathParameterProblem(d, {PathObjective::kTime});
   EXPECT_EQ(p->numVariables(), K + 2 * N);
   // dynamics + torque + speed rows (free b_1..b_{N-2}) + time.
   EXPECT_EQ(p->numConstraints(), K + K * nq + (N - 2) + 1);
@@ -52,7 +52,7 @@ TEST(PathProblemLayout, EliminatedLayoutHasOnlyInequalityRows) {
     PathProblemOptions options;
     options.device = device;
     options.eliminate_acceleration = true;
-    auto p = makePathParameterProblem(d, options);
+    auto p = makePathParameterProblem(d, {PathObjective::kTime}, options);
     Eigen::VectorXd lo(p->numConstraints()), hi(p->numConstraints());
     p->constraintBounds(lo, hi);
     for (int k = 0; k < p->numConstraints(); ++k) EXPECT_LT(lo[k], hi[k]) << "row " << k;
@@ -62,27 +62,26 @@ TEST(PathProblemLayout, EliminatedLayoutHasOnlyInequalityRows) {
 TEST(PathProblemLayout, PackUnpackRoundTripAndObjectiveMatchesVerifier) {
   PathParameterData d = testing::randomData(2, 10, 6);
   d.b_init = 1.0;
-  d.objective = PathObjective::kEnergy;
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(10, 1.0, 0.0);
   const Eigen::VectorXd a = (b.tail(9) - b.head(9)) / (2.0 * d.ds);
   for (bool eliminate : {false, true}) {
     PathProblemOptions options;
     options.eliminate_acceleration = eliminate;
-    auto p = makePathParameterProblem(d, options);
+    auto p = makePathParameterProblem(d, {PathObjective::kEnergy}, options);
     Eigen::VectorXd a2, b2;
     const Eigen::VectorXd x = p->pack(a, b);
     p->unpack(x, a2, b2);
     EXPECT_LE((a2 - a).lpNorm<Eigen::Infinity>(), 1e-12);
     EXPECT_LE((b2 - b).lpNorm<Eigen::Infinity>(), 1e-15);
     // With e = sqrt(b) the speed-variable objective is the physical E.
-    EXPECT_NEAR(p->objective(x), verifyPathSolution(d, a, b).energy, 1e-12);
+    EXPECT_NEAR(p->objective(x), verifyPathSolution(d, {PathObjective::kEnergy}, a, b).energy, 1e-12);
   }
 }
 
 TEST(PathProblemLayout, VelocityLimitsBecomeBoundsOnB) {
   PathParameterData d = testing::randomData(2, 5, 7);
   d.velocity_limit = Eigen::Vector2d(1.0, 2.0);
-  auto p = makePathParameterProblem(d);
+  auto p = makePathParameterProblem(d, {PathObjective::kTime});
   Eigen::VectorXd lo(p->numVariables()), hi(p->numVariables());
   p->variableBounds(lo, hi);
   for (int i = 1; i < 4; ++i) {
@@ -90,13 +89,13 @@ TEST(PathProblemLayout, VelocityLimitsBecomeBoundsOnB) {
     EXPECT_NEAR(hi[4 + i], expected, 1e-12);
   }
   d.b_init = 100.0;  // faster than the joint velocity limit allows
-  EXPECT_THROW(makePathParameterProblem(d), InputError);
+  EXPECT_THROW(makePathParameterProblem(d, {PathObjective::kTime}), InputError);
 }
 
 TEST(PathProblemLayout, MalformedDataIsRefused) {
   const PathParameterData good = testing::randomData(2, 6, 8);
-  EXPECT_NO_THROW(makePathParameterProblem(good));
-  auto expectRefused = [](PathParameterData d) { EXPECT_THROW(makePathParameterProblem(d), InputError); };
+  EXPECT_NO_THROW(makePathParameterProblem(good, {PathObjective::kTime}));
+  auto expectRefused = [](PathParameterData d) { EXPECT_THROW(makePathParameterProblem(d, {PathObjective::kTime}), InputError); };
   PathParameterData d = good;
   d.num_points = 1;
   expectRefused(d);
@@ -119,15 +118,14 @@ TEST(PathProblemLayout, MalformedDataIsRefused) {
   d.t_catch = 0.0;
   expectRefused(d);
   d = good;
-  d.gamma = -1.0;
-  expectRefused(d);
   d = good;
   d.ds *= 1.01;
   expectRefused(d);
   PathProblemOptions options;
   options.device = SqrtDevice::kFloor;
   options.floor_epsilon = 0.0;
-  EXPECT_THROW(makePathParameterProblem(good, options), InputError);
+  EXPECT_THROW(makePathParameterProblem(good, {PathObjective::kTime}, options), InputError);
+  EXPECT_THROW(makePathParameterProblem(good, {PathObjective::kTimeEnergy, -1.0}), InputError);  // gamma < 0
 }
 
 TEST(PathProblemLayout, DeviceNamesRoundTrip) {

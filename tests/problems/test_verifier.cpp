@@ -34,7 +34,7 @@ TEST(PathVerifier, ExactBangBangPassesWithTheKnownDuration) {
   const PathParameterData d = testing::lineData(21, kL, kInertia, kTauMax);
   Eigen::VectorXd a, b;
   bangBang(d, a, b);
-  const PathVerification v = verifyPathSolution(d, a, b);
+  const PathVerification v = verifyPathSolution(d, {PathObjective::kTime}, a, b);
   EXPECT_TRUE(v.passed) << v.failure;
   EXPECT_NEAR(v.duration, 2.0 * std::sqrt(kL * kInertia / kTauMax), 1e-12);
   // E = sum (tau/tau_max)^2 dt = T for a bang-bang motion at the limit.
@@ -50,7 +50,7 @@ TEST(PathVerifier, FlagsAHandBrokenSolution) {
   bangBang(d, a, b);
   // 10 % more acceleration than the motor gives, with b left as it was.
   Eigen::VectorXd a_broken = 1.1 * a;
-  PathVerification v = verifyPathSolution(d, a_broken, b);
+  PathVerification v = verifyPathSolution(d, {PathObjective::kTime}, a_broken, b);
   EXPECT_FALSE(v.passed);
   EXPECT_NEAR(v.max_torque_violation, 0.2, 1e-12);
   EXPECT_NEAR(v.max_relative_torque_violation, 0.1, 1e-12);
@@ -58,10 +58,10 @@ TEST(PathVerifier, FlagsAHandBrokenSolution) {
   // A negative b.
   Eigen::VectorXd b_negative = b;
   b_negative[5] = -0.01;
-  EXPECT_FALSE(verifyPathSolution(d, a, b_negative).passed);
+  EXPECT_FALSE(verifyPathSolution(d, {PathObjective::kTime}, a, b_negative).passed);
   // A missed T_catch.
   d.t_catch = 0.5;
-  v = verifyPathSolution(d, a, b);
+  v = verifyPathSolution(d, {PathObjective::kTime}, a, b);
   EXPECT_FALSE(v.passed);
   EXPECT_NEAR(v.t_catch_violation, v.duration - 0.5, 1e-12);
 }
@@ -74,14 +74,14 @@ TEST(PathVerifier, GridTorqueIsADiagnosticOnly) {
   d.c_mid.setConstant(0.0);
   Eigen::VectorXd a, b;
   bangBang(d, a, b);
-  const PathVerification v = verifyPathSolution(d, a, b);
+  const PathVerification v = verifyPathSolution(d, {PathObjective::kTime}, a, b);
   EXPECT_TRUE(v.passed) << v.failure;
   EXPECT_GT(v.max_grid_torque_violation, 0.0);
 }
 
 TEST(PathVerifier, DowngradesAClaimedOptimumThatFails) {
   const PathParameterData d = testing::lineData(21, kL, kInertia, kTauMax);
-  auto problem = makePathParameterProblem(d);
+  auto problem = makePathParameterProblem(d, {PathObjective::kTime});
   Eigen::VectorXd a, b;
   bangBang(d, a, b);
   SolveResult good;

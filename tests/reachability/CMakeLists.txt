@@ -11,3 +11,10 @@ if(TARGET catchopt::solver_ipopt)
     SOURCES test_reachability_solver.cpp
     LIBS catchopt::solver_reachability catchopt::solver_ipopt catchopt::problems catchopt::core)
 endif()
+
+# A constraint kind defined in the test, honoured by the NLP, the verifier and the analysis.
+if(TARGET catchopt::solver_ipm)
+  catchopt_add_test(test_constraint_extension
+    SOURCES test_constraint_extension.cpp
+    LIBS catchopt::solver_reachability catchopt::solver_ipm catchopt::problems catchopt::core)
+endif()

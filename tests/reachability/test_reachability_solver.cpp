@@ -25,7 +25,7 @@ constexpr double kTimeAgreement = 1e-5;
 double durationOf(const PathParameterProblem& problem, const SolveResult& result) {
   Eigen::VectorXd a, b;
   problem.unpack(result.x, a, b);
-  return verifyPathSolution(problem.data(), a, b).duration;
+  return verifyPathSolution(problem.data(), problem.objectiveSpec(), a, b).duration;
 }
 
 class ReferenceProblem : public ::testing::Test {
@@ -37,13 +37,13 @@ TEST_F(ReferenceProblem, TimeOptimumAgreesWithIpoptAndPassesTheVerifier) {
   for (const int n : {15, 30, 50}) {
     for (const double b_init : {0.0, 2.0}) {
       const PathParameterData data = robot.build(n, b_init);
-      const auto problem = makePathParameterProblem(data);
+      const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
       ReachabilitySolver reachability;
       const SolveResult exact = reachability.solve(*problem);
       ASSERT_EQ(exact.status, SolveStatus::kOptimal) << exact.message;
       Eigen::VectorXd a, b;
       problem->unpack(exact.x, a, b);
-      const PathVerification check = verifyPathSolution(data, a, b);
+      const PathVerification check = verifyPathSolution(data, {PathObjective::kTime}, a, b);
       EXPECT_TRUE(check.passed) << check.failure;
       EXPECT_NEAR(b[0], b_init, 1e-12);  // b is s'^2 at s_begin, as given
 
@@ -64,7 +64,7 @@ TEST_F(ReferenceProblem, ShrunkHorizonWithCurvedPath) {
   // s_begin = 0.4 of the shrinking horizon, moving (b_init = 3), a path
   // with q'' != 0.
   const PathParameterData data = robot.build(30, 3.0, 0.4, 0.5);
-  const auto problem = makePathParameterProblem(data);
+  const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
   const SolveResult exact = ReachabilitySolver().solve(*problem);
   const SolveResult nlp = IpoptSolver().solve(*problem);
   ASSERT_EQ(exact.status, SolveStatus::kOptimal) << exact.message;
@@ -81,7 +81,7 @@ TEST_F(ReferenceProblem, BInitSweepVerdictsAgreeWithIpopt) {
   int compared = 0;
   for (const double fraction : {0.0, 0.3, 0.7, 0.95, 1.05, 1.3, 2.0}) {
     const PathParameterData data = robot.build(n, fraction * upper);
-    const auto problem = makePathParameterProblem(data);
+    const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
     const bool oracle = analyzeReachability(data).feasible;
     EXPECT_EQ(oracle, fraction <= 1.0);
     SolveResult nlp = IpoptSolver().solve(*problem);
@@ -103,7 +103,7 @@ TEST_F(ReferenceProblem, BInitJustInsideAndJustOutsideTheInterval) {
   const double upper = analyzeReachability(robot.build(n, 0.0)).b_init_interval.upper;
   {
     const PathParameterData data = robot.build(n, upper * (1.0 - 1e-6));
-    const auto problem = makePathParameterProblem(data);
+    const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
     SolveResult result = ReachabilitySolver().solve(*problem);
     ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
     const PathVerification check = verifyAndDowngrade(*problem, result);
@@ -111,7 +111,7 @@ TEST_F(ReferenceProblem, BInitJustInsideAndJustOutsideTheInterval) {
   }
   {
     const PathParameterData data = robot.build(n, upper * (1.0 + 1e-6));
-    const auto problem = makePathParameterProblem(data);
+    const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
     const SolveResult result = ReachabilitySolver().solve(*problem);
     EXPECT_EQ(result.status, SolveStatus::kInfeasible) << result.message;
     EXPECT_FALSE(result.hasSolution());
@@ -130,12 +130,12 @@ TEST_F(ReferenceProblem, IpoptAcceptsJustInfeasibleBInitOnlyWithinItsTolerances)
   const double upper = analyzeReachability(robot.build(n, 0.0)).b_init_interval.upper;
   const PathParameterData data = robot.build(n, upper * (1.0 + 1e-7));
   ASSERT_FALSE(analyzeReachability(data).feasible);
-  const auto problem = makePathParameterProblem(data);
+  const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
   const SolveResult nlp = IpoptSolver().solve(*problem);
   if (nlp.hasSolution()) {
     Eigen::VectorXd a, b;
     problem->unpack(nlp.x, a, b);
-    const PathVerification check = verifyPathSolution(data, a, b);
+    const PathVerification check = verifyPathSolution(data, {PathObjective::kTime}, a, b);
     const double violation = std::max({check.max_torque_violation, check.max_dynamics_residual,
                                        check.boundary_residual, -std::min(check.min_b, 0.0)});
     EXPECT_GT(violation, 0.0) << toString(nlp.status);
@@ -152,15 +152,14 @@ TEST_F(ReferenceProblem, FloorDeviceMissesATightTimeLimitTheOracleProvesFeasible
   data.t_catch = 1.01 * t_min;
   const TimeOptimalProfile profile = computeTimeOptimalProfile(data);
   ASSERT_TRUE(profile.feasible && profile.optimality_certified) << profile.message;
-  data.objective = PathObjective::kEnergy;
   PathProblemOptions floor;
   floor.device = SqrtDevice::kFloor;
-  const auto floored = makePathParameterProblem(data, floor);
+  const auto floored = makePathParameterProblem(data, {PathObjective::kEnergy}, floor);
   SolveResult nlp = IpoptSolver().solve(*floored);
   verifyAndDowngrade(*floored, nlp);
   EXPECT_EQ(nlp.status, SolveStatus::kVerificationFailed) << nlp.message;
   // The default device (speed variables) solves the same problem.
-  const auto exact = makePathParameterProblem(data);
+  const auto exact = makePathParameterProblem(data, {PathObjective::kEnergy});
   SolveResult good = IpoptSolver().solve(*exact);
   verifyAndDowngrade(*exact, good);
   EXPECT_EQ(good.status, SolveStatus::kOptimal) << good.message;
@@ -170,14 +169,14 @@ TEST_F(ReferenceProblem, TimeCatchConstraint) {
   PathParameterData data = robot.build(30);
   const double t_min = computeTimeOptimalProfile(data).duration;
   data.t_catch = 1.01 * t_min;
-  auto problem = makePathParameterProblem(data);
+  auto problem = makePathParameterProblem(data, {PathObjective::kTime});
   SolveResult result = ReachabilitySolver().solve(*problem);
   ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
   EXPECT_NEAR(durationOf(*problem, result), t_min, 1e-12 * t_min);
   EXPECT_TRUE(verifyAndDowngrade(*problem, result).passed);
 
   data.t_catch = 0.99 * t_min;
-  problem = makePathParameterProblem(data);
+  problem = makePathParameterProblem(data, {PathObjective::kTime});
   result = ReachabilitySolver().solve(*problem);
   EXPECT_EQ(result.status, SolveStatus::kInfeasible);
   EXPECT_NE(result.message.find("T_catch"), std::string::npos) << result.message;
@@ -186,8 +185,7 @@ TEST_F(ReferenceProblem, TimeCatchConstraint) {
 TEST_F(ReferenceProblem, OtherObjectivesAreRefused) {
   PathParameterData data = robot.build(15);
   for (const PathObjective objective : {PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
-    data.objective = objective;
-    const auto problem = makePathParameterProblem(data);
+    const auto problem = makePathParameterProblem(data, {objective});
     const SolveResult result = ReachabilitySolver().solve(*problem);
     EXPECT_EQ(result.status, SolveStatus::kUnsupported) << problem->name();
     EXPECT_FALSE(result.hasSolution());
@@ -203,7 +201,7 @@ TEST_F(ReferenceProblem, EveryProblemLayoutGetsTheSameAnswer) {
       PathProblemOptions options;
       options.device = device;
       options.eliminate_acceleration = eliminate;
-      const auto problem = makePathParameterProblem(data, options);
+      const auto problem = makePathParameterProblem(data, {PathObjective::kTime}, options);
       SolveResult result = ReachabilitySolver().solve(*problem);
       ASSERT_EQ(result.status, SolveStatus::kOptimal) << problem->name() << ": " << result.message;
       EXPECT_TRUE(verifyAndDowngrade(*problem, result).passed) << problem->name();
@@ -237,7 +235,7 @@ TEST(ReachabilitySolverCertificate, UncertifiedGreedyIsNotCalledOptimal) {
   data.c_mid(1, 1) = 1.0;
   data.b_init = 2.0;
   data.b_end.reset();
-  const auto problem = makePathParameterProblem(data);
+  const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
   ReachabilitySolver solver;
   const SolveResult strict = solver.solve(*problem);
   EXPECT_EQ(strict.status, SolveStatus::kSolverError);

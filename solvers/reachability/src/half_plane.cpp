@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 
 namespace catchopt::reachability {
 
@@ -28,48 +30,40 @@ void pushScaled(double alpha, double beta, double gamma, LimitRef source, double
 
 }  // namespace
 
-void stageHalfPlanes(const PathParameterData& data, int i, double zero_tolerance, std::vector<HalfPlane>& rows) {
-  rows.clear();
+StageConstraints::StageConstraints(const PathConstraintSet& set, const PathParameterData& data)
+    : constraints(set) {
+  canonical.resize(static_cast<std::size_t>(rowsPerInterval(set, data)));
+  rows.reserve(2 * canonical.size());
+}
+
+void stageHalfPlanes(const PathParameterData& data, int i, double zero_tolerance, StageConstraints& stage) {
+  stage.rows.clear();
   const double h = 1.0 / (2.0 * data.ds);
-  const int nq = data.numJoints();
-  for (int j = 0; j < nq; ++j) {
-    // tau = m (y - x) / (2 ds) + c (x + y) / 2 + g = alpha x + beta y + g.
-    const double m = data.m_mid(j, i);
-    const double c = data.c_mid(j, i);
-    const double g = data.g_mid(j, i);
-    const double alpha = 0.5 * c - m * h;
-    const double beta = 0.5 * c + m * h;
-    pushScaled(alpha, beta, data.tau_max[j] - g, {LimitKind::kTorqueMax, j}, zero_tolerance, rows);
-    pushScaled(-alpha, -beta, g - data.tau_min[j], {LimitKind::kTorqueMin, j}, zero_tolerance, rows);
-  }
-  if (data.acceleration_limit.size() > 0) {
-    for (int j = 0; j < nq; ++j) {
-      // qdd = q' a + q'' (x + y) / 2, the same affine form with (q', q'', 0).
-      const double dq = data.dq_mid(j, i);
-      const double ddq = data.ddq_mid(j, i);
-      const double alpha = 0.5 * ddq - dq * h;
-      const double beta = 0.5 * ddq + dq * h;
-      const double limit = data.acceleration_limit[j];
-      pushScaled(alpha, beta, limit, {LimitKind::kAccelerationMax, j}, zero_tolerance, rows);
-      pushScaled(-alpha, -beta, limit, {LimitKind::kAccelerationMin, j}, zero_tolerance, rows);
+  for (const auto& constraint : stage.constraints) {
+    const std::span<IntervalRow> canonical(stage.canonical.data(),
+                                           static_cast<std::size_t>(constraint->rowsPerInterval(data)));
+    if (canonical.empty()) continue;
+    constraint->intervalRows(data, i, canonical);
+    for (const IntervalRow& row : canonical) {
+      // A_a (y - x) / (2 ds) + A_b0 x + A_b1 y + offset = alpha x + beta y + offset.
+      const double alpha = row.b0 - row.a * h;
+      const double beta = row.b1 + row.a * h;
+      if (row.upper < kInfinity) pushScaled(alpha, beta, row.upper - row.offset, row.upper_source, zero_tolerance, stage.rows);
+      if (row.lower > -kInfinity) {
+        pushScaled(-alpha, -beta, row.offset - row.lower, row.lower_source, zero_tolerance, stage.rows);
+      }
     }
   }
 }
 
-PointBounds pointBounds(const PathParameterData& data, int i, bool with_boundary) {
+PointBounds pointBounds(const PathConstraintSet& constraints, const PathParameterData& data, int i,
+                        bool with_boundary) {
+  const PointBound own = pointBound(constraints, data, i);
   PointBounds bounds;
-  bounds.interval = BInterval{};
-  if (data.velocity_limit.size() > 0) {
-    for (int j = 0; j < data.numJoints(); ++j) {
-      const double dq = data.dq_grid(j, i);
-      if (dq == 0.0) continue;  // the joint does not move here: no bound on b
-      const double limit = data.velocity_limit[j] * data.velocity_limit[j] / (dq * dq);
-      if (limit < bounds.interval.upper) {
-        bounds.interval.upper = limit;
-        bounds.upper_source = {LimitKind::kVelocity, j};
-      }
-    }
-  }
+  bounds.interval = BInterval{own.lower,
+                              own.upper >= kInfinity ? std::numeric_limits<double>::infinity() : own.upper};
+  bounds.lower_source = own.lower_source;
+  bounds.upper_source = own.upper_source;
   if (!with_boundary) return bounds;
   double fixed = 0.0;
   if (i == 0) {

@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the stage half-planes alpha b_i + beta b_{i+1} <= gamma of
-// catchopt's midpoint collocation and their one-variable projection.
+// catchopt's midpoint collocation (from the constraint objects' canonical
+// rows) and their one-variable projection.
 
 #include <vector>
 
@@ -26,14 +27,23 @@ struct PointBounds {
   LimitRef upper_source{LimitKind::kNonNegative, -1};
 };
 
-/// Fills rows with the half-planes of interval i (rows is cleared first;
-/// capacity 4 nq avoids reallocation). zero_tolerance: scaled coefficients
-/// below it are set to 0.
-void stageHalfPlanes(const PathParameterData& data, int i, double zero_tolerance, std::vector<HalfPlane>& rows);
+/// The kinds of one analysis and the scratch of their rows.
+struct StageConstraints {
+  StageConstraints(const PathConstraintSet& set, const PathParameterData& data);
+  const PathConstraintSet& constraints;
+  std::vector<IntervalRow> canonical;  ///< one interval's canonical rows (sized once)
+  std::vector<HalfPlane> rows;         ///< their half-planes (capacity 2 per canonical row)
+};
 
-/// point i's bounds; with_boundary: include b_0 = b_init (i = 0) and
-/// b_{N-1} = b_end (i = N-1, if fixed).
-PointBounds pointBounds(const PathParameterData& data, int i, bool with_boundary);
+/// Fills stage.rows with the half-planes of interval i: each finite side of
+/// each canonical row, upper then lower, kind by kind. zero_tolerance:
+/// scaled coefficients below it are set to 0. Allocates nothing.
+void stageHalfPlanes(const PathParameterData& data, int i, double zero_tolerance, StageConstraints& stage);
+
+/// point i's bounds (0 <= b_i and every kind's); with_boundary: include
+/// b_0 = b_init (i = 0) and b_{N-1} = b_end (i = N-1, if fixed).
+PointBounds pointBounds(const PathConstraintSet& constraints, const PathParameterData& data, int i,
+                        bool with_boundary);
 
 /// The result of projecting a stage polygon onto one of its axes.
 struct Projection {

@@ -18,28 +18,6 @@ using reachability::PointBounds;
 using reachability::Projection;
 using reachability::ProjectionWorkspace;
 
-std::string_view toString(LimitKind kind) {
-  switch (kind) {
-    case LimitKind::kTorqueMax:
-      return "torque_max";
-    case LimitKind::kTorqueMin:
-      return "torque_min";
-    case LimitKind::kAccelerationMax:
-      return "acceleration_max";
-    case LimitKind::kAccelerationMin:
-      return "acceleration_min";
-    case LimitKind::kVelocity:
-      return "velocity";
-    case LimitKind::kNonNegative:
-      return "non_negative";
-    case LimitKind::kBoundary:
-      return "boundary";
-    case LimitKind::kNeighbourSet:
-      return "neighbour_set";
-  }
-  return "unknown";
-}
-
 bool ReachabilityOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
     if (error != nullptr) *error = message;
@@ -89,7 +67,7 @@ std::string describe(const std::vector<LimitRef>& limits) {
   for (const LimitRef& limit : limits) {
     if (limit.kind == LimitKind::kNeighbourSet) continue;
     if (!text.empty()) text += ", ";
-    text += std::string(toString(limit.kind));
+    text += std::string(limit.kind == LimitKind::kOther && !limit.name.empty() ? limit.name : toString(limit.kind));
     if (limit.joint >= 0) text += " of joint " + std::to_string(limit.joint + 1);
   }
   return text.empty() ? "the sets carried from the neighbouring points" : text;
@@ -105,7 +83,12 @@ std::string formatInterval(const BInterval& interval) {
 }  // namespace
 
 ReachabilityReport analyzeReachability(const PathParameterData& data, const ReachabilityOptions& options) {
-  reachability::validate(data, options);
+  return analyzeReachability(defaultPathConstraints(), data, options);
+}
+
+ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, const PathParameterData& data,
+                                       const ReachabilityOptions& options) {
+  reachability::validate(constraints, data, options);
   const int n = data.num_points;
   const double zero_tolerance = options.zero_coefficient_tolerance;
   const double tolerance = options.interval_tolerance;
@@ -114,20 +97,19 @@ ReachabilityReport analyzeReachability(const PathParameterData& data, const Reac
   report.controllable.assign(static_cast<std::size_t>(n), emptyInterval());
   report.reachable.assign(static_cast<std::size_t>(n), emptyInterval());
 
-  std::vector<HalfPlane> rows;
-  rows.reserve(static_cast<std::size_t>(4 * data.numJoints()));
+  reachability::StageConstraints stage(constraints, data);
   ProjectionWorkspace workspace;
   Projection projection;
 
   // Backward: K_i = projection onto b_i of S_i with b_{i+1} in K_{i+1}.
   // K_0 leaves out b_0 = b_init, so that it is the set of feasible b_init.
-  const PointBounds last = reachability::pointBounds(data, n - 1, true);
+  const PointBounds last = reachability::pointBounds(constraints, data, n - 1, true);
   if (!last.interval.empty()) {
     report.controllable[static_cast<std::size_t>(n - 1)] = last.interval;
     for (int i = n - 2; i >= 0; --i) {
-      reachability::stageHalfPlanes(data, i, zero_tolerance, rows);
-      const PointBounds own = reachability::pointBounds(data, i, false);
-      projectStage(rows, own, carried(report.controllable[static_cast<std::size_t>(i + 1)]), true, zero_tolerance,
+      reachability::stageHalfPlanes(data, i, zero_tolerance, stage);
+      const PointBounds own = reachability::pointBounds(constraints, data, i, false);
+      projectStage(stage.rows, own, carried(report.controllable[static_cast<std::size_t>(i + 1)]), true, zero_tolerance,
                    tolerance, workspace, projection);
       if (projection.empty) break;  // K_i and every earlier set stay empty
       report.controllable[static_cast<std::size_t>(i)] = projection.interval;
@@ -141,16 +123,16 @@ ReachabilityReport analyzeReachability(const PathParameterData& data, const Reac
   // where the motion from b_init first cannot go on.
   std::vector<LimitRef> limits;
   int first_empty = -1;
-  const PointBounds first = reachability::pointBounds(data, 0, true);
+  const PointBounds first = reachability::pointBounds(constraints, data, 0, true);
   if (first.interval.empty()) {
     first_empty = 0;
     limits = {first.lower_source, first.upper_source};
   } else {
     report.reachable[0] = first.interval;
     for (int i = 0; i + 1 < n; ++i) {
-      reachability::stageHalfPlanes(data, i, zero_tolerance, rows);
-      const PointBounds own = reachability::pointBounds(data, i + 1, true);
-      projectStage(rows, carried(report.reachable[static_cast<std::size_t>(i)]), own, false, zero_tolerance,
+      reachability::stageHalfPlanes(data, i, zero_tolerance, stage);
+      const PointBounds own = reachability::pointBounds(constraints, data, i + 1, true);
+      projectStage(stage.rows, carried(report.reachable[static_cast<std::size_t>(i)]), own, false, zero_tolerance,
                    tolerance, workspace, projection);
       if (projection.empty) {
         first_empty = i;

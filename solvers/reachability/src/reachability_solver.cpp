@@ -85,16 +85,16 @@ SolveResult ReachabilitySolver::solveImpl(const NonlinearProgram& problem, const
     return result;
   }
   const PathParameterData& data = path_problem->data();
-  if (data.objective != PathObjective::kTime) {
+  if (path_problem->objectiveSpec().kind != PathObjective::kTime) {
     // "path_parameter/time-energy" passes the name prefix but is not ours.
     result.status = SolveStatus::kUnsupported;
     result.message = "reachability solves the time-optimal objective only, not '" +
-                     std::string(toString(data.objective)) + "'";
+                     std::string(toString(path_problem->objectiveSpec().kind)) + "'";
     return result;
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const TimeOptimalProfile profile = computeTimeOptimalProfile(data, options_.analysis);
+  const TimeOptimalProfile profile = computeTimeOptimalProfile(path_problem->pathConstraints(), data, options_.analysis);
   result.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.setup_ms = 0.0;
   result.iterations = 1;  // one backward and two forward passes, no iteration

@@ -20,7 +20,7 @@ void requireShape(const Eigen::MatrixXd& matrix, int rows, int cols, const char*
 
 }  // namespace
 
-void validate(const PathParameterData& data, const ReachabilityOptions& options) {
+void validate(const PathConstraintSet& constraints, const PathParameterData& data, const ReachabilityOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("reachability options: " + error);
   const int n = data.num_points;
@@ -35,20 +35,17 @@ void validate(const PathParameterData& data, const ReachabilityOptions& options)
   requireShape(data.m_mid, nq, n - 1, "m_mid");
   requireShape(data.c_mid, nq, n - 1, "c_mid");
   requireShape(data.g_mid, nq, n - 1, "g_mid");
-  if (data.velocity_limit.size() > 0) {
-    if (data.velocity_limit.size() != nq || !data.velocity_limit.allFinite() ||
-        !(data.velocity_limit.array() > 0.0).all()) {
-      throw InputError("reachability: velocity_limit must have one positive finite entry per joint");
-    }
-    requireShape(data.dq_grid, nq, n, "dq_grid");
-  }
+  // The path derivatives the velocity and acceleration rows read.
+  if (data.velocity_limit.size() > 0) requireShape(data.dq_grid, nq, n, "dq_grid");
   if (data.acceleration_limit.size() > 0) {
-    if (data.acceleration_limit.size() != nq || !data.acceleration_limit.allFinite() ||
-        !(data.acceleration_limit.array() > 0.0).all()) {
-      throw InputError("reachability: acceleration_limit must have one positive finite entry per joint");
-    }
     requireShape(data.dq_mid, nq, n - 1, "dq_mid");
     requireShape(data.ddq_mid, nq, n - 1, "ddq_mid");
+  }
+  for (const auto& constraint : constraints) {
+    if (constraint == nullptr) throw InputError("reachability: a constraint of the set is null");
+    if (const std::string reason = constraint->invalidReason(data); !reason.empty()) {
+      throw InputError("reachability: " + reason);
+    }
   }
   if (!(data.b_init >= 0.0) || !std::isfinite(data.b_init)) {
     throw InputError("reachability: b_init must be finite and >= 0 (it is s'^2)");

@@ -7,7 +7,8 @@
 namespace catchopt::reachability {
 
 /// Throws InputError with one line if options are invalid or data's sizes,
-/// values or limits are malformed (the checks the analysis relies on).
-void validate(const PathParameterData& data, const ReachabilityOptions& options);
+/// values or limits are malformed (the checks the analysis relies on; each
+/// kind of constraints checks its own limits).
+void validate(const PathConstraintSet& constraints, const PathParameterData& data, const ReachabilityOptions& options);
 
 }  // namespace catchopt::reachability

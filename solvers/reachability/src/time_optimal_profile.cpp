@@ -34,15 +34,16 @@ BInterval intersect(const BInterval& a, const BInterval& b) {
 // element, and the greedy pass builds exactly that element. T decreases in
 // every b_i, so the greatest element has the least T. Returns the first
 // stage where some such row is not redundant on the box, or -1.
-int firstUncertifiedStage(const PathParameterData& data, const ReachabilityReport& report,
-                          const ReachabilityOptions& options) {
-  std::vector<HalfPlane> rows;
+int firstUncertifiedStage(const PathConstraintSet& constraints, const PathParameterData& data,
+                          const ReachabilityReport& report, const ReachabilityOptions& options) {
+  reachability::StageConstraints stage(constraints, data);
+  const std::vector<HalfPlane>& rows = stage.rows;
   for (int i = 0; i + 1 < data.num_points; ++i) {
     const BInterval bx = intersect(report.controllable[static_cast<std::size_t>(i)],
                                    report.reachable[static_cast<std::size_t>(i)]);
     const BInterval by = intersect(report.controllable[static_cast<std::size_t>(i + 1)],
                                    report.reachable[static_cast<std::size_t>(i + 1)]);
-    reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, rows);
+    reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, stage);
     for (const HalfPlane& row : rows) {
       if (!(row.alpha * row.beta > 0.0)) continue;
       const double x = row.alpha > 0.0 ? bx.upper : bx.lower;
@@ -59,8 +60,13 @@ int firstUncertifiedStage(const PathParameterData& data, const ReachabilityRepor
 }  // namespace
 
 TimeOptimalProfile computeTimeOptimalProfile(const PathParameterData& data, const ReachabilityOptions& options) {
+  return computeTimeOptimalProfile(defaultPathConstraints(), data, options);
+}
+
+TimeOptimalProfile computeTimeOptimalProfile(const PathConstraintSet& constraints, const PathParameterData& data,
+                                             const ReachabilityOptions& options) {
   TimeOptimalProfile profile;
-  profile.report = analyzeReachability(data, options);
+  profile.report = analyzeReachability(constraints, data, options);
   if (!profile.report.feasible) {
     profile.message = profile.report.message;
     return profile;
@@ -70,13 +76,12 @@ TimeOptimalProfile computeTimeOptimalProfile(const PathParameterData& data, cons
   const BInterval& k0 = profile.report.controllable[0];
   b[0] = std::min(std::max(data.b_init, k0.lower), k0.upper);  // within tolerance of b_init
 
-  std::vector<HalfPlane> rows;
-  rows.reserve(static_cast<std::size_t>(4 * data.numJoints()));
+  reachability::StageConstraints stage(constraints, data);
   reachability::ProjectionWorkspace workspace;
   reachability::Projection projection;
   for (int i = 0; i + 1 < n; ++i) {
-    reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, rows);
-    projectStage(rows, box(BInterval{b[i], b[i]}), box(profile.report.controllable[static_cast<std::size_t>(i + 1)]),
+    reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, stage);
+    projectStage(stage.rows, box(BInterval{b[i], b[i]}), box(profile.report.controllable[static_cast<std::size_t>(i + 1)]),
                  false, options.zero_coefficient_tolerance, options.interval_tolerance, workspace, projection);
     if (projection.empty) {
       // b_i lies in K_i, so this is round-off beyond the tolerance.
@@ -96,7 +101,7 @@ TimeOptimalProfile computeTimeOptimalProfile(const PathParameterData& data, cons
   profile.b = b;
   profile.a = (b.tail(n - 1) - b.head(n - 1)) / (2.0 * data.ds);
   profile.duration = profileDuration(data, b);
-  profile.uncertified_stage = firstUncertifiedStage(data, profile.report, options);
+  profile.uncertified_stage = firstUncertifiedStage(constraints, data, profile.report, options);
   profile.optimality_certified = profile.uncertified_stage < 0;
 
   std::ostringstream message;
@@ -105,19 +110,20 @@ TimeOptimalProfile computeTimeOptimalProfile(const PathParameterData& data, cons
     profile.message = "only b = 0 at two consecutive points is feasible: no motion of finite duration";
     return profile;
   }
-  profile.exceeds_t_catch = data.t_catch.has_value() && profile.duration > *data.t_catch * (1.0 + 1e-12);
+  const std::optional<double> time_limit = totalTimeLimit(constraints, data);
+  profile.exceeds_t_catch = time_limit.has_value() && profile.duration > *time_limit * (1.0 + 1e-12);
   profile.feasible = !profile.exceeds_t_catch;
   message << (profile.optimality_certified ? "time-optimal (greedy pass, certified): T = "
                                            : "greedy pass, time-optimality NOT certified (interval " +
                                                  std::to_string(profile.uncertified_stage) + "): T = ")
           << profile.duration << " s";
-  if (data.t_catch.has_value()) {
+  if (time_limit.has_value()) {
     if (profile.exceeds_t_catch) {
       message << (profile.optimality_certified ? " is the least time on this grid and exceeds T_catch = "
                                                : " exceeds T_catch = ")
-              << *data.t_catch << (profile.optimality_certified ? " s: infeasible" : " s: verdict open");
+              << *time_limit << (profile.optimality_certified ? " s: infeasible" : " s: verdict open");
     } else {
-      message << " <= T_catch = " << *data.t_catch << " s (inactive at the optimum)";
+      message << " <= T_catch = " << *time_limit << " s (inactive at the optimum)";
     }
   }
   profile.message = message.str();

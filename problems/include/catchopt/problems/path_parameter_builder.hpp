@@ -8,6 +8,7 @@
 #include <string>
 
 #include "catchopt/core/geometric_path.hpp"
+#include "catchopt/problems/path_objective.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 
 namespace catchopt {
@@ -27,9 +28,13 @@ struct PathParameterSettings {
   std::optional<double> b_end = 0.0;
   /// T <= t_catch [s], > 0; nullopt: no time constraint.
   std::optional<double> t_catch;
+  /// The objective of the problem to build on this data: not part of the
+  /// data (buildPathParameterData does not read it); pass objectiveSpec() to
+  /// makePathParameterProblem.
   PathObjective objective = PathObjective::kTime;
   /// Weight of E in PathObjective::kTimeEnergy, >= 0 (dimensionless: E is in s).
   double gamma = 1.0;
+  PathObjectiveSpec objectiveSpec() const { return {objective, gamma}; }
   /// Torque limits [Nm], dim nq each, tau_min < tau_max; empty: -/+ model.effort_limit.
   Eigen::VectorXd tau_min, tau_max;
   /// Impose q'(s_i)^2 b_i <= model.velocity_limit^2 at the grid points.

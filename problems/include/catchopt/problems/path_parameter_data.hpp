@@ -13,26 +13,18 @@
 //   dt_i = 2 ds / (sqrt(b_i) + sqrt(b_{i+1})),   T = sum_i dt_i <= T_catch
 //   E = sum_i sum_j (tau_ij / tau_max_j)^2 dt_i   (normalized thermal energy, s)
 //
+// Which of T, E or T + gamma E is minimized is a parameter of the problem
+// (path_objective.hpp, makePathParameterProblem), not of the data; each
+// limit below is read by its constraint kind (constraint/, constraint.hpp).
+//
 // Every path-parameter problem (problems/path_parameter/), the verifier and
 // the reachability analysis (solvers/reachability/) read this struct, so the
 // discretization is defined once.
 
 #include <Eigen/Core>
 #include <optional>
-#include <string_view>
 
 namespace catchopt {
-
-enum class PathObjective {
-  kTime,        ///< min T
-  kEnergy,      ///< min E
-  kTimeEnergy,  ///< min T + gamma E (Verscheure et al. 2009)
-};
-
-/// "time", "energy", "time-energy".
-std::string_view toString(PathObjective objective);
-/// Inverse of toString; nullopt for an unknown name.
-std::optional<PathObjective> pathObjectiveFromString(std::string_view name);
 
 struct PathParameterData {
   int num_points = 0;    ///< N >= 2
@@ -58,9 +50,6 @@ struct PathParameterData {
   double b_init = 0.0;           ///< b_0 = s'(s_begin)^2 (not s'!)
   std::optional<double> b_end = 0.0;  ///< b_{N-1}; nullopt: free
   std::optional<double> t_catch;      ///< T <= t_catch; nullopt: no time constraint
-
-  PathObjective objective = PathObjective::kTime;
-  double gamma = 1.0;  ///< weight of E in kTimeEnergy
 
   int numJoints() const { return static_cast<int>(tau_max.size()); }
   int numIntervals() const { return num_points - 1; }

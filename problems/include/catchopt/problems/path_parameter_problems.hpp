@@ -32,11 +32,18 @@
 //
 // Constraint rows, in this order:
 //   dynamics   b_{i+1} - b_i - 2 ds a_i = 0        N - 1 rows (default layout only)
-//   torque     tau_min <= m a_i + c (b_i + b_{i+1})/2 + g <= tau_max, joint-major
-//              per interval: row (i, j)              (N - 1) nq rows
-//   accel.     |q' a_i + q'' (b_i + b_{i+1})/2| <= acc_max   (N - 1) nq rows, if data has limits
+//   path constraints, one block per kind of the problem's PathConstraintSet
+//   (constraint.hpp), in the set's order; within a block interval-major:
+//   row (i, r) for the kind's r-th canonical row of interval i,
+//     lower <= A_a a_i + A_b0 b_i + A_b1 b_{i+1} + offset <= upper
+//   (eliminated layout: a_i substituted). The default set gives
+//     torque   tau_min <= m a_i + c (b_i + b_{i+1})/2 + g <= tau_max, row (i, j)
+//                                                    (N - 1) nq rows
+//     accel.   |q' a_i + q'' (b_i + b_{i+1})/2| <= acc_max   (N - 1) nq rows, if data has limits
 //   speed      e_i^2 - b_i <= 0 for every free b_i   (kSpeedVariables; fixed b_i give e_i <= sqrt(b_i))
-//   time       T(x) <= T_catch                       1 row, if data.t_catch
+//   time       T(x) <= T_catch                       1 row, if a kind limits T (data.t_catch)
+// The kinds' point bounds (joint velocity: b_i <= (qd_max / |q'_j(s_i)|)^2)
+// are variable bounds on b_i (and e_i <= sqrt of the upper one).
 //
 // Every objective is a sum of squares, f = 2 * 1/2 sum_k r_k^2 with
 // r = sqrt(dt_i) (time part) and sqrt(w dt_i) tau_ij / tau_max_j (energy
@@ -79,13 +86,22 @@ struct PathProblemOptions {
 /// Throws InputError with one line if data is malformed: N < 2, s_begin
 /// outside [0, 1), ds inconsistent, coefficient matrices of the wrong size or
 /// not finite, tau_min >= tau_max, negative b_init / b_end, non-positive
-/// t_catch, gamma < 0 or limits of the wrong size or not positive.
+/// t_catch or limits of the wrong size or not positive.
 void validatePathParameterData(const PathParameterData& data);
 
-/// The problem for data.objective. Validates data and options (InputError).
-/// name(): "path_parameter/<objective>/<device>[/eliminated]", e.g.
-/// "path_parameter/time/speed_variables", "path_parameter/energy/floor".
+/// The problem min objective over data's grid, with the constraint kinds of
+/// defaultPathConstraints(). Validates data, objective and options
+/// (InputError). name(): "path_parameter/<objective>/<device>[/eliminated]",
+/// e.g. "path_parameter/time/speed_variables", "path_parameter/energy/floor".
 std::unique_ptr<PathParameterProblem> makePathParameterProblem(const PathParameterData& data,
+                                                               const PathObjectiveSpec& objective,
+                                                               const PathProblemOptions& options = {});
+
+/// The same with the given constraint kinds (e.g. the default set plus a
+/// kind of one's own; see docs/extending.md).
+std::unique_ptr<PathParameterProblem> makePathParameterProblem(const PathParameterData& data,
+                                                               const PathObjectiveSpec& objective,
+                                                               PathConstraintSet constraints,
                                                                const PathProblemOptions& options = {});
 
 }  // namespace catchopt

@@ -8,12 +8,20 @@
 // torque at the grid points is reported as a diagnostic (the report's
 // "positive feedback" mechanism: tau is nonlinear in s between midpoints)
 // and never fails a solution.
+//
+// The limits are checked by looping over the problem's constraint objects
+// (constraint.hpp): each kind recomputes its violation from (a, b), so a new
+// kind is verified the day it is added.
 
 #include <Eigen/Core>
 #include <limits>
 #include <map>
 #include <string>
 
+#include <vector>
+
+#include "catchopt/problems/constraint.hpp"
+#include "catchopt/problems/path_objective.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 #include "catchopt/problems/path_parameter_problem.hpp"
 #include "catchopt/problems/solve_result.hpp"
@@ -37,6 +45,14 @@ struct VerificationTolerances {
   bool IsValid(std::string* error) const;
 };
 
+/// The worst violation of one constraint kind over the whole solution.
+struct ConstraintCheck {
+  std::string name;            ///< PathConstraint::name()
+  double max_violation = 0.0;  ///< in the kind's own units
+  double max_relative_violation = 0.0;
+  bool report_absolute = false;  ///< figures() has max_<name>_violation too
+};
+
 struct PathVerification {
   Eigen::MatrixXd tau_mid;   ///< nq x (N - 1): torque at s_{i+1/2}
   /// nq x N: torque at s_i with the acceleration of the interval that starts
@@ -56,8 +72,12 @@ struct PathVerification {
   double max_relative_acceleration_violation = 0.0;  ///< 0 without limits
   double duration = std::numeric_limits<double>::quiet_NaN();  ///< T [s] (inf if b_i = b_{i+1} = 0)
   double energy = std::numeric_limits<double>::quiet_NaN();    ///< E [s]
-  double objective = std::numeric_limits<double>::quiet_NaN(); ///< T, E or T + gamma E per data.objective
-  double t_catch_violation = 0.0;  ///< max(0, T - t_catch) [s]
+  double objective = std::numeric_limits<double>::quiet_NaN(); ///< T, E or T + gamma E per the objective
+  double t_catch_violation = 0.0;  ///< max(0, T - limit) [s] over the kinds that limit T (T_catch)
+  /// One entry per interval or point constraint kind, in the set's order.
+  /// The built-in kinds also fill the named fields above (torque, velocity,
+  /// acceleration).
+  std::vector<ConstraintCheck> constraint_checks;
 
   bool passed = false;
   std::string failure;  ///< first failed check, one line; empty if passed
@@ -66,12 +86,20 @@ struct PathVerification {
   std::map<std::string, double> figures() const;
 };
 
-/// a: dim data.numIntervals(), b: dim data.num_points. Throws
-/// std::invalid_argument on wrong sizes; non-finite entries fail the check.
-PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::VectorXd& a,
+/// a: dim data.numIntervals(), b: dim data.num_points; every kind of
+/// constraints is checked, objective says what verification.objective is.
+/// Throws std::invalid_argument on wrong sizes; non-finite entries fail the
+/// check.
+PathVerification verifyPathSolution(const PathConstraintSet& constraints, const PathParameterData& data,
+                                    const PathObjectiveSpec& objective, const Eigen::VectorXd& a,
                                     const Eigen::VectorXd& b, const VerificationTolerances& tolerances = {});
+/// The same with defaultPathConstraints().
+PathVerification verifyPathSolution(const PathParameterData& data, const PathObjectiveSpec& objective,
+                                    const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                    const VerificationTolerances& tolerances = {});
 
-/// Verifies result.x (unpacked by problem) and: stores the figures in
+/// Verifies result.x (unpacked by problem, against problem's constraints and
+/// objective) and: stores the figures in
 /// result.diagnostics (prefixed "verify."), sets result.objective_value to the
 /// verifier's objective, and downgrades a claimed kOptimal that fails to
 /// kVerificationFailed with the failure as message. A result without a

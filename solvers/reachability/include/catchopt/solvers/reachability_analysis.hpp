@@ -5,11 +5,13 @@
 // applied to catchopt's own midpoint collocation (path_parameter_data.hpp):
 //
 //   stage i (interval i, i = 0..N-2), unknowns (x, y) = (b_i, b_{i+1}),
-//   a_i = (y - x) / (2 ds):
+//   a_i = (y - x) / (2 ds): every canonical interval row of the constraint
+//   objects (constraint.hpp), lower <= A_a a_i + A_b0 x + A_b1 y + offset <= upper;
+//   with the default kinds
 //     tau_min <= m_{i+1/2} a_i + c_{i+1/2} (x + y)/2 + g_{i+1/2} <= tau_max
 //     |q'_{i+1/2} a_i + q''_{i+1/2} (x + y)/2| <= acc_max       (if limits)
-//   point i: 0 <= b_i, q'(s_i)^2 b_i <= qd_max^2 (if limits),
-//            b_0 = b_init, b_{N-1} = b_end (if fixed).
+//   point i: 0 <= b_i and the kinds' point bounds (q'(s_i)^2 b_i <= qd_max^2
+//            if limits), b_0 = b_init, b_{N-1} = b_end (if fixed).
 //
 // Every stage constraint is a half-plane in (x, y), so the stage set S_i is a
 // convex polygon. Unlike TOPP-RA, which collocates the constraints at grid
@@ -37,6 +39,7 @@
 #include <string_view>
 #include <vector>
 
+#include "catchopt/problems/constraint.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 
 namespace catchopt {
@@ -66,26 +69,8 @@ struct BInterval {
   bool contains(double b, double tolerance = 0.0) const { return b >= lower - tolerance && b <= upper + tolerance; }
 };
 
-/// Which limit a half-plane or a bound comes from (diagnostics).
-enum class LimitKind {
-  kTorqueMax,         ///< tau_ij <= tau_max_j
-  kTorqueMin,         ///< tau_ij >= tau_min_j
-  kAccelerationMax,   ///< qdd_ij <= acc_max_j
-  kAccelerationMin,   ///< qdd_ij >= -acc_max_j
-  kVelocity,          ///< q'_j(s_i)^2 b_i <= qd_max_j^2
-  kNonNegative,       ///< b_i >= 0
-  kBoundary,          ///< b_0 = b_init or b_{N-1} = b_end
-  kNeighbourSet,      ///< the reachable / controllable set carried from the neighbouring point
-};
-
-/// "torque_max", "torque_min", "acceleration_max", "acceleration_min",
-/// "velocity", "non_negative", "boundary", "neighbour_set".
-std::string_view toString(LimitKind kind);
-
-struct LimitRef {
-  LimitKind kind = LimitKind::kNonNegative;
-  int joint = -1;  ///< 0-based joint index; -1 for limits of no joint
-};
+// LimitKind and LimitRef (which limit a half-plane or a bound comes from)
+// are declared with the constraints, in catchopt/problems/constraint.hpp.
 
 struct ReachabilityReport {
   /// K_0..K_{N-1} (dim N). Where the backward pass empties at stage k, K_k
@@ -116,11 +101,14 @@ struct ReachabilityReport {
   std::string message;
 };
 
-/// Backward controllable and forward reachable sets of data's stage
-/// constraints (the objective and t_catch are not used).
-/// data: validated sizes (m_mid, c_mid, g_mid: nq x (N-1); dq_mid, ddq_mid
-/// as well if acceleration limits; dq_grid: nq x N if velocity limits).
-/// Throws InputError on malformed data or options.
+/// Backward controllable and forward reachable sets of the stage
+/// constraints of every kind in constraints (the objective and the total-time
+/// limit are not used). data: validated sizes (m_mid, c_mid, g_mid: nq x
+/// (N-1); dq_mid, ddq_mid as well if acceleration limits; dq_grid: nq x N if
+/// velocity limits). Throws InputError on malformed data or options.
+ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, const PathParameterData& data,
+                                       const ReachabilityOptions& options = {});
+/// The same with defaultPathConstraints().
 ReachabilityReport analyzeReachability(const PathParameterData& data, const ReachabilityOptions& options = {});
 
 /// The greedy forward pass on top of the sets: b_0 = b_init and
@@ -140,14 +128,17 @@ struct TimeOptimalProfile {
   bool optimality_certified = false;
   /// The first interval where the certificate fails (-1 if certified).
   int uncertified_stage = -1;
-  /// T exceeds data.t_catch (the profile is still returned: T is the least
+  /// T exceeds the total-time limit, data.t_catch (the profile is still returned: T is the least
   /// duration this grid allows, when certified).
   bool exceeds_t_catch = false;
   std::string message;  ///< one line
 };
 
-/// The time-optimal profile of the discrete problem on data's grid (data's
-/// objective is not read). Throws InputError on malformed data or options.
+/// The time-optimal profile of the discrete problem on data's grid under
+/// constraints. Throws InputError on malformed data or options.
+TimeOptimalProfile computeTimeOptimalProfile(const PathConstraintSet& constraints, const PathParameterData& data,
+                                             const ReachabilityOptions& options = {});
+/// The same with defaultPathConstraints().
 TimeOptimalProfile computeTimeOptimalProfile(const PathParameterData& data, const ReachabilityOptions& options = {});
 
 /// T of a profile b (dim N) on data's grid: sum_i 2 ds / (sqrt(b_i) +

@@ -1,0 +1,179 @@
+// PathParameterProblem::update: the numbers of new data with the structure
+// kept (setup once, update many times), nothing allocated in update or in
+// any evaluation, and a refused update leaves the problem as it was. Every
+// heap allocation is counted for this test program only, as in
+// tests/core/test_no_allocation.cpp: malloc itself is replaced (forwarding to
+// glibc's __libc_malloc) or, under AddressSanitizer, observed through the
+// sanitizer's allocation hooks.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "synthetic_data.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void countAllocation(const volatile void*, std::size_t) { ++g_allocations; }
+void ignoreFree(const volatile void*) {}
+const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_realloc(void* pointer, std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* malloc(std::size_t size) {
+  ++g_allocations;
+  return __libc_malloc(size);
+}
+void* realloc(void* pointer, std::size_t size) {
+  ++g_allocations;
+  return __libc_realloc(pointer, size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  ++g_allocations;
+  return __libc_calloc(count, size);
+}
+}
+#endif
+
+namespace catchopt {
+namespace {
+
+// Every number a backend reads from a problem, at x, in preallocated storage.
+struct Snapshot {
+  explicit Snapshot(const NonlinearProgram& p)
+      : x_lower(p.numVariables()), x_upper(p.numVariables()), g_lower(p.numConstraints()),
+        g_upper(p.numConstraints()), gradient(p.numVariables()), g(p.numConstraints()),
+        jacobian(p.jacobianStructure().size()), hessian(p.hessianStructure().size()), r(p.numResiduals()),
+        residual_jacobian(p.residualJacobianStructure().size()), multipliers(p.numConstraints()) {
+    multipliers.setLinSpaced(-1.0, 2.0);
+  }
+  void take(const NonlinearProgram& p, const Eigen::VectorXd& x) {
+    p.variableBounds(x_lower, x_upper);
+    p.constraintBounds(g_lower, g_upper);
+    f = p.objective(x);
+    p.objectiveGradient(x, gradient);
+    p.constraints(x, g);
+    p.jacobianValues(x, jacobian);
+    p.hessianValues(x, 0.7, multipliers, hessian);
+    p.residuals(x, r);
+    p.residualJacobianValues(x, residual_jacobian);
+  }
+  bool operator==(const Snapshot& o) const {
+    return x_lower == o.x_lower && x_upper == o.x_upper && g_lower == o.g_lower && g_upper == o.g_upper &&
+           f == o.f && gradient == o.gradient && g == o.g && jacobian == o.jacobian && hessian == o.hessian &&
+           r == o.r && residual_jacobian == o.residual_jacobian;
+  }
+  Eigen::VectorXd x_lower, x_upper, g_lower, g_upper;
+  double f = 0.0;
+  Eigen::VectorXd gradient, g, jacobian, hessian, r, residual_jacobian, multipliers;
+};
+
+PathParameterData limitedData(unsigned seed, double s_begin = 0.0) {
+  PathParameterData d = testing::randomData(3, 12, seed);
+  if (s_begin > 0.0) {
+    d.s_begin = s_begin;
+    d.ds = (1.0 - s_begin) / (d.num_points - 1);
+  }
+  d.b_init = 0.6;
+  d.b_end = 0.0;
+  d.t_catch = 2.0;
+  d.velocity_limit = Eigen::Vector3d(3.0, 4.0, 5.0);
+  d.acceleration_limit = Eigen::Vector3d(10.0, 12.0, 14.0);
+  return d;
+}
+
+class ProblemUpdate : public ::testing::TestWithParam<std::tuple<SqrtDevice, bool>> {
+ protected:
+  PathProblemOptions options() const {
+    PathProblemOptions o;
+    o.device = std::get<0>(GetParam());
+    o.eliminate_acceleration = std::get<1>(GetParam());
+    return o;
+  }
+  Eigen::VectorXd point(const PathParameterProblem& p) const {
+    Eigen::VectorXd x(p.numVariables());
+    p.startingPoint(x);
+    return x.array() + 0.05;  // off the boundary values, inside the domain
+  }
+};
+
+TEST_P(ProblemUpdate, GivesTheNumbersOfAFreshProblemWithoutAllocating) {
+  const PathObjectiveSpec objective{PathObjective::kTimeEnergy, 0.4};
+  auto problem = makePathParameterProblem(limitedData(1), objective, options());
+  const PathParameterData next = limitedData(2, 0.1);
+  const auto fresh = makePathParameterProblem(next, objective, options());
+  const Eigen::VectorXd x = point(*fresh);
+  Snapshot updated(*problem), expected(*fresh);
+  expected.take(*fresh, x);
+
+  const long before = g_allocations.load();
+  const bool accepted = problem->update(next);
+  updated.take(*problem, x);
+  const long after = g_allocations.load();
+
+  ASSERT_TRUE(accepted);
+  EXPECT_EQ(after - before, 0);
+  EXPECT_TRUE(updated == expected) << "update must give exactly the numbers of a problem built from the data";
+  EXPECT_EQ(problem->data().s_begin, 0.1);
+  // The counter works: an Eigen temporary of dynamic size allocates.
+  const long probe = g_allocations.load();
+  const Eigen::VectorXd copy = 2.0 * x;
+  EXPECT_GT(g_allocations.load(), probe);
+  EXPECT_TRUE(copy.allFinite());
+}
+
+TEST_P(ProblemUpdate, ADifferentStructureIsRefusedAndChangesNothing) {
+  const PathParameterData data = limitedData(3);
+  auto problem = makePathParameterProblem(data, {PathObjective::kEnergy}, options());
+  const Eigen::VectorXd x = point(*problem);
+  Snapshot before(*problem), after(*problem);
+  before.take(*problem, x);
+
+  PathParameterData other = testing::randomData(3, 13, 4);  // N differs
+  other.t_catch = 2.0;
+  EXPECT_FALSE(problem->update(other));
+  other = limitedData(4);
+  other.t_catch.reset();
+  EXPECT_FALSE(problem->update(other));
+  other = limitedData(4);
+  other.b_end.reset();
+  EXPECT_FALSE(problem->update(other));
+  other = limitedData(4);
+  other.acceleration_limit.resize(0);  // a kind that emits no rows now
+  EXPECT_FALSE(problem->update(other));
+  other = limitedData(4);
+  other.velocity_limit.resize(0);
+  EXPECT_FALSE(problem->update(other));
+
+  // b_init above the velocity limit: the constructor's InputError, nothing half-updated.
+  other = limitedData(4);
+  other.b_init = 100.0;
+  EXPECT_THROW(makePathParameterProblem(other, {PathObjective::kEnergy}, options()), InputError);
+  EXPECT_THROW(problem->update(other), InputError);
+  other.b_init = 0.6;
+  other.tau_min[0] = other.tau_max[0];  // malformed
+  EXPECT_THROW(problem->update(other), InputError);
+
+  after.take(*problem, x);
+  EXPECT_TRUE(after == before);
+  EXPECT_EQ(problem->data().b_init, data.b_init);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryDeviceAndLayout, ProblemUpdate,
+                         ::testing::Combine(::testing::Values(SqrtDevice::kSpeedVariables, SqrtDevice::kFloor),
+                                            ::testing::Bool()));
+
+}  // namespace
+}  // namespace catchopt
