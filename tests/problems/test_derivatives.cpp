@@ -5,7 +5,10 @@
 
 #include <random>
 #include <string>
+#include <memory>
+#include <span>
 #include <tuple>
+#include <vector>
 
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "synthetic_data.hpp"
@@ -143,6 +146,76 @@ TEST_P(DerivativeTest, LinearRowsAreAffine) {
   for (int k = 0; k < p.jacobianStructure().size(); ++k) {
     if (linear[static_cast<std::size_t>(p.jacobianStructure().rows[static_cast<std::size_t>(k)])]) {
       EXPECT_EQ(j1[k], j2[k]);
+    }
+  }
+}
+
+// A linear kind of the test's own, two-sided, with every coefficient in use.
+class SkewRowConstraint final : public PathConstraint {
+ public:
+  std::string_view name() const override { return "skew_row"; }
+  int rowsPerInterval(const PathParameterData& /*data*/) const override { return 2; }
+  void intervalRows(const PathParameterData& data, int i, std::span<IntervalRow> rows) const override {
+    for (int r = 0; r < 2; ++r) {
+      IntervalRow& row = rows[static_cast<std::size_t>(r)];
+      row.a = 0.3 + r + 0.1 * i;
+      row.b0 = -0.7 + data.ds;
+      row.b1 = 1.1 - 0.2 * r;
+      row.offset = 0.05 * i;
+      row.lower = -2.0 - r;
+      row.upper = 3.0;
+    }
+  }
+};
+
+// The NLP's path rows are the constraint objects' canonical rows, kind by
+// kind and interval by interval, in both layouts; their Jacobian is exact.
+TEST(ConstraintObjects, NlpRowsAreTheCanonicalRowsOfEveryKind) {
+  PathParameterData data = testing::randomData(3, 7, 12);
+  data.b_init = 0.8;
+  data.t_catch = 1.5;
+  data.velocity_limit = Eigen::Vector3d(3.0, 4.0, 5.0);
+  data.acceleration_limit = Eigen::Vector3d(10.0, 12.0, 14.0);
+  PathConstraintSet set = defaultPathConstraints();
+  set.push_back(std::make_shared<SkewRowConstraint>());
+  const int K = data.numIntervals();
+  for (bool eliminate : {false, true}) {
+    PathProblemOptions options;
+    options.eliminate_acceleration = eliminate;
+    const auto problem = makePathParameterProblem(data, {PathObjective::kEnergy}, set, options);
+    const int n = problem->numVariables(), m = problem->numConstraints();
+    Eigen::VectorXd a(K), b(K + 1);
+    for (int i = 0; i <= K; ++i) b[i] = 0.5 + 0.1 * i;
+    for (int i = 0; i < K; ++i) a[i] = eliminate ? (b[i + 1] - b[i]) / (2.0 * data.ds) : 0.3 - 0.05 * i;
+    const Eigen::VectorXd x = problem->pack(a, b);
+    Eigen::VectorXd g(m), lower(m), upper(m);
+    problem->constraints(x, g);
+    problem->constraintBounds(lower, upper);
+    int row = eliminate ? 0 : K;  // the dynamics rows come first
+    std::vector<IntervalRow> rows(8);
+    for (const auto& constraint : set) {
+      const int count = constraint->rowsPerInterval(data);
+      for (int i = 0; i < K; ++i) {
+        constraint->intervalRows(data, i, std::span<IntervalRow>(rows.data(), static_cast<std::size_t>(count)));
+        for (int r = 0; r < count; ++r, ++row) {
+          const IntervalRow& c = rows[static_cast<std::size_t>(r)];
+          EXPECT_NEAR(g[row], c.a * a[i] + c.b0 * b[i] + c.b1 * b[i + 1] + c.offset, 1e-12) << constraint->name();
+          EXPECT_EQ(lower[row], c.lower);
+          EXPECT_EQ(upper[row], c.upper);
+        }
+      }
+    }
+    EXPECT_EQ(row + (K + 1 - 2) + 1, m);  // then the speed rows (free b_1..b_{N-2}) and the time row
+    Eigen::VectorXd values(problem->jacobianStructure().size());
+    problem->jacobianValues(x, values);
+    const Eigen::MatrixXd jac = denseFromTriplets(problem->jacobianStructure(), values, m, n, false);
+    for (int k = 0; k < n; ++k) {
+      Eigen::VectorXd xp = x, xm = x, gp(m), gm(m);
+      xp[k] += 1e-6;
+      xm[k] -= 1e-6;
+      problem->constraints(xp, gp);
+      problem->constraints(xm, gm);
+      EXPECT_LE((jac.col(k) - (gp - gm) / 2e-6).lpNorm<Eigen::Infinity>(), 1e-6 * (1.0 + jac.lpNorm<Eigen::Infinity>()));
     }
   }
 }
