@@ -28,6 +28,11 @@ void pushScaled(double alpha, double beta, double gamma, LimitRef source, double
   rows.push_back(row);
 }
 
+void addSources(std::vector<LimitRef>& list, const LimitRef* a, const LimitRef* b) {
+  if (a != nullptr) list.push_back(*a);
+  if (b != nullptr) list.push_back(*b);
+}
+
 }  // namespace
 
 StageConstraints::StageConstraints(const PathConstraintSet& set, const PathParameterData& data)
@@ -155,15 +160,11 @@ void projectStage(const std::vector<HalfPlane>& rows, const PointBounds& x_box, 
   if (!out.empty && lower > upper) lower = upper;  // touching within tolerance: one point
   out.interval = BInterval{lower, upper};
   if (!out.empty) return;
-  auto add = [](std::vector<LimitRef>& list, const LimitRef* a, const LimitRef* b) {
-    if (a != nullptr) list.push_back(*a);
-    if (b != nullptr) list.push_back(*b);
-  };
   if (contradiction[0] != nullptr) {
-    add(out.contradiction_sources, contradiction[0], contradiction[1]);
+    addSources(out.contradiction_sources, contradiction[0], contradiction[1]);
   } else {
-    add(out.lower_sources, lower_from[0], lower_from[1]);
-    add(out.upper_sources, upper_from[0], upper_from[1]);
+    addSources(out.lower_sources, lower_from[0], lower_from[1]);
+    addSources(out.upper_sources, upper_from[0], upper_from[1]);
   }
 }
 

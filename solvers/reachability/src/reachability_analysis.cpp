@@ -80,6 +80,25 @@ std::string formatInterval(const BInterval& interval) {
   return text.str();
 }
 
+// One line: why feasible or not (report's verdict and diagnosis filled in).
+std::string verdictMessage(const PathParameterData& data, const ReachabilityReport& report) {
+  std::ostringstream message;
+  message.precision(6);
+  if (report.feasible) {
+    message << "feasible: b_init = " << data.b_init << " lies in the controllable set K_0 = "
+            << formatInterval(report.b_init_interval);
+    return message.str();
+  }
+  const int first_empty = report.first_empty_stage;
+  message << "infeasible: b_init = " << data.b_init << " is outside K_0 = "
+          << (report.b_init_interval.empty() ? std::string("(empty: no b_init works on this grid)")
+                                             : formatInterval(report.b_init_interval))
+          << "; the motion from b_init cannot pass interval " << first_empty << " (s in ["
+          << data.gridPoint(first_empty) << ", " << data.gridPoint(first_empty + 1) << "]), emptied by "
+          << describe(report.limiting_limits);
+  return message.str();
+}
+
 }  // namespace
 
 ReachabilityReport analyzeReachability(const PathParameterData& data, const ReachabilityOptions& options) {
@@ -145,12 +164,7 @@ ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, con
     }
   }
 
-  std::ostringstream message;
-  message.precision(6);
-  if (report.feasible) {
-    message << "feasible: b_init = " << data.b_init << " lies in the controllable set K_0 = "
-            << formatInterval(report.b_init_interval);
-  } else {
+  if (!report.feasible) {
     if (first_empty < 0) {
       // Only at the tolerance's edge can the two passes disagree; the last
       // interval is then where the motion fails to meet b_end.
@@ -159,14 +173,8 @@ ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, con
     report.first_empty_stage = first_empty;
     report.limiting_limits = limits;
     report.limiting_joint = limitingJoint(limits);
-    message << "infeasible: b_init = " << data.b_init << " is outside K_0 = "
-            << (report.b_init_interval.empty() ? std::string("(empty: no b_init works on this grid)")
-                                               : formatInterval(report.b_init_interval))
-            << "; the motion from b_init cannot pass interval " << first_empty << " (s in ["
-            << data.gridPoint(first_empty) << ", " << data.gridPoint(first_empty + 1) << "]), emptied by "
-            << describe(limits);
   }
-  report.message = message.str();
+  report.message = verdictMessage(data, report);
   return report;
 }
 
