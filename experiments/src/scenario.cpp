@@ -22,8 +22,6 @@ Eigen::VectorXd holdingTorqueLimits() {
 
 namespace {
 
-const std::vector<std::string> kBackendSections = {"ipopt", "nlopt", "ceres", "reachability"};
-
 Eigen::VectorXd vectorOf(const YamlReader& node, const std::string& key, int size) {
   const std::vector<double> values = node.getDoubles(key);
   if (size >= 0 && static_cast<int>(values.size()) != size) {
@@ -136,8 +134,10 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
   const YamlReader root = YamlReader::fromString(yaml_text, source);
+  // One options section per registered backend, named after it.
+  const std::vector<std::string> backend_sections = availableSolvers();
   std::vector<std::string> allowed = {"robot", "path", "problem", "solver", "ball"};
-  allowed.insert(allowed.end(), kBackendSections.begin(), kBackendSections.end());
+  allowed.insert(allowed.end(), backend_sections.begin(), backend_sections.end());
   root.rejectUnknownKeys(allowed);
   Scenario scenario;
   scenario.source = source;
@@ -151,7 +151,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source, 
   readPath(root.child("path"), scenario, root.optionalChild("ball"));
   readProblem(root.child("problem"), scenario);
   scenario.solver = root.optionalString("solver").value_or("ipopt");
-  for (const std::string& section : kBackendSections) {
+  for (const std::string& section : backend_sections) {
     const auto node = root.optionalChild(section);
     if (!node) continue;
     for (const std::string& key : node->keys()) scenario.solver_options[section][key] = node->getString(key);

@@ -8,14 +8,16 @@
 #include <nlohmann/json.hpp>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/solvers/solver.hpp"
 
 namespace catchopt::experiments {
 
 namespace {
 
+// "<backend>.<key>" parameters tune a backend, they do not name an instance.
 bool isBackendOption(const std::string& name) {
-  for (const char* prefix : {"ipopt.", "nlopt.", "ceres.", "reachability."}) {
-    if (name.rfind(prefix, 0) == 0) return true;
+  for (const std::string& backend : availableSolvers()) {
+    if (name.rfind(backend + ".", 0) == 0) return true;
   }
   return false;
 }

@@ -48,6 +48,7 @@ class PathParameterNlp final : public PathParameterProblem {
   void residualJacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                               Eigen::Ref<Eigen::VectorXd> values) const override;
 
+  ProblemStructure structure() const override { return {ProblemFamily::kPathParameter, data_.objective, this}; }
   const PathParameterData& data() const override { return data_; }
   Eigen::VectorXd pack(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b) const override;

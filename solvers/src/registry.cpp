@@ -1,68 +1,31 @@
-// The backend registry: which backends this binary was built with.
-// Each backend's header is only included where CMake found its folder.
-
-#include <functional>
-#include <utility>
-
-#include "catchopt/core/error.hpp"
-#include "catchopt/solvers/solver.hpp"
-
-#ifdef CATCHOPT_WITH_IPOPT
-#include "catchopt/solvers/ipopt_solver.hpp"
-#endif
-#ifdef CATCHOPT_WITH_NLOPT
-#include "catchopt/solvers/nlopt_solver.hpp"
-#endif
-#ifdef CATCHOPT_WITH_CERES
-#include "catchopt/solvers/ceres_solver.hpp"
-#endif
-#ifdef CATCHOPT_WITH_REACHABILITY
-#include "catchopt/solvers/reachability_solver.hpp"
-#endif
-#ifdef CATCHOPT_WITH_IPM
-#include "catchopt/solvers/ipm_solver.hpp"
-#endif
+// The process's backend registry (solver_registry.hpp), filled with the
+// built-in backends by registerBuiltinBackends(), which solvers/CMakeLists.txt
+// generates. Part of catchopt::solvers, the one library that links every
+// backend; the SolverRegistry class itself is in the solver base, so that
+// backends can register without depending on this library.
+#include "catchopt/solvers/solver_registry.hpp"
 
 namespace catchopt {
 
-namespace {
-using Factory = std::function<std::unique_ptr<Solver>()>;
-
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> factories = {
-#ifdef CATCHOPT_WITH_IPOPT
-      {"ipopt", [] { return std::make_unique<IpoptSolver>(); }},
-#endif
-#ifdef CATCHOPT_WITH_NLOPT
-      {"nlopt", [] { return std::make_unique<NloptSolver>(); }},
-#endif
-#ifdef CATCHOPT_WITH_CERES
-      {"ceres", [] { return std::make_unique<CeresSolver>(); }},
-#endif
-#ifdef CATCHOPT_WITH_REACHABILITY
-      {"reachability", [] { return std::make_unique<ReachabilitySolver>(); }},
-#endif
-#ifdef CATCHOPT_WITH_IPM
-      {"ipm", [] { return std::make_unique<InteriorPointSolver>(); }},
-#endif
-  };
-  return factories;
-}
-}  // namespace
-
-std::vector<std::string> availableSolvers() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
+SolverRegistry& solverRegistry() {
+  static SolverRegistry registry = [] {
+    SolverRegistry built_in;
+    registerBuiltinBackends(built_in);
+    return built_in;
+  }();
+  return registry;
 }
 
-std::unique_ptr<Solver> makeSolver(const std::string& name) {
-  for (const auto& [known, factory] : registry()) {
-    if (known == name) return factory();
+std::vector<std::string> availableSolvers() { return solverRegistry().names(); }
+
+std::unique_ptr<Solver> makeSolver(const std::string& name) { return solverRegistry().make(name); }
+
+std::vector<std::string> backendsAccepting(const NonlinearProgram& problem) {
+  std::vector<std::string> accepting;
+  for (const BackendEntry& backend : solverRegistry().backends()) {
+    if (unsupportedReason(backend.capabilities, problem).empty()) accepting.push_back(backend.name);
   }
-  std::string list;
-  for (const auto& known : availableSolvers()) list += (list.empty() ? "" : ", ") + known;
-  throw InputError("unknown solver '" + name + "' (available: " + list + ")");
+  return accepting;
 }
 
 }  // namespace catchopt

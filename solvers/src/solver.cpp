@@ -1,19 +1,49 @@
 #include "catchopt/solvers/solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 
+#include "catchopt/problems/path_parameter_data.hpp"
+
 namespace catchopt {
+
+namespace {
+
+template <class T>
+bool listed(const std::vector<T>& accepted, T value) {
+  return accepted.empty() || std::find(accepted.begin(), accepted.end(), value) != accepted.end();
+}
+
+template <class T>
+std::string listText(const std::vector<T>& values) {
+  std::string text;
+  for (const T value : values) text += (text.empty() ? "" : ", ") + std::string(toString(value));
+  return text;
+}
+
+// The typed structure test: families, then the path objective (a
+// time-energy problem is a path-parameter problem but not a time-optimal one).
+std::string structureReason(const SolverCapabilities& capabilities, const ProblemStructure& structure) {
+  if (!listed(capabilities.problem_families, structure.family)) {
+    return "it only solves " + listText(capabilities.problem_families) + " problems, this one is " +
+           toString(structure.family);
+  }
+  if (structure.family == ProblemFamily::kPathParameter &&
+      !listed(capabilities.path_objectives, structure.path_objective)) {
+    return "it only solves path-parameter problems with the " + listText(capabilities.path_objectives) +
+           " objective, this one has " + std::string(toString(structure.path_objective));
+  }
+  return "";
+}
+
+}  // namespace
 
 std::string unsupportedReason(const SolverCapabilities& capabilities, const NonlinearProgram& problem) {
   const std::string prefix = "backend cannot solve '" + problem.name() + "': ";
-  if (!capabilities.problem_prefixes.empty()) {
-    bool matches = false;
-    for (const auto& p : capabilities.problem_prefixes) {
-      if (problem.name().rfind(p, 0) == 0) matches = true;
-    }
-    if (!matches) return prefix + "it only solves problems of kind " + capabilities.problem_prefixes.front();
+  if (const std::string reason = structureReason(capabilities, problem.structure()); !reason.empty()) {
+    return prefix + reason;
   }
   if (!capabilities.general_objective && problem.objectiveKind() != ObjectiveKind::kLeastSquares) {
     return prefix + "it needs a least-squares objective";

@@ -1,5 +1,9 @@
 catchopt_add_test(test_cli_dynamics
   SOURCES test_cli_dynamics.cpp
   LIBS catchopt::core nlohmann_json::nlohmann_json)
+catchopt_add_test(test_cli_solvers
+  SOURCES test_cli_solvers.cpp
+  LIBS nlohmann_json::nlohmann_json)
 # The tests run the program itself.
 add_dependencies(test_cli_dynamics catchopt)
+add_dependencies(test_cli_solvers catchopt)

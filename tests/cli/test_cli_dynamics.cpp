@@ -1,38 +1,15 @@
 // The catchopt program's model and dynamics commands, run as a user would.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/urdf.hpp"
+#include "program_run.hpp"
 
 namespace catchopt {
 namespace {
-
-struct ProgramRun {
-  int status = -1;
-  std::string out;
-};
-
-// Runs the program with the given arguments; captures stdout, or only
-// stderr when stderr_only.
-ProgramRun runCatchopt(const std::string& arguments, bool stderr_only = false) {
-  const std::string command = std::string(CATCHOPT_BINARY_DIR "/cli/catchopt ") + arguments +
-                              (stderr_only ? " 2>&1 1>/dev/null" : " 2>/dev/null");
-  ProgramRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
 
 Eigen::VectorXd vectorFrom(const nlohmann::json& j) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));

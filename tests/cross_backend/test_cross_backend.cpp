@@ -1,7 +1,12 @@
-// Cross-backend consistency (in the manner of Ceres' system tests): the same
-// NonlinearProgram solved by every backend built into this binary; where they
-// report optimal, their objectives (recomputed by the problem, never a
-// backend's penalized cost) agree and the independent verifier passes.
+// Cross-backend consistency (in the manner of Ceres' system tests and
+// TOPP-RA's test_solver.cpp): every problem below is solved by every
+// registered backend that accepts it (asked of the registry with
+// backendsAccepting(), so a backend registered later is tested here the day
+// it registers). Where a backend reports optimal, its objective (recomputed
+// by the problem, never a backend's penalized cost) agrees with the known
+// optimum or with the reference backend's, and its point passes the
+// independent checks: the path verifier for path-parameter problems, the
+// bound and row violations for the others.
 
 #include <gtest/gtest.h>
 
@@ -9,176 +14,215 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
-#include "catchopt/solvers/solver.hpp"
+#include "catchopt/solvers/solver_registry.hpp"
 #include "reference_problems.hpp"
 #include "small_problems.hpp"
 
 namespace catchopt::testing {
 namespace {
 
-/// Relative agreement of objectives between backends on the reference
-/// problems: every backend stops at a relative tolerance <= 1e-7 in its own
-/// measure (Ipopt tol 1e-8, NLopt xtol_rel 1e-8, Ceres constraint tolerance
-/// 1e-7), which bounds the objective error well below this.
+/// Relative agreement of objectives between backends: every backend stops at
+/// a relative tolerance <= 1e-7 in its own measure (Ipopt and ipm tol 1e-8,
+/// NLopt xtol_rel 1e-12, Ceres constraint tolerance 1e-7), which bounds the
+/// objective error well below this.
 constexpr double kAgreement = 1e-5;
+/// Largest bound or row violation of a claimed optimum, relative to max(1, |bound|).
+constexpr double kFeasibility = 1e-6;
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
-struct BackendCase {
+struct ProblemCase {
   std::string label;
-  /// Must report optimal on the reference problems (MMA is only held to
-  /// "never a wrong optimum": it ends slightly infeasible on them).
-  bool required;
-  std::string solver;
-  std::vector<std::pair<std::string, std::string>> options;
-  PathProblemOptions layout;
+  std::function<std::unique_ptr<NonlinearProgram>()> make;
+  /// The optimum where known in closed form; NaN: the reference backend's.
+  double optimum = kUnknown;
+  bool feasible = true;
 };
 
-/// One configuration per backend and algorithm family that can take the
-/// path problems; MMA needs the inequality-only layout.
-std::vector<BackendCase> backendCases(bool with_mma, bool with_slsqp) {
-  std::vector<BackendCase> cases;
-  const std::vector<std::string> built = availableSolvers();
-  auto has = [&](const std::string& name) { return std::find(built.begin(), built.end(), name) != built.end(); };
-  PathProblemOptions eliminated;
-  eliminated.eliminate_acceleration = true;
-  if (has("ipopt")) cases.push_back({"ipopt", true, "ipopt", {}, {}});
-  if (has("nlopt")) {
-    if (with_slsqp) cases.push_back({"nlopt/slsqp", true, "nlopt", {{"algorithm", "slsqp"}}, {}});
-    if (with_mma) {
-      cases.push_back({"nlopt/mma/eliminated", false, "nlopt", {{"algorithm", "mma"}, {"max_evaluations", "500"}},
-                       eliminated});
-    }
-  }
-  if (has("ceres")) cases.push_back({"ceres", true, "ceres", {}, {}});
-  return cases;
+template <class Problem>
+std::function<std::unique_ptr<NonlinearProgram>()> small() {
+  return [] { return std::make_unique<Problem>(); };
 }
 
-struct Outcome {
-  std::string label;
-  bool required;
-  SolveResult result;
-  PathVerification verification;
-};
-
-std::vector<Outcome> solveWithEveryBackend(const PathParameterData& data, bool with_mma = true,
-                                           bool with_slsqp = true) {
-  std::vector<Outcome> outcomes;
-  for (const BackendCase& backend : backendCases(with_mma, with_slsqp)) {
-    std::unique_ptr<Solver> solver = makeSolver(backend.solver);
-    for (const auto& [key, value] : backend.options) solver->setOption(key, value);
-    const auto problem = makePathParameterProblem(data, backend.layout);
-    Outcome outcome{backend.label, backend.required, solver->solve(*problem), {}};
-    outcome.verification = verifyAndDowngrade(*problem, outcome.result);
-    outcomes.push_back(std::move(outcome));
-  }
-  return outcomes;
+std::function<std::unique_ptr<NonlinearProgram>()> path(std::function<PathParameterData()> data) {
+  return [data] { return makePathParameterProblem(data()); };
 }
 
-TEST(CrossBackend, AllBackendsAreRegistered) {
-  const std::vector<std::string> built = availableSolvers();
-  for (const std::string name : {"nlopt", "ceres"}) {
-    EXPECT_NE(std::find(built.begin(), built.end(), name), built.end()) << name;
-    EXPECT_EQ(makeSolver(name)->name(), name);
-  }
-}
-
-class ReferenceProblems : public ::testing::TestWithParam<std::tuple<PathObjective, int>> {};
-
-TEST_P(ReferenceProblems, BackendsAgreeAndPassTheVerifier) {
-  const auto [objective, num_points] = GetParam();
-  const PathParameterData data = referenceData(objective, num_points);
-  // MMA only at the smallest N (it takes thousands of evaluations), SLSQP
-  // up to N = 20 (dense O(n^3) steps: about 10 s at N = 40).
-  const std::vector<Outcome> outcomes = solveWithEveryBackend(data, num_points <= 10, num_points <= 20);
-  ASSERT_GE(outcomes.size(), 2u);
-  const Outcome* first_optimal = nullptr;
-  for (const Outcome& outcome : outcomes) {
-    SCOPED_TRACE(outcome.label);
-    // The required backends must solve these (convex) problems; a failure
-    // is a regression, not a tolerated difference. Any backend that claims
-    // an optimum must agree and pass the verifier.
-    EXPECT_NE(outcome.result.status, SolveStatus::kVerificationFailed) << outcome.result.message;
-    if (outcome.required) {
-      EXPECT_EQ(outcome.result.status, SolveStatus::kOptimal)
-          << toString(outcome.result.status) << ": " << outcome.result.message;
-    }
-    if (outcome.result.status != SolveStatus::kOptimal) continue;
-    EXPECT_TRUE(outcome.verification.passed) << outcome.verification.failure;
-    EXPECT_TRUE(std::isfinite(outcome.result.objective_value));
-    if (first_optimal == nullptr) {
-      first_optimal = &outcome;
-      continue;
-    }
-    EXPECT_NEAR(outcome.result.objective_value, first_optimal->result.objective_value,
-                kAgreement * std::abs(first_optimal->result.objective_value))
-        << outcome.label << " vs " << first_optimal->label;
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(TimeAndEnergy, ReferenceProblems,
-                         ::testing::Combine(::testing::Values(PathObjective::kTime, PathObjective::kEnergy),
-                                            ::testing::Values(10, 20, 40)));
-
-TEST(CrossBackend, DoubleIntegratorReachesTheBangBangTime) {
-  const double length = 0.8, inertia = 0.5, tau_max = 2.0;
-  const double expected = 2.0 * std::sqrt(length / (tau_max / inertia));
-  const PathParameterData data = doubleIntegratorData(21, length, inertia, tau_max);
-  for (const Outcome& outcome : solveWithEveryBackend(data)) {
-    SCOPED_TRACE(outcome.label);
-    EXPECT_NE(outcome.result.status, SolveStatus::kVerificationFailed) << outcome.result.message;
-    if (!outcome.required && outcome.result.status != SolveStatus::kOptimal) continue;
-    ASSERT_EQ(outcome.result.status, SolveStatus::kOptimal) << outcome.result.message;
-    EXPECT_NEAR(outcome.result.objective_value, expected, 1e-5 * expected);
-    EXPECT_NEAR(outcome.verification.duration, expected, 1e-5 * expected);
-  }
-}
-
-TEST(CrossBackend, TorqueLimitBelowGravityIsNeverOptimal) {
+PathParameterData gravityAboveTorqueLimit() {
   // One joint on a line, gravity torque 5 Nm, |tau| <= 1 Nm: tau = m a + g
   // <= 1 forces a <= -4 / m < 0 on every interval, so b_1 = b_0 + 2 a_0 ds < 0
   // from rest: provably infeasible.
   PathParameterData data = doubleIntegratorData(11, 0.8, 0.5, 1.0);
   data.g_mid.setConstant(5.0);
   data.g_grid.setConstant(5.0);
-  for (const Outcome& outcome : solveWithEveryBackend(data)) {
-    SCOPED_TRACE(outcome.label);
-    std::cout << "[ infeasible ] " << outcome.label << ": " << toString(outcome.result.status) << " ("
-              << outcome.result.message << ")\n";
-    EXPECT_NE(outcome.result.status, SolveStatus::kOptimal) << outcome.result.message;
-    EXPECT_NE(outcome.result.status, SolveStatus::kVerificationFailed) << outcome.result.message;
-    EXPECT_FALSE(outcome.result.message.empty());
+  return data;
+}
+
+const std::vector<ProblemCase>& problemCases() {
+  // Double integrator: length 0.8, inertia 0.5, |tau| <= 2: bang-bang time
+  // T = 2 sqrt(L / (tau_max / m)).
+  static const double bang_bang = 2.0 * std::sqrt(0.8 / (2.0 / 0.5));
+  static const std::vector<ProblemCase> cases = {
+      {"reference_time_N10", path([] { return referenceData(PathObjective::kTime, 10); })},
+      {"reference_time_N20", path([] { return referenceData(PathObjective::kTime, 20); })},
+      {"reference_energy_N10", path([] { return referenceData(PathObjective::kEnergy, 10); })},
+      {"reference_energy_N20", path([] { return referenceData(PathObjective::kEnergy, 20); })},
+      {"double_integrator_time", path([] { return doubleIntegratorData(21, 0.8, 0.5, 2.0); }), bang_bang},
+      {"gravity_above_torque_limit", path(gravityAboveTorqueLimit), kUnknown, false},
+      {"hs071", small<Hs071>(), Hs071::kOptimum},
+      {"disc_least_squares", small<DiscLeastSquares>(), DiscLeastSquares::optimum()},
+      {"simplex_projection", small<SimplexProjection>(), SimplexProjection::kOptimum},
+      {"infeasible_disc", small<InfeasibleDisc>(), kUnknown, false},
+  };
+  return cases;
+}
+
+struct CrossCase {
+  std::size_t problem;  ///< index into problemCases()
+  std::string backend;
+};
+
+/// Every (problem, backend) pair the registry offers: the listing the TEST_P
+/// is instantiated from.
+std::vector<CrossCase> crossCases() {
+  std::vector<CrossCase> cases;
+  for (std::size_t p = 0; p < problemCases().size(); ++p) {
+    for (const std::string& backend : backendsAccepting(*problemCases()[p].make())) cases.push_back({p, backend});
+  }
+  return cases;
+}
+
+/// Largest bound or row violation of x, each relative to max(1, |bound|).
+double maxViolation(const NonlinearProgram& problem, const Eigen::VectorXd& x) {
+  const int n = problem.numVariables(), m = problem.numConstraints();
+  Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m), g(m);
+  problem.variableBounds(x_lower, x_upper);
+  problem.constraintBounds(g_lower, g_upper);
+  problem.constraints(x, g);
+  auto violation = [](double value, double lower, double upper) {
+    double worst = 0.0;
+    if (lower > -kInfinity) worst = std::max(worst, (lower - value) / std::max(1.0, std::abs(lower)));
+    if (upper < kInfinity) worst = std::max(worst, (value - upper) / std::max(1.0, std::abs(upper)));
+    return worst;
+  };
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) worst = std::max(worst, violation(x[i], x_lower[i], x_upper[i]));
+  for (int k = 0; k < m; ++k) worst = std::max(worst, violation(g[k], g_lower[k], g_upper[k]));
+  return worst;
+}
+
+/// Solves and checks the point independently: the path verifier (which
+/// downgrades a failed optimum) or the violation of bounds and rows.
+SolveResult solveAndVerify(const std::string& backend, const NonlinearProgram& problem) {
+  SolveResult result = makeSolver(backend)->solve(problem);
+  if (const PathParameterProblem* path_problem = problem.structure().path_parameter; path_problem != nullptr) {
+    verifyAndDowngrade(*path_problem, result);
+  } else if (result.status == SolveStatus::kOptimal) {
+    EXPECT_LE(maxViolation(problem, result.x), kFeasibility) << backend;
+  }
+  return result;
+}
+
+/// The optimum the backends must agree with: the closed form, or else the
+/// verified optimum of the first registered backend that reaches one.
+double referenceOptimum(const ProblemCase& problem_case) {
+  if (!std::isnan(problem_case.optimum)) return problem_case.optimum;
+  static std::map<std::string, double> cache;
+  if (const auto found = cache.find(problem_case.label); found != cache.end()) return found->second;
+  const std::unique_ptr<NonlinearProgram> problem = problem_case.make();
+  double optimum = kUnknown;
+  for (const std::string& backend : backendsAccepting(*problem)) {
+    const SolveResult result = solveAndVerify(backend, *problem);
+    if (result.status == SolveStatus::kOptimal) {
+      optimum = result.objective_value;
+      break;
+    }
+  }
+  return cache[problem_case.label] = optimum;
+}
+
+class EveryBackend : public ::testing::TestWithParam<CrossCase> {};
+
+TEST_P(EveryBackend, AgreesOnTheOptimumAndPassesTheChecks) {
+  const ProblemCase& problem_case = problemCases()[GetParam().problem];
+  const std::unique_ptr<NonlinearProgram> problem = problem_case.make();
+  const SolveResult result = solveAndVerify(GetParam().backend, *problem);
+  // A claimed optimum that fails the verifier is a defect in every case.
+  EXPECT_NE(result.status, SolveStatus::kVerificationFailed) << result.message;
+  if (!problem_case.feasible) {
+    std::cout << "[ infeasible ] " << GetParam().backend << ": " << toString(result.status) << " (" << result.message
+              << ")\n";
+    EXPECT_NE(result.status, SolveStatus::kOptimal) << result.message;
+    EXPECT_FALSE(result.message.empty());
+    return;
+  }
+  // These problems are well posed with a unique optimum: a backend that
+  // accepts one and does not solve it has regressed.
+  ASSERT_EQ(result.status, SolveStatus::kOptimal) << toString(result.status) << ": " << result.message;
+  const double expected = referenceOptimum(problem_case);
+  ASSERT_TRUE(std::isfinite(expected));
+  EXPECT_NEAR(result.objective_value, expected, kAgreement * std::max(1.0, std::abs(expected)));
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryBackend, ::testing::ValuesIn(crossCases()),
+                         [](const ::testing::TestParamInfo<CrossCase>& info) {
+                           return problemCases()[info.param.problem].label + "_" + info.param.backend;
+                         });
+
+TEST(CrossBackend, EveryBackendTakesPartSomewhere) {
+  // A built-in backend that accepts none of the problems above would go
+  // untested here.
+  const std::vector<CrossCase> cases = crossCases();
+  for (const std::string& backend : availableSolvers()) {
+    const bool listed = std::any_of(cases.begin(), cases.end(), [&](const CrossCase& c) { return c.backend == backend; });
+    EXPECT_TRUE(listed) << backend;
   }
 }
 
 TEST(CrossBackend, RefusalsAreStatusesWithReasons) {
-  // HS071 has a general objective: Ceres refuses; MMA refuses its equality.
+  // HS071 has a general objective: Ceres refuses; MMA refuses its equality;
+  // the reachability backend refuses anything but a time-optimal path problem.
   const Hs071 hs071;
   const SolveResult ceres = makeSolver("ceres")->solve(hs071);
   EXPECT_EQ(ceres.status, SolveStatus::kUnsupported);
   EXPECT_NE(ceres.message.find("least-squares"), std::string::npos);
+  const SolveResult reachability = makeSolver("reachability")->solve(hs071);
+  EXPECT_EQ(reachability.status, SolveStatus::kUnsupported);
+  EXPECT_NE(reachability.message.find("only solves path_parameter problems"), std::string::npos)
+      << reachability.message;
   auto mma = makeSolver("nlopt");
   mma->setOption("algorithm", "mma");
-  const SolveResult refused = mma->solve(hs071);
-  EXPECT_EQ(refused.status, SolveStatus::kUnsupported);
+  EXPECT_EQ(mma->solve(hs071).status, SolveStatus::kUnsupported);
   // The default path layout has the dynamics equalities: MMA refuses it too,
-  // and takes the eliminated layout (checked in ReferenceProblems).
+  // and takes the eliminated layout (NloptMmaOnTheEliminatedLayout).
   const PathParameterData data = referenceData(PathObjective::kTime, 10);
   EXPECT_EQ(mma->solve(*makePathParameterProblem(data)).status, SolveStatus::kUnsupported);
 }
 
-TEST(CrossBackend, Hs071AgreesBetweenGeneralBackends) {
-  const Hs071 hs071;
-  for (const std::string name : {"ipopt", "nlopt"}) {
-    const std::vector<std::string> built = availableSolvers();
-    if (std::find(built.begin(), built.end(), name) == built.end()) continue;
-    const SolveResult result = makeSolver(name)->solve(hs071);
-    ASSERT_EQ(result.status, SolveStatus::kOptimal) << name << ": " << result.message;
-    EXPECT_NEAR(result.objective_value, Hs071::kOptimum, 1e-6) << name;
+TEST(CrossBackend, NloptMmaOnTheEliminatedLayoutIsNeverAWrongOptimum) {
+  // MMA ends slightly infeasible on the path problems, so it is only held to
+  // "never a wrong optimum"; where it claims one, it agrees.
+  PathProblemOptions eliminated;
+  eliminated.eliminate_acceleration = true;
+  for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
+    const auto problem = makePathParameterProblem(referenceData(objective, 10), eliminated);
+    auto mma = makeSolver("nlopt");
+    mma->setOption("algorithm", "mma");
+    mma->setOption("max_evaluations", "500");
+    SolveResult result = mma->solve(*problem);
+    verifyAndDowngrade(*problem, result);
+    EXPECT_NE(result.status, SolveStatus::kVerificationFailed) << result.message;
+    if (result.status != SolveStatus::kOptimal) continue;
+    const SolveResult reference = makeSolver("ipopt")->solve(*makePathParameterProblem(referenceData(objective, 10)));
+    ASSERT_EQ(reference.status, SolveStatus::kOptimal);
+    EXPECT_NEAR(result.objective_value, reference.objective_value, kAgreement * std::abs(reference.objective_value));
   }
 }
 

@@ -191,6 +191,9 @@ TEST_F(ReferenceProblem, OtherObjectivesAreRefused) {
     const SolveResult result = ReachabilitySolver().solve(*problem);
     EXPECT_EQ(result.status, SolveStatus::kUnsupported) << problem->name();
     EXPECT_FALSE(result.hasSolution());
+    // Refused by capability (the problem's declared structure), with the reason.
+    EXPECT_NE(result.message.find("with the time objective"), std::string::npos) << result.message;
+    EXPECT_NE(result.message.find(std::string(toString(objective))), std::string::npos) << result.message;
   }
 }
 
@@ -223,8 +226,9 @@ TEST(ReachabilitySolverOptions, SetOptionValidates) {
   EXPECT_THROW(solver.setOption("no_such_option", "1"), InputError);
   EXPECT_THROW(solver.setOption("require_certificate", "maybe"), InputError);
   solver.setOption("require_certificate", "false");
-  EXPECT_FALSE(solver.settings().require_certificate);
-  EXPECT_EQ(solver.capabilities().problem_prefixes, std::vector<std::string>{"path_parameter/time"});
+  EXPECT_FALSE(solver.getOptions().require_certificate);
+  EXPECT_EQ(solver.capabilities().problem_families, std::vector<ProblemFamily>{ProblemFamily::kPathParameter});
+  EXPECT_EQ(solver.capabilities().path_objectives, std::vector<PathObjective>{PathObjective::kTime});
 }
 
 TEST(ReachabilitySolverCertificate, UncertifiedGreedyIsNotCalledOptimal) {

@@ -1,77 +1,36 @@
-// InteriorPointSolver::Options: validation and the text form used by setOption().
-#include <cmath>
-
-#include "catchopt/core/error.hpp"
+// InteriorPointOptions: the option table and the backend's registration.
 #include "catchopt/solvers/ipm_solver.hpp"
-#include "catchopt/solvers/option_text.hpp"
+#include "catchopt/solvers/solver_registry.hpp"
 
 namespace catchopt {
 
-namespace {
-bool positive(double value) { return std::isfinite(value) && value > 0.0; }
-}  // namespace
-
-bool InteriorPointSolver::Options::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  if (!positive(tolerance)) return fail("tol must be > 0");
-  if (!positive(constraint_violation_tolerance)) return fail("constr_viol_tol must be > 0");
-  if (max_iterations < 0) return fail("max_iter must be >= 0");
-  if (!positive(max_cpu_time_s)) return fail("max_cpu_time must be > 0");
-  if (!positive(mu_init)) return fail("mu_init must be > 0");
-  if (!positive(bound_push) || bound_push >= 0.5) return fail("bound_push must be in (0, 0.5)");
-  if (!positive(warm_start_bound_push)) return fail("warm_start_bound_push must be > 0");
-  if (!positive(warm_start_mu_init)) return fail("warm_start_mu_init must be > 0");
-  return true;
+const OptionTable<InteriorPointOptions>& InteriorPointOptions::table() {
+  using O = InteriorPointOptions;
+  static const OptionTable<O> table(
+      "ipm",
+      {
+          {"tol", &O::tolerance, positive(), "tolerance of the scaled optimality error (WB06 eq. 5)"},
+          {"constr_viol_tol", &O::constraint_violation_tolerance, positive(),
+           "largest absolute constraint violation of an optimum (the path verifier checks 1e-7)"},
+          {"max_iter", &O::max_iterations, atLeast(0), "iteration limit"},
+          {"max_cpu_time", &O::max_cpu_time_s, positive(), "wall-time limit of one solve [s]"},
+          {"mu_init", &O::mu_init, positive(), "barrier parameter of a cold start"},
+          {"bound_push", &O::bound_push, openInterval(0.0, 0.5),
+           "relative push of a cold start inside its bounds (WB06 sec. 3.6)"},
+          {"nlp_scaling", &O::nlp_scaling, anyValue(),
+           "scale objective and rows so no gradient entry at the start exceeds 100 (WB06 sec. 3.8)"},
+          {"warm_start", &O::warm_start, anyValue(),
+           "start from the primal-dual point given with setWarmStart(), when there is one"},
+          {"warm_start_bound_push", &O::warm_start_bound_push, positive(),
+           "absolute push of a warm start inside its bounds"},
+          {"warm_start_mu_init", &O::warm_start_mu_init, positive(), "barrier parameter of a warm start"},
+      });
+  return table;
 }
 
-void InteriorPointSolver::setOption(const std::string& key, const std::string& value) {
-  Options next = options_;
-  if (key == "tol") {
-    next.tolerance = parseOptionDouble("ipm", key, value);
-  } else if (key == "constr_viol_tol") {
-    next.constraint_violation_tolerance = parseOptionDouble("ipm", key, value);
-  } else if (key == "max_iter") {
-    next.max_iterations = parseOptionInt("ipm", key, value);
-  } else if (key == "max_cpu_time") {
-    next.max_cpu_time_s = parseOptionDouble("ipm", key, value);
-  } else if (key == "mu_init") {
-    next.mu_init = parseOptionDouble("ipm", key, value);
-  } else if (key == "bound_push") {
-    next.bound_push = parseOptionDouble("ipm", key, value);
-  } else if (key == "nlp_scaling") {
-    next.nlp_scaling = parseOptionBool("ipm", key, value);
-  } else if (key == "warm_start") {
-    next.warm_start = parseOptionBool("ipm", key, value);
-  } else if (key == "warm_start_bound_push") {
-    next.warm_start_bound_push = parseOptionDouble("ipm", key, value);
-  } else if (key == "warm_start_mu_init") {
-    next.warm_start_mu_init = parseOptionDouble("ipm", key, value);
-  } else {
-    std::string known;
-    for (const auto& [name, current] : options()) known += (known.empty() ? "" : ", ") + name;
-    throw InputError("unknown ipm option '" + key + "' (known: " + known + ")");
-  }
-  std::string error;
-  if (!next.IsValid(&error)) throw InputError("ipm option " + key + " = '" + value + "': " + error);
-  options_ = next;
-}
-
-std::map<std::string, std::string> InteriorPointSolver::options() const {
-  return {
-      {"tol", optionText(options_.tolerance)},
-      {"constr_viol_tol", optionText(options_.constraint_violation_tolerance)},
-      {"max_iter", std::to_string(options_.max_iterations)},
-      {"max_cpu_time", optionText(options_.max_cpu_time_s)},
-      {"mu_init", optionText(options_.mu_init)},
-      {"bound_push", optionText(options_.bound_push)},
-      {"nlp_scaling", options_.nlp_scaling ? "true" : "false"},
-      {"warm_start", options_.warm_start ? "true" : "false"},
-      {"warm_start_bound_push", optionText(options_.warm_start_bound_push)},
-      {"warm_start_mu_init", optionText(options_.warm_start_mu_init)},
-  };
+void registerIpmBackend(SolverRegistry& registry) {
+  registry.add<InteriorPointSolver>(
+      "own sparse primal-dual interior point (WB06 filter line search, restoration), Eigen SimplicialLDLT");
 }
 
 }  // namespace catchopt

@@ -11,15 +11,9 @@ namespace catchopt {
 
 InteriorPointSolver::InteriorPointSolver() = default;
 
-InteriorPointSolver::InteriorPointSolver(const Options& options) { setOptions(options); }
+InteriorPointSolver::InteriorPointSolver(const Options& options) : SolverWithOptions(options) {}
 
 InteriorPointSolver::~InteriorPointSolver() = default;
-
-void InteriorPointSolver::setOptions(const Options& options) {
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError("ipm options: " + error);
-  options_ = options;
-}
 
 void InteriorPointSolver::setWarmStart(const SolveResult& previous) { warm_start_ = previous; }
 

@@ -98,11 +98,6 @@ IpoptSolver::IpoptSolver(const Options& options) : IpoptSolver() { setOptions(op
 
 IpoptSolver::~IpoptSolver() = default;
 
-void IpoptSolver::setOptions(const Options& options) {
-  if (std::string error; !options.IsValid(&error)) throw InputError("ipopt options: " + error);
-  options_ = options;
-}
-
 void IpoptSolver::setWarmStart(const SolveResult& previous) {
   impl_->has_warm_start = false;
   const Eigen::Index n = previous.x.size();

@@ -2,96 +2,54 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
-#include "catchopt/core/error.hpp"
 #include "catchopt/problems/path_parameter_problem.hpp"
+#include "catchopt/solvers/solver_registry.hpp"
 
 namespace catchopt {
 
-namespace {
-
-double parseNumber(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double number = 0.0;
-  try {
-    number = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(number)) {
-    throw InputError("reachability option " + key + ": expected a finite number, got '" + value + "'");
-  }
-  return number;
-}
-
-std::string formatNumber(double value) {
-  std::ostringstream text;
-  text.precision(17);
-  text << value;
-  return text.str();
-}
-
-}  // namespace
-
-bool ReachabilitySolver::Options::IsValid(std::string* error) const { return analysis.IsValid(error); }
-
-ReachabilitySolver::ReachabilitySolver(const Options& options) : options_(options) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw InputError("reachability options: " + error);
+const OptionTable<ReachabilitySolverOptions>& ReachabilitySolverOptions::table() {
+  using O = ReachabilitySolverOptions;
+  static const OptionTable<O> table(
+      "reachability",
+      {
+          {"interval_tolerance", &O::analysis, &ReachabilityOptions::interval_tolerance,
+           halfOpenInterval(0.0, 1e-3),
+           "interval ends closer than this (relative, in b = s'^2) touch; slack of b_init in K_0"},
+          {"zero_coefficient_tolerance", &O::analysis, &ReachabilityOptions::zero_coefficient_tolerance,
+           halfOpenInterval(0.0, 1e-3),
+           "a scaled half-plane coefficient below this counts as zero"},
+          {"require_certificate", &O::require_certificate, anyValue(),
+           "report optimal only with the greedy profile's optimality certificate"},
+      });
+  return table;
 }
 
 SolverCapabilities ReachabilitySolver::capabilities() const {
   SolverCapabilities capabilities;
-  capabilities.problem_prefixes = {"path_parameter/time"};
+  // The sets are computed on the (a, b) structure of a path-parameter problem;
+  // the greedy profile is optimal for T only (it maximizes every b_i).
+  capabilities.problem_families = {ProblemFamily::kPathParameter};
+  capabilities.path_objectives = {PathObjective::kTime};
   return capabilities;
 }
 
-void ReachabilitySolver::setOption(const std::string& key, const std::string& value) {
-  Options next = options_;
-  if (key == "interval_tolerance") {
-    next.analysis.interval_tolerance = parseNumber(key, value);
-  } else if (key == "zero_coefficient_tolerance") {
-    next.analysis.zero_coefficient_tolerance = parseNumber(key, value);
-  } else if (key == "require_certificate") {
-    if (value == "true") {
-      next.require_certificate = true;
-    } else if (value == "false") {
-      next.require_certificate = false;
-    } else {
-      throw InputError("reachability option require_certificate: expected true or false, got '" + value + "'");
-    }
-  } else {
-    throw InputError("unknown reachability option '" + key +
-                     "' (known: interval_tolerance, zero_coefficient_tolerance, require_certificate)");
-  }
-  std::string error;
-  if (!next.IsValid(&error)) throw InputError("reachability option " + key + ": " + error);
-  options_ = next;
-}
-
-std::map<std::string, std::string> ReachabilitySolver::options() const {
-  return {{"interval_tolerance", formatNumber(options_.analysis.interval_tolerance)},
-          {"zero_coefficient_tolerance", formatNumber(options_.analysis.zero_coefficient_tolerance)},
-          {"require_certificate", options_.require_certificate ? "true" : "false"}};
+void registerReachabilityBackend(SolverRegistry& registry) {
+  registry.add<ReachabilitySolver>(
+      "exact reachability sets of the path-parameter problem: feasibility oracle and time-optimal profile");
 }
 
 SolveResult ReachabilitySolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& /*x0*/) {
   SolveResult result;
-  const auto* path_problem = dynamic_cast<const PathParameterProblem*>(&problem);
+  // solve() has matched structure() against capabilities(): a time-optimal
+  // path-parameter problem, whose typed accessor is set.
+  const PathParameterProblem* path_problem = problem.structure().path_parameter;
   if (path_problem == nullptr) {
     result.status = SolveStatus::kUnsupported;
-    result.message = "reachability solves PathParameterProblem instances only, not '" + problem.name() + "'";
+    result.message = "problem '" + problem.name() + "' declares the path-parameter family but no path-parameter view";
     return result;
   }
   const PathParameterData& data = path_problem->data();
-  if (data.objective != PathObjective::kTime) {
-    // "path_parameter/time-energy" passes the name prefix but is not ours.
-    result.status = SolveStatus::kUnsupported;
-    result.message = "reachability solves the time-optimal objective only, not '" +
-                     std::string(toString(data.objective)) + "'";
-    return result;
-  }
 
   const auto start = std::chrono::steady_clock::now();
   const TimeOptimalProfile profile = computeTimeOptimalProfile(data, options_.analysis);

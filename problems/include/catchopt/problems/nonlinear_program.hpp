@@ -40,6 +40,31 @@ enum class ObjectiveKind {
   kLeastSquares  ///< f = residualScale() * 1/2 sum r_k^2, residual form available
 };
 
+class PathParameterProblem;  // path_parameter_problem.hpp
+enum class PathObjective;    // path_parameter_data.hpp
+
+/// The structure a problem has beyond the NLP form, for backends that
+/// exploit one (the reachability backend solves path-parameter problems by
+/// their (a, b) structure, not as an NLP).
+enum class ProblemFamily {
+  kGeneral,       ///< nothing beyond the NLP
+  kPathParameter  ///< a PathParameterProblem: a = s'', b = s'^2 on a grid of s
+};
+
+inline constexpr const char* toString(ProblemFamily family) {
+  return family == ProblemFamily::kPathParameter ? "path_parameter" : "general";
+}
+
+/// What structure() declares. The typed accessor path_parameter is how a
+/// backend reaches the path-parameter data, so none needs a dynamic_cast.
+struct ProblemStructure {
+  ProblemFamily family = ProblemFamily::kGeneral;
+  /// kPathParameter only: the objective (time, energy, time-energy).
+  PathObjective path_objective{};
+  /// kPathParameter only: this problem as a PathParameterProblem, else nullptr.
+  const PathParameterProblem* path_parameter = nullptr;
+};
+
 class NonlinearProgram {
  public:
   virtual ~NonlinearProgram() = default;
@@ -81,6 +106,9 @@ class NonlinearProgram {
   /// Per constraint row: true if g_k is affine in x (its Hessian is zero).
   /// Backends use it to pick a formulation; the default says "none".
   virtual std::vector<bool> linearConstraints() const { return std::vector<bool>(numConstraints(), false); }
+
+  /// The problem's structure; the default says "a general NLP".
+  virtual ProblemStructure structure() const { return {}; }
 
   // ---- Residual form (only where objectiveKind() == kLeastSquares) ----
 

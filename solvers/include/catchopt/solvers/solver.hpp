@@ -1,20 +1,25 @@
 #pragma once
-// Solver: the base class of every backend (one folder per backend beside
-// this header's module: solvers/ipopt, solvers/nlopt, solvers/ceres,
-// solvers/reachability).
+// Solver: the base class of every backend (one folder per backend under
+// solvers/, each registered in solver_registry.hpp; `catchopt solvers` lists
+// the ones built).
 //
 // A backend reads a NonlinearProgram and returns a SolveResult. It declares
 // what it can solve (SolverCapabilities); solve() checks the problem against
 // them and returns kUnsupported with a clear message rather than a wrong
-// answer. Third-party headers stay in the backend's .cpp files.
+// answer. Its options are an Options struct described by an OptionTable
+// (option_table.hpp); deriving from SolverWithOptions<Options> gives
+// setOption(), options() and optionInfo() from that table. Third-party
+// headers stay in the backend's .cpp files.
 
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "catchopt/core/error.hpp"
 #include "catchopt/problems/nonlinear_program.hpp"
 #include "catchopt/problems/solve_result.hpp"
+#include "catchopt/solvers/option_table.hpp"
 
 namespace catchopt {
 
@@ -26,9 +31,12 @@ struct SolverCapabilities {
   bool nonlinear_constraints = true;    ///< rows whose g_k is not affine
   bool uses_hessian = false;            ///< reads hessianValues()
   bool uses_residuals = false;          ///< reads the residual form
-  /// Non-empty: the backend only solves problems whose name() starts with one
-  /// of these prefixes (e.g. the reachability backend: "path_parameter/time").
-  std::vector<std::string> problem_prefixes;
+  /// Non-empty: the backend only solves problems whose structure().family is
+  /// one of these (the reachability backend: kPathParameter).
+  std::vector<ProblemFamily> problem_families;
+  /// Non-empty: of path-parameter problems, only those with one of these
+  /// objectives (the reachability backend: kTime).
+  std::vector<PathObjective> path_objectives;
 };
 
 class Solver {
@@ -44,6 +52,8 @@ class Solver {
   virtual void setOption(const std::string& key, const std::string& value) = 0;
   /// Every option with its current value, as text (recorded in results).
   virtual std::map<std::string, std::string> options() const = 0;
+  /// Key, type, default, range and doc of every option (help texts, `catchopt solvers`).
+  virtual std::vector<OptionInfo> optionInfo() const { return {}; }
 
   /// Primal-dual warm start for the next solve: previous.x is the start
   /// point (solve()'s x0 is then ignored) and its multipliers seed the
@@ -67,10 +77,37 @@ class Solver {
   virtual SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) = 0;
 };
 
+/// A backend whose options are an Options struct with a table: Options must
+/// have `static const OptionTable<Options>& table()` and IsValid(). The
+/// backend reads its options as options_.
+template <class Options>
+class SolverWithOptions : public Solver {
+ public:
+  const Options& getOptions() const { return options_; }
+  /// Throws InputError if !options.IsValid().
+  void setOptions(const Options& options) {
+    if (std::string error; !options.IsValid(&error)) throw InputError(Options::table().backend() + " options: " + error);
+    options_ = options;
+  }
+
+  /// Keys, types and ranges: Options::table() (optionInfo(), `catchopt solvers`).
+  void setOption(const std::string& key, const std::string& value) override {
+    Options::table().set(options_, key, value);
+  }
+  std::map<std::string, std::string> options() const override { return Options::table().text(options_); }
+  std::vector<OptionInfo> optionInfo() const override { return Options::table().describe(); }
+
+ protected:
+  SolverWithOptions() = default;
+  explicit SolverWithOptions(const Options& options) { setOptions(options); }
+
+  Options options_;
+};
+
 /// "" if the problem fits the capabilities, otherwise one line saying why not.
 std::string unsupportedReason(const SolverCapabilities& capabilities, const NonlinearProgram& problem);
 
-/// The backends built into this binary, by name.
+/// The backends registered (solver_registry.hpp), by name.
 std::vector<std::string> availableSolvers();
 /// A new backend with default options. Throws InputError for an unknown name,
 /// listing the available ones.

@@ -44,70 +44,64 @@
 
 namespace catchopt {
 
-class CeresSolver : public Solver {
- public:
-  struct Options {
-    /// Ceres' linear solver for the Gauss-Newton / LM step:
-    /// "sparse_normal_cholesky" (SuiteSparse CHOLMOD, for the sparse path
-    /// problems), "dense_normal_cholesky" or "dense_qr" (small dense problems).
-    std::string linear_solver = "sparse_normal_cholesky";
-    /// Ceres iterations per augmented-Lagrangian subproblem. The time-optimal
-    /// reference at N = 40 needs ~1800 in its first subproblem; at 500 the
-    /// penalty grows while the subproblem is unsolved and the run stalls.
-    int max_inner_iterations = 2000;
-    /// Ceres' function_tolerance: |d cost| / cost below it ends a subproblem.
-    double function_tolerance = 1e-14;
-    /// Ceres' gradient_tolerance (projected gradient, max norm).
-    double gradient_tolerance = 1e-12;
-    /// Ceres' parameter_tolerance: |dx| / (|x| + tol) below it ends a subproblem.
-    double parameter_tolerance = 1e-12;
-    /// mu_0 of the augmented Lagrangian.
-    double initial_penalty = 10.0;
-    /// mu <- penalty_growth * mu when the violation fell by less than required_decrease.
-    double penalty_growth = 10.0;
-    /// Upper limit of mu (beyond it the subproblems become ill-conditioned).
-    double max_penalty = 1e10;
-    /// Grow mu unless violation_new <= required_decrease * violation_old
-    /// (Nocedal & Wright's eta-test, simplified to a fixed factor), in (0, 1).
-    double required_decrease = 0.25;
-    /// Outer (multiplier-update) iterations before giving up.
-    int max_outer_iterations = 40;
-    /// Per row: the constraint holds when violated by at most
-    /// constraint_tolerance * max(1, |bound|).
-    double constraint_tolerance = 1e-7;
-    /// Stationarity: the projected gradient of the Lagrangian (free
-    /// variables, max norm) must be below optimality_tolerance *
-    /// max(1, |grad f|_inf) for an optimal status. Checked by this backend,
-    /// not taken from Ceres' termination, which also stops on a stalled trust
-    /// region.
-    double optimality_tolerance = 1e-6;
-    /// Threads Ceres may use to evaluate residuals and Jacobians.
-    int num_threads = 1;
+struct CeresOptions {
+  /// Ceres' linear solver for the Gauss-Newton / LM step:
+  /// "sparse_normal_cholesky" (SuiteSparse CHOLMOD, for the sparse path
+  /// problems), "dense_normal_cholesky" or "dense_qr" (small dense problems).
+  std::string linear_solver = "sparse_normal_cholesky";
+  /// Ceres iterations per augmented-Lagrangian subproblem. The time-optimal
+  /// reference at N = 40 needs ~1800 in its first subproblem; at 500 the
+  /// penalty grows while the subproblem is unsolved and the run stalls.
+  int max_inner_iterations = 2000;
+  /// Ceres' function_tolerance: |d cost| / cost below it ends a subproblem.
+  double function_tolerance = 1e-14;
+  /// Ceres' gradient_tolerance (projected gradient, max norm).
+  double gradient_tolerance = 1e-12;
+  /// Ceres' parameter_tolerance: |dx| / (|x| + tol) below it ends a subproblem.
+  double parameter_tolerance = 1e-12;
+  /// mu_0 of the augmented Lagrangian.
+  double initial_penalty = 10.0;
+  /// mu <- penalty_growth * mu when the violation fell by less than required_decrease.
+  double penalty_growth = 10.0;
+  /// Upper limit of mu (beyond it the subproblems become ill-conditioned).
+  double max_penalty = 1e10;
+  /// Grow mu unless violation_new <= required_decrease * violation_old
+  /// (Nocedal & Wright's eta-test, simplified to a fixed factor), in (0, 1).
+  double required_decrease = 0.25;
+  /// Outer (multiplier-update) iterations before giving up.
+  int max_outer_iterations = 40;
+  /// Per row: the constraint holds when violated by at most
+  /// constraint_tolerance * max(1, |bound|).
+  double constraint_tolerance = 1e-7;
+  /// Stationarity: the projected gradient of the Lagrangian (free
+  /// variables, max norm) must be below optimality_tolerance *
+  /// max(1, |grad f|_inf) for an optimal status. Checked by this backend,
+  /// not taken from Ceres' termination, which also stops on a stalled trust
+  /// region.
+  double optimality_tolerance = 1e-6;
+  /// Threads Ceres may use to evaluate residuals and Jacobians.
+  int num_threads = 1;
 
-    bool IsValid(std::string* error) const;
-  };
+  /// Key (the field's name), field, range and doc of every option (ceres_options.cpp).
+  static const OptionTable<CeresOptions>& table();
+  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
+};
+
+class CeresSolver : public SolverWithOptions<CeresOptions> {
+ public:
+  using Options = CeresOptions;
 
   CeresSolver() = default;
   /// Throws InputError if !options.IsValid().
-  explicit CeresSolver(const Options& options);
-
-  const Options& getOptions() const { return options_; }
-  /// Throws InputError if !options.IsValid().
-  void setOptions(const Options& options);
+  explicit CeresSolver(const Options& options) : SolverWithOptions(options) {}
 
   std::string name() const override { return "ceres"; }
   /// Least-squares objectives only; every kind of constraint (via the
   /// augmented Lagrangian); uses the residual form, no Hessian.
   SolverCapabilities capabilities() const override;
-  /// Keys: the field names of Options.
-  void setOption(const std::string& key, const std::string& value) override;
-  std::map<std::string, std::string> options() const override;
 
  protected:
   SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
-
- private:
-  Options options_;
 };
 
 }  // namespace catchopt

@@ -33,38 +33,42 @@
 
 namespace catchopt {
 
-class InteriorPointSolver : public Solver {
- public:
-  /// Keys of setOption() follow each field.
-  struct Options {
-    /// "tol": tolerance of the scaled optimality error (WB06 eq. 5), > 0.
-    double tolerance = 1e-8;
-    /// "constr_viol_tol": largest absolute constraint violation of an
-    /// optimum, > 0 (as the Ipopt backend: the path verifier checks 1e-7).
-    double constraint_violation_tolerance = 1e-8;
-    /// "max_iter", >= 0.
-    int max_iterations = 500;
-    /// "max_cpu_time" [s], > 0 (wall time of the solve call).
-    double max_cpu_time_s = 60.0;
-    /// "mu_init": barrier parameter of a cold start, > 0.
-    double mu_init = 0.1;
-    /// "bound_push": a cold start is pushed at least this far (relative)
-    /// inside its bounds (WB06 sec. 3.6, kappa_1 = kappa_2), in (0, 0.5).
-    double bound_push = 1e-2;
-    /// "nlp_scaling": scale the objective and constraint rows so that no
-    /// gradient entry at the start exceeds 100 (WB06 sec. 3.8).
-    bool nlp_scaling = true;
-    /// "warm_start": when a previous result was given with setWarmStart(),
-    /// start from its primal point and multipliers with warm_start_mu_init.
-    bool warm_start = true;
-    /// "warm_start_bound_push": how far a warm start is pushed inside its
-    /// bounds (absolute), > 0.
-    double warm_start_bound_push = 1e-6;
-    /// "warm_start_mu_init": barrier parameter of a warm start, > 0.
-    double warm_start_mu_init = 1e-6;
+/// Keys of setOption() follow each field.
+struct InteriorPointOptions {
+  /// "tol": tolerance of the scaled optimality error (WB06 eq. 5), > 0.
+  double tolerance = 1e-8;
+  /// "constr_viol_tol": largest absolute constraint violation of an
+  /// optimum, > 0 (as the Ipopt backend: the path verifier checks 1e-7).
+  double constraint_violation_tolerance = 1e-8;
+  /// "max_iter", >= 0.
+  int max_iterations = 500;
+  /// "max_cpu_time" [s], > 0 (wall time of the solve call).
+  double max_cpu_time_s = 60.0;
+  /// "mu_init": barrier parameter of a cold start, > 0.
+  double mu_init = 0.1;
+  /// "bound_push": a cold start is pushed at least this far (relative)
+  /// inside its bounds (WB06 sec. 3.6, kappa_1 = kappa_2), in (0, 0.5).
+  double bound_push = 1e-2;
+  /// "nlp_scaling": scale the objective and constraint rows so that no
+  /// gradient entry at the start exceeds 100 (WB06 sec. 3.8).
+  bool nlp_scaling = true;
+  /// "warm_start": when a previous result was given with setWarmStart(),
+  /// start from its primal point and multipliers with warm_start_mu_init.
+  bool warm_start = true;
+  /// "warm_start_bound_push": how far a warm start is pushed inside its
+  /// bounds (absolute), > 0.
+  double warm_start_bound_push = 1e-6;
+  /// "warm_start_mu_init": barrier parameter of a warm start, > 0.
+  double warm_start_mu_init = 1e-6;
 
-    bool IsValid(std::string* error) const;
-  };
+  /// Key, field, range and doc of every option (ipm_options.cpp).
+  static const OptionTable<InteriorPointOptions>& table();
+  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
+};
+
+class InteriorPointSolver : public SolverWithOptions<InteriorPointOptions> {
+ public:
+  using Options = InteriorPointOptions;
 
   InteriorPointSolver();
   /// Throws InputError if !options.IsValid().
@@ -72,10 +76,6 @@ class InteriorPointSolver : public Solver {
   ~InteriorPointSolver() override;
   InteriorPointSolver(const InteriorPointSolver&) = delete;
   InteriorPointSolver& operator=(const InteriorPointSolver&) = delete;
-
-  const Options& getOptions() const { return options_; }
-  /// Throws InputError if !options.IsValid().
-  void setOptions(const Options& options);
 
   /// Keeps previous.x, multipliers and bound multipliers for the next solve
   /// (used when Options::warm_start and the sizes match the next problem;
@@ -85,17 +85,11 @@ class InteriorPointSolver : public Solver {
 
   std::string name() const override { return "ipm"; }
   SolverCapabilities capabilities() const override;
-  /// Keys: tol, constr_viol_tol, max_iter, max_cpu_time, mu_init,
-  /// bound_push, nlp_scaling, warm_start, warm_start_bound_push,
-  /// warm_start_mu_init. Unknown key or bad value: InputError naming it.
-  void setOption(const std::string& key, const std::string& value) override;
-  std::map<std::string, std::string> options() const override;
 
  protected:
   SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
 
  private:
-  Options options_;
   SolveResult warm_start_;  ///< empty x: none
 };
 

@@ -28,54 +28,58 @@
 
 namespace catchopt {
 
-class IpoptSolver : public Solver {
- public:
-  /// Defaults chosen by measurement on the reference scenario (see
-  /// benchmarks/path_parameter and docs/formulation.md); keys of setOption()
-  /// are Ipopt's own option names, given after each field.
-  struct Options {
-    /// Ipopt "tol": relative convergence tolerance of the scaled NLP error, > 0.
-    double tolerance = 1e-8;
-    /// Ipopt "acceptable_tol": a point that meets it for acceptable_iter (15)
-    /// iterations is returned as optimal (Solved_To_Acceptable_Level), > 0.
-    double acceptable_tolerance = 1e-6;
-    /// Ipopt "constr_viol_tol": largest absolute constraint violation of an
-    /// optimum, > 0. Ipopt's default 1e-4 would leave b_{i+1} - b_i - 2 a_i ds
-    /// off by up to 1e-4 and fail the verifier (1e-7); 1e-8 passes it.
-    double constraint_violation_tolerance = 1e-8;
-    /// Ipopt "max_iter", >= 0. These problems converge in 10-40 iterations.
-    int max_iterations = 500;
-    /// Ipopt "max_cpu_time" [s], > 0.
-    double max_cpu_time_s = 60.0;
-    /// Ipopt "linear_solver": "mumps" (the one Debian's Ipopt is built with),
-    /// or an HSL name ("ma27", "ma57", ...) where those are installed.
-    std::string linear_solver = "mumps";
-    /// Ipopt "print_level", 0..12. 0 prints nothing at all.
-    int print_level = 0;
-    /// Ipopt "mu_strategy": "monotone" (Fiacco-McCormick) or "adaptive"
-    /// (Nocedal, Waechter and Waltz 2008).
-    std::string mu_strategy = "adaptive";
-    /// Ipopt "hessian_approximation": "exact" (the problem's Hessian) or
-    /// "limited-memory" (L-BFGS, the Hessian is not evaluated).
-    std::string hessian_approximation = "exact";
-    /// Ipopt "fixed_variable_treatment": "make_parameter" (fixed variables
-    /// such as b_0 = b_init are removed), "make_constraint" or "relax_bounds".
-    std::string fixed_variable_treatment = "make_parameter";
-    /// Ipopt "nlp_scaling_method": "gradient-based" or "none".
-    std::string nlp_scaling_method = "gradient-based";
-    /// "warm_start": when a previous result was given with setWarmStart(),
-    /// start from its primal point and multipliers (Ipopt
-    /// warm_start_init_point = yes). Without one the start is cold.
-    bool warm_start = true;
-    /// Ipopt "warm_start_bound_push" and "warm_start_mult_bound_push": how far
-    /// a warm start is pushed inside the bounds, > 0 (Ipopt's default 1e-3
-    /// undoes most of the warm start).
-    double warm_start_bound_push = 1e-6;
-    /// Ipopt "mu_init" of a warm start, > 0 (a cold start uses Ipopt's 0.1).
-    double warm_start_mu_init = 1e-6;
+/// Defaults chosen by measurement on the reference scenario (see
+/// benchmarks/path_parameter and docs/formulation.md); keys of setOption()
+/// are Ipopt's own option names, given after each field.
+struct IpoptOptions {
+  /// Ipopt "tol": relative convergence tolerance of the scaled NLP error, > 0.
+  double tolerance = 1e-8;
+  /// Ipopt "acceptable_tol": a point that meets it for acceptable_iter (15)
+  /// iterations is returned as optimal (Solved_To_Acceptable_Level), > 0.
+  double acceptable_tolerance = 1e-6;
+  /// Ipopt "constr_viol_tol": largest absolute constraint violation of an
+  /// optimum, > 0. Ipopt's default 1e-4 would leave b_{i+1} - b_i - 2 a_i ds
+  /// off by up to 1e-4 and fail the verifier (1e-7); 1e-8 passes it.
+  double constraint_violation_tolerance = 1e-8;
+  /// Ipopt "max_iter", >= 0. These problems converge in 10-40 iterations.
+  int max_iterations = 500;
+  /// Ipopt "max_cpu_time" [s], > 0.
+  double max_cpu_time_s = 60.0;
+  /// Ipopt "linear_solver": "mumps" (the one Debian's Ipopt is built with),
+  /// or an HSL name ("ma27", "ma57", ...) where those are installed.
+  std::string linear_solver = "mumps";
+  /// Ipopt "print_level", 0..12. 0 prints nothing at all.
+  int print_level = 0;
+  /// Ipopt "mu_strategy": "monotone" (Fiacco-McCormick) or "adaptive"
+  /// (Nocedal, Waechter and Waltz 2008).
+  std::string mu_strategy = "adaptive";
+  /// Ipopt "hessian_approximation": "exact" (the problem's Hessian) or
+  /// "limited-memory" (L-BFGS, the Hessian is not evaluated).
+  std::string hessian_approximation = "exact";
+  /// Ipopt "fixed_variable_treatment": "make_parameter" (fixed variables
+  /// such as b_0 = b_init are removed), "make_constraint" or "relax_bounds".
+  std::string fixed_variable_treatment = "make_parameter";
+  /// Ipopt "nlp_scaling_method": "gradient-based" or "none".
+  std::string nlp_scaling_method = "gradient-based";
+  /// "warm_start": when a previous result was given with setWarmStart(),
+  /// start from its primal point and multipliers (Ipopt
+  /// warm_start_init_point = yes). Without one the start is cold.
+  bool warm_start = true;
+  /// Ipopt "warm_start_bound_push" and "warm_start_mult_bound_push": how far
+  /// a warm start is pushed inside the bounds, > 0 (Ipopt's default 1e-3
+  /// undoes most of the warm start).
+  double warm_start_bound_push = 1e-6;
+  /// Ipopt "mu_init" of a warm start, > 0 (a cold start uses Ipopt's 0.1).
+  double warm_start_mu_init = 1e-6;
 
-    bool IsValid(std::string* error) const;
-  };
+  /// Key, field, range and doc of every option (ipopt_options.cpp).
+  static const OptionTable<IpoptOptions>& table();
+  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
+};
+
+class IpoptSolver : public SolverWithOptions<IpoptOptions> {
+ public:
+  using Options = IpoptOptions;
 
   IpoptSolver();
   /// Throws InputError if !options.IsValid().
@@ -83,10 +87,6 @@ class IpoptSolver : public Solver {
   ~IpoptSolver() override;
   IpoptSolver(const IpoptSolver&) = delete;
   IpoptSolver& operator=(const IpoptSolver&) = delete;
-
-  const Options& getOptions() const { return options_; }
-  /// Throws InputError if !options.IsValid().
-  void setOptions(const Options& options);
 
   /// Keeps previous.x, multipliers and bound multipliers for the next solve
   /// (used when Options::warm_start and the sizes match the next problem;
@@ -96,20 +96,12 @@ class IpoptSolver : public Solver {
 
   std::string name() const override { return "ipopt"; }
   SolverCapabilities capabilities() const override;
-  /// Keys: tol, acceptable_tol, constr_viol_tol, max_iter, max_cpu_time,
-  /// linear_solver, print_level, mu_strategy, hessian_approximation,
-  /// fixed_variable_treatment, nlp_scaling_method, warm_start,
-  /// warm_start_bound_push, warm_start_mu_init. Unknown key or bad value:
-  /// InputError naming it.
-  void setOption(const std::string& key, const std::string& value) override;
-  std::map<std::string, std::string> options() const override;
 
  protected:
   SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
 
  private:
   struct Impl;
-  Options options_;
   std::unique_ptr<Impl> impl_;
 };
 

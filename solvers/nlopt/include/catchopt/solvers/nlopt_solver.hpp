@@ -27,65 +27,59 @@
 
 namespace catchopt {
 
-class NloptSolver : public Solver {
- public:
-  struct Options {
-    /// "slsqp" (Kraft 1988, sequential quadratic programming: equalities and
-    /// inequalities, dense O(n^3) per iteration), "auglag" (augmented
-    /// Lagrangian, Conn et al. 1991 / Birgin & Martinez 2008, both kinds of
-    /// constraint in the penalty), "auglag_eq" (only equalities in the
-    /// penalty, inequalities passed to the local algorithm), "mma" (Svanberg
-    /// 2002) or "ccsaq" (inequalities only).
-    std::string algorithm = "slsqp";
-    /// The unconstrained / bound-constrained local algorithm of "auglag" and
-    /// "auglag_eq": "lbfgs" (takes no constraints), "slsqp", "mma" or "ccsaq".
-    std::string local_algorithm = "lbfgs";
-    /// Stop when every x_i moves by less than xtol_rel * |x_i|. SLSQP stops
-    /// early on the path problems with looser values (1.5 % above the optimum
-    /// of the N = 10 time-optimal reference at 1e-8 / 1e-10). For "auglag" /
-    /// "auglag_eq" use 1e-8 / 1e-10 instead: at these defaults the outer
-    /// AUGLAG loop ends in NLOPT_FAILURE on HS071.
-    double xtol_rel = 1e-12;
-    /// Stop when f changes by less than ftol_rel * |f|.
-    double ftol_rel = 1e-14;
-    /// xtol_rel and ftol_rel of the local algorithm inside "auglag" /
-    /// "auglag_eq". Tighter values make L-BFGS end in NLOPT_FAILURE (its
-    /// line search fails at round-off level; HS071 at 1e-10 / 1e-12).
-    double local_xtol_rel = 1e-8;
-    double local_ftol_rel = 1e-10;
-    /// Per constraint row: the result is checked against tol * max(1, |bound|)
-    /// (absolute near zero, relative for large bounds such as torque limits
-    /// in N m); NLopt itself is given a tenth of it.
-    double constraint_tolerance = 1e-7;
-    /// Objective evaluations before giving up (NLopt's maxeval), > 0.
-    int max_evaluations = 20000;
-    /// Wall-clock limit in seconds; 0 means none.
-    double max_time_s = 0.0;
+struct NloptOptions {
+  /// "slsqp" (Kraft 1988, sequential quadratic programming: equalities and
+  /// inequalities, dense O(n^3) per iteration), "auglag" (augmented
+  /// Lagrangian, Conn et al. 1991 / Birgin & Martinez 2008, both kinds of
+  /// constraint in the penalty), "auglag_eq" (only equalities in the
+  /// penalty, inequalities passed to the local algorithm), "mma" (Svanberg
+  /// 2002) or "ccsaq" (inequalities only).
+  std::string algorithm = "slsqp";
+  /// The unconstrained / bound-constrained local algorithm of "auglag" and
+  /// "auglag_eq": "lbfgs" (takes no constraints), "slsqp", "mma" or "ccsaq".
+  std::string local_algorithm = "lbfgs";
+  /// Stop when every x_i moves by less than xtol_rel * |x_i|. SLSQP stops
+  /// early on the path problems with looser values (1.5 % above the optimum
+  /// of the N = 10 time-optimal reference at 1e-8 / 1e-10). For "auglag" /
+  /// "auglag_eq" use 1e-8 / 1e-10 instead: at these defaults the outer
+  /// AUGLAG loop ends in NLOPT_FAILURE on HS071.
+  double xtol_rel = 1e-12;
+  /// Stop when f changes by less than ftol_rel * |f|.
+  double ftol_rel = 1e-14;
+  /// xtol_rel and ftol_rel of the local algorithm inside "auglag" /
+  /// "auglag_eq". Tighter values make L-BFGS end in NLOPT_FAILURE (its
+  /// line search fails at round-off level; HS071 at 1e-10 / 1e-12).
+  double local_xtol_rel = 1e-8;
+  double local_ftol_rel = 1e-10;
+  /// Per constraint row: the result is checked against tol * max(1, |bound|)
+  /// (absolute near zero, relative for large bounds such as torque limits
+  /// in N m); NLopt itself is given a tenth of it.
+  double constraint_tolerance = 1e-7;
+  /// Objective evaluations before giving up (NLopt's maxeval), > 0.
+  int max_evaluations = 20000;
+  /// Wall-clock limit in seconds; 0 means none.
+  double max_time_s = 0.0;
 
-    bool IsValid(std::string* error) const;
-  };
+  /// Key (the field's name), field, range and doc of every option (nlopt_options.cpp).
+  static const OptionTable<NloptOptions>& table();
+  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
+};
+
+class NloptSolver : public SolverWithOptions<NloptOptions> {
+ public:
+  using Options = NloptOptions;
 
   NloptSolver() = default;
   /// Throws InputError if !options.IsValid().
-  explicit NloptSolver(const Options& options);
-
-  const Options& getOptions() const { return options_; }
-  /// Throws InputError if !options.IsValid().
-  void setOptions(const Options& options);
+  explicit NloptSolver(const Options& options) : SolverWithOptions(options) {}
 
   std::string name() const override { return "nlopt"; }
   /// Depends on the algorithm: "mma"/"ccsaq" take no equality rows,
   /// "auglag_eq" with "lbfgs" takes no inequality rows.
   SolverCapabilities capabilities() const override;
-  /// Keys: the field names of Options.
-  void setOption(const std::string& key, const std::string& value) override;
-  std::map<std::string, std::string> options() const override;
 
  protected:
   SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
-
- private:
-  Options options_;
 };
 
 }  // namespace catchopt

@@ -2,11 +2,12 @@
 // ReachabilitySolver: the time-optimal path-parameter problem solved exactly
 // by reachability analysis (reachability_analysis.hpp) instead of an NLP.
 //
-// Only "path_parameter/time*" problems with PathObjective::kTime are
-// accepted (capabilities().problem_prefixes; the energy objectives are
-// refused with kUnsupported). The problem must be a PathParameterProblem:
-// its data() is analysed and the answer is returned as problem.pack(a, b),
-// so the result has the same fields as any other backend's.
+// Only path-parameter problems with the time objective are accepted
+// (capabilities(): problem_families = {kPathParameter}, path_objectives =
+// {kTime}; energy and time-energy problems are refused with kUnsupported by
+// Solver::solve()). The problem's structure().path_parameter gives its data(),
+// which is analysed, and the answer is returned as pack(a, b), so the result
+// has the same fields as any other backend's.
 //
 // Statuses:
 //  * kOptimal: the greedy profile, certified time-optimal for the discrete
@@ -27,36 +28,32 @@
 
 namespace catchopt {
 
-class ReachabilitySolver : public Solver {
- public:
-  struct Options {
-    /// Tolerances of the set computation.
-    ReachabilityOptions analysis;
-    /// Report kOptimal only when the greedy profile's optimality certificate
-    /// holds; otherwise kSolverError with the (feasible) profile in x.
-    bool require_certificate = true;
+struct ReachabilitySolverOptions {
+  /// Tolerances of the set computation (keys interval_tolerance,
+  /// zero_coefficient_tolerance).
+  ReachabilityOptions analysis;
+  /// Report kOptimal only when the greedy profile's optimality certificate
+  /// holds; otherwise kSolverError with the (feasible) profile in x.
+  bool require_certificate = true;
 
-    bool IsValid(std::string* error) const;
-  };
+  /// Key, field, range and doc of every option (reachability_solver.cpp).
+  static const OptionTable<ReachabilitySolverOptions>& table();
+  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
+};
+
+class ReachabilitySolver : public SolverWithOptions<ReachabilitySolverOptions> {
+ public:
+  using Options = ReachabilitySolverOptions;
 
   ReachabilitySolver() = default;
   /// Throws InputError if options are invalid.
-  explicit ReachabilitySolver(const Options& options);
+  explicit ReachabilitySolver(const Options& options) : SolverWithOptions(options) {}
 
   std::string name() const override { return "reachability"; }
   SolverCapabilities capabilities() const override;
-  /// Keys: interval_tolerance, zero_coefficient_tolerance (numbers),
-  /// require_certificate (true/false).
-  void setOption(const std::string& key, const std::string& value) override;
-  std::map<std::string, std::string> options() const override;
-
-  const Options& settings() const { return options_; }
 
  protected:
   SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
-
- private:
-  Options options_;
 };
 
 }  // namespace catchopt
