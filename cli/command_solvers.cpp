@@ -54,9 +54,11 @@ std::string capabilitiesLine(const SolverCapabilities& capabilities) {
   if (!capabilities.equality_constraints) line += ", no equality rows";
   if (!capabilities.inequality_constraints) line += ", no inequality rows";
   if (!capabilities.nonlinear_constraints) line += ", linear rows only";
-  for (const ProblemFamily family : capabilities.problem_families) line += std::string(", ") + toString(family);
-  for (const PathObjective objective : capabilities.path_objectives) {
-    line += ", objective " + std::string(toString(objective));
+  if (!capabilities.problem_families.empty()) {
+    line += "; only " + namesOf(capabilities.problem_families).dump() + " problems";
+  }
+  if (!capabilities.path_objectives.empty()) {
+    line += " with the objective " + namesOf(capabilities.path_objectives).dump();
   }
   if (capabilities.uses_hessian) line += "; uses the Hessian";
   if (capabilities.uses_residuals) line += "; uses the residual form";

@@ -3,6 +3,8 @@
 #include "catchopt/solvers/option_table.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <sstream>
 
 namespace catchopt {
@@ -85,13 +87,11 @@ OptionRange oneOf(std::vector<std::string> choices) {
 }
 
 std::string shortestOptionText(double value) {
-  for (int digits = 1; digits < 17; ++digits) {
-    std::ostringstream out;
-    out.precision(digits);
-    out << value;
-    if (std::stod(out.str()) == value) return out.str();
-  }
-  return optionText(value);
+  // std::to_chars without a format is the shortest text that reads back exactly.
+  std::array<char, 32> text{};
+  const auto [end, error] = std::to_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc()) return optionText(value);
+  return std::string(text.data(), end);
 }
 
 std::string optionsHelp(const std::vector<OptionInfo>& options) {
