@@ -56,6 +56,7 @@ class PathParameterNlp final : public PathParameterProblem {
   void residualJacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                               Eigen::Ref<Eigen::VectorXd> values) const override;
 
+  ProblemStructure structure() const override { return {ProblemFamily::kPathParameter, objective_.kind, this}; }
   const PathParameterData& data() const override { return data_; }
   const PathObjectiveSpec& objectiveSpec() const override { return objective_; }
   const PathConstraintSet& pathConstraints() const override { return constraints_; }
