@@ -29,6 +29,10 @@ add_subdirectory(control)
 add_subdirectory(experiments)
 add_subdirectory(cli)
 
+# Fixtures shared by the tests and the benchmarks (catchopt::test_support).
+if(CATCHOPT_BUILD_TESTS OR CATCHOPT_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)
+endif()
 if(CATCHOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,17 +1,19 @@
 // catchopt catch-point --ball-pos x,y,z --ball-vel u,v,w [--q-current ...]
-//   [--workspace-radius R] [--tool-offset D] [--drag] [--urdf FILE] [--json]
+//   [--workspace-radius R] [--tool-offset D] [--drag] [--robot FILE] [--json]
 // The report's catch-point heuristic for a ball thrown at t = 0 from the
 // given state, and the IK solutions for the catch pose.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "catchopt/core/ball/catch_plan.hpp"
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/kinematics/inverse_kinematics.hpp"
 #include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/robot_description.hpp"
 #include "command.hpp"
 #include "vector_arguments.hpp"
 
@@ -22,17 +24,19 @@ struct CatchPointArguments {
   std::string ball_position;
   std::string ball_velocity;
   std::string q_current;
-  double workspace_radius = CatchPointOptions{}.workspace_radius;
+  std::optional<double> workspace_radius;  ///< default: the robot's workspace sphere
   double tool_offset = 0.0;
   bool drag = false;
-  std::string urdf = defaultRobotPath();
+  std::string robot = "default";
   bool json = false;
 };
 
 nlohmann::json toJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 void runCatchPoint(const CatchPointArguments& args) {
-  const Model model = loadUrdf(args.urdf);
+  const RobotDescription robot = experiments::resolveRobot(args.robot, "");
+  if (!robot.workspace_sphere) throw InputError("--robot: robot '" + robot.name + "' defines no workspace sphere");
+  const Model model = loadUrdf(robot.urdf_path);
   Data data(model);
   BallState start;
   start.position = parseVectorArgument(args.ball_position, "--ball-pos", 3);
@@ -43,8 +47,8 @@ void runCatchPoint(const CatchPointArguments& args) {
   const BallTrajectory flight(start, parameters);
   const Eigen::VectorXd q_current =
       args.q_current.empty() ? Eigen::VectorXd::Zero(model.nq) : parseVectorArgument(args.q_current, "--q-current", model.nq);
-  CatchPointOptions options;
-  options.workspace_radius = args.workspace_radius;
+  CatchPointOptions options = robot.catchPointOptions();
+  if (args.workspace_radius) options.workspace_radius = *args.workspace_radius;
   options.tool_offset = args.tool_offset;
   const auto ik = makeInverseKinematics(model);
   const CatchPlan plan = planCatch(model, data, *ik, flight, 0.0, q_current, options);
@@ -90,11 +94,13 @@ void setupCatchPoint(CLI::App& app) {
   command->add_option("--ball-pos", args->ball_position, "Ball position at t = 0, x,y,z [m]")->required();
   command->add_option("--ball-vel", args->ball_velocity, "Ball velocity at t = 0, u,v,w [m/s]")->required();
   command->add_option("--q-current", args->q_current, "Current joint configuration [rad] (default: zeros)");
-  command->add_option("--workspace-radius", args->workspace_radius, "Workspace sphere radius about the shoulder [m]")
-      ->capture_default_str();
+  command->add_option("--workspace-radius", args->workspace_radius,
+                      "Workspace sphere radius about the shoulder [m] (default: the robot's)");
   command->add_option("--tool-offset", args->tool_offset, "Tool tip distance along tool0 z [m]")->capture_default_str();
   command->add_flag("--drag", args->drag, "Quadratic air drag in the flight model");
-  command->add_option("--urdf", args->urdf, "Robot description (URDF)")->capture_default_str();
+  command->add_option("--robot", args->robot,
+                      "Robot description (robots/<name>/<name>.yaml) or URDF; default: the shipped IRB 120")
+      ->capture_default_str();
   command->add_flag("--json", args->json, "Print one JSON object");
   command->callback([args] { runCatchPoint(*args); });
 }

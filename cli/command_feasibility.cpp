@@ -18,11 +18,9 @@
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
-#include "command.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
 #include "catchopt/solvers/solver.hpp"
-// catchopt::solvers links the backends privately, so their include folders
-// do not reach this program; the analysis is used directly, hence the path.
-#include "../solvers/reachability/include/catchopt/solvers/reachability_analysis.hpp"
+#include "command.hpp"
 
 namespace catchopt::cli {
 namespace {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "catchopt/control/catch_simulation.hpp"
+#include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/control/closed_loop_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "command.hpp"

@@ -13,14 +13,14 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/result_output.hpp"
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
-#include "result_output.hpp"
-#include "scenario_run.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -57,7 +57,10 @@ void run(const SolveArguments& args) {
   if (args.gamma) settings.gamma = *args.gamma;
   if (args.torque_limits) {
     if (*args.torque_limits == "holding") {
-      settings.tau_max = experiments::holdingTorqueLimits();
+      if (!scenario.robot.holding_torque_limits) {
+        throw InputError("--torque-limits: robot '" + scenario.robot.name + "' defines no holding torque set");
+      }
+      settings.tau_max = *scenario.robot.holding_torque_limits;
       settings.tau_min = -settings.tau_max;
     } else if (*args.torque_limits == "peak") {
       settings.tau_max.resize(0);
@@ -70,18 +73,18 @@ void run(const SolveArguments& args) {
   if (args.solver) scenario.solver = *args.solver;
   if (std::string error; !settings.IsValid(&error)) throw InputError(error);
 
-  ScenarioRunOptions options;
+  experiments::ScenarioRunOptions options;
   options.with_oracle = args.oracle;
   options.solver_options = args.solver_options;
-  ScenarioSolve solve = solveScenario(scenario, options);
+  experiments::ScenarioSolve solve = experiments::solveScenario(scenario, options);
   nlohmann::json& summary = solve.summary;
   summary["config"] = args.config;
   if (args.json) {
     std::cout << summary.dump() << "\n";
   } else {
-    printSummary(std::cout, *solve.problem, solve.result, solve.verification, solve.times);
+    experiments::printSummary(std::cout, *solve.problem, solve.result, solve.verification, solve.times);
   }
-  if (!args.out.empty()) writeProfiles(args.out, *solve.problem, solve.result, solve.verification, summary);
+  if (!args.out.empty()) experiments::writeProfiles(args.out, *solve.problem, solve.result, solve.verification, summary);
 }
 
 void setup(CLI::App& app) {

@@ -14,11 +14,11 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/experiments/sweep_runner.hpp"
 #include "catchopt/experiments/sweep_tables.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
-#include "scenario_run.hpp"
 
 
 namespace catchopt::cli {
@@ -84,10 +84,10 @@ void runSweepCommand(const SweepArguments& args) {
   options.progress = progressMode(args.progress);
   options.out_dir = args.out.empty() ? "results/" + std::filesystem::path(args.spec).stem().string() : args.out;
 
-  ScenarioRunOptions run_options;
+  experiments::ScenarioRunOptions run_options;
   run_options.with_oracle = !args.no_oracle;
   const auto summary = experiments::runSweep(spec, options, [&](const experiments::Cell& cell) {
-    return solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
+    return experiments::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
   });
 
   experiments::ResultStore store(summary.database);

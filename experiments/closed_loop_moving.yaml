@@ -3,14 +3,14 @@
 # t = 0) seen by a 100 Hz camera with 5 mm noise; the catch point follows the estimate.
 # Every key is checked (unknown keys are errors); omitted keys take the
 # documented defaults of control/catch_simulation.hpp and closed_loop.hpp.
-robot: ""                                    # URDF; "" = the shipped IRB 120
+robot: ""                                    # robot description (robots/NAME/NAME.yaml) or URDF; "" = the shipped IRB 120
 q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]       # start configuration [rad], at rest
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
   velocity: [-3.15, 0.0, 2.86]               # [m/s]
   drag: false
 catch_point:
-  workspace_radius: 0.58                     # [m] about the shoulder
+  workspace_radius: 0.58                     # [m] about the shoulder (default: the robot's workspace_sphere)
   tool_offset: 0.0                           # tool tip along tool0 z [m]
 moving_catch_point:                          # estimate the flight from noisy observations
   camera_rate: 100.0                         # [Hz]

@@ -1,5 +1,6 @@
 # catchopt::problems: the solver-agnostic problem layer (NonlinearProgram),
-# the path-parameter problems, the verifier and the result types.
+# the path-parameter problems, path smoothing, the verifier and the result
+# types. Depends on core and Eigen only; no backend, no file format.
 file(GLOB_RECURSE CATCHOPT_PROBLEMS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(catchopt_problems ${CATCHOPT_PROBLEMS_SOURCES})
 add_library(catchopt::problems ALIAS catchopt_problems)

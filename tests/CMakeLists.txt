@@ -1,5 +1,6 @@
 # One folder of tests per module or backend; each folder's CMakeLists.txt calls
-# catchopt_add_test(). Test data paths come from CATCHOPT_SOURCE_DIR.
+# catchopt_add_test(). Test data paths come from CATCHOPT_SOURCE_DIR; shared
+# fixtures come from catchopt::test_support (tests/support).
 include(GoogleTest)
 
 # TIMEOUT (seconds, default 600) applies to each test of the executable.
@@ -16,7 +17,10 @@ function(catchopt_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+# tests/support (catchopt::test_support) is added by the top-level CMakeLists.txt:
+# the benchmarks use it too.
 file(GLOB CATCHOPT_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(REMOVE_ITEM CATCHOPT_TEST_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/support)
 foreach(dir IN LISTS CATCHOPT_TEST_DIRS)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

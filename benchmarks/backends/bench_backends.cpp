@@ -20,7 +20,7 @@
 #include <tuple>
 #include <vector>
 
-#include "../../tests/cross_backend/reference_problems.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/solver.hpp"

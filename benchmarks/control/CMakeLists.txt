@@ -2,4 +2,5 @@
 # per backend and grid size, and of the path-parameter estimators.
 catchopt_add_benchmark(bench_control
   SOURCES bench_control.cpp
-  LIBS catchopt::control catchopt::solvers catchopt::problems catchopt::core)
+  LIBS catchopt::experiments catchopt::control catchopt::solvers catchopt::problems catchopt::core
+       catchopt::test_support)

@@ -13,6 +13,8 @@
 #include <cmath>
 
 #include "catchopt/control/catch_simulation.hpp"
+#include "catchopt/experiments/catch_simulation_config.hpp"
+#include "catchopt/test_support/irb120_robot.hpp"
 #include "catchopt/control/path_estimator.hpp"
 #include "catchopt/control/torque_interpolation.hpp"
 #include "catchopt/core/ball/catch_plan.hpp"
@@ -39,7 +41,8 @@ struct Scene {
     BallState ball;
     ball.position = Eigen::Vector3d(2.0, 0.0, 0.0);
     ball.velocity = Eigen::Vector3d(-3.15, 0.0, 2.86);
-    const CatchPlan plan = planCatch(model, data, *ik, BallTrajectory(ball, BallParameters{}), 0.0, q_init);
+    const CatchPlan plan = planCatch(model, data, *ik, BallTrajectory(ball, BallParameters{}), 0.0, q_init,
+                                     testing::irb120CatchPointOptions());
     const Eigen::VectorXd chord = plan.q_catch - q_init;
     path = std::make_unique<CubicPath>(q_init, plan.q_catch, chord, chord);
     t_catch = plan.point.t_catch;

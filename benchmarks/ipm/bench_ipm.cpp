@@ -5,7 +5,7 @@
 //   bench_ipm --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "../common/reference_scenario.hpp"
+#include "catchopt/test_support/reference_scenario.hpp"
 
 #include <memory>
 

@@ -4,7 +4,7 @@
 //   bench_path_parameter --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "../common/reference_scenario.hpp"
+#include "catchopt/test_support/reference_scenario.hpp"
 
 #include <memory>
 

@@ -2,4 +2,4 @@
 # regeneration, and the path-smoothing problem per backend and N.
 catchopt_add_benchmark(bench_planning
   SOURCES bench_planning.cpp
-  LIBS catchopt::solvers catchopt::problems catchopt::core)
+  LIBS catchopt::control catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "catchopt/core/ball/ball_estimator.hpp"
+#include "catchopt/control/ball_estimator.hpp"
 #include "catchopt/core/ball/catch_plan.hpp"
 #include "catchopt/core/ball/catch_point.hpp"
 #include "catchopt/core/dynamics.hpp"
@@ -14,6 +14,7 @@
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/problems/path_smoothing.hpp"
 #include "catchopt/solvers/solver.hpp"
+#include "catchopt/test_support/irb120_robot.hpp"
 
 namespace catchopt {
 namespace {
@@ -52,7 +53,8 @@ void BM_CatchPoint(benchmark::State& state) {
   Data data(robot());
   forwardKinematics(robot(), data, Eigen::VectorXd::Zero(6));
   const Eigen::Isometry3d flange = flangePlacement(robot(), data);
-  for (auto _ : state) benchmark::DoNotOptimize(computeCatchPoint(flight, 0.0, flange));
+  const CatchPointOptions options = testing::irb120CatchPointOptions();
+  for (auto _ : state) benchmark::DoNotOptimize(computeCatchPoint(flight, 0.0, flange, options));
 }
 BENCHMARK(BM_CatchPoint);
 

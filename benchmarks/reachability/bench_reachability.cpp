@@ -1,5 +1,5 @@
 // Reachability analysis against Ipopt's time-optimal solve on the IRB 120
-// reference problem (tests/reachability/irb120_reference.hpp), N = 15..200.
+// reference problem (catchopt/test_support/irb120_reference.hpp), N = 15..200.
 //
 //   BM_Feasibility         sets K, R and the verdict, coefficients given
 //   BM_TimeOptimal         + the greedy pass and certificate, coefficients given
@@ -17,7 +17,7 @@
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/ipopt_solver.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
-#include "irb120_reference.hpp"
+#include "catchopt/test_support/irb120_reference.hpp"
 
 namespace {
 

@@ -270,6 +270,8 @@ Model loadUrdf(const std::string& path) {
   return parseUrdf(text.str(), path);
 }
 
-std::string defaultRobotPath() { return std::string(CATCHOPT_ROBOTS_DIR) + "/irb120.urdf"; }
+std::string defaultRobotPath() { return std::string(CATCHOPT_ROBOTS_DIR) + "/irb120/irb120.urdf"; }
+
+std::string defaultRobotDescriptionPath() { return std::string(CATCHOPT_ROBOTS_DIR) + "/irb120/irb120.yaml"; }
 
 }  // namespace catchopt

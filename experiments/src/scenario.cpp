@@ -8,17 +8,11 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
-#include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 #include "scenario_ball.hpp"
 
 namespace catchopt::experiments {
-
-Eigen::VectorXd holdingTorqueLimits() {
-  Eigen::VectorXd limits(6);
-  limits << 20.0, 42.5, 17.6, 3.0, 3.4, 1.26;
-  return limits;
-}
 
 namespace {
 
@@ -121,8 +115,15 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
     }
   }
   if (scenario.torque_limit_rule == "holding") {
-    if (nq != 6) problem.fail("torque_limits", "the holding rule is defined for the 6 joints of the IRB 120");
-    s.tau_max = holdingTorqueLimits();
+    if (!scenario.robot.holding_torque_limits) {
+      problem.fail("torque_limits", "robot '" + scenario.robot.name + "' defines no holding torque set");
+    }
+    if (scenario.robot.holding_torque_limits->size() != nq) {
+      problem.fail("torque_limits", "the holding set of robot '" + scenario.robot.name + "' has " +
+                                        std::to_string(scenario.robot.holding_torque_limits->size()) + " entries, the path " +
+                                        std::to_string(nq) + " joints");
+    }
+    s.tau_max = *scenario.robot.holding_torque_limits;
     s.tau_min = -s.tau_max;
   } else if (scenario.torque_limit_rule != "peak" && scenario.torque_limit_rule != "custom") {
     problem.fail("torque_limits", "expected peak, holding or a list of " + std::to_string(nq) + " numbers, got '" +
@@ -141,13 +142,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source, 
   root.rejectUnknownKeys(allowed);
   Scenario scenario;
   scenario.source = source;
-  const std::string robot = root.optionalString("robot").value_or("default");
-  if (robot == "default") {
-    scenario.robot_path = defaultRobotPath();
-  } else {
-    std::filesystem::path path(robot);
-    scenario.robot_path = path.is_absolute() ? robot : (std::filesystem::path(base_dir) / path).string();
+  try {
+    scenario.robot = resolveRobot(root.optionalString("robot").value_or("default"), base_dir);
+  } catch (const InputError& error) {
+    root.fail("robot", error.what());
   }
+  scenario.robot_path = scenario.robot.urdf_path;
   readPath(root.child("path"), scenario, root.optionalChild("ball"));
   readProblem(root.child("problem"), scenario);
   scenario.solver = root.optionalString("solver").value_or("ipopt");

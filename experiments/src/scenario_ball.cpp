@@ -31,7 +31,10 @@ BallState drawThrow(std::mt19937_64& rng, const Eigen::Vector3d& gravity) {
 
 void readBall(const YamlReader& ball, Scenario& scenario) {
   ball.rejectUnknownKeys({"position", "velocity", "random_seed", "workspace_radius", "tool_offset"});
-  CatchPointOptions options;
+  if (!scenario.robot.workspace_sphere) {
+    ball.fail("", "robot '" + scenario.robot.name + "' defines no workspace sphere");
+  }
+  CatchPointOptions options = scenario.robot.catchPointOptions();
   options.workspace_radius = ball.optionalDouble("workspace_radius").value_or(options.workspace_radius);
   options.tool_offset = ball.optionalDouble("tool_offset").value_or(options.tool_offset);
   if (std::string error; !options.IsValid(&error)) ball.fail("", error);

@@ -1,4 +1,4 @@
 # The plant simulation (core/plant) and the closed loop (control/).
 catchopt_add_test(test_control
   SOURCES test_plant.cpp test_path_estimator.cpp test_interpolation_termination.cpp test_closed_loop.cpp
-  LIBS catchopt::control catchopt::solvers catchopt::problems catchopt::core)
+  LIBS catchopt::experiments catchopt::control catchopt::solvers catchopt::problems catchopt::core)

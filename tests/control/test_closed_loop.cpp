@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "catchopt/control/catch_simulation.hpp"
+#include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/core/error.hpp"
 
 namespace catchopt {

@@ -1,7 +1,7 @@
 catchopt_add_test(test_core_dynamics
   SOURCES test_urdf.cpp test_dynamics.cpp test_kinematics.cpp test_path_dynamics.cpp
-  LIBS catchopt::core)
+  LIBS catchopt::core catchopt::test_support)
 # Own program: it replaces the global operator new to count allocations.
 catchopt_add_test(test_core_no_allocation
   SOURCES test_no_allocation.cpp
-  LIBS catchopt::core)
+  LIBS catchopt::core catchopt::test_support)

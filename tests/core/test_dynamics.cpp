@@ -7,7 +7,7 @@
 #include <random>
 
 #include "catchopt/core/dynamics.hpp"
-#include "test_support.hpp"
+#include "catchopt/test_support/robot_fixtures.hpp"
 
 namespace catchopt {
 namespace {

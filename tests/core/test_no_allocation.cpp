@@ -12,7 +12,7 @@
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path_dynamics.hpp"
-#include "test_support.hpp"
+#include "catchopt/test_support/robot_fixtures.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -7,7 +7,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path_dynamics.hpp"
-#include "test_support.hpp"
+#include "catchopt/test_support/robot_fixtures.hpp"
 
 namespace catchopt {
 namespace {

@@ -8,7 +8,7 @@
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
-#include "test_support.hpp"
+#include "catchopt/test_support/robot_fixtures.hpp"
 
 namespace catchopt {
 namespace {

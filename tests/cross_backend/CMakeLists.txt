@@ -1,3 +1,2 @@
-catchopt_add_test(test_small_problems SOURCES test_small_problems.cpp LIBS catchopt::problems)
-catchopt_add_test(test_cross_backend SOURCES test_cross_backend.cpp LIBS catchopt::solvers catchopt::problems catchopt::core)
-target_include_directories(test_cross_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+catchopt_add_test(test_small_problems SOURCES test_small_problems.cpp LIBS catchopt::problems catchopt::test_support)
+catchopt_add_test(test_cross_backend SOURCES test_cross_backend.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)

@@ -16,8 +16,8 @@
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/solver.hpp"
-#include "reference_problems.hpp"
-#include "small_problems.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
+#include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
 namespace {

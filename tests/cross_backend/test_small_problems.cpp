@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "small_problems.hpp"
+#include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
-#include "test_support.hpp"
+#include "catchopt/test_support/sweep_fixtures.hpp"
 
 namespace catchopt::experiments {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/sweep_tables.hpp"
-#include "test_support.hpp"
+#include "catchopt/test_support/sweep_fixtures.hpp"
 
 namespace catchopt::experiments {
 namespace {

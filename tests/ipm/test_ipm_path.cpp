@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "../cross_backend/reference_problems.hpp"
-#include "../problems/synthetic_data.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/ipm_solver.hpp"

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "../../solvers/ipm/src/ipm_internal.hpp"
-#include "../cross_backend/small_problems.hpp"
+#include "ipm_internal.hpp"
+#include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt {
 namespace {

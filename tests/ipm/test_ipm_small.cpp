@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "../cross_backend/small_problems.hpp"
+#include "catchopt/test_support/small_problems.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/ipm_solver.hpp"
 

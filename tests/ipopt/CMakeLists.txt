@@ -1,6 +1,6 @@
 catchopt_add_test(test_ipopt
   SOURCES test_ipopt_known_optima.cpp test_ipopt_solver.cpp
-  LIBS catchopt::solver_ipopt catchopt::problems)
+  LIBS catchopt::solver_ipopt catchopt::problems catchopt::test_support)
 
 # The reference scenario end to end: scenario loading, the builder on the
 # IRB 120, and the catchopt program's refusal of bad input.

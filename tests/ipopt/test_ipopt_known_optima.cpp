@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "../problems/synthetic_data.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/ipopt_solver.hpp"

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "../problems/synthetic_data.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"

@@ -5,7 +5,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/nlopt_solver.hpp"
-#include "small_problems.hpp"
+#include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
 namespace {

@@ -5,7 +5,7 @@
 #include <Eigen/Cholesky>
 #include <limits>
 
-#include "catchopt/core/ball/ball_estimator.hpp"
+#include "catchopt/control/ball_estimator.hpp"
 #include "catchopt/core/ball/ball_flight.hpp"
 #include "catchopt/core/ball/ball_observations.hpp"
 #include "catchopt/core/error.hpp"

@@ -8,7 +8,7 @@
 #include <tuple>
 
 #include "catchopt/problems/path_parameter_problems.hpp"
-#include "synthetic_data.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 
 namespace catchopt {
 namespace {

@@ -6,7 +6,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
-#include "synthetic_data.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 
 namespace catchopt {
 namespace {

@@ -9,5 +9,6 @@ target_include_directories(test_reachability_analysis PRIVATE ${PROJECT_SOURCE_D
 if(TARGET catchopt::solver_ipopt)
   catchopt_add_test(test_reachability_solver
     SOURCES test_reachability_solver.cpp
-    LIBS catchopt::solver_reachability catchopt::solver_ipopt catchopt::problems catchopt::core)
+    LIBS catchopt::solver_reachability catchopt::solver_ipopt catchopt::problems catchopt::core
+         catchopt::test_support)
 endif()

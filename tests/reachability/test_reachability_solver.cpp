@@ -10,7 +10,7 @@
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/ipopt_solver.hpp"
 #include "catchopt/solvers/reachability_solver.hpp"
-#include "irb120_reference.hpp"
+#include "catchopt/test_support/irb120_reference.hpp"
 #include "reachability_test_data.hpp"
 
 namespace catchopt {

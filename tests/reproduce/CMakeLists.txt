@@ -2,6 +2,6 @@
 # library's handling of bad input and of a failing finding. The quick run
 # takes minutes under the sanitizers on a loaded machine: a generous timeout.
 catchopt_add_test(test_reproduce SOURCES test_reproduce.cpp
-                  LIBS catchopt::reproduce catchopt::scenario_run catchopt::experiments
+                  LIBS catchopt::reproduce catchopt::experiments
                   TIMEOUT 3000)
 add_dependencies(test_reproduce catchopt)

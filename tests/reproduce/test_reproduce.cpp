@@ -14,8 +14,8 @@
 
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/reproduce/reproduce.hpp"
-#include "scenario_run.hpp"
 
 namespace {
 
@@ -112,9 +112,9 @@ std::pair<double, double> referenceSolve(const std::string& limits, const std::s
       text, {{"torque_limits", catchopt::experiments::ParameterValue(limits)},
              {"objective", catchopt::experiments::ParameterValue(objective)}});
   const auto scenario = catchopt::experiments::parseScenario(edited, path, CATCHOPT_SOURCE_DIR "/experiments");
-  catchopt::cli::ScenarioRunOptions options;
+  catchopt::experiments::ScenarioRunOptions options;
   options.with_oracle = false;
-  const auto solve = catchopt::cli::solveScenario(scenario, options);
+  const auto solve = catchopt::experiments::solveScenario(scenario, options);
   EXPECT_EQ(solve.summary["status"], "optimal");
   return {solve.summary["duration_s"].get<double>(), solve.summary["energy"].get<double>()};
 }
@@ -190,7 +190,7 @@ TEST(ReproduceCommand, QuickRunWritesEverySectionWithResolvingLinksAndRightFigur
   auto ball = catchopt::experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/report_ball.yaml");
   ball.solver = "reachability";
   ball.settings.objective = catchopt::PathObjective::kTime;
-  const auto oracle = catchopt::cli::solveScenario(ball).summary;
+  const auto oracle = catchopt::experiments::solveScenario(ball).summary;
   EXPECT_NEAR(lower, oracle["oracle_b_init_lower"].get<double>(), 1e-3);
   const double upper = oracle["oracle_b_init_upper"].get<double>();
   EXPECT_NEAR(upper_shown, upper, 1e-3 * upper);

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "catchopt/control/catch_simulation.hpp"
+#include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/control/closed_loop_output.hpp"
 #include "catchopt/core/error.hpp"
 

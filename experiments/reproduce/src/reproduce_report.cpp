@@ -79,7 +79,7 @@ std::string writeReport(const Context& context, const ReportHeader& header, cons
   std::ostringstream out;
   out << "# The report's findings re-created on catchopt's model\n\n"
       << "The report: X. Fu, \"Saving Energy Catching A Ball: An Application of Shrinking Horizon Optimal Control to "
-         "A Robot Arm\", 2018. Our model is the public IRB 120 of problems/robots/irb120.urdf with the torque-limit "
+         "A Robot Arm\", 2018. Our model is the public IRB 120 of robots/irb120/irb120.urdf with the torque-limit "
          "sets of docs/model.md; the report's own torque limits, path and solver settings are not public, so its "
          "absolute figures are not expected to match. Each verdict below follows from the numbers by the rule stated "
          "beside it.\n\n";

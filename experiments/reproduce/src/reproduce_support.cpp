@@ -11,10 +11,10 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/experiments/sweep_runner.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
 #include "catchopt/experiments/sweep_tables.hpp"
-#include "scenario_run.hpp"
 
 namespace catchopt::reproduce {
 
@@ -81,11 +81,11 @@ Link Context::link(const std::string& label, const fs::path& file) const {
 SweepRun runScenarioSweep(const Context& context, const fs::path& spec_path, const fs::path& folder) {
   const experiments::SweepSpec spec = experiments::loadSweepSpec(spec_path.string());
   const std::string base_text = readText(spec.scenario_path);
-  cli::ScenarioRunOptions run_options;
+  experiments::ScenarioRunOptions run_options;
   run_options.with_oracle = true;
   const auto start = std::chrono::steady_clock::now();
   experiments::runSweep(spec, sweepOptions(context, folder), [&](const experiments::Cell& cell) {
-    return cli::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
+    return experiments::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
   });
   SweepRun run = readBack(folder, secondsSince(start));
   experiments::ResultStore store((folder / "results.sqlite").string());

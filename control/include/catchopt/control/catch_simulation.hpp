@@ -2,12 +2,11 @@
 // A whole ball-catching run from a configuration file: the robot, the ball,
 // the catch point (fixed, from the true flight; or moving, from a ball
 // estimator fed by noisy 100 Hz camera observations), the mismatched plant,
-// the controller options and the backend. Read by `catchopt simulate`.
+// the controller options and the backend. Run by `catchopt simulate`.
 //
-// The file is read strictly (experiments' YamlReader: an unknown key, a
-// wrong type or a bad value is an InputError naming the key). Its layout is
-// documented in experiments/closed_loop.yaml; it is a configuration of its
-// own, separate from the single-solve scenarios.
+// A plain struct: experiments reads it from a closed-loop configuration file
+// (experiments/catch_simulation_config.hpp, layout in
+// experiments/closed_loop.yaml).
 
 #include <Eigen/Core>
 #include <map>
@@ -16,7 +15,7 @@
 #include <string>
 
 #include "catchopt/control/closed_loop.hpp"
-#include "catchopt/core/ball/ball_estimator.hpp"
+#include "catchopt/control/ball_estimator.hpp"
 #include "catchopt/core/ball/ball_observations.hpp"
 #include "catchopt/core/ball/catch_point.hpp"
 #include "catchopt/core/plant/plant.hpp"
@@ -24,11 +23,11 @@
 namespace catchopt {
 
 struct CatchSimulationConfig {
-  std::string robot;         ///< URDF path; "" = the shipped IRB 120
+  std::string robot;         ///< URDF path; "" = the shipped IRB 120 (defaultRobotPath())
   Eigen::VectorXd q_init;    ///< dim nq [rad]
   BallState ball;            ///< true ball state at t = 0
   BallParameters ball_parameters;
-  CatchPointOptions catch_point;
+  CatchPointOptions catch_point;  ///< with the robot's workspace sphere
   /// Moving catch point: the target comes from the ball estimator.
   bool moving = false;
   BallObservationOptions observations;
@@ -41,10 +40,6 @@ struct CatchSimulationConfig {
   std::map<std::string, std::string> solver_options;  ///< applied by Solver::setOption
   Eigen::VectorXd dq_start, dq_end;  ///< path slopes (empty: straight line)
 };
-
-/// Throws InputError with the file and key for any bad entry.
-CatchSimulationConfig loadCatchSimulationConfig(const std::string& path);
-CatchSimulationConfig parseCatchSimulationConfig(const std::string& yaml_text, const std::string& source);
 
 /// Runs the configured simulation. solver: nullptr to build config.solver
 /// with config.solver_options; otherwise used as given. Throws InputError

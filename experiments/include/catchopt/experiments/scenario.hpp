@@ -48,6 +48,7 @@
 
 #include "catchopt/core/geometric_path.hpp"
 #include "catchopt/core/model.hpp"
+#include "catchopt/core/robot_description.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -57,11 +58,11 @@ namespace catchopt::experiments {
 /// The named torque-limit rules of `torque_limits:`.
 ///  - "peak": the URDF's effort limits (irb120.md's peak proposal,
 ///    [100, 140, 45, 15, 17, 6.3] Nm).
-///  - "holding": the tight set, tau_max_j = max(H_j, 0.2 peak_j) with H_j the
-///    largest gravity torque over the joint ranges with the 3 kg rated payload
-///    at the flange (irb120.md's table, [DER]): [20, 42.5, 17.6, 3, 3.4, 1.26] Nm.
+///  - "holding": the robot's holding set, holding_torque_limits of its
+///    description (robots/irb120/irb120.yaml: tau_max_j = max(H_j, 0.2 peak_j)
+///    with H_j the largest gravity torque over the joint ranges with the 3 kg
+///    rated payload at the flange, [DER]); refused for a robot without one.
 ///  - "custom": a list in the YAML file.
-Eigen::VectorXd holdingTorqueLimits();
 
 /// The throw a ball scenario was made from, and what the catch-point
 /// heuristic and the inverse kinematics made of it.
@@ -76,7 +77,8 @@ struct BallThrow {
 
 struct Scenario {
   std::string source;      ///< the YAML file
-  std::string robot_path;  ///< URDF file
+  RobotDescription robot;  ///< `robot:` (resolveRobot, robot_description.hpp)
+  std::string robot_path;  ///< URDF file, robot.urdf_path
   Eigen::VectorXd q_init, q_catch, dq_start, dq_end;  ///< the cubic path's four conditions per joint
   PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
   std::string torque_limit_rule = "peak";

@@ -26,6 +26,6 @@ struct CatchPlan {
 /// q_current: dim model.nq. Throws InputError on bad input (see
 /// computeCatchPoint and InverseKinematics::solve).
 CatchPlan planCatch(const Model& model, Data& data, const InverseKinematics& ik, const BallTrajectory& flight,
-                    double t_now, const Eigen::VectorXd& q_current, const CatchPointOptions& options = {});
+                    double t_now, const Eigen::VectorXd& q_current, const CatchPointOptions& options);
 
 }  // namespace catchopt

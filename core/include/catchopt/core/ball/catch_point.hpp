@@ -2,8 +2,9 @@
 // Catch point by the report's heuristic ("Catch Point Determination"):
 //
 //  1. C: the first point, from now on, where the predicted flight enters the
-//     workspace, a sphere about the shoulder (joint 2 axis, z = 0.29 m for
-//     the IRB 120) of radius 0.58 m (the reach to the wrist centre).
+//     workspace, a sphere about the shoulder of radius the reach to the wrist
+//     centre (the robot's workspace_sphere in robots/<name>/<name>.yaml;
+//     RobotDescription::catchPointOptions()).
 //  2. The flight is linearised at C: x(t) = x_C + v_C t, t measured from C.
 //  3. N: the point of that line nearest the current end-effector position,
 //       t_N = v_C . (x_ee - x_C) / |v_C|^2.
@@ -33,12 +34,12 @@
 namespace catchopt {
 
 struct CatchPointOptions {
-  /// Centre of the workspace sphere [m], base frame: the IRB 120 shoulder
-  /// (joint 2 axis at z = 0.29 m, irb120.md [PUB]).
-  Eigen::Vector3d workspace_centre = Eigen::Vector3d(0.0, 0.0, 0.29);
-  /// Radius of the workspace sphere [m]: the reach to the wrist centre,
-  /// 0.27 + sqrt(0.07^2 + 0.302^2) = 0.580 m (irb120.md [DER]).
-  double workspace_radius = 0.58;
+  /// Centre of the workspace sphere [m], base frame: the robot's shoulder.
+  /// A robot figure: set from its description (RobotDescription::catchPointOptions()).
+  Eigen::Vector3d workspace_centre = Eigen::Vector3d::Zero();
+  /// Radius of the workspace sphere [m], the reach to the wrist centre; 0
+  /// (invalid) until set from the robot's description.
+  double workspace_radius = 0.0;
   /// Height of the ground plane [m]; a flight that reaches it ends there.
   double ground_height = 0.0;
   /// Distance of the tool tip from the flange along tool0's z axis [m].
@@ -84,6 +85,6 @@ Eigen::Isometry3d flangeFromTool(const Eigen::Isometry3d& tool);
 /// enters the sphere within the horizon or reaches the ground first.
 /// Throws InputError on invalid options, non-finite input, or a ball at rest.
 CatchPoint computeCatchPoint(const BallTrajectory& flight, double t_now, const Eigen::Isometry3d& current_flange,
-                             const CatchPointOptions& options = {});
+                             const CatchPointOptions& options);
 
 }  // namespace catchopt

@@ -1,5 +1,5 @@
 // JSON, summary and CSV output of a path-parameter solve.
-#include "result_output.hpp"
+#include "catchopt/experiments/result_output.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -8,7 +8,7 @@
 
 #include "catchopt/core/error.hpp"
 
-namespace catchopt::cli {
+namespace catchopt::experiments {
 
 namespace {
 /// JSON has no NaN or infinity: those become null.
@@ -119,4 +119,4 @@ void writeProfiles(const std::string& dir, const PathParameterProblem& problem, 
   }
 }
 
-}  // namespace catchopt::cli
+}  // namespace catchopt::experiments

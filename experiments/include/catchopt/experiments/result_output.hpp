@@ -1,6 +1,6 @@
 #pragma once
 // Output of a path-parameter solve: one JSON object, a short human summary,
-// and the profiles as CSV. Shared by the commands that solve.
+// and the profiles as CSV. Shared by the commands that solve and by reproduce.
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -9,7 +9,7 @@
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/problems/solve_result.hpp"
 
-namespace catchopt::cli {
+namespace catchopt::experiments {
 
 /// Timings of the stages before the solve [ms].
 struct StageTimes {
@@ -33,4 +33,4 @@ void printSummary(std::ostream& out, const PathParameterProblem& problem, const 
 void writeProfiles(const std::string& dir, const PathParameterProblem& problem, const SolveResult& result,
                    const PathVerification& verification, const nlohmann::json& summary);
 
-}  // namespace catchopt::cli
+}  // namespace catchopt::experiments

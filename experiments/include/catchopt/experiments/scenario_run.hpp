@@ -10,9 +10,9 @@
 #include "catchopt/problems/path_parameter_problem.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/problems/solve_result.hpp"
-#include "result_output.hpp"
+#include "catchopt/experiments/result_output.hpp"
 
-namespace catchopt::cli {
+namespace catchopt::experiments {
 
 struct ScenarioRunOptions {
   /// Also run the reachability oracle on the same PathParameterData and
@@ -34,6 +34,6 @@ struct ScenarioSolve {
 
 /// Throws InputError for a bad scenario or solver option; a failed solve is
 /// a result with its status.
-ScenarioSolve solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options = {});
+ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& options = {});
 
-}  // namespace catchopt::cli
+}  // namespace catchopt::experiments

@@ -1,9 +1,9 @@
 #pragma once
-// Private to core: the drag-aware ball fit (Ceres), used by ball_estimator.cpp.
+// Private to control: the drag-aware ball fit (Ceres), used by ball_estimator.cpp.
 
 #include <vector>
 
-#include "catchopt/core/ball/ball_estimator.hpp"
+#include "catchopt/control/ball_estimator.hpp"
 
 namespace catchopt::internal {
 

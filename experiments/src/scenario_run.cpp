@@ -1,4 +1,4 @@
-#include "scenario_run.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -12,9 +12,9 @@
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
 #include "catchopt/solvers/solver.hpp"
-#include "result_output.hpp"
+#include "catchopt/experiments/result_output.hpp"
 
-namespace catchopt::cli {
+namespace catchopt::experiments {
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point start) {
@@ -31,7 +31,7 @@ const Model& cachedModel(const std::string& urdf_path) {
 nlohmann::json jsonNumber(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 }  // namespace
 
-ScenarioSolve solveScenario(const experiments::Scenario& scenario, const ScenarioRunOptions& options) {
+ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& options) {
   if (std::string error; !scenario.settings.IsValid(&error)) throw InputError(scenario.source + ": " + error);
   std::unique_ptr<Solver> solver = makeSolver(scenario.solver);
   experiments::applySolverOptions(scenario, *solver);
@@ -105,4 +105,4 @@ ScenarioSolve solveScenario(const experiments::Scenario& scenario, const Scenari
   return out;
 }
 
-}  // namespace catchopt::cli
+}  // namespace catchopt::experiments

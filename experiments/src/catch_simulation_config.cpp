@@ -1,10 +1,12 @@
-// Strict reading of the closed-loop configuration (catch_simulation.hpp).
+// Strict reading of the closed-loop configuration (catch_simulation_config.hpp).
+#include "catchopt/experiments/catch_simulation_config.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
 namespace catchopt {
@@ -111,7 +113,10 @@ CatchSimulationConfig parseCatchSimulationConfig(const std::string& yaml_text, c
     root.rejectUnknownKeys({"robot", "q_init", "dq_start", "dq_end", "ball", "catch_point", "moving_catch_point",
                             "plant", "controller", "solver"});
     CatchSimulationConfig c;
-    c.robot = root.optionalString("robot").value_or("");
+    const RobotDescription robot = experiments::resolveRobot(root.optionalString("robot").value_or("default"), "");
+    if (!robot.workspace_sphere) root.fail("robot", "robot '" + robot.name + "' defines no workspace sphere");
+    c.robot = robot.urdf_path;
+    c.catch_point = robot.catchPointOptions();
     c.q_init = vectorOf(root.getDoubles("q_init"));
     if (auto v = root.optionalDoubles("dq_start")) c.dq_start = vectorOf(*v);
     if (auto v = root.optionalDoubles("dq_end")) c.dq_end = vectorOf(*v);

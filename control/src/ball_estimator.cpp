@@ -1,4 +1,4 @@
-#include "catchopt/core/ball/ball_estimator.hpp"
+#include "catchopt/control/ball_estimator.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>

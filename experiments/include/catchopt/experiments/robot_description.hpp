@@ -1,0 +1,30 @@
+#pragma once
+// Robot description files, robots/<name>/<name>.yaml: what the robot's URDF
+// cannot say (robots/irb120/irb120.yaml shows the layout):
+//
+//   name: irb120
+//   urdf: irb120.urdf                  # relative to this file, or absolute
+//   holding_torque_limits: [6 numbers] # [N m], optional
+//   workspace_sphere:                  # optional
+//     centre: [x, y, z]                # [m], base frame
+//     radius: 0.58                     # [m]
+//
+// Read strictly (an unknown key, a wrong type or a bad value is an
+// InputError naming the file and key) into core's plain RobotDescription.
+
+#include <string>
+
+#include "catchopt/core/robot_description.hpp"
+
+namespace catchopt::experiments {
+
+/// Reads a robot description file.
+RobotDescription loadRobotDescription(const std::string& yaml_path);
+
+/// The robot a configuration names: "default" or "" for the shipped IRB 120
+/// (defaultRobotDescriptionPath()), a robot description (*.yaml), or a bare
+/// URDF (*.urdf: no holding set, no workspace sphere). A relative path is
+/// taken from base_dir.
+RobotDescription resolveRobot(const std::string& robot, const std::string& base_dir);
+
+}  // namespace catchopt::experiments

@@ -1,0 +1,66 @@
+// Robot description files (robot_description.hpp).
+#include "catchopt/experiments/robot_description.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/yaml_reader.hpp"
+
+namespace catchopt::experiments {
+
+namespace {
+
+std::string pathFrom(const std::filesystem::path& base_dir, const std::string& file) {
+  const std::filesystem::path path(file);
+  return path.is_absolute() ? file : (base_dir / path).string();
+}
+
+bool allFinite(const std::vector<double>& values) {
+  for (double v : values)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+}  // namespace
+
+RobotDescription loadRobotDescription(const std::string& yaml_path) {
+  const YamlReader root = YamlReader::fromFile(yaml_path);
+  root.rejectUnknownKeys({"name", "urdf", "holding_torque_limits", "workspace_sphere"});
+  RobotDescription robot;
+  robot.name = root.getString("name");
+  robot.urdf_path = pathFrom(std::filesystem::path(yaml_path).parent_path(), root.getString("urdf"));
+  if (auto holding = root.optionalDoubles("holding_torque_limits")) {
+    if (holding->empty()) root.fail("holding_torque_limits", "expected one number per joint");
+    for (double limit : *holding)
+      if (!(std::isfinite(limit) && limit > 0.0)) root.fail("holding_torque_limits", "every limit must be > 0");
+    robot.holding_torque_limits =
+        Eigen::Map<const Eigen::VectorXd>(holding->data(), static_cast<Eigen::Index>(holding->size()));
+  }
+  if (auto sphere = root.optionalChild("workspace_sphere")) {
+    sphere->rejectUnknownKeys({"centre", "radius"});
+    const std::vector<double> centre = sphere->getDoubles("centre");
+    if (centre.size() != 3 || !allFinite(centre)) sphere->fail("centre", "expected 3 finite numbers [m]");
+    WorkspaceSphere workspace;
+    workspace.centre = Eigen::Vector3d(centre[0], centre[1], centre[2]);
+    workspace.radius = sphere->getDouble("radius");
+    if (!(std::isfinite(workspace.radius) && workspace.radius > 0.0)) sphere->fail("radius", "must be > 0 [m]");
+    robot.workspace_sphere = workspace;
+  }
+  return robot;
+}
+
+RobotDescription resolveRobot(const std::string& robot, const std::string& base_dir) {
+  if (robot.empty() || robot == "default") return loadRobotDescription(defaultRobotDescriptionPath());
+  const std::string path = pathFrom(base_dir, robot);
+  if (std::filesystem::path(path).extension() == ".urdf") {
+    RobotDescription bare;
+    bare.name = std::filesystem::path(path).stem().string();
+    bare.urdf_path = path;
+    return bare;
+  }
+  return loadRobotDescription(path);
+}
+
+}  // namespace catchopt::experiments
