@@ -14,7 +14,9 @@ bool CatchPointOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!workspace_centre.allFinite()) return fail("workspace centre must be finite");
-  if (!(std::isfinite(workspace_radius) && workspace_radius > 0.0)) return fail("workspace radius must be > 0 (the robot's workspace_sphere)");
+  if (!(std::isfinite(workspace_radius) && workspace_radius > 0.0)) {
+    return fail("workspace radius must be > 0 (the robot's workspace_sphere)");
+  }
   if (!std::isfinite(ground_height)) return fail("ground height must be finite");
   if (!(std::isfinite(tool_offset) && tool_offset >= 0.0)) return fail("tool offset must be finite and >= 0");
   if (!(std::isfinite(horizon) && horizon > 0.0)) return fail("search horizon must be > 0");

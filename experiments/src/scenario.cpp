@@ -115,15 +115,16 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
     }
   }
   if (scenario.torque_limit_rule == "holding") {
-    if (!scenario.robot.holding_torque_limits) {
-      problem.fail("torque_limits", "robot '" + scenario.robot.name + "' defines no holding torque set");
+    const RobotDescription& robot = scenario.robot;
+    if (!robot.holding_torque_limits) {
+      problem.fail("torque_limits", "robot '" + robot.name + "' defines no holding torque set");
     }
-    if (scenario.robot.holding_torque_limits->size() != nq) {
-      problem.fail("torque_limits", "the holding set of robot '" + scenario.robot.name + "' has " +
-                                        std::to_string(scenario.robot.holding_torque_limits->size()) + " entries, the path " +
+    if (robot.holding_torque_limits->size() != nq) {
+      problem.fail("torque_limits", "the holding set of robot '" + robot.name + "' has " +
+                                        std::to_string(robot.holding_torque_limits->size()) + " entries, the path " +
                                         std::to_string(nq) + " joints");
     }
-    s.tau_max = *scenario.robot.holding_torque_limits;
+    s.tau_max = *robot.holding_torque_limits;
     s.tau_min = -s.tau_max;
   } else if (scenario.torque_limit_rule != "peak" && scenario.torque_limit_rule != "custom") {
     problem.fail("torque_limits", "expected peak, holding or a list of " + std::to_string(nq) + " numbers, got '" +

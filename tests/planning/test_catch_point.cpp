@@ -14,6 +14,9 @@
 namespace catchopt {
 namespace {
 
+// The IRB 120 workspace sphere, from robots/irb120/irb120.yaml.
+CatchPointOptions irb120() { return testing::irb120CatchPointOptions(); }
+
 BallTrajectory flight(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Vector3d& gravity) {
   BallState start;
   start.position = p;
@@ -34,7 +37,7 @@ Eigen::Isometry3d flangeAt(const Eigen::Vector3d& position) {
 // t_N = (-1)(0.374 - 0.58) / 1 = 0.206 s and the catch point (0.374, 0, 0.29).
 TEST(CatchPoint, HandComputedStraightFlight) {
   const auto ball = flight({2.0, 0.0, 0.29}, {-1.0, 0.0, 0.0}, Eigen::Vector3d::Zero());
-  const CatchPoint point = computeCatchPoint(ball, 0.0, flangeAt({0.374, 0.0, 0.63}), testing::irb120CatchPointOptions());
+  const CatchPoint point = computeCatchPoint(ball, 0.0, flangeAt({0.374, 0.0, 0.63}), irb120());
   ASSERT_TRUE(point.catchable) << point.reason;
   EXPECT_NEAR(point.t_entry, 1.42, 1e-9);
   EXPECT_LT((point.entry_point - Eigen::Vector3d(0.58, 0.0, 0.29)).norm(), 1e-9);
@@ -49,13 +52,13 @@ TEST(CatchPoint, HandComputedStraightFlight) {
 
 TEST(CatchPoint, NearestPointBehindTheEntryIsClampedToTheEntry) {
   const auto ball = flight({2.0, 0.0, 0.29}, {-1.0, 0.0, 0.0}, Eigen::Vector3d::Zero());
-  const CatchPoint point = computeCatchPoint(ball, 0.0, flangeAt({1.5, 0.0, 0.29}), testing::irb120CatchPointOptions());
+  const CatchPoint point = computeCatchPoint(ball, 0.0, flangeAt({1.5, 0.0, 0.29}), irb120());
   ASSERT_TRUE(point.catchable);
   EXPECT_LT(point.t_nearest, 0.0);
   EXPECT_TRUE(point.clamped);
   EXPECT_NEAR(point.t_catch, point.t_entry, 1e-12);
   // Beyond the exit: clamped to the exit point, still inside the sphere.
-  const CatchPoint far = computeCatchPoint(ball, 0.0, flangeAt({-1.5, 0.0, 0.29}), testing::irb120CatchPointOptions());
+  const CatchPoint far = computeCatchPoint(ball, 0.0, flangeAt({-1.5, 0.0, 0.29}), irb120());
   ASSERT_TRUE(far.catchable);
   EXPECT_TRUE(far.clamped);
   EXPECT_NEAR(far.t_catch, 2.0 + 0.58, 1e-9);
@@ -64,7 +67,7 @@ TEST(CatchPoint, NearestPointBehindTheEntryIsClampedToTheEntry) {
 
 TEST(CatchPoint, ToolOffsetMovesTheFlangeBackAlongTheApproach) {
   const auto ball = flight({2.0, 0.0, 0.29}, {-1.0, 0.0, 0.0}, Eigen::Vector3d::Zero());
-  CatchPointOptions options = testing::irb120CatchPointOptions();
+  CatchPointOptions options = irb120();
   options.tool_offset = 0.1;
   const CatchPoint point = computeCatchPoint(ball, 0.0, flangeAt({0.274, 0.0, 0.63}), options);
   ASSERT_TRUE(point.catchable);
@@ -77,7 +80,7 @@ TEST(CatchPoint, ReportBallWithGravity) {
   const Model model = loadUrdf(defaultRobotPath());
   Data data(model);
   const Irb120InverseKinematics ik(model);
-  const CatchPlan plan = planCatch(model, data, ik, ball, 0.0, Eigen::VectorXd::Zero(6), testing::irb120CatchPointOptions());
+  const CatchPlan plan = planCatch(model, data, ik, ball, 0.0, Eigen::VectorXd::Zero(6), irb120());
   ASSERT_TRUE(plan.catchable) << plan.reason;
   const CatchPoint& point = plan.point;
   // Entry on the sphere, and the defining properties of the heuristic.
@@ -103,17 +106,17 @@ TEST(CatchPoint, NotCatchable) {
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
   // Thrown away from the robot.
   const auto away = flight({2.0, 0.0, 0.5}, {3.0, 0.0, 2.0}, g);
-  const CatchPoint a = computeCatchPoint(away, 0.0, flangeAt({0.374, 0, 0.63}), testing::irb120CatchPointOptions());
+  const CatchPoint a = computeCatchPoint(away, 0.0, flangeAt({0.374, 0, 0.63}), irb120());
   EXPECT_FALSE(a.catchable);
   EXPECT_NE(a.reason.find("ground"), std::string::npos) << a.reason;
   // Lands short of the workspace: reaches the ground first.
   const auto short_throw = flight({3.0, 0.0, 0.5}, {-2.0, 0.0, 1.0}, g);
-  const CatchPoint b = computeCatchPoint(short_throw, 0.0, flangeAt({0.374, 0, 0.63}), testing::irb120CatchPointOptions());
+  const CatchPoint b = computeCatchPoint(short_throw, 0.0, flangeAt({0.374, 0, 0.63}), irb120());
   EXPECT_FALSE(b.catchable);
   EXPECT_NE(b.reason.find("before it enters"), std::string::npos) << b.reason;
   // Without gravity, passing by: never enters.
   const auto miss = flight({2.0, 2.0, 0.29}, {-1.0, 0.0, 0.0}, Eigen::Vector3d::Zero());
-  const CatchPoint c = computeCatchPoint(miss, 0.0, flangeAt({0.374, 0, 0.63}), testing::irb120CatchPointOptions());
+  const CatchPoint c = computeCatchPoint(miss, 0.0, flangeAt({0.374, 0, 0.63}), irb120());
   EXPECT_FALSE(c.catchable);
   EXPECT_NE(c.reason.find("does not enter"), std::string::npos) << c.reason;
 }
@@ -126,7 +129,7 @@ TEST(CatchPoint, UnreachableCatchPoseIsNotCatchable) {
   const Model model = loadUrdf(defaultRobotPath());
   Data data(model);
   const Irb120InverseKinematics ik(model);
-  CatchPointOptions options = testing::irb120CatchPointOptions();
+  CatchPointOptions options = irb120();
   options.workspace_radius = 0.8;
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   const CatchPlan plan = planCatch(model, data, ik, ball, 0.0, q, options);
@@ -136,12 +139,12 @@ TEST(CatchPoint, UnreachableCatchPoseIsNotCatchable) {
 
 TEST(CatchPoint, BadInput) {
   const auto ball = flight({2.0, 0.0, 0.29}, {-1.0, 0.0, 0.0}, Eigen::Vector3d::Zero());
-  EXPECT_THROW(computeCatchPoint(ball, std::nan(""), flangeAt({0, 0, 0.5}), testing::irb120CatchPointOptions()), InputError);
-  CatchPointOptions options = testing::irb120CatchPointOptions();
+  EXPECT_THROW(computeCatchPoint(ball, std::nan(""), flangeAt({0, 0, 0.5}), irb120()), InputError);
+  CatchPointOptions options = irb120();
   options.workspace_radius = -1.0;
   EXPECT_THROW(computeCatchPoint(ball, 0.0, flangeAt({0, 0, 0.5}), options), InputError);
   const auto still = flight({0.3, 0.0, 0.3}, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  EXPECT_THROW(computeCatchPoint(still, 0.0, flangeAt({0, 0, 0.5}), testing::irb120CatchPointOptions()), InputError);
+  EXPECT_THROW(computeCatchPoint(still, 0.0, flangeAt({0, 0, 0.5}), irb120()), InputError);
 }
 
 }  // namespace
