@@ -6,6 +6,9 @@
 #   scripts/dependency_graph.sh           rewrite the graph in docs/overview.md
 #   scripts/dependency_graph.sh --check   exit 1 if the committed graph differs
 #                                         or if an arrow points upward
+#   scripts/dependency_graph.sh --check-dot FILE
+#                                         the layer check alone on a DOT file
+#                                         (the test of the check itself)
 #
 # Configures the source tree once more in a scratch folder (the libraries and
 # the program only, no tests or benchmarks) and converts the DOT file into a
@@ -17,11 +20,14 @@
 # catchopt target that belongs to no layer (add it to LAYERS below).
 set -euo pipefail
 
+usage() { echo "usage: $0 [--check | --check-dot FILE]" >&2; exit 2; }
 mode=write
+dot=""
 case "${1:-}" in
   --check) mode=check ;;
+  --check-dot) mode=layers; dot="${2:-}"; [[ -n "$dot" ]] || usage ;;
   "") ;;
-  *) echo "usage: $0 [--check]" >&2; exit 2 ;;
+  *) usage ;;
 esac
 
 source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,14 +35,17 @@ doc="$source_dir/docs/overview.md"
 scratch="$(mktemp -d "${TMPDIR:-/tmp}/catchopt_graph.XXXXXX")"
 trap 'rm -rf "$scratch"' EXIT
 
-if ! cmake -S "$source_dir" -B "$scratch" -DCATCHOPT_BUILD_TESTS=OFF -DCATCHOPT_BUILD_BENCHMARKS=OFF \
-     --graphviz="$scratch/graph.dot" >"$scratch/configure.log" 2>&1; then
-  cat "$scratch/configure.log" >&2
-  echo "dependency_graph: cmake configure failed" >&2
-  exit 2
+if [[ -z "$dot" ]]; then
+  dot="$scratch/graph.dot"
+  if ! cmake -S "$source_dir" -B "$scratch" -DCATCHOPT_BUILD_TESTS=OFF -DCATCHOPT_BUILD_BENCHMARKS=OFF \
+       --graphviz="$dot" >"$scratch/configure.log" 2>&1; then
+    cat "$scratch/configure.log" >&2
+    echo "dependency_graph: cmake configure failed" >&2
+    exit 2
+  fi
 fi
 
-python3 - "$scratch/graph.dot" "$doc" "$mode" <<'PY'
+python3 - "$dot" "$doc" "$mode" <<'PY'
 import re
 import sys
 
@@ -120,6 +129,11 @@ for source, target in sorted(links):
 lines.append("```")
 graph = "\n".join(lines) + "\n"
 
+for error in errors:
+    print("dependency_graph: " + error, file=sys.stderr)
+if mode == "layers":
+    sys.exit(1 if errors else 0)
+
 BEGIN, END = "<!-- dependency-graph:begin -->\n", "<!-- dependency-graph:end -->"
 text = open(doc_path, encoding="utf-8").read()
 start, stop = text.find(BEGIN), text.find(END)
@@ -128,8 +142,6 @@ if start < 0 or stop < start:
     sys.exit(2)
 updated = text[: start + len(BEGIN)] + graph + text[stop:]
 
-for error in errors:
-    print("dependency_graph: " + error, file=sys.stderr)
 if mode == "check":
     if updated != text:
         print(f"dependency_graph: {doc_path} differs from the build's graph; run scripts/dependency_graph.sh",
