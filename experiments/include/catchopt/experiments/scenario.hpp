@@ -3,7 +3,8 @@
 // YAML file (experiments/reference.yaml is the reference). Used by
 // `catchopt solve` and `catchopt feasibility`.
 //
-//   robot: default                 # or a URDF path (relative to the YAML file)
+//   robot: default                 # or a robot description (robots/NAME/NAME.yaml) or a
+//                                  # bare URDF, relative to the YAML file (resolveRobot)
 //   path:
 //     type: cubic                  # Hermite cubic: q(0), q(1), q'(0), q'(1)
 //     q_init: [6 numbers]          # rad
@@ -18,7 +19,7 @@
 //     t_catch: 0.6                 # s; or "none"
 //     objective: energy            # time | energy | time-energy
 //     gamma: 1
-//     torque_limits: peak          # peak | holding | [6 numbers] (symmetric)
+//     torque_limits: peak          # peak | holding (the robot's set) | [6 numbers] (symmetric)
 //     velocity_limits: false
 //     acceleration_limits: [...]   # optional, rad/s^2
 //     sqrt_device: speed_variables # or floor
@@ -28,7 +29,7 @@
 //     position: [2, 0, 0]          # m, at t = 0 (base frame)
 //     velocity: [-3.15, 0, 2.86]   # m/s
 //     # or random_seed: 7          # a random catchable throw (scenario_ball.cpp)
-//     workspace_radius: 0.58       # m
+//     workspace_radius: 0.58       # m; default: the robot's workspace_sphere
 //     tool_offset: 0               # m along tool0's z axis
 //   (with ball:, path.q_catch is left out, and problem.t_catch may be "ball":
 //   the time from the throw to the catch point)
