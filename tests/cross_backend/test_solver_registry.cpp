@@ -11,7 +11,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/solver_registry.hpp"
-#include "small_problems.hpp"
+#include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
 namespace {

@@ -1,7 +1,7 @@
 catchopt_add_test(test_path_parameter_problems
   SOURCES test_derivatives.cpp test_problem_layout.cpp test_verifier.cpp
-  LIBS catchopt::problems)
+  LIBS catchopt::problems catchopt::test_support)
 # Own program: it replaces malloc to count allocations in update() and the evaluations.
 catchopt_add_test(test_problem_update
   SOURCES test_problem_update.cpp
-  LIBS catchopt::problems catchopt::core)
+  LIBS catchopt::problems catchopt::core catchopt::test_support)

@@ -13,7 +13,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
-#include "synthetic_data.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -9,12 +9,13 @@ target_include_directories(test_reachability_analysis PRIVATE ${PROJECT_SOURCE_D
 if(TARGET catchopt::solver_ipopt)
   catchopt_add_test(test_reachability_solver
     SOURCES test_reachability_solver.cpp
-    LIBS catchopt::solver_reachability catchopt::solver_ipopt catchopt::problems catchopt::core)
+    LIBS catchopt::solver_reachability catchopt::solver_ipopt catchopt::problems catchopt::core
+         catchopt::test_support)
 endif()
 
 # A constraint kind defined in the test, honoured by the NLP, the verifier and the analysis.
 if(TARGET catchopt::solver_ipm)
   catchopt_add_test(test_constraint_extension
     SOURCES test_constraint_extension.cpp
-    LIBS catchopt::solver_reachability catchopt::solver_ipm catchopt::problems catchopt::core)
+    LIBS catchopt::solver_reachability catchopt::solver_ipm catchopt::problems catchopt::core catchopt::test_support)
 endif()

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "../problems/synthetic_data.hpp"
+#include "catchopt/test_support/synthetic_data.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/ipm_solver.hpp"

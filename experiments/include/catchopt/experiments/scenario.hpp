@@ -3,7 +3,8 @@
 // YAML file (experiments/reference.yaml is the reference). Used by
 // `catchopt solve` and `catchopt feasibility`.
 //
-//   robot: default                 # or a URDF path (relative to the YAML file)
+//   robot: default                 # or a robot description (robots/NAME/NAME.yaml) or a
+//                                  # bare URDF, relative to the YAML file (resolveRobot)
 //   path:
 //     type: cubic                  # Hermite cubic: q(0), q(1), q'(0), q'(1)
 //     q_init: [6 numbers]          # rad
@@ -18,7 +19,7 @@
 //     t_catch: 0.6                 # s; or "none"
 //     objective: energy            # time | energy | time-energy
 //     gamma: 1
-//     torque_limits: peak          # peak | holding | [6 numbers] (symmetric)
+//     torque_limits: peak          # peak | holding (the robot's set) | [6 numbers] (symmetric)
 //     velocity_limits: false
 //     acceleration_limits: [...]   # optional, rad/s^2
 //     sqrt_device: speed_variables # or floor
@@ -28,7 +29,7 @@
 //     position: [2, 0, 0]          # m, at t = 0 (base frame)
 //     velocity: [-3.15, 0, 2.86]   # m/s
 //     # or random_seed: 7          # a random catchable throw (scenario_ball.cpp)
-//     workspace_radius: 0.58       # m
+//     workspace_radius: 0.58       # m; default: the robot's workspace_sphere
 //     tool_offset: 0               # m along tool0's z axis
 //   (with ball:, path.q_catch is left out, and problem.t_catch may be "ball":
 //   the time from the throw to the catch point)
@@ -48,6 +49,7 @@
 
 #include "catchopt/core/geometric_path.hpp"
 #include "catchopt/core/model.hpp"
+#include "catchopt/core/robot_description.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -57,11 +59,11 @@ namespace catchopt::experiments {
 /// The named torque-limit rules of `torque_limits:`.
 ///  - "peak": the URDF's effort limits (irb120.md's peak proposal,
 ///    [100, 140, 45, 15, 17, 6.3] Nm).
-///  - "holding": the tight set, tau_max_j = max(H_j, 0.2 peak_j) with H_j the
-///    largest gravity torque over the joint ranges with the 3 kg rated payload
-///    at the flange (irb120.md's table, [DER]): [20, 42.5, 17.6, 3, 3.4, 1.26] Nm.
+///  - "holding": the robot's holding set, holding_torque_limits of its
+///    description (robots/irb120/irb120.yaml: tau_max_j = max(H_j, 0.2 peak_j)
+///    with H_j the largest gravity torque over the joint ranges with the 3 kg
+///    rated payload at the flange, [DER]); refused for a robot without one.
 ///  - "custom": a list in the YAML file.
-Eigen::VectorXd holdingTorqueLimits();
 
 /// The throw a ball scenario was made from, and what the catch-point
 /// heuristic and the inverse kinematics made of it.
@@ -76,7 +78,8 @@ struct BallThrow {
 
 struct Scenario {
   std::string source;      ///< the YAML file
-  std::string robot_path;  ///< URDF file
+  RobotDescription robot;  ///< `robot:` (resolveRobot, robot_description.hpp)
+  std::string robot_path;  ///< URDF file, robot.urdf_path
   Eigen::VectorXd q_init, q_catch, dq_start, dq_end;  ///< the cubic path's four conditions per joint
   PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
   std::string torque_limit_rule = "peak";
