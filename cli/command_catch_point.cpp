@@ -13,6 +13,7 @@
 #include "catchopt/core/kinematics/inverse_kinematics.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 #include "vector_arguments.hpp"
 
 namespace catchopt::cli {
@@ -28,8 +29,6 @@ struct CatchPointArguments {
   std::string urdf = defaultRobotPath();
   bool json = false;
 };
-
-nlohmann::json toJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 void runCatchPoint(const CatchPointArguments& args) {
   const Model model = loadUrdf(args.urdf);
@@ -52,18 +51,18 @@ void runCatchPoint(const CatchPointArguments& args) {
   const CatchPoint& point = plan.point;
   const bool has_point = point.catchable;
   nlohmann::json solutions = nlohmann::json::array();
-  for (const auto& solution : plan.ik.solutions) solutions.push_back(toJson(solution));
+  for (const auto& solution : plan.ik.solutions) solutions.push_back(vectorJson(solution));
   nlohmann::json out = {
       {"catchable", plan.catchable},
       {"reason", plan.reason},
-      {"entry_point", has_point ? toJson(point.entry_point) : nlohmann::json(nullptr)},
+      {"entry_point", has_point ? vectorJson(point.entry_point) : nlohmann::json(nullptr)},
       {"t_entry", has_point ? nlohmann::json(point.t_entry) : nlohmann::json(nullptr)},
-      {"catch_point", has_point ? toJson(point.catch_point) : nlohmann::json(nullptr)},
+      {"catch_point", has_point ? vectorJson(point.catch_point) : nlohmann::json(nullptr)},
       {"t_catch", has_point ? nlohmann::json(point.t_catch) : nlohmann::json(nullptr)},
       {"time_remaining", has_point ? nlohmann::json(point.time_remaining) : nlohmann::json(nullptr)},
       {"t_nearest_unclamped", has_point ? nlohmann::json(point.t_nearest) : nlohmann::json(nullptr)},
       {"clamped", has_point && point.clamped},
-      {"q_catch", plan.catchable ? toJson(plan.q_catch) : nlohmann::json(nullptr)},
+      {"q_catch", plan.catchable ? vectorJson(plan.q_catch) : nlohmann::json(nullptr)},
       {"ik_solver", ik->name()},
       {"ik_solutions", solutions},
   };
@@ -85,8 +84,8 @@ void runCatchPoint(const CatchPointArguments& args) {
 }
 
 void setupCatchPoint(CLI::App& app) {
-  auto args = std::make_shared<CatchPointArguments>();
-  CLI::App* command = app.add_subcommand("catch-point", "Catch point (report's heuristic) and IK for a thrown ball");
+  auto [command, args] =
+      addCommand(app, "catch-point", "Catch point (report's heuristic) and IK for a thrown ball", &runCatchPoint);
   command->add_option("--ball-pos", args->ball_position, "Ball position at t = 0, x,y,z [m]")->required();
   command->add_option("--ball-vel", args->ball_velocity, "Ball velocity at t = 0, u,v,w [m/s]")->required();
   command->add_option("--q-current", args->q_current, "Current joint configuration [rad] (default: zeros)");
@@ -94,9 +93,8 @@ void setupCatchPoint(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--tool-offset", args->tool_offset, "Tool tip distance along tool0 z [m]")->capture_default_str();
   command->add_flag("--drag", args->drag, "Quadratic air drag in the flight model");
-  command->add_option("--urdf", args->urdf, "Robot description (URDF)")->capture_default_str();
-  command->add_flag("--json", args->json, "Print one JSON object");
-  command->callback([args] { runCatchPoint(*args); });
+  addUrdfOption(command, args->urdf);
+  addJsonFlag(command, args->json);
 }
 
 const CommandRegistrar registrar(40, &setupCatchPoint);

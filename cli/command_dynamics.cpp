@@ -9,6 +9,7 @@
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 #include "vector_arguments.hpp"
 
 namespace catchopt::cli {
@@ -19,14 +20,6 @@ struct DynamicsArguments {
   std::string q, qd, qdd;
   bool json = false;
 };
-
-nlohmann::json vectorJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
-nlohmann::json rowsJson(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vectorJson(m.row(i).transpose()));
-  return rows;
-}
 
 void printVector(const std::string& label, const Eigen::VectorXd& v) {
   std::cout << std::left << std::setw(10) << label << std::right;
@@ -80,14 +73,12 @@ void runDynamics(const DynamicsArguments& args) {
 }
 
 void setupDynamics(CLI::App& app) {
-  auto args = std::make_shared<DynamicsArguments>();
-  CLI::App* command = app.add_subcommand("dynamics", "Rigid-body dynamics terms and flange pose at one state");
-  command->add_option("--urdf", args->urdf, "Robot description (URDF)")->capture_default_str();
+  auto [command, args] = addCommand(app, "dynamics", "Rigid-body dynamics terms and flange pose at one state", &runDynamics);
+  addUrdfOption(command, args->urdf);
   command->add_option("--q", args->q, "Joint positions v1,...,vn [rad]")->required();
   command->add_option("--qd", args->qd, "Joint velocities [rad/s] (default 0)");
   command->add_option("--qdd", args->qdd, "Joint accelerations [rad/s^2] (default 0)");
-  command->add_flag("--json", args->json, "Print one JSON object");
-  command->callback([args] { runDynamics(*args); });
+  addJsonFlag(command, args->json);
 }
 
 const CommandRegistrar registrar(11, &setupDynamics);

@@ -19,6 +19,7 @@
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 #include "catchopt/solvers/solver.hpp"
 // catchopt::solvers links the backends privately, so their include folders
 // do not reach this program; the analysis is used directly, hence the path.
@@ -41,39 +42,23 @@ double msSince(std::chrono::steady_clock::time_point start) {
 // JSON has no infinity: an unbounded end is null.
 nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
-void run(const FeasibilityArguments& args) {
-  experiments::Scenario scenario = experiments::loadScenario(args.config);
-  PathParameterSettings& settings = scenario.settings;
-  if (args.N) settings.num_points = *args.N;
-  if (args.b_init) {
-    if (!std::isfinite(*args.b_init)) throw InputError("--b-init: expected a finite number");
-    settings.b_init = *args.b_init;
-  }
-  if (std::string error; !settings.IsValid(&error)) throw InputError(error);
-
-  // The scenario's reachability: section sets the analysis tolerances; the
-  // backend validates them (setOption) and reports them back as text.
+/// The scenario's reachability: section sets the analysis tolerances; the
+/// backend validates them (setOption) and reports them back as text.
+ReachabilityOptions analysisOptions(const experiments::Scenario& scenario) {
   const std::unique_ptr<Solver> backend = makeSolver("reachability");
   experiments::applySolverOptions(scenario, *backend);
   const std::map<std::string, std::string> backend_options = backend->options();
   ReachabilityOptions options;
   options.interval_tolerance = std::stod(backend_options.at("interval_tolerance"));
   options.zero_coefficient_tolerance = std::stod(backend_options.at("zero_coefficient_tolerance"));
+  return options;
+}
 
-  const Model model = loadUrdf(scenario.robot_path);
-  Data data(model);
-  const auto path = experiments::makeScenarioPath(scenario);
-  auto start = std::chrono::steady_clock::now();
-  const PathParameterData problem_data = buildPathParameterData(model, data, *path, settings);
-  const double coefficients_ms = msSince(start);
-  start = std::chrono::steady_clock::now();
-  const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_data, options);
-  const double analysis_ms = msSince(start);
+/// Feasible: the limits admit b_init and, with T_catch, the least time
+/// meets it. A T_min above T_catch without the optimality certificate
+/// leaves the verdict open (null).
+nlohmann::json verdict(const PathParameterData& problem_data, const TimeOptimalProfile& profile) {
   const ReachabilityReport& report = profile.report;
-
-  // Feasible: the limits admit b_init and, with T_catch, the least time
-  // meets it. A T_min above T_catch without the optimality certificate
-  // leaves the verdict open (null).
   nlohmann::json feasible = report.feasible;
   if (report.feasible && problem_data.t_catch.has_value()) {
     if (!std::isfinite(profile.duration)) {
@@ -82,10 +67,16 @@ void run(const FeasibilityArguments& args) {
       feasible = profile.optimality_certified ? nlohmann::json(false) : nlohmann::json();
     }
   }
+  return feasible;
+}
+
+nlohmann::json feasibilityJson(const Model& model, const PathParameterData& problem_data,
+                               const TimeOptimalProfile& profile) {
+  const ReachabilityReport& report = profile.report;
   const bool has_interval = !report.b_init_interval.empty();
   const int joint = report.limiting_joint;
-  nlohmann::json out = {
-      {"feasible", feasible},
+  return {
+      {"feasible", verdict(problem_data, profile)},
       {"b_init", problem_data.b_init},
       {"b_init_interval", has_interval ? nlohmann::json::array({report.b_init_interval.lower,
                                                                 finiteOrNull(report.b_init_interval.upper)})
@@ -100,16 +91,15 @@ void run(const FeasibilityArguments& args) {
       {"t_catch", problem_data.t_catch ? nlohmann::json(*problem_data.t_catch) : nlohmann::json()},
       {"N", problem_data.num_points},
       {"s_begin", problem_data.s_begin},
-      {"message", report.feasible ? profile.message : report.message},
-      {"timing_ms", {{"coefficients", coefficients_ms}, {"analysis", analysis_ms}}},
-      {"config", args.config}};
-  if (args.json) {
-    std::cout << out.dump() << "\n";
-    return;
-  }
+      {"message", report.feasible ? profile.message : report.message}};
+}
+
+void printFeasibility(const nlohmann::json& out, const ReachabilityReport& report) {
+  const nlohmann::json& feasible = out["feasible"];
+  const bool has_interval = !report.b_init_interval.empty();
   std::cout << "feasible:          " << (feasible.is_null() ? "open" : (feasible.get<bool>() ? "yes" : "no")) << "\n"
-            << "b_init:            " << problem_data.b_init << " [1/s^2] (N = " << problem_data.num_points
-            << ", s_begin = " << problem_data.s_begin << ")\n"
+            << "b_init:            " << out["b_init"].get<double>() << " [1/s^2] (N = " << out["N"].get<int>()
+            << ", s_begin = " << out["s_begin"].get<double>() << ")\n"
             << "b_init interval:   "
             << (has_interval ? "[" + std::to_string(report.b_init_interval.lower) + ", " +
                                    (std::isfinite(report.b_init_interval.upper)
@@ -123,18 +113,46 @@ void run(const FeasibilityArguments& args) {
               << "\n";
   }
   std::cout << out["message"].get<std::string>() << "\n"
-            << "time: coefficients " << coefficients_ms << " ms, analysis " << analysis_ms << " ms\n";
+            << "time: coefficients " << out["timing_ms"]["coefficients"].get<double>() << " ms, analysis "
+            << out["timing_ms"]["analysis"].get<double>() << " ms\n";
+}
+
+void run(const FeasibilityArguments& args) {
+  experiments::Scenario scenario = experiments::loadScenario(args.config);
+  PathParameterSettings& settings = scenario.settings;
+  if (args.N) settings.num_points = *args.N;
+  requireFinite(args.b_init, "--b-init");
+  if (args.b_init) settings.b_init = *args.b_init;
+  if (std::string error; !settings.IsValid(&error)) throw InputError(error);
+  const ReachabilityOptions options = analysisOptions(scenario);
+
+  const Model model = loadUrdf(scenario.robot_path);
+  Data data(model);
+  const auto path = experiments::makeScenarioPath(scenario);
+  auto start = std::chrono::steady_clock::now();
+  const PathParameterData problem_data = buildPathParameterData(model, data, *path, settings);
+  const double coefficients_ms = msSince(start);
+  start = std::chrono::steady_clock::now();
+  const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_data, options);
+  const double analysis_ms = msSince(start);
+
+  nlohmann::json out = feasibilityJson(model, problem_data, profile);
+  out["timing_ms"] = {{"coefficients", coefficients_ms}, {"analysis", analysis_ms}};
+  out["config"] = args.config;
+  if (args.json) {
+    std::cout << out.dump() << "\n";
+  } else {
+    printFeasibility(out, profile.report);
+  }
 }
 
 void setup(CLI::App& app) {
-  auto args = std::make_shared<FeasibilityArguments>();
-  CLI::App* command = app.add_subcommand(
-      "feasibility", "exact feasibility of a scenario's grid and b_init by reachability analysis");
+  auto [command, args] = addCommand(
+      app, "feasibility", "exact feasibility of a scenario's grid and b_init by reachability analysis", &run);
   command->add_option("--config", args->config, "scenario YAML file (e.g. experiments/reference.yaml)")->required();
   command->add_option("--N", args->N, "number of grid points, >= 2 (overrides the scenario)");
   command->add_option("--b-init", args->b_init, "b_0 = s'(s_begin)^2 [1/s^2], >= 0 (overrides the scenario)");
-  command->add_flag("--json", args->json, "print one JSON object");
-  command->callback([args] { run(*args); });
+  addJsonFlag(command, args->json, "print one JSON object");
 }
 
 const CommandRegistrar registrar(21, setup);

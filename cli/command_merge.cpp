@@ -6,6 +6,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -28,13 +29,11 @@ void runMerge(const MergeArguments& args) {
 }
 
 void setupMerge(CLI::App& app) {
-  auto args = std::make_shared<MergeArguments>();
-  CLI::App* command = app.add_subcommand("merge", "Join the result databases of sweep shards");
+  auto [command, args] = addCommand(app, "merge", "Join the result databases of sweep shards", &runMerge);
   command->add_option("sources", args->sources, "Result folders of the shards (each with results.sqlite)")
       ->required()
       ->check(CLI::ExistingDirectory);
   command->add_option("--out", args->out, "Folder of the merged database")->required();
-  command->callback([args] { runMerge(*args); });
 }
 
 const CommandRegistrar registrar(80, &setupMerge);

@@ -8,6 +8,7 @@
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -76,11 +77,9 @@ void runModelInfo(const ModelInfoArguments& args) {
 void setupModel(CLI::App& app) {
   CLI::App* model = app.add_subcommand("model", "Inspect a robot description");
   model->require_subcommand(1);
-  auto args = std::make_shared<ModelInfoArguments>();
-  CLI::App* info = model->add_subcommand("info", "Joints, limits, friction and link masses of a URDF robot");
-  info->add_option("--urdf", args->urdf, "Robot description (URDF)")->capture_default_str();
-  info->add_flag("--json", args->json, "Print one JSON object");
-  info->callback([args] { runModelInfo(*args); });
+  auto [info, args] = addCommand(*model, "info", "Joints, limits, friction and link masses of a URDF robot", &runModelInfo);
+  addUrdfOption(info, args->urdf);
+  addJsonFlag(info, args->json);
 }
 
 const CommandRegistrar registrar(10, &setupModel);

@@ -15,6 +15,7 @@
 #include "catchopt/problems/path_smoothing.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -112,13 +113,12 @@ void runPath(const PathArguments& args) {
 }
 
 void setupPath(CLI::App& app) {
-  auto args = std::make_shared<PathArguments>();
-  CLI::App* command = app.add_subcommand("path", "Cubic, quartic (regenerated) or smoothed joint path as CSV samples");
+  auto [command, args] =
+      addCommand(app, "path", "Cubic, quartic (regenerated) or smoothed joint path as CSV samples", &runPath);
   command->add_option("--config", args->config, "Path config (YAML, see experiments/path.yaml)")->required();
   command->add_option("--kind", args->kind, "cubic, quartic or smooth")->required();
   command->add_option("--samples", args->samples, "Number of samples of s in [0, 1]")->capture_default_str();
   command->add_option("--out", args->out, "CSV output file (default: stdout)");
-  command->callback([args] { runPath(*args); });
 }
 
 const CommandRegistrar registrar(41, &setupPath);

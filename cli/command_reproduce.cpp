@@ -8,6 +8,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/reproduce/reproduce.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -44,16 +45,14 @@ void runReproduceCommand(const ReproduceArguments& args) {
 }
 
 void setupReproduce(CLI::App& app) {
-  auto args = std::make_shared<ReproduceArguments>();
-  CLI::App* command =
-      app.add_subcommand("reproduce", "Re-create the report's findings and write REPORT.md beside the report's own");
+  auto [command, args] = addCommand(
+      app, "reproduce", "Re-create the report's findings and write REPORT.md beside the report's own", &runReproduceCommand);
   command->add_flag("--quick", args->options.quick, "Fewer cells and runs (seconds on 2 cores; docs/reproduce.md)");
   command->add_option("--out", args->options.out_dir, "Folder of REPORT.md and its files")->capture_default_str();
   command->add_option("--jobs", args->options.jobs, "Worker processes (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--only", args->options.only, "Run only these findings (ids: see REPORT.md; repeatable)");
   command->add_option("--progress", args->progress, "lines (to stderr) or none")->capture_default_str();
-  command->callback([args] { runReproduceCommand(*args); });
 }
 
 const CommandRegistrar registrar(90, &setupReproduce);

@@ -11,6 +11,7 @@
 #include "catchopt/control/closed_loop_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 
 namespace catchopt::cli {
 namespace {
@@ -34,11 +35,7 @@ void runSimulate(const SimulateArguments& args) {
     config.solver = args.solver;
     config.solver_options.clear();  // the file's options belong to its own solver
   }
-  if (!args.objective.empty()) {
-    auto objective = pathObjectiveFromString(args.objective);
-    if (!objective) throw InputError("--objective: expected time, energy or time-energy");
-    config.loop.objective = *objective;
-  }
+  if (!args.objective.empty()) config.loop.objective = objectiveOption(args.objective);
   if (args.first_b_init >= 0.0) config.loop.first_b_init = args.first_b_init;
   std::string error;
   if (!config.loop.IsValid(&error)) throw InputError("simulate: " + error);
@@ -61,18 +58,17 @@ void runSimulate(const SimulateArguments& args) {
 }
 
 void setupSimulate(CLI::App& app) {
-  auto args = std::make_shared<SimulateArguments>();
-  CLI::App* command = app.add_subcommand("simulate", "Online shrinking-horizon closed loop against a simulated arm");
+  auto [command, args] =
+      addCommand(app, "simulate", "Online shrinking-horizon closed loop against a simulated arm", &runSimulate);
   command->add_option("--config", args->config, "Closed-loop config (YAML, see experiments/closed_loop.yaml)")
       ->required();
   command->add_option("--out", args->out, "Directory for closed_loop.csv and summary.json");
-  command->add_flag("--json", args->json, "Print the summary as one JSON line");
+  addJsonFlag(command, args->json, "Print the summary as one JSON line");
   command->add_option("--N", args->num_points, "Points of the shrinking grid (overrides the file)");
   command->add_option("--ts", args->sample_time, "Controller sample time [s] (overrides the file)");
   command->add_option("--solver", args->solver, "Backend: ipm, ipopt, nlopt, ceres, reachability (overrides the file)");
   command->add_option("--objective", args->objective, "time, energy or time-energy (overrides the file)");
   command->add_option("--b-init", args->first_b_init, "b_init of the first solve [1/s^2] (overrides the file)");
-  command->callback([args] { runSimulate(*args); });
 }
 
 const CommandRegistrar registrar(60, &setupSimulate);

@@ -19,6 +19,7 @@
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 #include "result_output.hpp"
 #include "scenario_run.hpp"
 
@@ -36,21 +37,13 @@ struct SolveArguments {
   std::string out;
 };
 
-void requireFinite(const std::optional<double>& value, const char* flag) {
-  if (value && !std::isfinite(*value)) throw InputError(std::string(flag) + ": expected a finite number");
-}
-
 void run(const SolveArguments& args) {
   experiments::Scenario scenario = experiments::loadScenario(args.config);
   PathParameterSettings& settings = scenario.settings;
   requireFinite(args.b_init, "--b-init");
   requireFinite(args.t_catch, "--t-catch");
   requireFinite(args.gamma, "--gamma");
-  if (args.objective) {
-    const auto objective = pathObjectiveFromString(*args.objective);
-    if (!objective) throw InputError("--objective: expected time, energy or time-energy, got '" + *args.objective + "'");
-    settings.objective = *objective;
-  }
+  if (args.objective) settings.objective = objectiveOption(*args.objective);
   if (args.N) settings.num_points = *args.N;
   if (args.b_init) settings.b_init = *args.b_init;
   if (args.t_catch) settings.t_catch = *args.t_catch;
@@ -85,8 +78,7 @@ void run(const SolveArguments& args) {
 }
 
 void setup(CLI::App& app) {
-  auto args = std::make_shared<SolveArguments>();
-  CLI::App* command = app.add_subcommand("solve", "solve a scenario's path-parameter problem once");
+  auto [command, args] = addCommand(app, "solve", "solve a scenario's path-parameter problem once", &run);
   command->add_option("--config", args->config, "scenario YAML file (e.g. experiments/reference.yaml)")->required();
   command->add_option("--objective", args->objective, "time, energy or time-energy");
   command->add_option("--solver", args->solver, "backend name (see the build's list)");
@@ -96,10 +88,9 @@ void setup(CLI::App& app) {
   command->add_option("--gamma", args->gamma, "weight of E in time-energy, >= 0");
   command->add_option("--torque-limits", args->torque_limits, "peak or holding (overrides the scenario)");
   command->add_option("--solver-option", args->solver_options, "backend option key=value (repeatable)");
-  command->add_flag("--json", args->json, "print one JSON object instead of the summary");
+  addJsonFlag(command, args->json, "print one JSON object instead of the summary");
   command->add_flag("--oracle", args->oracle, "add the reachability oracle's exact verdict (oracle_* fields)");
   command->add_option("--out", args->out, "directory for result.json, midpoints.csv and grid.csv");
-  command->callback([args] { run(*args); });
 }
 
 const CommandRegistrar registrar(20, setup);

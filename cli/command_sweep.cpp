@@ -5,19 +5,19 @@
 // storing each verified result in DIR/results.sqlite as it finishes, then
 // writes DIR/results.csv and DIR/summary.md.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/sweep_runner.hpp"
 #include "catchopt/experiments/sweep_tables.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
+#include "command_support.hpp"
 #include "scenario_run.hpp"
 
 
@@ -34,14 +34,6 @@ struct SweepArguments {
   double cell_timeout_s = 600.0;
   std::string progress = "auto";
 };
-
-std::string readText(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot read the file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return buffer.str();
-}
 
 // Every value of every parameter is checked once here, in the parent, so a
 // typo is one clear line before any worker starts, not a column of failures.
@@ -63,17 +55,9 @@ void checkEveryValue(const std::string& base_text, const experiments::SweepSpec&
   }
 }
 
-experiments::ProgressMode progressMode(const std::string& name) {
-  if (name == "auto") return experiments::ProgressMode::kAuto;
-  if (name == "bar") return experiments::ProgressMode::kBar;
-  if (name == "lines") return experiments::ProgressMode::kLines;
-  if (name == "none") return experiments::ProgressMode::kNone;
-  throw InputError("--progress: expected auto, bar, lines or none, got '" + name + "'");
-}
-
 void runSweepCommand(const SweepArguments& args) {
   const experiments::SweepSpec spec = experiments::loadSweepSpec(args.spec);
-  const std::string base_text = readText(spec.scenario_path);
+  const std::string base_text = readTextFile(spec.scenario_path);
   checkEveryValue(base_text, spec);
 
   experiments::SweepOptions options;
@@ -81,7 +65,7 @@ void runSweepCommand(const SweepArguments& args) {
   options.resume = args.resume;
   options.shard = experiments::parseShard(args.shard);
   options.cell_timeout_s = args.cell_timeout_s;
-  options.progress = progressMode(args.progress);
+  options.progress = parseEnumOrThrow<experiments::ProgressMode>(args.progress, "--progress");
   options.out_dir = args.out.empty() ? "results/" + std::filesystem::path(args.spec).stem().string() : args.out;
 
   ScenarioRunOptions run_options;
@@ -109,8 +93,8 @@ void runSweepCommand(const SweepArguments& args) {
 }
 
 void setupSweep(CLI::App& app) {
-  auto args = std::make_shared<SweepArguments>();
-  CLI::App* command = app.add_subcommand("sweep", "Run an experiment file's grid of cells and store every result");
+  auto [command, args] =
+      addCommand(app, "sweep", "Run an experiment file's grid of cells and store every result", &runSweepCommand);
   command->add_option("spec", args->spec, "Experiment file (experiments/NAME.yaml)")->required();
   command->add_option("--out", args->out, "Result folder (default: results/NAME)");
   command->add_option("--jobs", args->jobs, "Worker processes (default: one per core)")->check(CLI::NonNegativeNumber);
@@ -119,7 +103,6 @@ void setupSweep(CLI::App& app) {
   command->add_flag("--no-oracle", args->no_oracle, "Skip the reachability oracle's verdict per cell");
   command->add_option("--cell-timeout", args->cell_timeout_s, "Seconds before a cell is killed (solver_error)");
   command->add_option("--progress", args->progress, "auto, bar, lines or none");
-  command->callback([args] { runSweepCommand(*args); });
 }
 
 const CommandRegistrar registrar(70, &setupSweep);

@@ -70,9 +70,9 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
   if (auto b = node.optionalDouble("first_b_init")) o.first_b_init = *b;
   o.termination_tolerance = node.optionalDouble("termination_tolerance").value_or(o.termination_tolerance);
   if (auto name = node.optionalString("averaging")) {
-    if (*name == "count") o.averaging = TerminationAveraging::kCount;
-    else if (*name == "duration") o.averaging = TerminationAveraging::kDuration;
-    else node.fail("averaging", "expected count or duration, got '" + *name + "'");
+    const auto averaging = parseEnum<TerminationAveraging>(*name);
+    if (!averaging) node.fail("averaging", "expected " + enumNameList<TerminationAveraging>() + ", got '" + *name + "'");
+    o.averaging = *averaging;
   }
   if (auto name = node.optionalString("resolve")) {
     try {
@@ -84,7 +84,7 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
   o.warm_start = node.optionalBool("warm_start").value_or(o.warm_start);
   if (auto name = node.optionalString("estimator")) {
     try {
-      o.estimator.kind = pathEstimatorKindFromString(*name);
+      o.estimator.kind = parseEnumOrThrow<PathEstimatorKind>(*name, "path estimator");
     } catch (const InputError& e) {
       node.fail("estimator", e.what());
     }

@@ -24,16 +24,6 @@ bool PathEstimatorOptions::IsValid(std::string* error) const {
   return true;
 }
 
-std::string toString(PathEstimatorKind kind) {
-  return kind == PathEstimatorKind::kContinuous ? "continuous" : "discrete";
-}
-
-PathEstimatorKind pathEstimatorKindFromString(const std::string& name) {
-  if (name == "continuous") return PathEstimatorKind::kContinuous;
-  if (name == "discrete") return PathEstimatorKind::kDiscrete;
-  throw InputError("unknown path estimator '" + name + "' (expected continuous or discrete)");
-}
-
 namespace {
 
 void checkInput(const GeometricPath& path, const Eigen::VectorXd& q_now, const Eigen::VectorXd& dq_ds_now,

@@ -59,6 +59,28 @@ void fillCovariance(const Eigen::Matrix2d& inverse_normal, double ssr, int count
   }
 }
 
+/// R of the QR factors of the drag-free fit [1, tau]: a vanishing R_11 means
+/// every observation has one time stamp.
+bool velocityUnobservable(const Eigen::Matrix2d& r) {
+  return std::abs(r(1, 1)) <= 1e-12 * std::max(1.0, std::abs(r(0, 0)));
+}
+
+BallEstimate unobservable(int count) {
+  BallEstimate estimate;
+  estimate.num_observations = count;
+  estimate.message = "observations share one time stamp: velocity is unobservable";
+  return estimate;
+}
+
+/// The ball's state at t_ref from the fit's rows (position; velocity).
+BallState referenceState(double t_ref, const Eigen::Matrix<double, 2, 3>& solution) {
+  BallState reference;
+  reference.t = t_ref;
+  reference.position = solution.row(0).transpose();
+  reference.velocity = solution.row(1).transpose();
+  return reference;
+}
+
 BallEstimate notEnough(int count, const BallEstimatorOptions& options) {
   BallEstimate estimate;
   estimate.num_observations = count;
@@ -82,20 +104,12 @@ BallEstimate fitParabola(const std::vector<BallObservation>& observations, const
   }
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(design);
   const Eigen::Matrix2d r = qr.matrixQR().topLeftCorner<2, 2>().triangularView<Eigen::Upper>();
-  if (std::abs(r(1, 1)) <= 1e-12 * std::max(1.0, std::abs(r(0, 0)))) {
-    BallEstimate estimate;
-    estimate.num_observations = count;
-    estimate.message = "observations share one time stamp: velocity is unobservable";
-    return estimate;
-  }
+  if (velocityUnobservable(r)) return unobservable(count);
   const Eigen::Matrix<double, 2, 3> solution = qr.solve(targets);
   const double ssr = (design * solution - targets).squaredNorm();
+  const BallState reference = referenceState(t_ref, solution);
   BallEstimate estimate;
   estimate.valid = true;
-  BallState reference;
-  reference.t = t_ref;
-  reference.position = solution.row(0).transpose();
-  reference.velocity = solution.row(1).transpose();
   estimate.trajectory = BallTrajectory(reference, options.ball);
   const Eigen::Matrix2d r_inverse = r.inverse();
   fillCovariance(r_inverse * r_inverse.transpose(), ssr, count, options, estimate);
@@ -180,20 +194,12 @@ BallEstimate BallTrajectoryEstimator::estimate() const {
   const int count = numObservations();
   if (count < minimumObservations(options_)) return notEnough(count, options_);
   const Eigen::Matrix2d r = factor_.leftCols<2>();
-  if (std::abs(r(1, 1)) <= 1e-12 * std::max(1.0, std::abs(r(0, 0)))) {
-    BallEstimate estimate;
-    estimate.num_observations = count;
-    estimate.message = "observations share one time stamp: velocity is unobservable";
-    return estimate;
-  }
+  if (velocityUnobservable(r)) return unobservable(count);
   const auto upper = r.triangularView<Eigen::Upper>();
   const Eigen::Matrix<double, 2, 3> solution = upper.solve(factor_.rightCols<3>());
+  const BallState reference = referenceState(t_ref_, solution);
   BallEstimate estimate;
   estimate.valid = true;
-  BallState reference;
-  reference.t = t_ref_;
-  reference.position = solution.row(0).transpose();
-  reference.velocity = solution.row(1).transpose();
   estimate.trajectory = BallTrajectory(reference, options_.ball);
   const Eigen::Matrix2d r_inverse = upper.solve(Eigen::Matrix2d::Identity());
   fillCovariance(r_inverse * r_inverse.transpose(), residual_squares_.sum(), count, options_, estimate);

@@ -103,22 +103,26 @@ void computeJacobian(const Model& model, Data& data, const Eigen::Ref<const Eige
   }
 }
 
+namespace {
+void checkedRnea(const char* function, const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                 bool with_gravity) {
+  checkSize(function, "q", q.size(), model.nq);
+  checkSize(function, "qd", qd.size(), model.nq);
+  checkSize(function, "qdd", qdd.size(), model.nq);
+  internal::updateKinematics(model, data, q);
+  internal::rneaAfterKinematics(model, data, qd, qdd, with_gravity, data.tau);
+}
+}  // namespace
+
 void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
           const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  checkSize("rnea", "q", q.size(), model.nq);
-  checkSize("rnea", "qd", qd.size(), model.nq);
-  checkSize("rnea", "qdd", qdd.size(), model.nq);
-  internal::updateKinematics(model, data, q);
-  internal::rneaAfterKinematics(model, data, qd, qdd, true, data.tau);
+  checkedRnea("rnea", model, data, q, qd, qdd, true);
 }
 
 void rneaNoGravity(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  checkSize("rneaNoGravity", "q", q.size(), model.nq);
-  checkSize("rneaNoGravity", "qd", qd.size(), model.nq);
-  checkSize("rneaNoGravity", "qdd", qdd.size(), model.nq);
-  internal::updateKinematics(model, data, q);
-  internal::rneaAfterKinematics(model, data, qd, qdd, false, data.tau);
+  checkedRnea("rneaNoGravity", model, data, q, qd, qdd, false);
 }
 
 void crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {

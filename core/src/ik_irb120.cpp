@@ -30,6 +30,56 @@ std::vector<double> inLimits(double angle, double lower, double upper) {
 // y is then multiplication by exp(i t), which turns the arm-plane geometry
 // into the law of cosines on complex numbers.
 std::complex<double> armPlane(const Eigen::Vector3d& v) { return {v.z(), v.x()}; }
+
+// (q4, q5, q6) of the spherical wrist for R36 = Rx(q4) Ry(q5) Rx(q6):
+// R00 = c5, R10 = s4 s5, R20 = -c4 s5, R01 = s5 s6, R02 = s5 c6. Two flips
+// of q5 in general; at the singularity q5 = 0 or pi only q4 -/+ q6 is fixed,
+// and the current q4 is kept.
+std::vector<Eigen::Vector3d> wristAngles(const Eigen::Matrix3d& r36, const Eigen::VectorXd& q_current) {
+  const double s5_abs = std::hypot(r36(1, 0), r36(2, 0));
+  std::vector<Eigen::Vector3d> wrists;
+  if (s5_abs < 1e-10) {
+    const double q4 = q_current(3);
+    if (r36(0, 0) > 0.0) {  // q5 = 0: R = Rx(q4 + q6)
+      wrists.emplace_back(q4, 0.0, std::atan2(-r36(1, 2), r36(1, 1)) - q4);
+    } else {  // q5 = pi: R11 = cos(q4 - q6), R12 = sin(q4 - q6)
+      wrists.emplace_back(q4, kPi, q4 - std::atan2(r36(1, 2), r36(1, 1)));
+    }
+  } else {
+    for (double flip : {1.0, -1.0}) {
+      const double q5 = std::atan2(flip * s5_abs, r36(0, 0));
+      const double q4 = std::atan2(flip * r36(1, 0), -flip * r36(2, 0));
+      const double q6 = std::atan2(flip * r36(0, 1), flip * r36(0, 2));
+      wrists.emplace_back(q4, q5, q6);
+    }
+  }
+  return wrists;
+}
+
+// Adds to solutions every configuration raw + 2 pi k (per joint) within the
+// joint limits, the Cartesian product of the in-limit values of each joint,
+// skipping ones already known.
+void addWithinLimits(const double (&raw)[6], const Model& robot, std::vector<Eigen::VectorXd>& solutions) {
+  std::vector<std::vector<double>> values(6);
+  for (int j = 0; j < 6; ++j) values[j] = inLimits(raw[j], robot.position_lower(j), robot.position_upper(j));
+  std::vector<Eigen::VectorXd> partial(1, Eigen::VectorXd(6));
+  for (int j = 0; j < 6; ++j) {
+    std::vector<Eigen::VectorXd> extended;
+    for (const auto& head : partial) {
+      for (double value : values[j]) {
+        Eigen::VectorXd next = head;
+        next(j) = value;
+        extended.push_back(next);
+      }
+    }
+    partial = std::move(extended);
+  }
+  for (const auto& solution : partial) {
+    bool duplicate = false;
+    for (const auto& known : solutions) duplicate = duplicate || (known - solution).norm() < 1e-9;
+    if (!duplicate) solutions.push_back(solution);
+  }
+}
 }  // namespace
 
 bool Irb120InverseKinematics::applies(const Model& model, std::string* reason) {
@@ -116,50 +166,11 @@ void Irb120InverseKinematics::solveImpl(const Eigen::Isometry3d& target, const E
       const double q2 = std::arg(w) - std::arg(arm);
       const Eigen::Matrix3d r03 = r01 * Eigen::AngleAxisd(q2 + q3, Eigen::Vector3d::UnitY()).matrix();
       const Eigen::Matrix3d r36 = r03.transpose() * rotation;
-      // R36 = Rx(q4) Ry(q5) Rx(q6): R00 = c5, R10 = s4 s5, R20 = -c4 s5,
-      // R01 = s5 s6, R02 = s5 c6.
-      const double s5_abs = std::hypot(r36(1, 0), r36(2, 0));
-      std::vector<Eigen::Vector3d> wrists;
-      if (s5_abs < 1e-10) {
-        const double q4 = q_current(3);
-        if (r36(0, 0) > 0.0) {  // q5 = 0: R = Rx(q4 + q6)
-          wrists.emplace_back(q4, 0.0, std::atan2(-r36(1, 2), r36(1, 1)) - q4);
-        } else {  // q5 = pi: R11 = cos(q4 - q6), R12 = sin(q4 - q6)
-          wrists.emplace_back(q4, kPi, q4 - std::atan2(r36(1, 2), r36(1, 1)));
-        }
-      } else {
-        for (double flip : {1.0, -1.0}) {
-          const double q5 = std::atan2(flip * s5_abs, r36(0, 0));
-          const double q4 = std::atan2(flip * r36(1, 0), -flip * r36(2, 0));
-          const double q6 = std::atan2(flip * r36(0, 1), flip * r36(0, 2));
-          wrists.emplace_back(q4, q5, q6);
-        }
-      }
+      const std::vector<Eigen::Vector3d> wrists = wristAngles(r36, q_current);
       for (const Eigen::Vector3d& wrist_angles : wrists) {
         const double raw[6] = {q1, q2, q3, wrist_angles(0), wrist_angles(1), wrist_angles(2)};
-        std::vector<std::vector<double>> values(6);
-        for (int j = 0; j < 6; ++j) {
-          values[j] = inLimits(raw[j], robot.position_lower(j), robot.position_upper(j));
-        }
         ++candidates;
-        // Cartesian product of the in-limit values of each joint.
-        std::vector<Eigen::VectorXd> partial(1, Eigen::VectorXd(6));
-        for (int j = 0; j < 6; ++j) {
-          std::vector<Eigen::VectorXd> extended;
-          for (const auto& head : partial) {
-            for (double value : values[j]) {
-              Eigen::VectorXd next = head;
-              next(j) = value;
-              extended.push_back(next);
-            }
-          }
-          partial = std::move(extended);
-        }
-        for (const auto& solution : partial) {
-          bool duplicate = false;
-          for (const auto& known : result.solutions) duplicate = duplicate || (known - solution).norm() < 1e-9;
-          if (!duplicate) result.solutions.push_back(solution);
-        }
+        addWithinLimits(raw, robot, result.solutions);
       }
     }
   }

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
@@ -188,6 +190,154 @@ void prepareDatabase(ResultStore& store, const SweepSpec& spec, const SweepOptio
   store.setMeta("scenario_path", spec.scenario_path);
 }
 
+/// The parent's event loop: hands pending cells to idle workers, reads their
+/// answers, replaces a worker that died or timed out (its cell recorded as
+/// solver_error with the reason) and stores every result as it arrives.
+class Scheduler {
+ public:
+  Scheduler(const std::vector<Cell>& cells, const CellRunner& run_cell, const SweepOptions& options, ResultStore& store,
+            SweepSummary& summary, ProgressReporter& progress, std::deque<int> pending)
+      : cells_(cells),
+        run_cell_(run_cell),
+        options_(options),
+        store_(store),
+        summary_(summary),
+        progress_(progress),
+        info_(currentRunInfo()),
+        pending_(std::move(pending)),
+        done_(summary.skipped) {}
+
+  /// Workers must be forked before this process starts any thread.
+  void run() {
+    const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int jobs = std::min<int>(options_.jobs > 0 ? options_.jobs : hardware, static_cast<int>(pending_.size()));
+    ::signal(SIGPIPE, SIG_IGN);
+    for (int k = 0; k < jobs; ++k) workers_.push_back(spawnWorker(cells_, run_cell_, workers_));
+    for (auto& worker : workers_) assign(worker);
+    std::vector<pollfd> fds(workers_.size());
+    for (;;) {
+      bool busy = false;
+      for (std::size_t k = 0; k < workers_.size(); ++k) {
+        fds[k] = {workers_[k].result_fd, POLLIN, 0};
+        busy = busy || workers_[k].cell >= 0;
+      }
+      if (!busy) break;
+      ::poll(fds.data(), fds.size(), 200);
+      for (std::size_t k = 0; k < workers_.size(); ++k) serve(workers_[k], fds[k].revents);
+      progress_.update(done_, failures_);
+    }
+    for (auto& worker : workers_) stopWorker(worker, false);
+    progress_.update(done_, failures_, true);
+  }
+
+ private:
+  /// One busy worker after poll: a complete answer is recorded and the
+  /// worker given the next cell; a dead or timed-out one is replaced.
+  void serve(Worker& worker, short revents) {
+    if (worker.cell < 0) return;
+    bool died = false;
+    if (revents & (POLLIN | POLLHUP | POLLERR)) {
+      char chunk[4096];
+      const ssize_t n = ::read(worker.result_fd, chunk, sizeof chunk);
+      if (n > 0) {
+        worker.buffer.append(chunk, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        died = true;
+      }
+    }
+    const std::size_t newline = worker.buffer.find('\n');
+    if (newline != std::string::npos) {
+      const std::string line = worker.buffer.substr(0, newline);
+      worker.buffer.erase(0, newline + 1);
+      const auto tab1 = line.find('\t');
+      const auto tab2 = line.find('\t', tab1 + 1);
+      record(worker.cell, std::stod(line.substr(tab1 + 1, tab2 - tab1 - 1)), line.substr(tab2 + 1));
+      worker.cell = -1;
+      assign(worker);
+      return;
+    }
+    std::string reason;
+    if (died) {
+      ::close(worker.command_fd);
+      ::close(worker.result_fd);
+      reason = deathReason(worker.pid);
+      worker.pid = -1;
+    } else if (secondsSince(worker.started) > options_.cell_timeout_s) {
+      stopWorker(worker, true);
+      char text[64];
+      std::snprintf(text, sizeof text, "timeout after %.0f s", options_.cell_timeout_s);
+      reason = text;
+    } else {
+      return;
+    }
+    ++summary_.worker_deaths;
+    record(worker.cell, secondsSince(worker.started) * 1e3, errorResult(reason));
+    worker = spawnWorker(cells_, run_cell_, othersThan(worker));
+    assign(worker);
+  }
+
+  void record(int index, double worker_ms, const std::string& result_json) {
+    const Cell& cell = cells_[static_cast<std::size_t>(index)];
+    CellRecord row;
+    row.key = cell.key();
+    row.index = cell.index;
+    row.parameters_json = cell.toJson();
+    const auto parsed = nlohmann::json::parse(result_json, nullptr, false);
+    row.status = parsed.is_object() && parsed.contains("status") && parsed["status"].is_string()
+                     ? parsed["status"].get<std::string>()
+                     : "solver_error";
+    row.result_json = result_json;
+    row.git_revision = info_.git_revision;
+    row.host = info_.host;
+    row.worker_ms = worker_ms;
+    row.finished_at = utcTimestamp();
+    store_.insert(row);
+    ++summary_.ran;
+    ++done_;
+    if (row.status != "optimal") {
+      ++summary_.failed;
+      ++failures_;
+    }
+  }
+
+  std::vector<Worker> othersThan(const Worker& self) const {
+    std::vector<Worker> others;
+    for (const auto& other : workers_) {
+      if (&other != &self && other.pid > 0) others.push_back(other);
+    }
+    return others;
+  }
+
+  void assign(Worker& worker) {
+    if (pending_.empty()) return;
+    worker.cell = pending_.front();
+    pending_.pop_front();
+    worker.started = Clock::now();
+    if (!writeAll(worker.command_fd, std::to_string(worker.cell) + "\n")) {
+      // The worker died between cells: the cell never ran, so give it to a
+      // fresh worker instead of recording a failure.
+      const int cell = worker.cell;
+      stopWorker(worker, true);
+      worker = spawnWorker(cells_, run_cell_, othersThan(worker));
+      worker.cell = cell;
+      worker.started = Clock::now();
+      writeAll(worker.command_fd, std::to_string(cell) + "\n");
+    }
+  }
+
+  const std::vector<Cell>& cells_;
+  const CellRunner& run_cell_;
+  const SweepOptions& options_;
+  ResultStore& store_;
+  SweepSummary& summary_;
+  ProgressReporter& progress_;
+  const RunInfo info_;
+  std::deque<int> pending_;
+  std::vector<Worker> workers_;
+  long long done_;
+  long long failures_ = 0;
+};
+
 }  // namespace
 
 bool SweepOptions::IsValid(std::string* error) const {
@@ -225,124 +375,10 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     }
   }
   const auto start = Clock::now();
-  const RunInfo info = currentRunInfo();
   ProgressReporter progress(options.progress, options.progress_interval_s, summary.total);
-  long long done = summary.skipped;
-  long long failures = 0;
-  progress.update(done, failures, pending.empty());
+  progress.update(summary.skipped, 0, pending.empty());
   if (pending.empty()) return summary;
-
-  // Workers must be forked before this process starts any thread.
-  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = std::min<int>(options.jobs > 0 ? options.jobs : hardware, static_cast<int>(pending.size()));
-  ::signal(SIGPIPE, SIG_IGN);
-  std::vector<Worker> workers;
-  for (int k = 0; k < jobs; ++k) workers.push_back(spawnWorker(cells, run_cell, workers));
-
-  auto record = [&](int index, double worker_ms, const std::string& result_json) {
-    const Cell& cell = cells[static_cast<std::size_t>(index)];
-    CellRecord row;
-    row.key = cell.key();
-    row.index = cell.index;
-    row.parameters_json = cell.toJson();
-    const auto parsed = nlohmann::json::parse(result_json, nullptr, false);
-    row.status = parsed.is_object() && parsed.contains("status") && parsed["status"].is_string()
-                     ? parsed["status"].get<std::string>()
-                     : "solver_error";
-    row.result_json = result_json;
-    row.git_revision = info.git_revision;
-    row.host = info.host;
-    row.worker_ms = worker_ms;
-    row.finished_at = utcTimestamp();
-    store.insert(row);
-    ++summary.ran;
-    ++done;
-    if (row.status != "optimal") {
-      ++summary.failed;
-      ++failures;
-    }
-  };
-  auto othersThan = [&](const Worker& self) {
-    std::vector<Worker> others;
-    for (const auto& other : workers) {
-      if (&other != &self && other.pid > 0) others.push_back(other);
-    }
-    return others;
-  };
-  auto assign = [&](Worker& worker) {
-    if (pending.empty()) return;
-    worker.cell = pending.front();
-    pending.pop_front();
-    worker.started = Clock::now();
-    if (!writeAll(worker.command_fd, std::to_string(worker.cell) + "\n")) {
-      // The worker died between cells: the cell never ran, so give it to a
-      // fresh worker instead of recording a failure.
-      const int cell = worker.cell;
-      stopWorker(worker, true);
-      worker = spawnWorker(cells, run_cell, othersThan(worker));
-      worker.cell = cell;
-      worker.started = Clock::now();
-      writeAll(worker.command_fd, std::to_string(cell) + "\n");
-    }
-  };
-  for (auto& worker : workers) assign(worker);
-
-  std::vector<pollfd> fds(workers.size());
-  for (;;) {
-    bool busy = false;
-    for (std::size_t k = 0; k < workers.size(); ++k) {
-      fds[k] = {workers[k].result_fd, POLLIN, 0};
-      busy = busy || workers[k].cell >= 0;
-    }
-    if (!busy) break;
-    ::poll(fds.data(), fds.size(), 200);
-    for (std::size_t k = 0; k < workers.size(); ++k) {
-      Worker& worker = workers[k];
-      if (worker.cell < 0) continue;
-      bool died = false;
-      if (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) {
-        char chunk[4096];
-        const ssize_t n = ::read(worker.result_fd, chunk, sizeof chunk);
-        if (n > 0) {
-          worker.buffer.append(chunk, static_cast<std::size_t>(n));
-        } else if (n == 0 || errno != EINTR) {
-          died = true;
-        }
-      }
-      const std::size_t newline = worker.buffer.find('\n');
-      if (newline != std::string::npos) {
-        const std::string line = worker.buffer.substr(0, newline);
-        worker.buffer.erase(0, newline + 1);
-        const auto tab1 = line.find('\t');
-        const auto tab2 = line.find('\t', tab1 + 1);
-        record(worker.cell, std::stod(line.substr(tab1 + 1, tab2 - tab1 - 1)), line.substr(tab2 + 1));
-        worker.cell = -1;
-        assign(worker);
-        continue;
-      }
-      std::string reason;
-      if (died) {
-        ::close(worker.command_fd);
-        ::close(worker.result_fd);
-        reason = deathReason(worker.pid);
-        worker.pid = -1;
-      } else if (secondsSince(worker.started) > options.cell_timeout_s) {
-        stopWorker(worker, true);
-        char text[64];
-        std::snprintf(text, sizeof text, "timeout after %.0f s", options.cell_timeout_s);
-        reason = text;
-      } else {
-        continue;
-      }
-      ++summary.worker_deaths;
-      record(worker.cell, secondsSince(worker.started) * 1e3, errorResult(reason));
-      worker = spawnWorker(cells, run_cell, othersThan(worker));
-      assign(worker);
-    }
-    progress.update(done, failures);
-  }
-  for (auto& worker : workers) stopWorker(worker, false);
-  progress.update(done, failures, true);
+  Scheduler(cells, run_cell, options, store, summary, progress, std::move(pending)).run();
   summary.wall_s = secondsSince(start);
   return summary;
 }

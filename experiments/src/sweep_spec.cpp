@@ -4,10 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
 namespace catchopt::experiments {
@@ -222,13 +221,7 @@ SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source
   return spec;
 }
 
-SweepSpec loadSweepSpec(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot read the file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return parseSweepSpec(buffer.str(), path);
-}
+SweepSpec loadSweepSpec(const std::string& path) { return parseSweepSpec(readTextFile(path), path); }
 
 Shard parseShard(const std::string& text) {
   const auto slash = text.find('/');

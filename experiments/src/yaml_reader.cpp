@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/text_file.hpp"
 
 namespace catchopt::experiments {
 
@@ -41,13 +40,7 @@ YamlReader YamlReader::fromString(const std::string& text, const std::string& so
   }
 }
 
-YamlReader YamlReader::fromFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot read the file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return fromString(buffer.str(), path);
-}
+YamlReader YamlReader::fromFile(const std::string& path) { return fromString(readTextFile(path), path); }
 
 std::string YamlReader::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
@@ -71,8 +64,6 @@ YamlReader YamlReader::at(const std::string& key) const {
   if (!has(key)) fail(key, "missing required key");
   return YamlReader(std::make_shared<Node>(Node{node_->value[key]}), keyPath(key), source_);
 }
-
-bool YamlReader::isScalar() const { return node_->value.IsScalar(); }
 
 std::optional<YamlReader> YamlReader::optionalChild(const std::string& key) const {
   if (!has(key)) return std::nullopt;
@@ -111,14 +102,21 @@ double parseDouble(const YAML::Node& node, bool& ok) {
   ok = used == text.size() && std::isfinite(value);
   return value;
 }
-}  // namespace
 
-double YamlReader::asDouble() const {
-  bool ok = false;
-  const double value = parseDouble(node_->value, ok);
-  if (!ok) fail("", "expected a finite number, got " + describe(node_->value));
+/// The scalar at key decoded as T by yaml-cpp; nullopt when key is absent,
+/// a one-line error naming what was expected when it does not decode.
+template <typename T>
+std::optional<T> optionalDecoded(const YamlReader& reader, const YAML::Node& map, const std::string& key,
+                                 const char* expected) {
+  if (!reader.has(key)) return std::nullopt;
+  const YAML::Node node = map[key];
+  T value{};
+  if (!node.IsScalar() || !YAML::convert<T>::decode(node, value)) {
+    reader.fail(key, std::string("expected ") + expected + ", got " + describe(node));
+  }
   return value;
 }
+}  // namespace
 
 std::string YamlReader::asString() const {
   if (!node_->value.IsScalar()) fail("", "expected a single value, got " + describe(node_->value));
@@ -139,13 +137,7 @@ double YamlReader::getDouble(const std::string& key) const {
 }
 
 std::optional<int> YamlReader::optionalInt(const std::string& key) const {
-  if (!has(key)) return std::nullopt;
-  const YAML::Node node = node_->value[key];
-  int value = 0;
-  if (!node.IsScalar() || !YAML::convert<int>::decode(node, value)) {
-    fail(key, "expected an integer, got " + describe(node));
-  }
-  return value;
+  return optionalDecoded<int>(*this, node_->value, key, "an integer");
 }
 
 int YamlReader::getInt(const std::string& key) const {
@@ -154,13 +146,7 @@ int YamlReader::getInt(const std::string& key) const {
 }
 
 std::optional<bool> YamlReader::optionalBool(const std::string& key) const {
-  if (!has(key)) return std::nullopt;
-  const YAML::Node node = node_->value[key];
-  bool value = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-    fail(key, "expected true or false, got " + describe(node));
-  }
-  return value;
+  return optionalDecoded<bool>(*this, node_->value, key, "true or false");
 }
 
 bool YamlReader::getBool(const std::string& key) const {

@@ -67,11 +67,9 @@ struct PathSmoothingProblem::Workspace {
   Data data;
 };
 
-PathSmoothingProblem::PathSmoothingProblem(const Model& model, const Eigen::VectorXd& q_init,
-                                           const Eigen::VectorXd& q_catch, const PathSmoothingSettings& settings)
-    : model_(&model), q_init_(q_init), q_catch_(q_catch), settings_(settings) {
-  std::string error;
-  if (!settings.IsValid(&error)) throw InputError("path smoothing: " + error);
+namespace {
+
+void checkEndPoints(const Model& model, const Eigen::VectorXd& q_init, const Eigen::VectorXd& q_catch) {
   const int n = model.nq;
   if (q_init.size() != n || q_catch.size() != n) {
     throw InputError("path smoothing: q_init and q_catch must have dim " + std::to_string(n));
@@ -83,15 +81,18 @@ PathSmoothingProblem::PathSmoothingProblem(const Model& model, const Eigen::Vect
       throw InputError("path smoothing: q_init and q_catch must lie within the joint limits");
     }
   }
-  workspace_ = std::make_unique<Workspace>(model);
-  const int count = settings.num_points;
-  step_ = 1.0 / static_cast<double>(count - 1);
-  auto var = [n](int point, int joint) { return (point - 1) * n + joint; };
-  auto interior = [count](int point) { return point >= 1 && point <= count - 2; };
+}
 
-  // Residual Jacobian structure (values are written in the same order).
-  auto& rows = residual_structure_.rows;
-  auto& cols = residual_structure_.cols;
+bool interiorPoint(int point, int count) { return point >= 1 && point <= count - 2; }
+
+/// Residual Jacobian structure (values are written in the same order): the
+/// gravity rows of the interior points (full n x n blocks), then the first
+/// and second differences, each on the interior points they touch.
+SparsityPattern smoothingResidualStructure(int n, int count) {
+  auto var = [n](int point, int joint) { return (point - 1) * n + joint; };
+  SparsityPattern structure;
+  auto& rows = structure.rows;
+  auto& cols = structure.cols;
   for (int k = 1; k <= count - 2; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
@@ -104,7 +105,7 @@ PathSmoothingProblem::PathSmoothingProblem(const Model& model, const Eigen::Vect
   for (int k = 0; k <= count - 2; ++k) {
     for (int j = 0; j < n; ++j) {
       for (int p : {k, k + 1}) {
-        if (!interior(p)) continue;
+        if (!interiorPoint(p, count)) continue;
         rows.push_back(first_rows + k * n + j);
         cols.push_back(var(p, j));
       }
@@ -114,46 +115,70 @@ PathSmoothingProblem::PathSmoothingProblem(const Model& model, const Eigen::Vect
   for (int k = 1; k <= count - 2; ++k) {
     for (int j = 0; j < n; ++j) {
       for (int p : {k - 1, k, k + 1}) {
-        if (!interior(p)) continue;
+        if (!interiorPoint(p, count)) continue;
         rows.push_back(second_rows + (k - 1) * n + j);
         cols.push_back(var(p, j));
       }
     }
   }
+  return structure;
+}
 
-  // The difference terms' Hessian: a band per joint (same for every joint).
-  difference_hessian_ = Eigen::MatrixXd::Zero(count - 2, 3);
+/// The difference terms' Hessian: a band per joint (same for every joint),
+/// (N-2) x 3 with the entries (a, a), (a, a-1), (a, a-2).
+Eigen::MatrixXd smoothingDifferenceBand(int count, double h, const PathSmoothingSettings& settings) {
+  Eigen::MatrixXd band = Eigen::MatrixXd::Zero(count - 2, 3);
   auto addRow = [&](const std::vector<std::pair<int, double>>& terms, double scale) {
     for (const auto& [p, cp] : terms) {
       for (const auto& [r, cr] : terms) {
-        if (!interior(p) || !interior(r) || r > p || p - r > 2) continue;
-        difference_hessian_(p - 1, p - r) += scale * cp * cr;
+        if (!interiorPoint(p, count) || !interiorPoint(r, count) || r > p || p - r > 2) continue;
+        band(p - 1, p - r) += scale * cp * cr;
       }
     }
   };
-  const double h = step_;
   for (int k = 0; k <= count - 2; ++k) addRow({{k, -1.0}, {k + 1, 1.0}}, settings.weight_velocity / h);
   for (int k = 1; k <= count - 2; ++k) {
     addRow({{k - 1, 1.0}, {k, -2.0}, {k + 1, 1.0}}, settings.weight_acceleration / (h * h * h));
   }
+  return band;
+}
 
-  // Hessian structure (lower triangle): per point a full gravity block, then
-  // the band to the two previous points, joint by joint.
+/// Hessian structure (lower triangle): per point a full gravity block, then
+/// the band to the two previous points, joint by joint.
+SparsityPattern smoothingHessianStructure(int n, int count) {
+  SparsityPattern structure;
   for (int a = 0; a < count - 2; ++a) {
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j <= i; ++j) {
-        hessian_structure_.rows.push_back(a * n + i);
-        hessian_structure_.cols.push_back(a * n + j);
+        structure.rows.push_back(a * n + i);
+        structure.cols.push_back(a * n + j);
       }
     }
     for (int offset = 1; offset <= 2; ++offset) {
       if (a - offset < 0) continue;
       for (int j = 0; j < n; ++j) {
-        hessian_structure_.rows.push_back(a * n + j);
-        hessian_structure_.cols.push_back((a - offset) * n + j);
+        structure.rows.push_back(a * n + j);
+        structure.cols.push_back((a - offset) * n + j);
       }
     }
   }
+  return structure;
+}
+
+}  // namespace
+
+PathSmoothingProblem::PathSmoothingProblem(const Model& model, const Eigen::VectorXd& q_init,
+                                           const Eigen::VectorXd& q_catch, const PathSmoothingSettings& settings)
+    : model_(&model), q_init_(q_init), q_catch_(q_catch), settings_(settings) {
+  std::string error;
+  if (!settings.IsValid(&error)) throw InputError("path smoothing: " + error);
+  checkEndPoints(model, q_init, q_catch);
+  workspace_ = std::make_unique<Workspace>(model);
+  const int count = settings.num_points;
+  step_ = 1.0 / static_cast<double>(count - 1);
+  residual_structure_ = smoothingResidualStructure(model.nq, count);
+  difference_hessian_ = smoothingDifferenceBand(count, step_, settings);
+  hessian_structure_ = smoothingHessianStructure(model.nq, count);
 }
 
 PathSmoothingProblem::~PathSmoothingProblem() = default;

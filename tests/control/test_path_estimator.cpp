@@ -123,7 +123,8 @@ TEST(PathEstimator, RefusesBadInput) {
   options.search_half_width = 0.0;
   EXPECT_THROW(estimatePathParameter(path, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), 0.5, options),
                InputError);
-  EXPECT_THROW(pathEstimatorKindFromString("magic"), InputError);
+  EXPECT_THROW(parseEnumOrThrow<PathEstimatorKind>("magic", "estimator"), InputError);
+  EXPECT_EQ(parseEnum<PathEstimatorKind>(toString(PathEstimatorKind::kDiscrete)), PathEstimatorKind::kDiscrete);
 }
 
 }  // namespace

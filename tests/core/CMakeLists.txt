@@ -1,5 +1,5 @@
 catchopt_add_test(test_core_dynamics
-  SOURCES test_urdf.cpp test_dynamics.cpp test_kinematics.cpp test_path_dynamics.cpp
+  SOURCES test_urdf.cpp test_dynamics.cpp test_kinematics.cpp test_path_dynamics.cpp test_enum_text.cpp
   LIBS catchopt::core)
 # Own program: it replaces the global operator new to count allocations.
 catchopt_add_test(test_core_no_allocation

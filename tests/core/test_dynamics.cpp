@@ -64,9 +64,7 @@ TEST(Dynamics, RneaEqualsMassMatrixCoriolisGravity) {
   Data data(model);
   std::mt19937 rng(2);
   for (int k = 0; k < kSamples; ++k) {
-    const Eigen::VectorXd q = test::randomConfiguration(model, rng);
-    const Eigen::VectorXd qd = test::randomVector(model.nq, 3.0, rng);
-    const Eigen::VectorXd qdd = test::randomVector(model.nq, 20.0, rng);
+    const auto [q, qd, qdd] = test::randomState(model, rng, 3.0, 20.0);
     crba(model, data, q);
     computeCoriolisMatrix(model, data, q, qd);
     computeGravity(model, data, q);
@@ -141,9 +139,7 @@ TEST(Dynamics, ForwardDynamicsInvertsRnea) {
   Data data(model);
   std::mt19937 rng(7);
   for (int k = 0; k < kSamples; ++k) {
-    const Eigen::VectorXd q = test::randomConfiguration(model, rng);
-    const Eigen::VectorXd qd = test::randomVector(model.nq, 3.0, rng);
-    const Eigen::VectorXd qdd = test::randomVector(model.nq, 20.0, rng);
+    const auto [q, qd, qdd] = test::randomState(model, rng, 3.0, 20.0);
     rnea(model, data, q, qd, qdd);
     const Eigen::VectorXd tau = data.tau;
     forwardDynamics(model, data, q, qd, tau);
@@ -157,9 +153,7 @@ TEST(Dynamics, ArmatureAddsToTheDiagonalAndToRnea) {
   model.armature = Eigen::VectorXd::LinSpaced(model.nq, 0.1, 0.6);
   Data data(model);
   std::mt19937 rng(8);
-  const Eigen::VectorXd q = test::randomConfiguration(model, rng);
-  const Eigen::VectorXd qd = test::randomVector(model.nq, 2.0, rng);
-  const Eigen::VectorXd qdd = test::randomVector(model.nq, 10.0, rng);
+  const auto [q, qd, qdd] = test::randomState(model, rng, 2.0, 10.0);
   crba(test::irb120(), plain, q);
   crba(model, data, q);
   EXPECT_LT((data.M - plain.M - Eigen::MatrixXd(model.armature.asDiagonal())).norm(), 1e-14);

@@ -54,9 +54,7 @@ TEST(NoAllocation, AlgorithmsDoNotAllocateOnceDataExists) {
   const Model& model = test::irb120();
   Data data(model);
   std::mt19937 rng(30);
-  const Eigen::VectorXd q = test::randomConfiguration(model, rng);
-  const Eigen::VectorXd qd = test::randomVector(model.nq, 2.0, rng);
-  const Eigen::VectorXd qdd = test::randomVector(model.nq, 5.0, rng);
+  const auto [q, qd, qdd] = test::randomState(model, rng, 2.0, 5.0);
   Eigen::MatrixXd J(6, model.nq);
   const CubicPath path(q, test::randomConfiguration(model, rng), qd, Eigen::VectorXd::Zero(model.nq));
   const Eigen::VectorXd grid = Eigen::VectorXd::LinSpaced(50, 0.0, 1.0);

@@ -34,6 +34,19 @@ inline Eigen::VectorXd randomVector(int n, double scale, std::mt19937& rng) {
   return v;
 }
 
+/// A random state: q within the joint limits, then qd and qdd uniform in
+/// [-qd_scale, qd_scale] and [-qdd_scale, qdd_scale] (drawn in that order).
+struct RandomState {
+  Eigen::VectorXd q, qd, qdd;
+};
+inline RandomState randomState(const Model& model, std::mt19937& rng, double qd_scale, double qdd_scale) {
+  RandomState state;
+  state.q = randomConfiguration(model, rng);
+  state.qd = randomVector(model.nq, qd_scale, rng);
+  state.qdd = randomVector(model.nq, qdd_scale, rng);
+  return state;
+}
+
 /// Replaces the first occurrence of `from` (which must exist) by `to`.
 inline std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

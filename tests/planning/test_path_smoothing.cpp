@@ -17,6 +17,23 @@
 namespace catchopt {
 namespace {
 
+/// Central differences of a vector function f(x, out) of dim rows: column j
+/// is (f(x + h e_j) - f(x - h e_j)) / (2 h).
+template <typename Function>
+Eigen::MatrixXd centralDifferences(const Function& f, const Eigen::VectorXd& x, Eigen::Index rows, double h) {
+  Eigen::MatrixXd numeric(rows, x.size());
+  Eigen::VectorXd plus(rows), minus(rows);
+  for (Eigen::Index j = 0; j < x.size(); ++j) {
+    Eigen::VectorXd a = x, b = x;
+    a(j) += h;
+    b(j) -= h;
+    f(a, plus);
+    f(b, minus);
+    numeric.col(j) = (plus - minus) / (2 * h);
+  }
+  return numeric;
+}
+
 class PathSmoothingTest : public ::testing::Test {
  protected:
   PathSmoothingTest() : model(loadUrdf(defaultRobotPath())), data(model), q_init(6), q_catch(6) {
@@ -39,21 +56,16 @@ class PathSmoothingTest : public ::testing::Test {
 TEST_F(PathSmoothingTest, GravityJacobianMatchesFiniteDifferencesAndIsSymmetric) {
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> unit(-1.5, 1.5);
-  Eigen::MatrixXd jacobian(6, 6), numeric(6, 6);
+  Eigen::MatrixXd jacobian(6, 6);
+  auto gravity = [&](const Eigen::VectorXd& q, Eigen::VectorXd& g) {
+    computeGravity(model, data, q);
+    g = data.g;
+  };
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd q(6);
     for (int j = 0; j < 6; ++j) q(j) = unit(random);
     computeGravityJacobian(model, data, q, jacobian);
-    const double h = 1e-6;
-    for (int j = 0; j < 6; ++j) {
-      Eigen::VectorXd a = q, b = q;
-      a(j) += h;
-      b(j) -= h;
-      computeGravity(model, data, a);
-      const Eigen::VectorXd ga = data.g;
-      computeGravity(model, data, b);
-      numeric.col(j) = (ga - data.g) / (2 * h);
-    }
+    const Eigen::MatrixXd numeric = centralDifferences(gravity, q, 6, 1e-6);
     EXPECT_LT((jacobian - numeric).norm(), 1e-7 * std::max(1.0, numeric.norm()));
     // dG/dq is the Hessian of the potential energy.
     EXPECT_LT((jacobian - jacobian.transpose()).norm(), 1e-12 * std::max(1.0, jacobian.norm()));
@@ -77,27 +89,16 @@ TEST_F(PathSmoothingTest, DerivativesMatchFiniteDifferences) {
   problem.residualJacobianValues(x, values);
   Eigen::MatrixXd analytic = Eigen::MatrixXd::Zero(problem.numResiduals(), n);
   for (int e = 0; e < structure.size(); ++e) analytic(structure.rows[e], structure.cols[e]) += values(e);
-  Eigen::MatrixXd numeric(problem.numResiduals(), n);
-  Eigen::VectorXd rp(problem.numResiduals()), rm(problem.numResiduals());
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd a = x, b = x;
-    a(j) += h;
-    b(j) -= h;
-    problem.residuals(a, rp);
-    problem.residuals(b, rm);
-    numeric.col(j) = (rp - rm) / (2 * h);
-  }
+  const Eigen::MatrixXd numeric = centralDifferences(
+      [&](const Eigen::VectorXd& at, Eigen::VectorXd& r) { problem.residuals(at, r); }, x, problem.numResiduals(), h);
   EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, numeric.cwiseAbs().maxCoeff()));
 
   // Gradient.
-  Eigen::VectorXd gradient(n), numeric_gradient(n);
+  Eigen::VectorXd gradient(n);
   problem.objectiveGradient(x, gradient);
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd a = x, b = x;
-    a(j) += h;
-    b(j) -= h;
-    numeric_gradient(j) = (problem.objective(a) - problem.objective(b)) / (2 * h);
-  }
+  const Eigen::VectorXd numeric_gradient =
+      centralDifferences([&](const Eigen::VectorXd& at, Eigen::VectorXd& f) { f(0) = problem.objective(at); }, x, 1, h)
+          .transpose();
   EXPECT_LT((gradient - numeric_gradient).cwiseAbs().maxCoeff(), 1e-5 * std::max(1.0, gradient.cwiseAbs().maxCoeff()));
 
   // Hessian of the Lagrangian (no constraints) by differences of the gradient.
@@ -111,16 +112,9 @@ TEST_F(PathSmoothingTest, DerivativesMatchFiniteDifferences) {
     hessian(hessian_structure.rows[e], hessian_structure.cols[e]) += hessian_values(e);
   }
   hessian = hessian.selfadjointView<Eigen::Lower>();
-  Eigen::MatrixXd numeric_hessian(n, n);
-  Eigen::VectorXd gp(n), gm(n);
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd a = x, b = x;
-    a(j) += h;
-    b(j) -= h;
-    problem.objectiveGradient(a, gp);
-    problem.objectiveGradient(b, gm);
-    numeric_hessian.col(j) = factor * (gp - gm) / (2 * h);
-  }
+  const Eigen::MatrixXd numeric_hessian =
+      factor * centralDifferences([&](const Eigen::VectorXd& at, Eigen::VectorXd& g) { problem.objectiveGradient(at, g); },
+                                  x, n, h);
   EXPECT_LT((hessian - numeric_hessian).cwiseAbs().maxCoeff(),
             1e-5 * std::max(1.0, numeric_hessian.cwiseAbs().maxCoeff()));
 

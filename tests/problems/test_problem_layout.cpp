@@ -137,5 +137,13 @@ TEST(PathProblemLayout, DeviceNamesRoundTrip) {
   EXPECT_FALSE(sqrtDeviceFromString("sqrt"));
 }
 
+TEST(SolveStatusNames, AreTheResultFilesNamesAndRoundTrip) {
+  EXPECT_EQ(toString(SolveStatus::kIterationLimit), "iteration_limit");
+  EXPECT_EQ(toString(SolveStatus::kVerificationFailed), "verification_failed");
+  for (const auto& entry : enumNames(SolveStatus{})) EXPECT_EQ(parseEnum<SolveStatus>(entry.name), entry.value);
+  EXPECT_EQ(enumNames(SolveStatus{}).size(), 7u);
+  EXPECT_FALSE(parseEnum<SolveStatus>("success"));
+}
+
 }  // namespace
 }  // namespace catchopt

@@ -54,15 +54,6 @@ bool ReproduceOptions::IsValid(std::string* error) const {
   return true;
 }
 
-std::string toString(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kAgree: return "agree";
-    case Verdict::kPartly: return "partly";
-    case Verdict::kDiffer: return "differ";
-    case Verdict::kFailed: return "failed";
-  }
-  return "failed";
-}
 
 const std::vector<FindingGroup>& findingGroups() {
   static const std::vector<FindingGroup> groups = {
@@ -156,7 +147,7 @@ ReproduceSummary runReproduce(const ReproduceOptions& options) {
       if (!wanted(finding.id)) continue;
       finding.wall_s = group_s;
       finding.shared_runs = group.members.size() > 1;
-      context.progress(finding.id + ": " + toString(finding.verdict) + " (" + std::to_string(static_cast<int>(group_s + 0.5)) +
+      context.progress(finding.id + ": " + std::string(toString(finding.verdict)) + " (" + std::to_string(static_cast<int>(group_s + 0.5)) +
                        " s)" + (finding.failure.empty() ? "" : ": " + finding.failure));
       if (finding.verdict == Verdict::kFailed) ++summary.failed;
       summary.findings.push_back(std::move(finding));

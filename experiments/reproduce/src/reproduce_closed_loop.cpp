@@ -86,8 +86,7 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
       "plot " + csvOf("n15_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 15, Ts = 4 ms', \\\n     " +
       csvOf("n30_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 30, Ts = 4 ms', \\\n     " + csvOf(short_ts) +
       " using 't':'qd_err5' with lines lw 1.5 lc rgb 'black' title 'N = 15, " + ts_text + "'\n";
-  f.outputs.push_back(drawPlot(context, folder, "tracking_error.gp", script, "tracking_error.png",
-                               folder / "n15_ts4" / "closed_loop.csv", "tracking_error.png"));
+  f.outputs.push_back(drawPlot(context, folder, "tracking_error", script, folder / "n15_ts4" / "closed_loop.csv"));
   for (const std::string& run : {std::string("n15_ts4"), std::string("n30_ts4"), short_ts}) {
     f.outputs.push_back(context.link(run + "/closed_loop.csv", folder / run / "closed_loop.csv"));
   }
@@ -129,8 +128,7 @@ Finding firstStepError(const Context& context, const Runs& runs, const fs::path&
       "plot " + csvOf("n15_ts4") + " using 't':'qd_err5' with linespoints title 'b_init from the state (0)', \\\n     " +
       csvOf("binit_2.5") + " using 't':'qd_err5' with linespoints title 'b_init = 2.5', \\\n     " + csvOf("binit_3") +
       " using 't':'qd_err5' with linespoints title 'b_init = 3'\n";
-  f.outputs.push_back(drawPlot(context, folder, "b_init_first_steps.gp", script, "b_init_first_steps.png",
-                               folder / "binit_2.5" / "closed_loop.csv", "b_init_first_steps.png"));
+  f.outputs.push_back(drawPlot(context, folder, "b_init_first_steps", script, folder / "binit_2.5" / "closed_loop.csv"));
   for (const char* run : {"binit_2.5", "binit_3"}) {
     f.outputs.push_back(context.link(std::string(run) + "/closed_loop.csv", folder / run / "closed_loop.csv"));
   }
@@ -172,8 +170,7 @@ Finding movingCatchPoint(const Context& context, const Runs& runs, const fs::pat
       "set ylabel 's'\nset title 's_now; each reset to 0 is a path regeneration'\n"
       "plot 'moving/closed_loop.csv' using 't':'s_now' with lines title 's_now', \\\n"
       "     'moving/closed_loop.csv' using 't':'s_estimated' with lines dt 2 title 's estimated'\nunset multiplot\n";
-  f.outputs.push_back(drawPlot(context, folder, "moving_catch_point.gp", script, "moving_catch_point.png",
-                               folder / "moving" / "closed_loop.csv", "moving_catch_point.png"));
+  f.outputs.push_back(drawPlot(context, folder, "moving_catch_point", script, folder / "moving" / "closed_loop.csv"));
   f.outputs.push_back(context.link("moving/closed_loop.csv", folder / "moving" / "closed_loop.csv"));
   f.outputs.push_back(context.link("moving/summary.json", folder / "moving" / "summary.json"));
   f.experiments = {context.link("experiments/closed_loop_moving.yaml", context.experiment("closed_loop_moving.yaml"))};
@@ -244,8 +241,7 @@ Finding solveTimes(const Context& context, const Runs& runs, const fs::path& fol
                              "set xlabel 't [s]'; set ylabel 'solve time per step [ms, CPU]'\n"
                              "set title 'Per-step solve time against the 4 ms sample (dashed)'\n"
                              "set arrow from graph 0, first 4 to graph 1, first 4 nohead dt 2 lw 2\n" + plot + "\n";
-  f.outputs.push_back(drawPlot(context, folder, "solve_times.gp", script, "solve_times.png",
-                               folder / "n15_ts4" / "closed_loop.csv", "solve_times.png"));
+  f.outputs.push_back(drawPlot(context, folder, "solve_times", script, folder / "n15_ts4" / "closed_loop.csv"));
   f.outputs.push_back(context.link("results.csv (every run's summary)", folder / "results.csv"));
   f.experiments = experiments;
   return f;

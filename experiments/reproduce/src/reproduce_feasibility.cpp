@@ -61,8 +61,11 @@ int contradictions(const SweepRun& run) {
 }
 
 std::vector<Link> sweepLinks(const Context& context, const fs::path& folder) {
-  return {context.link("cells.md", folder / "cells.md"), context.link("summary.md", folder / "summary.md"),
-          context.link("results.csv", folder / "results.csv"), context.link("results.sqlite", folder / "results.sqlite")};
+  return context.folderLinks(folder, {"cells.md", "summary.md", "results.csv", "results.sqlite"});
+}
+
+std::vector<Link> experimentLinks(const Context& context, const fs::path& spec) {
+  return {context.experimentLink(spec), context.experimentLink(context.experiment("report_ball.yaml"))};
 }
 // The oracle's verdict, T_min and Ipopt's energy status per value of one
 // swept parameter and torque-limit set: the Markdown table, the gnuplot data
@@ -99,9 +102,8 @@ std::vector<Finding> feasibilityAgainstN(const Context& context) {
   Finding f = startFinding("feasibility_vs_n", "Feasibility against N for the report's ball",
                            "ball from (2, 0, 0) m at (-3.15, 0, 2.86) m/s: N = 15 (ds = 0.0625) infeasible, "
                            "N = 50 (ds = 0.020) feasible");
-  const fs::path folder = context.freshFolder(f.id);
-  const fs::path spec = context.experiment(context.quick() ? "report/feasibility_n_quick.yaml" : "report/feasibility_n.yaml");
-  const SweepRun run = runScenarioSweep(context, spec, folder);
+  const auto [folder, spec, run] =
+      runFindingSweep(context, f.id, context.quick() ? "report/feasibility_n_quick.yaml" : "report/feasibility_n.yaml");
   const std::vector<double> grid = valuesOf(run, "N");
   const OracleTable oracle =
       oracleTable(run, "N",
@@ -143,11 +145,9 @@ std::vector<Finding> feasibilityAgainstN(const Context& context) {
       "plot 'feasibility_vs_n.dat' using 1:3 with linespoints pt 7 title 'peak limits', \\\n"
       "     '' using 1:5 with linespoints pt 5 title 'holding limits', \\\n"
       "     " + fixed(t_catch, 6) + " with lines dt 2 lw 2 title 'T_catch'\n";
-  f.outputs.push_back(drawPlot(context, folder, "feasibility_vs_n.gp", script, "feasibility_vs_n.png",
-                               folder / "feasibility_vs_n.dat", "feasibility_vs_n.png"));
+  f.outputs.push_back(drawPlot(context, folder, "feasibility_vs_n", script, folder / "feasibility_vs_n.dat"));
   for (const Link& link : sweepLinks(context, folder)) f.outputs.push_back(link);
-  f.experiments = {context.link("experiments/report/" + spec.filename().string(), spec),
-                   context.link("experiments/report_ball.yaml", context.experiment("report_ball.yaml"))};
+  f.experiments = experimentLinks(context, spec);
   return {f};
 }
 
@@ -155,10 +155,8 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
   Finding f = startFinding("b_init_feasibility", "b_init and feasibility, with the exact feasible interval",
                            "report's ball: b_init = 1e-6 infeasible, b_init = 10 feasible (\"if the time constraint is "
                            "active, we should elevate it\"); a too large b_init leaves no b_2 >= 0 (an upper limit)");
-  const fs::path folder = context.freshFolder(f.id);
-  const fs::path spec =
-      context.experiment(context.quick() ? "report/b_init_feasibility_quick.yaml" : "report/b_init_feasibility.yaml");
-  const SweepRun run = runScenarioSweep(context, spec, folder);
+  const auto [folder, spec, run] = runFindingSweep(
+      context, f.id, context.quick() ? "report/b_init_feasibility_quick.yaml" : "report/b_init_feasibility.yaml");
   const std::vector<double> values = valuesOf(run, "b_init");
   const OracleTable oracle =
       oracleTable(run, "b_init",
@@ -209,11 +207,9 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
   script += "plot 'b_init_feasibility.dat' using 1:2 with linespoints pt 7 title 'peak limits', \\\n"
             "     '' using 1:3 with linespoints pt 5 title 'holding limits', \\\n     " +
             fixed(t_catch, 6) + " with lines dt 2 lw 2 title 'T_catch'\n";
-  f.outputs.push_back(drawPlot(context, folder, "b_init_feasibility.gp", script, "b_init_feasibility.png",
-                               folder / "b_init_feasibility.dat", "b_init_feasibility.png"));
+  f.outputs.push_back(drawPlot(context, folder, "b_init_feasibility", script, folder / "b_init_feasibility.dat"));
   for (const Link& link : sweepLinks(context, folder)) f.outputs.push_back(link);
-  f.experiments = {context.link("experiments/report/" + spec.filename().string(), spec),
-                   context.link("experiments/report_ball.yaml", context.experiment("report_ball.yaml"))};
+  f.experiments = experimentLinks(context, spec);
   return {f};
 }
 

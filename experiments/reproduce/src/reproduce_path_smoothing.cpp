@@ -163,8 +163,7 @@ std::vector<Finding> pathSmoothing(const Context& context) {
       "set title 'Large w_g: smoothed path (solid) and straight joint line (dashed)'\n"
       "plot for [j=1:6] 'large_gravity.csv' using 's':sprintf('q%d', j) with lines lw 2 lc j title sprintf('q%d', j), \\\n"
       "     for [j=1:6] 'large_gravity.csv' using 's':sprintf('line%d', j) with lines dt 2 lc j notitle\nunset multiplot\n";
-  f.outputs.push_back(drawPlot(context, folder, "path_smoothing.gp", script, "path_smoothing.png",
-                               folder / "large_gravity.csv", "path_smoothing.png"));
+  f.outputs.push_back(drawPlot(context, folder, "path_smoothing", script, folder / "large_gravity.csv"));
   f.outputs.push_back(context.link("large_gravity.csv", folder / "large_gravity.csv"));
   f.outputs.push_back(context.link("large_smoothness.csv", folder / "large_smoothness.csv"));
   f.experiments = {context.link("experiments/report/path_smoothing.yaml", config)};

@@ -12,10 +12,8 @@ std::vector<Finding> timeConstraintActivity(const Context& context) {
   Finding f = startFinding("time_constraint_activity", "The time constraint's activity over random catch points",
                            "\"From a batch test using 100 random catch point, the time constraint is usually inactive\" "
                            "(a slow trajectory is not necessarily the cheapest)");
-  const fs::path folder = context.freshFolder(f.id);
-  const fs::path spec =
-      context.quick() ? context.experiment("report/random_catch_points_quick.yaml") : context.experiment("random_catch_points.yaml");
-  const SweepRun run = runScenarioSweep(context, spec, folder);
+  const auto [folder, spec, run] = runFindingSweep(
+      context, f.id, context.quick() ? "report/random_catch_points_quick.yaml" : "random_catch_points.yaml");
 
   struct Count {
     int solved = 0, active = 0, other = 0;
@@ -75,13 +73,11 @@ std::vector<Finding> timeConstraintActivity(const Context& context) {
       "plot 'activity.dat' using 1:(strcol(2) eq 'peak' ? $3 : NaN) with points pt 7 title 'peak limits', \\\n"
       "     '' using 1:(strcol(2) eq 'holding' ? $3 : NaN) with points pt 5 title 'holding limits', \\\n"
       "     1 with lines dt 2 notitle\n";
-  f.outputs.push_back(drawPlot(context, folder, "time_constraint_activity.gp", script, "time_constraint_activity.png",
-                               folder / "activity.dat", "time_constraint_activity.png"));
-  f.outputs.push_back(context.link("cells.md", folder / "cells.md"));
-  f.outputs.push_back(context.link("summary.md", folder / "summary.md"));
-  f.outputs.push_back(context.link("results.sqlite", folder / "results.sqlite"));
-  f.experiments = {context.link("experiments/" + fs::relative(spec, context.experiment("")).generic_string(), spec),
-                   context.link("experiments/random_catch.yaml", context.experiment("random_catch.yaml"))};
+  f.outputs.push_back(drawPlot(context, folder, "time_constraint_activity", script, folder / "activity.dat"));
+  for (const Link& link : context.folderLinks(folder, {"cells.md", "summary.md", "results.sqlite"})) {
+    f.outputs.push_back(link);
+  }
+  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment("random_catch.yaml"))};
   return {f};
 }
 

@@ -20,10 +20,8 @@ std::vector<Finding> solverComparison(const Context& context) {
   Finding f = startFinding("solver_comparison", "Beyond the report: the solver comparison",
                            "no comparison in the report; its conclusion: the method is \"still too slow for real-time "
                            "applications\", \"possible solutions are using more efficient solvers\"");
-  const fs::path folder = context.freshFolder(f.id);
-  const fs::path spec = context.quick() ? context.experiment("report/solver_comparison_quick.yaml")
-                                        : context.experiment("solver_comparison.yaml");
-  const SweepRun run = runScenarioSweep(context, spec, folder);
+  const auto [folder, spec, run] =
+      runFindingSweep(context, f.id, context.quick() ? "report/solver_comparison_quick.yaml" : "solver_comparison.yaml");
   const experiments::ResultStore store((folder / "results.sqlite").string());
   const auto rows = experiments::compareSolvers(store);
   if (rows.empty()) throw std::runtime_error("the solver comparison stored no cells");
@@ -66,12 +64,10 @@ std::vector<Finding> solverComparison(const Context& context) {
                    "experiments/solver_comparison.yaml.";
   }
   f.details.push_back(table);
-  f.outputs.push_back(context.link("summary.md", folder / "summary.md"));
-  f.outputs.push_back(context.link("cells.md", folder / "cells.md"));
-  f.outputs.push_back(context.link("results.csv", folder / "results.csv"));
-  f.outputs.push_back(context.link("results.sqlite", folder / "results.sqlite"));
-  f.experiments = {context.link("experiments/" + fs::relative(spec, context.experiment("")).generic_string(), spec),
-                   context.link("experiments/reference.yaml", context.experiment("reference.yaml"))};
+  for (const Link& link : context.folderLinks(folder, {"summary.md", "cells.md", "results.csv", "results.sqlite"})) {
+    f.outputs.push_back(link);
+  }
+  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment("reference.yaml"))};
   return {f};
 }
 

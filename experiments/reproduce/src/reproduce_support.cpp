@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/sweep_runner.hpp"
@@ -19,14 +19,6 @@
 namespace catchopt::reproduce {
 
 namespace {
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -78,9 +70,27 @@ Link Context::link(const std::string& label, const fs::path& file) const {
   return {label, fs::relative(fs::absolute(file), out_dir).generic_string()};
 }
 
+Link Context::experimentLink(const fs::path& file) const {
+  return link("experiments/" + fs::relative(file, experiment("")).generic_string(), file);
+}
+
+std::vector<Link> Context::folderLinks(const fs::path& folder, std::initializer_list<const char*> names) const {
+  std::vector<Link> links;
+  for (const char* name : names) links.push_back(link(name, folder / name));
+  return links;
+}
+
+FindingSweep runFindingSweep(const Context& context, const std::string& id, const std::string& spec_relative) {
+  FindingSweep sweep;
+  sweep.folder = context.freshFolder(id);
+  sweep.spec = context.experiment(spec_relative);
+  sweep.run = runScenarioSweep(context, sweep.spec, sweep.folder);
+  return sweep;
+}
+
 SweepRun runScenarioSweep(const Context& context, const fs::path& spec_path, const fs::path& folder) {
   const experiments::SweepSpec spec = experiments::loadSweepSpec(spec_path.string());
-  const std::string base_text = readText(spec.scenario_path);
+  const std::string base_text = readTextFile(spec.scenario_path);
   cli::ScenarioRunOptions run_options;
   run_options.with_oracle = true;
   const auto start = std::chrono::steady_clock::now();
@@ -114,9 +124,11 @@ SweepRun runJobs(const Context& context, const std::string& description, const s
   return readBack(folder, secondsSince(start));
 }
 
-Link drawPlot(const Context& context, const fs::path& folder, const std::string& script_name,
-              const std::string& script, const std::string& png_name, const fs::path& data_file,
-              const std::string& label) {
+Link drawPlot(const Context& context, const fs::path& folder, const std::string& name, const std::string& script,
+              const fs::path& data_file) {
+  const std::string script_name = name + ".gp";
+  const std::string png_name = name + ".png";
+  const std::string& label = png_name;
   writeText(folder / script_name, script);
   if (!context.gnuplot) return context.link(label + " (data; plot not drawn: gnuplot not found)", data_file);
   const std::string command = "cd '" + folder.string() + "' && gnuplot '" + script_name + "' >gnuplot.log 2>&1";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ struct Context {
   fs::path freshFolder(const std::string& id) const;
   /// A link to an absolute file, relative to REPORT.md.
   Link link(const std::string& label, const fs::path& file) const;
+  /// A link to a file below source_dir/experiments, labelled by its path
+  /// from the source folder ("experiments/report/x.yaml").
+  Link experimentLink(const fs::path& file) const;
+  /// Links to files in folder, each labelled by its name, in the order given.
+  std::vector<Link> folderLinks(const fs::path& folder, std::initializer_list<const char*> names) const;
 };
 
 /// One stored sweep cell: its parameters and its result (solveScenario's summary).
@@ -51,6 +57,16 @@ struct SweepRun {
 /// reachability oracle on, as `catchopt sweep` would, and reads every cell back.
 SweepRun runScenarioSweep(const Context& context, const fs::path& spec_path, const fs::path& folder);
 
+/// A finding's sweep: its folder (out_dir/id, emptied), the spec file and
+/// the run, as runScenarioSweep gives it.
+struct FindingSweep {
+  fs::path folder;
+  fs::path spec;
+  SweepRun run;
+};
+/// Runs experiments/spec_relative into a fresh folder out_dir/id.
+FindingSweep runFindingSweep(const Context& context, const std::string& id, const std::string& spec_relative);
+
 /// Runs named jobs in the sweep runner's worker processes (one job per cell,
 /// isolated and in parallel); run_job returns a JSON object text with
 /// "status". The jobs' results are stored in folder/results.sqlite.
@@ -58,12 +74,12 @@ SweepRun runJobs(const Context& context, const std::string& description, const s
                  const fs::path& anchor_file, const fs::path& folder,
                  const std::function<std::string(const std::string& name)>& run_job);
 
-/// Writes script beside its data in folder and runs gnuplot there. Returns
-/// the link to the PNG when it was drawn, else a link to the data with a
-/// label saying the plot was not drawn (and why).
-Link drawPlot(const Context& context, const fs::path& folder, const std::string& script_name,
-              const std::string& script, const std::string& png_name, const fs::path& data_file,
-              const std::string& label);
+/// Writes the gnuplot script folder/NAME.gp beside its data and runs
+/// gnuplot there to draw folder/NAME.png. Returns the link to the PNG when it
+/// was drawn, else a link to the data with a label saying the plot was not
+/// drawn (and why).
+Link drawPlot(const Context& context, const fs::path& folder, const std::string& name, const std::string& script,
+              const fs::path& data_file);
 
 /// Fixed-point text with `digits` decimals ("n/a" for a non-finite value).
 std::string fixed(double value, int digits);

@@ -26,9 +26,7 @@ std::vector<Finding> timeAgainstEnergy(const Context& context) {
   Finding f = startFinding("time_vs_energy", "Time-optimal against energy-optimal motion",
                            "time-optimal 0.376 s / E = 0.8216 s against energy-optimal 0.575 s / E = 0.5589 s "
                            "(duration ratio 1.53, energy ratio 1.47)");
-  const fs::path folder = context.freshFolder(f.id);
-  const fs::path spec = context.experiment("report/time_vs_energy.yaml");
-  const SweepRun run = runScenarioSweep(context, spec, folder);
+  const auto [folder, spec, run] = runFindingSweep(context, f.id, "report/time_vs_energy.yaml");
 
   std::map<std::string, Pair> sets;
   for (const SweepCell& cell : run.cells) {
@@ -88,13 +86,11 @@ std::vector<Finding> timeAgainstEnergy(const Context& context) {
       "set title \"Time- and energy-optimal motion: ours (peak, holding limits) and the report's\"\nset offsets 0.05, 0.05, 0.05, 0.05\n"
       "plot 'time_vs_energy.dat' using 2:3:1 with labels point pt 7 ps 2 offset char 1,1 title 'time-optimal', \\\n"
       "     '' using 4:5:1 with labels point pt 9 ps 2 offset char 1,1 title 'energy-optimal'\n";
-  f.outputs.push_back(drawPlot(context, folder, "time_vs_energy.gp", script, "time_vs_energy.png",
-                               folder / "time_vs_energy.dat", "time_vs_energy.png"));
-  f.outputs.push_back(context.link("time_vs_energy.md", folder / "time_vs_energy.md"));
-  f.outputs.push_back(context.link("cells.md", folder / "cells.md"));
-  f.outputs.push_back(context.link("results.sqlite", folder / "results.sqlite"));
-  f.experiments = {context.link("experiments/report/time_vs_energy.yaml", spec),
-                   context.link("experiments/reference.yaml", context.experiment("reference.yaml"))};
+  f.outputs.push_back(drawPlot(context, folder, "time_vs_energy", script, folder / "time_vs_energy.dat"));
+  for (const Link& link : context.folderLinks(folder, {"time_vs_energy.md", "cells.md", "results.sqlite"})) {
+    f.outputs.push_back(link);
+  }
+  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment("reference.yaml"))};
   return {f};
 }
 

@@ -1,5 +1,7 @@
 // NloptSolver::solveImpl: the adapter from a NonlinearProgram to NLopt's
-// dense callbacks, and the mapping of NLopt's results onto SolveStatus.
+// dense callbacks (fixed variables eliminated, rows split into equalities
+// and one-sided inequalities), the run, and the mapping of NLopt's results
+// onto SolveStatus.
 
 #include <nlopt.hpp>
 
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "catchopt/problems/bound_violation.hpp"
 #include "catchopt/solvers/nlopt_solver.hpp"
 
 namespace catchopt {
@@ -21,14 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-bool finiteBound(double value) { return std::abs(value) < kInfinity; }
-
-/// Tolerance of one row or bound: absolute near zero, relative for large
-/// bounds (documented at Options::constraint_tolerance).
-double rowTolerance(double tolerance, double bound) {
-  return tolerance * std::max(1.0, finiteBound(bound) ? std::abs(bound) : 1.0);
 }
 
 /// NLopt is given this share of Options::constraint_tolerance, so that a
@@ -171,50 +166,16 @@ std::string resultName(int code) {
   }
 }
 
-/// Largest violation of bounds and constraint rows at x, each scaled by its
-/// row tolerance, so that <= 1 means "within tolerance".
-double scaledViolation(const NonlinearProgram& problem, const Eigen::VectorXd& x, double tolerance) {
-  const int n = problem.numVariables();
-  const int m = problem.numConstraints();
-  Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m), g(m);
-  problem.variableBounds(x_lower, x_upper);
-  problem.constraintBounds(g_lower, g_upper);
-  problem.constraints(x, g);
-  double worst = 0.0;
-  auto account = [&](double value, double lower, double upper) {
-    if (!std::isfinite(value)) {
-      worst = std::numeric_limits<double>::infinity();
-      return;
-    }
-    if (finiteBound(lower)) worst = std::max(worst, (lower - value) / rowTolerance(tolerance, lower));
-    if (finiteBound(upper)) worst = std::max(worst, (value - upper) / rowTolerance(tolerance, upper));
-  };
-  for (int i = 0; i < n; ++i) account(x[i], x_lower[i], x_upper[i]);
-  for (int k = 0; k < m; ++k) account(g[k], g_lower[k], g_upper[k]);
-  return worst;
-}
-
-}  // namespace
-
-SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
-  const auto setup_start = Clock::now();
-  SolveResult result;
-  result.options = options();
-  const int n = problem.numVariables();
-  const int m = problem.numConstraints();
-
-  Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m);
-  problem.variableBounds(x_lower, x_upper);
-  problem.constraintBounds(g_lower, g_upper);
-  // Inverted bounds are refused by Solver::solve before solveImpl runs.
-
-  // Fixed variables (x_L == x_U, e.g. b_0 = b_init) are eliminated: NLopt's
-  // MMA/CCSAQ divide by the box width, and it keeps the dense blocks small.
-  Adapter adapter(problem);
+/// Fixed variables (x_L == x_U, e.g. b_0 = b_init) are eliminated: NLopt's
+/// MMA/CCSAQ divide by the box width, and it keeps the dense blocks small.
+/// Sets the adapter's full point and free variables; returns, per full
+/// index, the reduced index (-1 for a fixed variable).
+std::vector<int> eliminateFixedVariables(Adapter& adapter, const Eigen::VectorXd& x0, const Eigen::VectorXd& x_lower,
+                                         const Eigen::VectorXd& x_upper) {
+  const int n = static_cast<int>(x0.size());
   adapter.num_full = n;
   adapter.x_full = x0.cwiseMax(x_lower).cwiseMin(x_upper);
   adapter.gradient_full.resize(n);
-  adapter.g_values.resize(m);
   std::vector<int> reduced_of_full(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i) {
     if (x_lower[i] == x_upper[i]) {
@@ -224,124 +185,155 @@ SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
       adapter.free_variables.push_back(i);
     }
   }
-  const int num_free = static_cast<int>(adapter.free_variables.size());
+  return reduced_of_full;
+}
 
-  std::vector<int> equality_position(static_cast<std::size_t>(m), -1);
-  std::vector<int> upper_position(static_cast<std::size_t>(m), -1);
-  std::vector<int> lower_position(static_cast<std::size_t>(m), -1);
+/// Where each row of g went: its NLopt equality, upper and lower inequality
+/// (-1: none), and the tolerance NLopt gets for each of them.
+struct RowSplit {
+  std::vector<int> equality_position, upper_position, lower_position;
   std::vector<double> equality_tolerances, inequality_tolerances;
+};
+
+/// An equality row is one NLopt equality; each finite side of another row
+/// is one NLopt inequality c <= 0.
+RowSplit splitRows(Adapter& adapter, const Eigen::VectorXd& g_lower, const Eigen::VectorXd& g_upper,
+                   double constraint_tolerance) {
+  const int m = static_cast<int>(g_lower.size());
+  const double tolerance = kNloptToleranceShare * constraint_tolerance;
+  adapter.g_values.resize(m);
+  RowSplit split;
+  split.equality_position.assign(static_cast<std::size_t>(m), -1);
+  split.upper_position.assign(static_cast<std::size_t>(m), -1);
+  split.lower_position.assign(static_cast<std::size_t>(m), -1);
+  auto addInequality = [&](int k, double sign, double bound) {
+    adapter.inequality_rows.push_back(k);
+    adapter.inequality_signs.push_back(sign);
+    adapter.inequality_bounds.push_back(bound);
+    split.inequality_tolerances.push_back(rowTolerance(tolerance, bound));
+  };
   for (int k = 0; k < m; ++k) {
     const auto index = static_cast<std::size_t>(k);
     if (g_lower[k] == g_upper[k]) {
-      equality_position[index] = static_cast<int>(adapter.equality_rows.size());
+      split.equality_position[index] = static_cast<int>(adapter.equality_rows.size());
       adapter.equality_rows.push_back(k);
       adapter.equality_targets.push_back(g_lower[k]);
-      equality_tolerances.push_back(rowTolerance(kNloptToleranceShare * options_.constraint_tolerance, g_lower[k]));
+      split.equality_tolerances.push_back(rowTolerance(tolerance, g_lower[k]));
       continue;
     }
-    if (finiteBound(g_upper[k])) {
-      upper_position[index] = static_cast<int>(adapter.inequality_rows.size());
-      adapter.inequality_rows.push_back(k);
-      adapter.inequality_signs.push_back(1.0);
-      adapter.inequality_bounds.push_back(g_upper[k]);
-      inequality_tolerances.push_back(rowTolerance(kNloptToleranceShare * options_.constraint_tolerance, g_upper[k]));
+    if (isFiniteBound(g_upper[k])) {
+      split.upper_position[index] = static_cast<int>(adapter.inequality_rows.size());
+      addInequality(k, 1.0, g_upper[k]);
     }
-    if (finiteBound(g_lower[k])) {
-      lower_position[index] = static_cast<int>(adapter.inequality_rows.size());
-      adapter.inequality_rows.push_back(k);
-      adapter.inequality_signs.push_back(-1.0);
-      adapter.inequality_bounds.push_back(g_lower[k]);
-      inequality_tolerances.push_back(rowTolerance(kNloptToleranceShare * options_.constraint_tolerance, g_lower[k]));
+    if (isFiniteBound(g_lower[k])) {
+      split.lower_position[index] = static_cast<int>(adapter.inequality_rows.size());
+      addInequality(k, -1.0, g_lower[k]);
     }
   }
+  return split;
+}
 
-  const SparsityPattern& jacobian = problem.jacobianStructure();
+/// Where each nonzero of the sparse Jacobian goes in NLopt's dense,
+/// row-major constraint gradients (derivatives by fixed variables dropped).
+void scatterJacobian(Adapter& adapter, const RowSplit& split, const std::vector<int>& reduced_of_full) {
+  const SparsityPattern& jacobian = adapter.problem.jacobianStructure();
+  const int num_free = static_cast<int>(adapter.free_variables.size());
   adapter.jacobian_values.resize(jacobian.size());
   for (int entry = 0; entry < jacobian.size(); ++entry) {
     const auto e = static_cast<std::size_t>(entry);
-    const int row = jacobian.rows[e];
     const int column = reduced_of_full[static_cast<std::size_t>(jacobian.cols[e])];
     if (column < 0) continue;  // derivative with respect to a fixed variable
-    const auto r = static_cast<std::size_t>(row);
-    if (equality_position[r] >= 0) adapter.equality_scatter.push_back({entry, equality_position[r] * num_free + column, 1.0});
-    if (upper_position[r] >= 0) adapter.inequality_scatter.push_back({entry, upper_position[r] * num_free + column, 1.0});
-    if (lower_position[r] >= 0) adapter.inequality_scatter.push_back({entry, lower_position[r] * num_free + column, -1.0});
+    const auto r = static_cast<std::size_t>(jacobian.rows[e]);
+    if (split.equality_position[r] >= 0) {
+      adapter.equality_scatter.push_back({entry, split.equality_position[r] * num_free + column, 1.0});
+    }
+    if (split.upper_position[r] >= 0) {
+      adapter.inequality_scatter.push_back({entry, split.upper_position[r] * num_free + column, 1.0});
+    }
+    if (split.lower_position[r] >= 0) {
+      adapter.inequality_scatter.push_back({entry, split.lower_position[r] * num_free + column, -1.0});
+    }
   }
+}
 
-  std::vector<double> x(static_cast<std::size_t>(num_free));
-  std::vector<double> lower(x.size()), upper(x.size());
-  for (int j = 0; j < num_free; ++j) {
-    const int i = adapter.free_variables[static_cast<std::size_t>(j)];
-    const auto jj = static_cast<std::size_t>(j);
-    x[jj] = adapter.x_full[i];
-    lower[jj] = finiteBound(x_lower[i]) ? x_lower[i] : -HUGE_VAL;
-    upper[jj] = finiteBound(x_upper[i]) ? x_upper[i] : HUGE_VAL;
+/// The free variables' start point and box, with NLopt's HUGE_VAL for an
+/// absent bound.
+struct FreeBox {
+  std::vector<double> x, lower, upper;
+};
+
+FreeBox freeBox(const Adapter& adapter, const Eigen::VectorXd& x_lower, const Eigen::VectorXd& x_upper) {
+  const std::size_t num_free = adapter.free_variables.size();
+  FreeBox box{std::vector<double>(num_free), std::vector<double>(num_free), std::vector<double>(num_free)};
+  for (std::size_t j = 0; j < num_free; ++j) {
+    const int i = adapter.free_variables[j];
+    box.x[j] = adapter.x_full[i];
+    box.lower[j] = isFiniteBound(x_lower[i]) ? x_lower[i] : -HUGE_VAL;
+    box.upper[j] = isFiniteBound(x_upper[i]) ? x_upper[i] : HUGE_VAL;
   }
+  return box;
+}
 
+void configureOptimizer(nlopt::opt& optimizer, const NloptSolver::Options& options, Adapter& adapter,
+                        const RowSplit& split, const FreeBox& box) {
+  optimizer.set_lower_bounds(box.lower);
+  optimizer.set_upper_bounds(box.upper);
+  optimizer.set_min_objective(objectiveCallback, &adapter);
+  if (!adapter.equality_rows.empty()) {
+    optimizer.add_equality_mconstraint(equalityCallback, &adapter, split.equality_tolerances);
+  }
+  if (!adapter.inequality_rows.empty()) {
+    optimizer.add_inequality_mconstraint(inequalityCallback, &adapter, split.inequality_tolerances);
+  }
+  optimizer.set_xtol_rel(options.xtol_rel);
+  optimizer.set_ftol_rel(options.ftol_rel);
+  optimizer.set_maxeval(options.max_evaluations);
+  if (options.max_time_s > 0.0) optimizer.set_maxtime(options.max_time_s);
+  if (options.algorithm == "auglag" || options.algorithm == "auglag_eq") {
+    nlopt::opt local(localAlgorithm(options.local_algorithm), optimizer.get_dimension());
+    local.set_xtol_rel(options.local_xtol_rel);
+    local.set_ftol_rel(options.local_ftol_rel);
+    optimizer.set_local_optimizer(local);
+  }
+}
+
+/// How NLopt's run ended: its result code and, where it threw, the text.
+struct NloptOutcome {
   int code = NLOPT_FAILURE;
   std::string thrown;
   int evaluations = 0;
-  if (num_free == 0) {
-    // Nothing to optimise: the point is fixed by its bounds.
-    code = NLOPT_SUCCESS;
-    result.setup_ms = millisecondsSince(setup_start);
-    result.solve_ms = 0.0;
-  } else {
-    nlopt::opt optimizer(mainAlgorithm(options_.algorithm), static_cast<unsigned>(num_free));
-    optimizer.set_lower_bounds(lower);
-    optimizer.set_upper_bounds(upper);
-    optimizer.set_min_objective(objectiveCallback, &adapter);
-    if (!adapter.equality_rows.empty()) {
-      optimizer.add_equality_mconstraint(equalityCallback, &adapter, equality_tolerances);
-    }
-    if (!adapter.inequality_rows.empty()) {
-      optimizer.add_inequality_mconstraint(inequalityCallback, &adapter, inequality_tolerances);
-    }
-    optimizer.set_xtol_rel(options_.xtol_rel);
-    optimizer.set_ftol_rel(options_.ftol_rel);
-    optimizer.set_maxeval(options_.max_evaluations);
-    if (options_.max_time_s > 0.0) optimizer.set_maxtime(options_.max_time_s);
-    if (options_.algorithm == "auglag" || options_.algorithm == "auglag_eq") {
-      nlopt::opt local(localAlgorithm(options_.local_algorithm), static_cast<unsigned>(num_free));
-      local.set_xtol_rel(options_.local_xtol_rel);
-      local.set_ftol_rel(options_.local_ftol_rel);
-      optimizer.set_local_optimizer(local);
-    }
-    result.setup_ms = millisecondsSince(setup_start);
+};
 
-    const auto solve_start = Clock::now();
-    double f = 0.0;
-    try {
-      code = optimizer.optimize(x, f);
-    } catch (const nlopt::roundoff_limited&) {
-      code = NLOPT_ROUNDOFF_LIMITED;
-    } catch (const nlopt::forced_stop&) {
-      code = NLOPT_FORCED_STOP;
-    } catch (const std::invalid_argument& error) {
-      code = NLOPT_INVALID_ARGS;
-      thrown = error.what();
-    } catch (const std::bad_alloc&) {
-      code = NLOPT_OUT_OF_MEMORY;
-    } catch (const std::exception& error) {  // nlopt throws std::runtime_error for NLOPT_FAILURE
-      code = optimizer.last_optimize_result();
-      if (code >= 0) code = NLOPT_FAILURE;
-      thrown = error.what();
-    }
-    result.solve_ms = millisecondsSince(solve_start);
-    evaluations = optimizer.get_numevals();
+/// Runs the optimizer from x; x holds the last point NLopt reported (its
+/// best point on a stop).
+NloptOutcome optimize(nlopt::opt& optimizer, std::vector<double>& x) {
+  NloptOutcome outcome;
+  double f = 0.0;
+  try {
+    outcome.code = optimizer.optimize(x, f);
+  } catch (const nlopt::roundoff_limited&) {
+    outcome.code = NLOPT_ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    outcome.code = NLOPT_FORCED_STOP;
+  } catch (const std::invalid_argument& error) {
+    outcome.code = NLOPT_INVALID_ARGS;
+    outcome.thrown = error.what();
+  } catch (const std::bad_alloc&) {
+    outcome.code = NLOPT_OUT_OF_MEMORY;
+  } catch (const std::exception& error) {  // nlopt throws std::runtime_error for NLOPT_FAILURE
+    outcome.code = optimizer.last_optimize_result();
+    if (outcome.code >= 0) outcome.code = NLOPT_FAILURE;
+    outcome.thrown = error.what();
   }
+  outcome.evaluations = optimizer.get_numevals();
+  return outcome;
+}
 
-  // x holds the last point NLopt reported (its best point on a stop).
-  adapter.setPoint(x.data());
-  result.x = adapter.x_full;
-  result.iterations = evaluations;
-  result.solver_status_code = code;
-  result.solver_status = resultName(code);
-
+/// SolveStatus from NLopt's code and the scaled violation at the result;
+/// why: the callback's or NLopt's reason for a failure, if any.
+void classify(SolveResult& result, int code, double violation, const std::string& why) {
   const bool converged = code == NLOPT_SUCCESS || code == NLOPT_FTOL_REACHED || code == NLOPT_XTOL_REACHED ||
                          code == NLOPT_STOPVAL_REACHED;
-  const double violation = result.x.allFinite() ? scaledViolation(problem, result.x, options_.constraint_tolerance)
-                                                : std::numeric_limits<double>::infinity();
   const std::string violation_text =
       "largest constraint violation " + std::to_string(violation) + " x its tolerance";
   if (converged && violation <= 1.0) {
@@ -358,9 +350,52 @@ SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     result.message = "stopped by " + result.solver_status + ", " + violation_text;
   } else {
     result.status = SolveStatus::kSolverError;
-    std::string why = !adapter.failure.empty() ? adapter.failure : thrown;
     result.message = result.solver_status + (why.empty() ? "" : ": " + why) + ", " + violation_text;
   }
+}
+
+}  // namespace
+
+SolveResult NloptSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
+  const auto setup_start = Clock::now();
+  SolveResult result;
+  result.options = options();
+  const int n = problem.numVariables();
+  const int m = problem.numConstraints();
+  Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m);
+  problem.variableBounds(x_lower, x_upper);
+  problem.constraintBounds(g_lower, g_upper);
+  // Inverted bounds are refused by Solver::solve before solveImpl runs.
+
+  Adapter adapter(problem);
+  const std::vector<int> reduced_of_full = eliminateFixedVariables(adapter, x0, x_lower, x_upper);
+  const RowSplit split = splitRows(adapter, g_lower, g_upper, options_.constraint_tolerance);
+  scatterJacobian(adapter, split, reduced_of_full);
+  FreeBox box = freeBox(adapter, x_lower, x_upper);
+
+  NloptOutcome outcome;
+  if (box.x.empty()) {
+    // Nothing to optimise: the point is fixed by its bounds.
+    outcome.code = NLOPT_SUCCESS;
+    result.setup_ms = millisecondsSince(setup_start);
+    result.solve_ms = 0.0;
+  } else {
+    nlopt::opt optimizer(mainAlgorithm(options_.algorithm), static_cast<unsigned>(box.x.size()));
+    configureOptimizer(optimizer, options_, adapter, split, box);
+    result.setup_ms = millisecondsSince(setup_start);
+    const auto solve_start = Clock::now();
+    outcome = optimize(optimizer, box.x);
+    result.solve_ms = millisecondsSince(solve_start);
+  }
+
+  adapter.setPoint(box.x.data());
+  result.x = adapter.x_full;
+  result.iterations = outcome.evaluations;
+  result.solver_status_code = outcome.code;
+  result.solver_status = resultName(outcome.code);
+  const double violation = result.x.allFinite() ? scaledViolation(problem, result.x, options_.constraint_tolerance)
+                                                : std::numeric_limits<double>::infinity();
+  classify(result, outcome.code, violation, !adapter.failure.empty() ? adapter.failure : outcome.thrown);
   if (!result.x.allFinite()) result.x.resize(0);
   return result;
 }

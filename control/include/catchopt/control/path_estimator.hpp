@@ -27,10 +27,12 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <array>
 #include <vector>
 
+#include "catchopt/core/enum_text.hpp"
 #include "catchopt/core/geometric_path.hpp"
-#include "catchopt/problems/nonlinear_program.hpp"
+#include "catchopt/problems/least_squares_program.hpp"
 
 namespace catchopt {
 
@@ -38,6 +40,10 @@ enum class PathEstimatorKind {
   kContinuous,  ///< the least-squares problem on the continuous path
   kDiscrete,    ///< the two-step estimator on path samples
 };
+/// Names in configuration files (enum_text.hpp: toString, parseEnum).
+constexpr std::array<EnumName<PathEstimatorKind>, 2> enumNames(PathEstimatorKind) {
+  return {{{PathEstimatorKind::kContinuous, "continuous"}, {PathEstimatorKind::kDiscrete, "discrete"}}};
+}
 
 struct PathEstimatorOptions {
   PathEstimatorKind kind = PathEstimatorKind::kContinuous;
@@ -58,11 +64,6 @@ struct PathEstimatorOptions {
 
   bool IsValid(std::string* error) const;
 };
-
-/// "continuous", "discrete".
-std::string toString(PathEstimatorKind kind);
-/// Throws InputError for another name.
-PathEstimatorKind pathEstimatorKindFromString(const std::string& name);
 
 struct PathEstimate {
   double s = 0.0;           ///< the estimate, in the bracket
@@ -95,7 +96,7 @@ PathEstimate estimatePathParameterDiscrete(const DiscretePath& path, const Eigen
 /// The exact Hessian needs q'''(s), which GeometricPath does not offer; it is
 /// taken by a central difference of q''(s) (step 1e-5, error O(1e-10) for the
 /// polynomial paths), so Hessian-based backends see a consistent model.
-class PathEstimationProblem : public NonlinearProgram {
+class PathEstimationProblem : public LeastSquaresProgram {
  public:
   /// path must outlive the problem.
   PathEstimationProblem(const GeometricPath& path, const Eigen::VectorXd& q_now, const Eigen::VectorXd& dq_ds_now,
@@ -103,22 +104,15 @@ class PathEstimationProblem : public NonlinearProgram {
 
   std::string name() const override { return "path_estimation"; }
   int numVariables() const override { return 1; }
-  int numConstraints() const override { return 0; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override;
-  void constraintBounds(Eigen::Ref<Eigen::VectorXd>, Eigen::Ref<Eigen::VectorXd>) const override {}
   void startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const override;
   double objective(const Eigen::Ref<const Eigen::VectorXd>& x) const override;
   void objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> gradient) const override;
-  void constraints(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const override {}
-  const SparsityPattern& jacobianStructure() const override { return empty_; }
-  void jacobianValues(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const override {}
   const SparsityPattern& hessianStructure() const override { return hessian_structure_; }
   void hessianValues(const Eigen::Ref<const Eigen::VectorXd>& x, double objective_factor,
                      const Eigen::Ref<const Eigen::VectorXd>& multipliers,
                      Eigen::Ref<Eigen::VectorXd> values) const override;
-  std::vector<bool> linearConstraints() const override { return {}; }
 
-  ObjectiveKind objectiveKind() const override { return ObjectiveKind::kLeastSquares; }
   double residualScale() const override { return 2.0; }
   int numResiduals() const override { return 2 * dof_; }
   void residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const override;
@@ -131,7 +125,7 @@ class PathEstimationProblem : public NonlinearProgram {
   int dof_;
   Eigen::VectorXd q_now_, dq_now_;
   double gamma_, lower_, upper_, s_old_;
-  SparsityPattern empty_, hessian_structure_, residual_structure_;
+  SparsityPattern hessian_structure_, residual_structure_;
   mutable Eigen::VectorXd q_, dq_, ddq_, q2_, dq2_, ddq2_;
 };
 

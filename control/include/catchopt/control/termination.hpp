@@ -30,8 +30,11 @@
 // as an option.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
+
+#include "catchopt/core/enum_text.hpp"
 
 namespace catchopt {
 
@@ -39,6 +42,10 @@ struct Model;
 struct Data;
 
 enum class TerminationAveraging { kCount, kDuration };
+/// Names in configuration files (enum_text.hpp: toString, parseEnum).
+constexpr std::array<EnumName<TerminationAveraging>, 2> enumNames(TerminationAveraging) {
+  return {{{TerminationAveraging::kCount, "count"}, {TerminationAveraging::kDuration, "duration"}}};
+}
 
 struct TerminationStep {
   Eigen::VectorXd tau;     ///< dim nq [Nm]

@@ -9,9 +9,11 @@
 // single-threaded event loop (poll on the workers' pipes), so forking a
 // replacement is safe at any time.
 
+#include <array>
 #include <functional>
 #include <string>
 
+#include "catchopt/core/enum_text.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
 
 namespace catchopt::experiments {
@@ -22,6 +24,11 @@ enum class ProgressMode {
   kLines,  ///< a plain line every progress_interval_s
   kNone,
 };
+/// Names on the command line (enum_text.hpp: toString, parseEnum).
+constexpr std::array<EnumName<ProgressMode>, 4> enumNames(ProgressMode) {
+  return {{{ProgressMode::kAuto, "auto"}, {ProgressMode::kBar, "bar"},
+           {ProgressMode::kLines, "lines"}, {ProgressMode::kNone, "none"}}};
+}
 
 struct SweepOptions {
   /// Worker processes; 0 means one per core.

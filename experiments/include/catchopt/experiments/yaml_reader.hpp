@@ -37,7 +37,6 @@ class YamlReader {
   std::optional<YamlReader> optionalChild(const std::string& key) const;
   /// The node under key, of any kind (map, list or scalar); throws if absent.
   YamlReader at(const std::string& key) const;
-  bool isScalar() const;
   /// Elements of a sequence node.
   std::vector<YamlReader> elements() const;
   /// Keys of a map node, in file order.
@@ -57,7 +56,6 @@ class YamlReader {
   std::optional<std::vector<double>> optionalDoubles(const std::string& key) const;
   /// This node itself as a scalar string (for sequences of scalars).
   std::string asString() const;
-  double asDouble() const;
 
   /// Throws InputError naming the first key of this map that is not in
   /// allowed. Call once per map after reading it.

@@ -42,7 +42,7 @@
 #include <memory>
 #include <string>
 
-#include "catchopt/problems/nonlinear_program.hpp"
+#include "catchopt/problems/least_squares_program.hpp"
 
 namespace catchopt {
 
@@ -76,7 +76,7 @@ struct PathSmoothingCost {
   double total = 0.0;  ///< w_g gravity + w_d velocity + w_a acceleration
 };
 
-class PathSmoothingProblem : public NonlinearProgram {
+class PathSmoothingProblem : public LeastSquaresProgram {
  public:
   /// q_init, q_catch: dim model.nq, within the joint limits. The model must
   /// outlive the problem. Throws InputError on invalid settings or input.
@@ -86,24 +86,17 @@ class PathSmoothingProblem : public NonlinearProgram {
 
   std::string name() const override { return "path_smoothing"; }
   int numVariables() const override;
-  int numConstraints() const override { return 0; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override;
-  void constraintBounds(Eigen::Ref<Eigen::VectorXd>, Eigen::Ref<Eigen::VectorXd>) const override {}
   /// The straight joint-space line from q_init to q_catch.
   void startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const override;
 
   double objective(const Eigen::Ref<const Eigen::VectorXd>& x) const override;
   void objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> gradient) const override;
-  void constraints(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const override {}
-  const SparsityPattern& jacobianStructure() const override { return empty_; }
-  void jacobianValues(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const override {}
   const SparsityPattern& hessianStructure() const override { return hessian_structure_; }
   void hessianValues(const Eigen::Ref<const Eigen::VectorXd>& x, double objective_factor,
                      const Eigen::Ref<const Eigen::VectorXd>& multipliers,
                      Eigen::Ref<Eigen::VectorXd> values) const override;
-  std::vector<bool> linearConstraints() const override { return {}; }
 
-  ObjectiveKind objectiveKind() const override { return ObjectiveKind::kLeastSquares; }
   int numResiduals() const override;
   void residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const override;
   const SparsityPattern& residualJacobianStructure() const override { return residual_structure_; }
@@ -131,7 +124,6 @@ class PathSmoothingProblem : public NonlinearProgram {
   Eigen::VectorXd q_init_, q_catch_;
   PathSmoothingSettings settings_;
   double step_;                          // h = 1 / (N - 1)
-  SparsityPattern empty_;
   SparsityPattern residual_structure_;
   SparsityPattern hessian_structure_;
   Eigen::MatrixXd difference_hessian_;   // (N-2) x 3: per joint, the band (a, a), (a, a-1), (a, a-2)

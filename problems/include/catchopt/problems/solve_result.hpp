@@ -3,15 +3,16 @@
 //
 // A solver failure is a result, never an exception or an abort: the status
 // says what happened, the backend's own status is kept beside it, and the
-// verifier (verifier.hpp) may downgrade a claimed optimum that does not hold
+// verifier (path_verifier.hpp) may downgrade a claimed optimum that does not hold
 // up when its constraints are recomputed from the returned variables.
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <map>
-#include <optional>
 #include <string>
-#include <string_view>
+
+#include "catchopt/core/enum_text.hpp"
 
 namespace catchopt {
 
@@ -25,11 +26,19 @@ enum class SolveStatus {
   kVerificationFailed,  ///< the backend claimed success but the verifier disagrees
 };
 
-/// "optimal", "infeasible", "iteration_limit", "solver_error",
-/// "invalid_problem", "unsupported", "verification_failed".
-std::string_view toString(SolveStatus status);
-/// Inverse of toString; nullopt for an unknown name.
-std::optional<SolveStatus> solveStatusFromString(std::string_view name);
+/// The names of SolveStatus in results and output (enum_text.hpp: toString,
+/// parseEnum).
+constexpr std::array<EnumName<SolveStatus>, 7> enumNames(SolveStatus) {
+  return {{
+      {SolveStatus::kOptimal, "optimal"},
+      {SolveStatus::kInfeasible, "infeasible"},
+      {SolveStatus::kIterationLimit, "iteration_limit"},
+      {SolveStatus::kSolverError, "solver_error"},
+      {SolveStatus::kInvalidProblem, "invalid_problem"},
+      {SolveStatus::kUnsupported, "unsupported"},
+      {SolveStatus::kVerificationFailed, "verification_failed"},
+  }};
+}
 
 struct SolveResult {
   SolveStatus status = SolveStatus::kSolverError;

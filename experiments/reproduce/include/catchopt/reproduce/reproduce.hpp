@@ -8,9 +8,12 @@
 // Each finding runs in isolation: an exception inside one is recorded as
 // that finding's failure and the others still run and are written.
 
+#include <array>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "catchopt/core/enum_text.hpp"
 
 namespace catchopt::reproduce {
 
@@ -40,8 +43,11 @@ enum class Verdict {
   kDiffer,  ///< our figures contradict it
   kFailed,  ///< the finding could not be computed (see Finding::failure)
 };
-/// "agree", "partly", "differ", "failed".
-std::string toString(Verdict verdict);
+/// Names in REPORT.md (enum_text.hpp: toString, parseEnum).
+constexpr std::array<EnumName<Verdict>, 4> enumNames(Verdict) {
+  return {{{Verdict::kAgree, "agree"}, {Verdict::kPartly, "partly"},
+           {Verdict::kDiffer, "differ"}, {Verdict::kFailed, "failed"}}};
+}
 
 /// A file a finding wrote or used, as a path relative to REPORT.md.
 struct Link {
