@@ -1,7 +1,8 @@
 // catchopt simulate --config FILE [--out DIR] [--json] [--N N] [--ts TS] [--solver NAME]
+//   [--objective time|energy|time-energy] [--b-init B]
 // Runs the online shrinking-horizon closed loop against the simulated plant
 // (control/catch_simulation.hpp), writes the time series to DIR/closed_loop.csv
-// and prints the summary.
+// and the summary to DIR/summary.json, and prints the summary.
 #include <filesystem>
 #include <fstream>
 #include <iostream>

@@ -1,9 +1,10 @@
 // catchopt sweep SPEC.yaml [--jobs K] [--out DIR] [--resume] [--shard i/n]
+//   [--no-oracle] [--cell-timeout S] [--progress auto|bar|lines|none]
 //
 // Runs every cell of an experiment file (experiments/*.yaml: a base
 // scenario and a grid of parameter values) in isolated worker processes,
 // storing each verified result in DIR/results.sqlite as it finishes, then
-// writes DIR/results.csv and DIR/summary.md.
+// writes DIR/results.csv, DIR/summary.md and DIR/cells.md.
 #include <filesystem>
 #include <iostream>
 #include <set>

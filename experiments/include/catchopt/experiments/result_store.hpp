@@ -3,7 +3,7 @@
 //
 // One row per cell, written in its own transaction as soon as the cell
 // finishes, so a sweep killed at any moment loses at most the cells that
-// were running. Schema (docs/results-database.md):
+// were running. Schema (docs/database.md):
 //
 //   meta(key TEXT PRIMARY KEY, value TEXT)
 //     schema_version, spec_hash, spec_path, spec_text, scenario_path

@@ -4,7 +4,7 @@
 // Every config in experiments/ is read through YamlReader so that a typo is
 // an error, not a silently ignored key: a key that no reader asked for, a
 // wrong type or a non-finite number is refused with the key's full path
-// ("solve.N: expected an integer >= 2, got 'abc'").
+// ("solve.N: expected an integer, got 'abc'").
 //
 // yaml-cpp stays out of this header; the node is held behind a pointer.
 
