@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/problems/bound_violation.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "synthetic_data.hpp"
@@ -135,6 +137,29 @@ TEST(PathProblemLayout, DeviceNamesRoundTrip) {
     EXPECT_EQ(sqrtDeviceFromString(toString(device)), device);
   }
   EXPECT_FALSE(sqrtDeviceFromString("sqrt"));
+}
+
+TEST(BoundViolation, IsScaledByTheBoundAndIgnoresAbsentBounds) {
+  const double tol = 1e-6;
+  EXPECT_FALSE(isFiniteBound(kInfinity));
+  EXPECT_FALSE(isFiniteBound(-2e19));
+  EXPECT_TRUE(isFiniteBound(1e18));
+  EXPECT_DOUBLE_EQ(rowTolerance(tol, 0.5), tol);          // absolute near zero
+  EXPECT_DOUBLE_EQ(rowTolerance(tol, -400.0), 400 * tol);  // relative for large bounds
+  EXPECT_DOUBLE_EQ(rowTolerance(tol, kInfinity), tol);
+
+  Eigen::VectorXd x(2), x_lower(2), x_upper(2), g(1), g_lower(1), g_upper(1);
+  x << 0.0, 5.0;
+  x_lower << -kInfinity, 0.0;
+  x_upper << kInfinity, 10.0;
+  g << 100.0 + 50 * tol;  // 50 tol above 100 is half its tolerance of 100 tol
+  g_lower << -kInfinity;
+  g_upper << 100.0;
+  EXPECT_NEAR(scaledViolation(x, x_lower, x_upper, g, g_lower, g_upper, tol), 0.5, 1e-6);
+  x[1] = -3 * tol;  // 3 tolerances below the lower bound 0
+  EXPECT_NEAR(scaledViolation(x, x_lower, x_upper, g, g_lower, g_upper, tol), 3.0, 1e-6);
+  x[0] = std::nan("");
+  EXPECT_EQ(scaledViolation(x, x_lower, x_upper, g, g_lower, g_upper, tol), std::numeric_limits<double>::infinity());
 }
 
 TEST(SolveStatusNames, AreTheResultFilesNamesAndRoundTrip) {
