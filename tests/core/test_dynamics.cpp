@@ -14,9 +14,14 @@ namespace {
 
 constexpr int kSamples = 50;
 
-TEST(Dynamics, RneaAtRestIsGravity) {
+/// The IRB 120 and a workspace for it, fresh for each test.
+class Dynamics : public ::testing::Test {
+ protected:
   const Model& model = test::irb120();
-  Data data(model);
+  Data data{model};
+};
+
+TEST_F(Dynamics, RneaAtRestIsGravity) {
   std::mt19937 rng(1);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nq);
   for (int k = 0; k < kSamples; ++k) {
@@ -32,11 +37,9 @@ TEST(Dynamics, RneaAtRestIsGravity) {
   EXPECT_GT(std::abs(data.g[1]), 1.0);
 }
 
-TEST(Dynamics, GravityEnvelopeMatchesTheReferenceFigures) {
+TEST_F(Dynamics, GravityEnvelopeMatchesTheReferenceFigures) {
   // irb120.md [DER]: max |g| over the joint ranges without payload is
   // 23.48 Nm (J2), 6.47 Nm (J3), 0.09 Nm (J4), 0.08 Nm (J5); J1 and J6 carry none.
-  const Model& model = test::irb120();
-  Data data(model);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq), envelope = Eigen::VectorXd::Zero(model.nq);
   const auto at = [&](int joint, int k, int n) {
     return model.position_lower[joint] + (model.position_upper[joint] - model.position_lower[joint]) * k / n;
@@ -59,9 +62,7 @@ TEST(Dynamics, GravityEnvelopeMatchesTheReferenceFigures) {
   EXPECT_NEAR(envelope[4], 0.08, 0.01);
 }
 
-TEST(Dynamics, RneaEqualsMassMatrixCoriolisGravity) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, RneaEqualsMassMatrixCoriolisGravity) {
   std::mt19937 rng(2);
   for (int k = 0; k < kSamples; ++k) {
     const auto [q, qd, qdd] = test::randomState(model, rng, 3.0, 20.0);
@@ -74,9 +75,7 @@ TEST(Dynamics, RneaEqualsMassMatrixCoriolisGravity) {
   }
 }
 
-TEST(Dynamics, MassMatrixIsSymmetricPositiveDefinite) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, MassMatrixIsSymmetricPositiveDefinite) {
   std::mt19937 rng(3);
   for (int k = 0; k < kSamples; ++k) {
     crba(model, data, test::randomConfiguration(model, rng));
@@ -86,10 +85,8 @@ TEST(Dynamics, MassMatrixIsSymmetricPositiveDefinite) {
   }
 }
 
-TEST(Dynamics, MassMatrixColumnsAreRneaWithoutGravity) {
+TEST_F(Dynamics, MassMatrixColumnsAreRneaWithoutGravity) {
   // An independent route to M: column j = ID(q, 0, e_j) without gravity.
-  const Model& model = test::irb120();
-  Data data(model);
   std::mt19937 rng(4);
   const Eigen::VectorXd q = test::randomConfiguration(model, rng);
   crba(model, data, q);
@@ -100,9 +97,7 @@ TEST(Dynamics, MassMatrixColumnsAreRneaWithoutGravity) {
   }
 }
 
-TEST(Dynamics, MassMatrixDerivativeIsCoriolisPlusTranspose) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, MassMatrixDerivativeIsCoriolisPlusTranspose) {
   std::mt19937 rng(5);
   const double h = 1e-6;
   for (int k = 0; k < kSamples; ++k) {
@@ -117,9 +112,7 @@ TEST(Dynamics, MassMatrixDerivativeIsCoriolisPlusTranspose) {
   }
 }
 
-TEST(Dynamics, GravityIsGradientOfPotentialEnergy) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, GravityIsGradientOfPotentialEnergy) {
   std::mt19937 rng(6);
   const double h = 1e-6;
   for (int k = 0; k < kSamples; ++k) {
@@ -134,9 +127,7 @@ TEST(Dynamics, GravityIsGradientOfPotentialEnergy) {
   }
 }
 
-TEST(Dynamics, ForwardDynamicsInvertsRnea) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, ForwardDynamicsInvertsRnea) {
   std::mt19937 rng(7);
   for (int k = 0; k < kSamples; ++k) {
     const auto [q, qd, qdd] = test::randomState(model, rng, 3.0, 20.0);
@@ -147,24 +138,21 @@ TEST(Dynamics, ForwardDynamicsInvertsRnea) {
   }
 }
 
-TEST(Dynamics, ArmatureAddsToTheDiagonalAndToRnea) {
-  Model model = test::irb120();
-  Data plain(model);
-  model.armature = Eigen::VectorXd::LinSpaced(model.nq, 0.1, 0.6);
-  Data data(model);
+TEST_F(Dynamics, ArmatureAddsToTheDiagonalAndToRnea) {
+  Model with_armature = test::irb120();
+  with_armature.armature = Eigen::VectorXd::LinSpaced(model.nq, 0.1, 0.6);
+  Data armature_data(with_armature);
   std::mt19937 rng(8);
   const auto [q, qd, qdd] = test::randomState(model, rng, 2.0, 10.0);
-  crba(test::irb120(), plain, q);
   crba(model, data, q);
-  EXPECT_LT((data.M - plain.M - Eigen::MatrixXd(model.armature.asDiagonal())).norm(), 1e-14);
-  rnea(test::irb120(), plain, q, qd, qdd);
+  crba(with_armature, armature_data, q);
+  EXPECT_LT((armature_data.M - data.M - Eigen::MatrixXd(with_armature.armature.asDiagonal())).norm(), 1e-14);
   rnea(model, data, q, qd, qdd);
-  EXPECT_LT((data.tau - plain.tau - model.armature.cwiseProduct(qdd)).norm(), 1e-12);
+  rnea(with_armature, armature_data, q, qd, qdd);
+  EXPECT_LT((armature_data.tau - data.tau - with_armature.armature.cwiseProduct(qdd)).norm(), 1e-12);
 }
 
-TEST(Dynamics, FrictionIsViscousPlusCoulombWithZeroSign) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, FrictionIsViscousPlusCoulombWithZeroSign) {
   Eigen::VectorXd qd(6);
   qd << 1.0, -2.0, 0.0, 0.5, -0.1, 0.0;
   computeFriction(model, data, qd);
@@ -175,11 +163,9 @@ TEST(Dynamics, FrictionIsViscousPlusCoulombWithZeroSign) {
   EXPECT_EQ(data.friction[2], 0.0);
 }
 
-TEST(Dynamics, KineticEnergyMatchesBodySum) {
+TEST_F(Dynamics, KineticEnergyMatchesBodySum) {
   // 1/2 qd^T M qd against the sum over bodies of 1/2 m |v_c|^2 + 1/2 w^T I w,
   // with body velocities from the Jacobians.
-  const Model& model = test::irb120();
-  Data data(model);
   std::mt19937 rng(9);
   const Eigen::VectorXd q = test::randomConfiguration(model, rng);
   const Eigen::VectorXd qd = test::randomVector(model.nq, 2.0, rng);
@@ -206,9 +192,7 @@ void derivative(const Model& model, Data& data, const Eigen::VectorXd& x, Eigen:
   dx.tail(n) = data.qdd;
 }
 
-TEST(Dynamics, ZeroTorqueMotionConservesEnergy) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, ZeroTorqueMotionConservesEnergy) {
   std::mt19937 rng(10);
   const int n = model.nq;
   Eigen::VectorXd x(2 * n);
@@ -234,9 +218,7 @@ TEST(Dynamics, ZeroTorqueMotionConservesEnergy) {
   EXPECT_LT(drift / std::abs(initial), 1e-6) << "initial energy " << initial;
 }
 
-TEST(Dynamics, WrongSizesAreRefused) {
-  const Model& model = test::irb120();
-  Data data(model);
+TEST_F(Dynamics, WrongSizesAreRefused) {
   const Eigen::VectorXd good = Eigen::VectorXd::Zero(6), bad = Eigen::VectorXd::Zero(5);
   EXPECT_THROW(rnea(model, data, bad, good, good), std::invalid_argument);
   EXPECT_THROW(rnea(model, data, good, good, bad), std::invalid_argument);
