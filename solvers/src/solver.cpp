@@ -35,6 +35,48 @@ std::string unsupportedReason(const SolverCapabilities& capabilities, const Nonl
   return "";
 }
 
+namespace {
+
+// The session of a backend without one of its own: every solve is a full
+// Solver::solve() (setup included), with the warm start handed over through
+// Solver::setWarmStart().
+class OneShotSession final : public SolverSession {
+ public:
+  OneShotSession(Solver& solver, const NonlinearProgram& program) : SolverSession(program), solver_(solver) {}
+
+  void setWarmStart(const Eigen::VectorXd& x, const SolveResult& duals) override {
+    warm_ = duals;
+    warm_.x = x;
+    has_warm_ = true;
+  }
+  void clearWarmStart() override { has_warm_ = false; }
+
+  const SolveResult& solve(const Eigen::VectorXd& x0) override {
+    // A backend without a dual warm start ignores setWarmStart() and starts
+    // from the x it is given: the warm start's primal point.
+    if (has_warm_) {
+      solver_.setWarmStart(warm_);
+      result_ = solver_.solve(program(), warm_.x);
+    } else {
+      solver_.clearWarmStart();
+      result_ = solver_.solve(program(), x0);
+    }
+    return result_;
+  }
+
+ private:
+  Solver& solver_;
+  bool has_warm_ = false;
+  SolveResult warm_;
+  SolveResult result_;
+};
+
+}  // namespace
+
+std::unique_ptr<SolverSession> Solver::prepare(const NonlinearProgram& program) {
+  return std::make_unique<OneShotSession>(*this, program);
+}
+
 SolveResult Solver::solve(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
   SolveResult result;
   result.solver = name();

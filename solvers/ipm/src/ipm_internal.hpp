@@ -14,7 +14,10 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <chrono>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "catchopt/problems/nonlinear_program.hpp"
@@ -38,11 +41,19 @@ struct SlackProblem {
 
   // Workspace, sized once.
   mutable Eigen::VectorXd g, gradient_x, jacobian_values, hessian_values, unscaled_multipliers;
+  Eigen::VectorXd x_lower, x_upper, g_lower, g_upper, row_max;  ///< the bounds as read, dims n, n, m, m, m
 
-  /// Reads sizes, bounds and structure; no evaluation.
+  /// Reads sizes and structure (which rows are equalities), sizes the
+  /// workspace, then readBounds(); no evaluation. Allocates.
   void setup(const NonlinearProgram& problem);
-  /// Objective and row scales from the gradients at x (dim n), WB06 eq. (26).
-  void computeScaling(const Eigen::VectorXd& x);
+  /// Re-reads every bound (a problem updated in place) without allocating:
+  /// fixed variables, finite bounds, equality targets, unit scales. False
+  /// (and the bounds half read) if a row changed between equality and
+  /// inequality: the slack layout no longer fits, setup() again.
+  bool readBounds();
+  /// Objective and row scales from the gradients at x (dim n; empty: unit
+  /// scales), WB06 eq. (26), and the slack bounds that carry them.
+  void computeScaling(const Eigen::Ref<const Eigen::VectorXd>& x);
   /// sigma_f f(x).
   double objective(const Eigen::VectorXd& w) const;
   /// Gradient of sigma_f f w.r.t. w (zero on slacks and fixed variables), dim nw.
@@ -87,12 +98,41 @@ double pushInside(double value, double lower, double upper, bool has_lower, bool
 /// Result of one factorization attempt.
 enum class FactorStatus { kOk, kWrongInertia, kSingular };
 
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+/// Eigen's SimplicialLDLT with its numeric phase and solves on buffers
+/// sized once. Eigen's factorize() builds the permuted matrix P K P^T
+/// afresh on every call and its solve() permutes in place through a
+/// temporary mask: two heap allocations per Newton step. This class builds
+/// P K P^T once, exactly as factorize() would (same routine, so the same
+/// entry order and bit-identical pivots), keeps where each of its entries
+/// comes from, and refills only the values.
+class ReusableLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> {
+ public:
+  /// Ordering and symbolic factorization of lower's pattern (allocates).
+  void analyse(const SparseMatrix& lower);
+  /// Numeric factorization of lower (the pattern given to analyse()).
+  void factorizeValues(const SparseMatrix& lower);
+  /// sol = K^-1 rhs (dims of K); sol must not alias rhs.
+  void solveInto(const Eigen::VectorXd& rhs, Eigen::VectorXd& sol);
+
+ private:
+  SparseMatrix permuted_;         ///< upper triangle of P K P^T
+  std::vector<int> source_slot_;  ///< value e of permuted_ is value source_slot_[e] of K
+  Eigen::VectorXd work_;
+};
+
 /// K = [[W + Sigma + delta_w I, A^T], [A, -delta_c I]] (lower triangle),
 /// the pattern built and analysed once, values scattered through
 /// precomputed slots each iteration.
 class KktSystem {
  public:
+  /// Pattern, slots and ordering for problem's structure (allocates).
   void setup(const SlackProblem& problem);
+  /// Which Hessian and Jacobian entries enter K (not those of fixed
+  /// variables), after readBounds() found other fixed variables; the
+  /// pattern stays. No allocation.
+  void refreshUsage(const SlackProblem& problem);
   /// Refills the values from problem.hessian_values / jacobian_values and
   /// sigma (dim nw), factorizes and checks the inertia (nw positive, m
   /// negative pivots).
@@ -104,8 +144,8 @@ class KktSystem {
 
  private:
   int nw_ = 0, m_ = 0;
-  Eigen::SparseMatrix<double> matrix_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  SparseMatrix matrix_;
+  ReusableLdlt ldlt_;
   std::vector<int> hessian_slot_, jacobian_slot_, slack_slot_, diagonal_slot_;
   std::vector<char> hessian_used_, jacobian_used_;
   Eigen::VectorXd residual_, correction_, product_;
@@ -118,7 +158,10 @@ struct IpmOutcome {
   std::string message;
   int iterations = 0;
   int restoration_iterations = 0;  ///< inside restoration phases, not in iterations
-  Eigen::VectorXd x, multipliers, lower_bound_multipliers, upper_bound_multipliers;
+  /// False when the iteration stopped before it had a point (non-finite
+  /// start): x and the multipliers below are then meaningless.
+  bool has_point = false;
+  Eigen::VectorXd x, multipliers, lower_bound_multipliers, upper_bound_multipliers;  ///< dims n, m, n, n
 };
 
 /// The user's options plus what one run of the iteration needs besides.
@@ -132,11 +175,74 @@ struct IpmSettings {
   int max_restorations = 10;
 };
 
-/// The primal-dual iteration from x0 (dim n); multipliers (dim m) and bound
-/// multipliers (dim n) are read when settings.warm (unscaled, Ipopt's signs).
+/// The state of one run of the iteration besides the iterate: barrier
+/// parameter, filter bookkeeping, counters, and the current step's figures
+/// that the line search, restoration and step acceptance share.
+struct IpmLoopState {
+  std::chrono::steady_clock::time_point start_time;
+  double mu = 0.1, mu_min = 0.0, tau = 0.99;
+  double theta_reference = -1.0;  ///< max(1, theta at the start)
+  double delta_w_last = 0.0;
+  int failed_line_searches = 0, restorations = 0;
+  double best_violation = std::numeric_limits<double>::infinity();
+  int best_violation_iteration = 0;
+  // The current Newton step and its line search.
+  double alpha_max = 1.0, alpha_z = 1.0, alpha = 1.0;
+  double theta = 0.0, phi_now = 0.0, slope = 0.0, theta_min = 0.0, theta_max = 0.0;
+  bool accepted = false, f_type_step = false, restored = false;
+};
+
+/// Everything the iteration touches, sized by prepare() for one problem
+/// structure (as OSQP's workspace): a solve on a prepared workspace
+/// allocates nothing (the restoration phase aside, which builds a problem
+/// of its own).
+struct IpmWorkspace {
+  const NonlinearProgram* problem = nullptr;
+  SlackProblem p;
+  KktSystem kkt;
+  Iterate it;
+  int bound_count = 0;  ///< finite bounds of w
+  // Dims nw unless noted.
+  Eigen::VectorXd to_lower, to_upper, sigma, barrier_gradient, dw, dzl, dzu, dual_residual, trial_w, trial_lower,
+      trial_upper, step;
+  Eigen::VectorXd dy, trial_c;             ///< dim m
+  Eigen::VectorXd rhs, sol, soc_rhs, soc_sol;  ///< dim nw + m
+  Eigen::VectorXd full_gradient;           ///< dim n
+  std::vector<std::pair<double, double>> filter;  ///< (theta, phi) pairs, WB06 sec. 2.3
+  IpmLoopState state;
+  IpmOutcome outcome;
+
+  /// Structure, KKT pattern and ordering, every vector (allocates).
+  void prepare(const NonlinearProgram& program, int max_iterations);
+  /// Reads the program's current bounds; prepares again if its structure
+  /// changed (allocating then only).
+  void refresh(int max_iterations);
+};
+
+/// The primal-dual iteration on a prepared workspace from x0 (dim n);
+/// multipliers (dim m) and bound multipliers (dim n) are read when
+/// settings.warm (unscaled, Ipopt's signs). The outcome lands in
+/// workspace.outcome.
+const IpmOutcome& runInteriorPoint(IpmWorkspace& workspace, const IpmSettings& settings,
+                                   const Eigen::Ref<const Eigen::VectorXd>& x0, const Eigen::VectorXd& multipliers,
+                                   const Eigen::VectorXd& lower_bound_multipliers,
+                                   const Eigen::VectorXd& upper_bound_multipliers);
+/// The same on a workspace of its own (one solve).
 IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& settings, const Eigen::VectorXd& x0,
                             const Eigen::VectorXd& multipliers, const Eigen::VectorXd& lower_bound_multipliers,
                             const Eigen::VectorXd& upper_bound_multipliers);
+
+/// One solve on a prepared (and refreshed) workspace from x0 (dim n), or
+/// from warm when it is usable (options.warm_start, sizes, finite values);
+/// the outcome mapped onto result (statuses: ipm_solver.hpp). Allocates
+/// nothing once result has its sizes.
+void solveOnWorkspace(IpmWorkspace& workspace, const InteriorPointSolver::Options& options, const SolveResult* warm,
+                      const Eigen::VectorXd& x0, SolveResult& result);
+/// Solver::solve()'s checks for a session: x0's size and values, then
+/// (after refreshing the workspace from the program) inverted bounds, then
+/// unsupported (non-empty: the reason). False with result set if one fails.
+bool checkStartAndBounds(const NonlinearProgram& program, const Eigen::VectorXd& x0, IpmWorkspace& workspace,
+                         const std::string& unsupported, SolveResult& result);
 
 /// Largest violation of the rows g_L <= g(x) <= g_U (unscaled).
 double rowViolation(const NonlinearProgram& problem, const Eigen::VectorXd& x);

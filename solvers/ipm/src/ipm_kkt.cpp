@@ -11,30 +11,49 @@ void SlackProblem::setup(const NonlinearProgram& problem) {
   nlp = &problem;
   n = problem.numVariables();
   m = problem.numConstraints();
-  Eigen::VectorXd x_lower(n), x_upper(n), g_lower(m), g_upper(m);
-  problem.variableBounds(x_lower, x_upper);
+  x_lower.resize(n);
+  x_upper.resize(n);
+  g_lower.resize(m);
+  g_upper.resize(m);
+  row_max.resize(m);
   problem.constraintBounds(g_lower, g_upper);
   slack_of_row.assign(static_cast<std::size_t>(m), -1);
-  equality_target = Eigen::VectorXd::Zero(m);
   ns = 0;
   for (int k = 0; k < m; ++k) {
-    if (g_lower[k] == g_upper[k]) {
-      equality_target[k] = g_lower[k];
-    } else {
-      slack_of_row[static_cast<std::size_t>(k)] = n + ns++;
-    }
+    if (g_lower[k] != g_upper[k]) slack_of_row[static_cast<std::size_t>(k)] = n + ns++;
   }
   nw = n + ns;
-  const double inf = std::numeric_limits<double>::infinity();
-  w_lower.setConstant(nw, -inf);
-  w_upper.setConstant(nw, inf);
+  equality_target.resize(m);
+  w_lower.resize(nw);
+  w_upper.resize(nw);
   has_lower.assign(static_cast<std::size_t>(nw), 0);
   has_upper.assign(static_cast<std::size_t>(nw), 0);
   fixed.assign(static_cast<std::size_t>(nw), 0);
+  g.resize(m);
+  gradient_x.resize(n);
+  jacobian_values.resize(problem.jacobianStructure().size());
+  hessian_values.resize(problem.hessianStructure().size());
+  unscaled_multipliers.resize(m);
+  row_scale.resize(m);
+  readBounds();
+}
+
+bool SlackProblem::readBounds() {
+  nlp->variableBounds(x_lower, x_upper);
+  nlp->constraintBounds(g_lower, g_upper);
+  for (int k = 0; k < m; ++k) {
+    const bool equality = g_lower[k] == g_upper[k];
+    if (equality != (slack_of_row[static_cast<std::size_t>(k)] < 0)) return false;
+    equality_target[k] = equality ? g_lower[k] : 0.0;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  w_lower.setConstant(-inf);
+  w_upper.setConstant(inf);
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    if (x_lower[i] == x_upper[i]) {
-      fixed[u] = 1;
+    fixed[u] = x_lower[i] == x_upper[i];
+    has_lower[u] = has_upper[u] = 0;
+    if (fixed[u]) {
       w_lower[i] = w_upper[i] = x_lower[i];
       continue;
     }
@@ -42,17 +61,11 @@ void SlackProblem::setup(const NonlinearProgram& problem) {
     if (x_upper[i] < kInfinity) { w_upper[i] = x_upper[i]; has_upper[u] = 1; }
   }
   // Slack bounds are set by computeScaling (they carry the row scale).
-  g.resize(m);
-  gradient_x.resize(n);
-  jacobian_values.resize(problem.jacobianStructure().size());
-  hessian_values.resize(problem.hessianStructure().size());
-  unscaled_multipliers.resize(m);
-  row_scale.setOnes(m);
-  objective_scale = 1.0;
   computeScaling(Eigen::VectorXd());
+  return true;
 }
 
-void SlackProblem::computeScaling(const Eigen::VectorXd& x) {
+void SlackProblem::computeScaling(const Eigen::Ref<const Eigen::VectorXd>& x) {
   // WB06 eq. (26): scale so that the largest gradient entry at the start is
   // at most 100; never scale up.
   constexpr double kMaxGradient = 100.0;
@@ -63,7 +76,7 @@ void SlackProblem::computeScaling(const Eigen::VectorXd& x) {
     const double largest = gradient_x.lpNorm<Eigen::Infinity>();
     if (std::isfinite(largest) && largest > kMaxGradient) objective_scale = kMaxGradient / largest;
     nlp->jacobianValues(x, jacobian_values);
-    Eigen::VectorXd row_max = Eigen::VectorXd::Zero(m);
+    row_max.setZero();
     const SparsityPattern& pattern = nlp->jacobianStructure();
     for (int e = 0; e < pattern.size(); ++e) {
       const int k = pattern.rows[static_cast<std::size_t>(e)];
@@ -73,8 +86,6 @@ void SlackProblem::computeScaling(const Eigen::VectorXd& x) {
       if (std::isfinite(row_max[k]) && row_max[k] > kMaxGradient) row_scale[k] = kMaxGradient / row_max[k];
     }
   }
-  Eigen::VectorXd g_lower(m), g_upper(m);
-  nlp->constraintBounds(g_lower, g_upper);
   for (int k = 0; k < m; ++k) {
     const int j = slack_of_row[static_cast<std::size_t>(k)];
     if (j < 0) continue;
@@ -142,6 +153,47 @@ int slotOf(const Eigen::SparseMatrix<double>& matrix, int row, int col) {
 }
 }  // namespace
 
+void ReusableLdlt::analyse(const SparseMatrix& lower) {
+  analyzePattern(lower);
+  // P K P^T by the expression Eigen's factorize() uses, once, on a matrix
+  // whose values are the positions of K's values: each entry of the result
+  // then names its source.
+  SparseMatrix positions = lower;
+  for (int e = 0; e < positions.nonZeros(); ++e) positions.valuePtr()[e] = static_cast<double>(e);
+  permuted_.resize(lower.rows(), lower.cols());
+  permuted_.selfadjointView<Eigen::Upper>() = positions.selfadjointView<Eigen::Lower>().twistedBy(m_P);
+  source_slot_.resize(static_cast<std::size_t>(permuted_.nonZeros()));
+  for (int e = 0; e < permuted_.nonZeros(); ++e) {
+    source_slot_[static_cast<std::size_t>(e)] = static_cast<int>(permuted_.valuePtr()[e]);
+  }
+  work_.resize(lower.rows());
+}
+
+void ReusableLdlt::factorizeValues(const SparseMatrix& lower) {
+  const double* values = lower.valuePtr();
+  double* target = permuted_.valuePtr();
+  for (std::size_t e = 0; e < source_slot_.size(); ++e) target[e] = values[source_slot_[e]];
+  factorize_preordered<true>(permuted_);
+}
+
+void ReusableLdlt::solveInto(const Eigen::VectorXd& rhs, Eigen::VectorXd& sol) {
+  // SimplicialCholeskyBase::_solve_impl, with the permutations out of place.
+  if (m_info != Eigen::Success) return;
+  if (m_P.size() > 0) {
+    work_ = m_P * rhs;
+  } else {
+    work_ = rhs;
+  }
+  if (m_matrix.nonZeros() > 0) matrixL().solveInPlace(work_);
+  if (m_diag.size() > 0) work_ = m_diag.asDiagonal().inverse() * work_;
+  if (m_matrix.nonZeros() > 0) matrixU().solveInPlace(work_);
+  if (m_P.size() > 0) {
+    sol = m_Pinv * work_;
+  } else {
+    sol = work_;
+  }
+}
+
 void KktSystem::setup(const SlackProblem& problem) {
   nw_ = problem.nw;
   m_ = problem.m;
@@ -151,17 +203,13 @@ void KktSystem::setup(const SlackProblem& problem) {
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(hessian.size() + jacobian.size() + problem.ns + size));
   auto lower = [](int r, int c) { return r >= c ? std::pair{r, c} : std::pair{c, r}; };
-  hessian_used_.assign(static_cast<std::size_t>(hessian.size()), 0);
   for (int e = 0; e < hessian.size(); ++e) {
     const auto u = static_cast<std::size_t>(e);
     const auto [r, c] = lower(hessian.rows[u], hessian.cols[u]);
-    hessian_used_[u] = !problem.fixed[static_cast<std::size_t>(r)] && !problem.fixed[static_cast<std::size_t>(c)];
     entries.emplace_back(r, c, 0.0);
   }
-  jacobian_used_.assign(static_cast<std::size_t>(jacobian.size()), 0);
   for (int e = 0; e < jacobian.size(); ++e) {
     const auto u = static_cast<std::size_t>(e);
-    jacobian_used_[u] = !problem.fixed[static_cast<std::size_t>(jacobian.cols[u])];
     entries.emplace_back(nw_ + jacobian.rows[u], jacobian.cols[u], 0.0);
   }
   for (int k = 0; k < m_; ++k) {
@@ -190,10 +238,27 @@ void KktSystem::setup(const SlackProblem& problem) {
   }
   diagonal_slot_.resize(static_cast<std::size_t>(size));
   for (int i = 0; i < size; ++i) diagonal_slot_[static_cast<std::size_t>(i)] = slotOf(matrix_, i, i);
-  ldlt_.analyzePattern(matrix_);
+  ldlt_.analyse(matrix_);
   residual_.resize(size);
   correction_.resize(size);
   product_.resize(size);
+  hessian_used_.resize(static_cast<std::size_t>(hessian.size()));
+  jacobian_used_.resize(static_cast<std::size_t>(jacobian.size()));
+  refreshUsage(problem);
+}
+
+void KktSystem::refreshUsage(const SlackProblem& problem) {
+  const SparsityPattern& hessian = problem.nlp->hessianStructure();
+  const SparsityPattern& jacobian = problem.nlp->jacobianStructure();
+  for (int e = 0; e < hessian.size(); ++e) {
+    const auto u = static_cast<std::size_t>(e);
+    hessian_used_[u] = !problem.fixed[static_cast<std::size_t>(hessian.rows[u])] &&
+                       !problem.fixed[static_cast<std::size_t>(hessian.cols[u])];
+  }
+  for (int e = 0; e < jacobian.size(); ++e) {
+    const auto u = static_cast<std::size_t>(e);
+    jacobian_used_[u] = !problem.fixed[static_cast<std::size_t>(jacobian.cols[u])];
+  }
 }
 
 FactorStatus KktSystem::factorize(const SlackProblem& problem, const Eigen::VectorXd& sigma, double delta_w,
@@ -218,7 +283,7 @@ FactorStatus KktSystem::factorize(const SlackProblem& problem, const Eigen::Vect
     }
   }
   for (int k = 0; k < m_; ++k) values[diagonal_slot_[static_cast<std::size_t>(nw_ + k)]] = -delta_c;
-  ldlt_.factorize(matrix_);
+  ldlt_.factorizeValues(matrix_);
   if (ldlt_.info() != Eigen::Success) return FactorStatus::kSingular;
   // Sylvester's law of inertia: the signs of D are the signs of K's
   // eigenvalues; the step is a descent direction of the barrier problem
@@ -234,13 +299,13 @@ FactorStatus KktSystem::factorize(const SlackProblem& problem, const Eigen::Vect
 }
 
 void KktSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& sol) {
-  sol = ldlt_.solve(rhs);
+  ldlt_.solveInto(rhs, sol);
   // Iterative refinement against the factorized matrix: the regularized
   // quasi-definite factorization is stable but loses digits when pivots are small.
   for (int step = 0; step < 2; ++step) {
     product_.noalias() = matrix_.selfadjointView<Eigen::Lower>() * sol;
     residual_ = rhs - product_;
-    correction_ = ldlt_.solve(residual_);
+    ldlt_.solveInto(residual_, correction_);
     sol += correction_;
   }
 }

@@ -31,64 +31,133 @@ SolverCapabilities InteriorPointSolver::capabilities() const {
   return capabilities;
 }
 
-SolveResult InteriorPointSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
-  const int n = problem.numVariables(), m = problem.numConstraints();
-  ipm::IpmSettings settings;
-  settings.options = options_;
-  const SolveResult& warm = warm_start_;
-  settings.warm = options_.warm_start && warm.x.size() == n && warm.x.allFinite() && warm.multipliers.size() == m &&
-                  warm.multipliers.allFinite() && warm.lower_bound_multipliers.size() == n &&
-                  warm.upper_bound_multipliers.size() == n && warm.lower_bound_multipliers.allFinite() &&
-                  warm.upper_bound_multipliers.allFinite();
-  settings.mu_init = settings.warm ? options_.warm_start_mu_init : options_.mu_init;
+namespace ipm {
 
-  const auto begin = std::chrono::steady_clock::now();
-  const ipm::IpmOutcome outcome =
-      settings.warm ? ipm::runInteriorPoint(problem, settings, warm.x, warm.multipliers, warm.lower_bound_multipliers,
-                                            warm.upper_bound_multipliers)
-                    : ipm::runInteriorPoint(problem, settings, x0, Eigen::VectorXd(), Eigen::VectorXd(),
-                                            Eigen::VectorXd());
-  const auto end = std::chrono::steady_clock::now();
+namespace {
 
-  SolveResult result;
-  result.options = options();
-  result.solve_ms = std::chrono::duration<double, std::milli>(end - begin).count();
+// The iteration's outcome as a SolveResult (statuses: ipm_solver.hpp).
+void fillResult(const IpmOutcome& outcome, bool warm, double solve_ms, SolveResult& result) {
+  // Keys made once: a lookup with a literal longer than the short-string
+  // buffer would allocate on every solve.
+  static const std::string kWarmKey = "ipm.warm_start", kRestorationKey = "ipm.restoration_iterations";
+  result.solve_ms = solve_ms;
   result.setup_ms = 0.0;
   result.iterations = outcome.iterations;
   result.message = outcome.message;
   switch (outcome.kind) {
-    case ipm::IpmOutcome::Kind::kOptimal:
+    case IpmOutcome::Kind::kOptimal:
       result.status = SolveStatus::kOptimal;
       result.solver_status = "converged";
       result.solver_status_code = 0;
       break;
-    case ipm::IpmOutcome::Kind::kInfeasible:
+    case IpmOutcome::Kind::kInfeasible:
       result.status = SolveStatus::kInfeasible;
       result.solver_status = "infeasible";
       result.solver_status_code = 1;
       break;
-    case ipm::IpmOutcome::Kind::kIterationLimit:
+    case IpmOutcome::Kind::kIterationLimit:
       result.status = SolveStatus::kIterationLimit;
       result.solver_status = "iteration_limit";
       result.solver_status_code = 2;
       break;
-    case ipm::IpmOutcome::Kind::kTimeLimit:
+    case IpmOutcome::Kind::kTimeLimit:
       result.status = SolveStatus::kIterationLimit;
       result.solver_status = "time_limit";
       result.solver_status_code = 3;
       break;
-    case ipm::IpmOutcome::Kind::kError:
+    case IpmOutcome::Kind::kError:
       result.status = SolveStatus::kSolverError;
       result.solver_status = "error";
       result.solver_status_code = 4;
       break;
   }
-  result.x = outcome.x;
-  result.multipliers = outcome.multipliers;
-  result.lower_bound_multipliers = outcome.lower_bound_multipliers;
-  result.upper_bound_multipliers = outcome.upper_bound_multipliers;
-  result.diagnostics["ipm.warm_start"] = settings.warm ? 1.0 : 0.0;
-  result.diagnostics["ipm.restoration_iterations"] = outcome.restoration_iterations;
+  if (outcome.has_point) {
+    result.x = outcome.x;
+    result.multipliers = outcome.multipliers;
+    result.lower_bound_multipliers = outcome.lower_bound_multipliers;
+    result.upper_bound_multipliers = outcome.upper_bound_multipliers;
+  } else {
+    for (Eigen::VectorXd* v : {&result.x, &result.multipliers, &result.lower_bound_multipliers,
+                               &result.upper_bound_multipliers}) {
+      v->resize(0);
+    }
+  }
+  result.diagnostics[kWarmKey] = warm ? 1.0 : 0.0;
+  result.diagnostics[kRestorationKey] = outcome.restoration_iterations;
+}
+
+bool usableWarmStart(const InteriorPointSolver::Options& options, const SolveResult* warm, int n, int m) {
+  return options.warm_start && warm != nullptr && warm->x.size() == n && warm->x.allFinite() &&
+         warm->multipliers.size() == m && warm->multipliers.allFinite() && warm->lower_bound_multipliers.size() == n &&
+         warm->upper_bound_multipliers.size() == n && warm->lower_bound_multipliers.allFinite() &&
+         warm->upper_bound_multipliers.allFinite();
+}
+
+bool invalid(SolveResult& result, SolveStatus status, const std::string& message) {
+  result.status = status;
+  result.message = message;
+  for (Eigen::VectorXd* v : {&result.x, &result.multipliers, &result.lower_bound_multipliers,
+                             &result.upper_bound_multipliers}) {
+    v->resize(0);
+  }
+  result.diagnostics.clear();
+  return false;
+}
+
+}  // namespace
+
+void solveOnWorkspace(IpmWorkspace& workspace, const InteriorPointSolver::Options& options, const SolveResult* warm,
+                      const Eigen::VectorXd& x0, SolveResult& result) {
+  IpmSettings settings;
+  settings.options = options;
+  settings.warm = usableWarmStart(options, warm, workspace.p.n, workspace.p.m);
+  settings.mu_init = settings.warm ? options.warm_start_mu_init : options.mu_init;
+  static const Eigen::VectorXd kNone;
+  const auto begin = std::chrono::steady_clock::now();
+  const IpmOutcome& outcome =
+      settings.warm ? runInteriorPoint(workspace, settings, warm->x, warm->multipliers, warm->lower_bound_multipliers,
+                                       warm->upper_bound_multipliers)
+                    : runInteriorPoint(workspace, settings, x0, kNone, kNone, kNone);
+  const auto end = std::chrono::steady_clock::now();
+  fillResult(outcome, settings.warm, std::chrono::duration<double, std::milli>(end - begin).count(), result);
+}
+
+bool checkStartAndBounds(const NonlinearProgram& program, const Eigen::VectorXd& x0, IpmWorkspace& workspace,
+                         const std::string& unsupported, SolveResult& result) {
+  // The checks of Solver::solve(), in its order, on the workspace's bounds.
+  const int n = program.numVariables();
+  if (x0.size() != 0 && x0.size() != n) {
+    return invalid(result, SolveStatus::kInvalidProblem,
+                   "start point has " + std::to_string(x0.size()) + " entries, problem has " + std::to_string(n) +
+                       " variables");
+  }
+  if (!x0.allFinite()) return invalid(result, SolveStatus::kInvalidProblem, "start point is not finite");
+  workspace.refresh(0);
+  const SlackProblem& p = workspace.p;
+  for (int i = 0; i < n; ++i) {
+    if (p.x_lower[i] > p.x_upper[i]) {
+      return invalid(result, SolveStatus::kInvalidProblem,
+                     "variable " + std::to_string(i) + " has lower bound above upper bound");
+    }
+  }
+  for (int k = 0; k < p.m; ++k) {
+    if (p.g_lower[k] > p.g_upper[k]) {
+      return invalid(result, SolveStatus::kInvalidProblem,
+                     "constraint " + std::to_string(k) + " has lower bound above upper bound");
+    }
+  }
+  if (!unsupported.empty()) return invalid(result, SolveStatus::kUnsupported, unsupported);
+  return true;
+}
+
+}  // namespace ipm
+
+SolveResult InteriorPointSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
+  ipm::IpmWorkspace workspace;
+  workspace.prepare(problem, options_.max_iterations);
+  SolveResult result;
+  result.options = options();
+  ipm::solveOnWorkspace(workspace, options_, &warm_start_, x0, result);
   return result;
 }
 

@@ -15,6 +15,7 @@
 
 #include "catchopt/problems/nonlinear_program.hpp"
 #include "catchopt/problems/solve_result.hpp"
+#include "catchopt/solvers/solver_session.hpp"
 
 namespace catchopt {
 
@@ -61,6 +62,13 @@ class Solver {
   /// problem's own starting point). Checks the problem against
   /// capabilities() first; never throws for a solver failure.
   SolveResult solve(const NonlinearProgram& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd());
+
+  /// A session for program's structure (solver_session.hpp): set up once,
+  /// solved many times as the program's numbers change, warm-started. The
+  /// program and this solver must outlive it; it uses the options as they
+  /// are now. The default session calls solve() each time (setup included);
+  /// a backend with a real session (ipm) overrides this.
+  virtual std::unique_ptr<SolverSession> prepare(const NonlinearProgram& program);
 
  protected:
   /// Called with a supported problem and a start point of the right size.

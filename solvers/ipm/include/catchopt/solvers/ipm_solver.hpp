@@ -8,7 +8,8 @@
 // Inequality rows get slacks s (g(x) - s = 0, g_L <= s <= g_U), bounds a
 // log barrier, and each Newton step solves the symmetric quasi-definite KKT
 // system [[W + Sigma + delta_w I, A^T], [A, -delta_c I]] with Eigen's
-// SimplicialLDLT (pattern analysed once per problem; inertia from D). The
+// SimplicialLDLT (pattern analysed once per problem structure, kept across
+// solves by prepare(); inertia from D). The
 // step is globalized by WB06's filter line search with a second-order
 // correction, and a line search that cannot progress enters WB06's
 // feasibility restoration phase (minimum l1 violation near the current
@@ -90,6 +91,13 @@ class InteriorPointSolver : public Solver {
   /// warm_start_mu_init. Unknown key or bad value: InputError naming it.
   void setOption(const std::string& key, const std::string& value) override;
   std::map<std::string, std::string> options() const override;
+
+  /// The slack layout, KKT pattern, AMD ordering and symbolic factorization
+  /// and every vector of the iteration, made once for program's structure;
+  /// each solve() re-reads the program's numbers and allocates nothing once
+  /// its result has its sizes. Results are bit for bit those of solve() on
+  /// the same numbers and warm start. Uses the options as they are now.
+  std::unique_ptr<SolverSession> prepare(const NonlinearProgram& program) override;
 
  protected:
   SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) override;
