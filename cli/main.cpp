@@ -3,10 +3,6 @@
 #include <exception>
 #include <iostream>
 
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
-
 #include "catchopt/core/error.hpp"
 #include "command.hpp"
 
@@ -27,23 +23,9 @@ std::vector<CommandRegistration> registeredCommands() {
   return list;
 }
 
-// The allocator of a real-time process: never give freed heap back to the
-// operating system and never serve a request by mmap. glibc's defaults trim
-// the heap top beyond 128 KiB and map large blocks afresh, so a loop that
-// builds and frees a problem every 4 ms page-faults its memory in again on
-// every sample: measured, the closed loop's solves at N = 50 took 2.7 ms
-// (median, CPU) with the defaults against 1.2-1.6 ms with these settings.
-void configureAllocatorForRealTime() {
-#ifdef __GLIBC__
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-#endif
-}
-
 }  // namespace catchopt::cli
 
 int main(int argc, char** argv) {
-  catchopt::cli::configureAllocatorForRealTime();
   CLI::App app{"catchopt: time- and energy-optimal motion along a path (ball catching with an ABB IRB 120)"};
   app.require_subcommand(1);
   for (const auto& command : catchopt::cli::registeredCommands()) command.setup(app);

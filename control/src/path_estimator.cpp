@@ -52,10 +52,13 @@ struct Evaluator {
   const Eigen::VectorXd& q_now;
   const Eigen::VectorXd& dq_now;
   double gamma;
-  Eigen::VectorXd q, dq, ddq;
+  Eigen::VectorXd &q, &dq, &ddq;
 
-  Evaluator(const GeometricPath& p, const Eigen::VectorXd& qn, const Eigen::VectorXd& dn, double g)
-      : path(p), q_now(qn), dq_now(dn), gamma(g), q(p.dof()), dq(p.dof()), ddq(p.dof()) {}
+  Evaluator(const GeometricPath& p, const Eigen::VectorXd& qn, const Eigen::VectorXd& dn, double g,
+            PathEstimatorWorkspace& workspace)
+      : path(p), q_now(qn), dq_now(dn), gamma(g), q(workspace.q), dq(workspace.dq), ddq(workspace.ddq) {
+    for (Eigen::VectorXd* v : {&q, &dq, &ddq}) v->resize(p.dof());
+  }
 
   double cost(double s) {
     path.evaluate(s, q, dq, ddq);
@@ -74,10 +77,17 @@ struct Evaluator {
 PathEstimate estimatePathParameter(const GeometricPath& path, const Eigen::VectorXd& q_now,
                                    const Eigen::VectorXd& dq_ds_now, double s_old,
                                    const PathEstimatorOptions& options) {
+  PathEstimatorWorkspace workspace;
+  return estimatePathParameter(path, q_now, dq_ds_now, s_old, options, workspace);
+}
+
+PathEstimate estimatePathParameter(const GeometricPath& path, const Eigen::VectorXd& q_now,
+                                   const Eigen::VectorXd& dq_ds_now, double s_old, const PathEstimatorOptions& options,
+                                   PathEstimatorWorkspace& workspace) {
   checkInput(path, q_now, dq_ds_now, s_old, options);
   const double lower = std::max(0.0, s_old - options.search_half_width);
   const double upper = std::min(1.0, s_old + options.search_half_width);
-  Evaluator eval(path, q_now, dq_ds_now, options.gamma);
+  Evaluator eval(path, q_now, dq_ds_now, options.gamma, workspace);
 
   // Start at the best of a few samples of the bracket: the cost need not be
   // unimodal on it (a curved path comes back towards q_now).

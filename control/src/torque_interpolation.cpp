@@ -26,17 +26,28 @@ void interpolateTorque(const Model& model, Data& data, const GeometricPath& path
   const double s = std::clamp(s_now, 0.0, 1.0);
   out.b_inter = std::max(0.0, alpha * (s - interval.s_begin) + interval.b_begin);
 
-  Eigen::VectorXd q_path(n), dq_path(n), ddq_path(n);
+  InterpolatedCommand::Scratch& w = out.scratch;
+  for (Eigen::VectorXd* v : {&w.q_path, &w.dq_path, &w.ddq_path, &w.dq_ds, &w.path_acceleration, &w.inertial,
+                             &w.coriolis}) {
+    v->resize(n);
+  }
+  Eigen::VectorXd &q_path = w.q_path, &dq_path = w.dq_path, &ddq_path = w.ddq_path, &dq_ds = w.dq_ds;
   path.evaluate(s, q_path, dq_path, ddq_path);
-  Eigen::VectorXd dq_ds = dq_path;
+  dq_ds = dq_path;
   if (options.measured_slope && out.b_inter > options.slope_floor_b) dq_ds = qd_now / std::sqrt(out.b_inter);
 
   // m a + c b + g at the current state: M (q' a + q'' b) + C(q, q') q' b + G + Fs sgn(q').
+  // Each product lands in the scratch (noalias): the same arithmetic as the
+  // one expression, without its temporaries.
   crba(model, data, q_now);
-  const Eigen::MatrixXd mass = data.M;
+  w.mass = data.M;
   computeCoriolisMatrix(model, data, q_now, dq_ds);
   computeGravity(model, data, q_now);
-  out.tau = mass * (dq_ds * interval.a + ddq_path * out.b_inter) + data.C * dq_ds * out.b_inter + data.g;
+  w.path_acceleration = dq_ds * interval.a + ddq_path * out.b_inter;
+  w.inertial.noalias() = w.mass * w.path_acceleration;
+  w.coriolis.noalias() = data.C * dq_ds;
+  w.coriolis *= out.b_inter;
+  out.tau = w.inertial + w.coriolis + data.g;
   for (int j = 0; j < n; ++j)
     if (dq_ds[j] != 0.0) out.tau[j] += model.coulomb_friction[j] * (dq_ds[j] > 0.0 ? 1.0 : -1.0);
 

@@ -36,22 +36,14 @@ bool PathParameterSettings::IsValid(std::string* error) const {
 
 PathParameterData buildPathParameterData(const Model& model, Data& data, const GeometricPath& path,
                                          const PathParameterSettings& settings) {
-  if (std::string error; !settings.IsValid(&error)) throw InputError("path-parameter settings: " + error);
-  const int nq = model.nq;
-  if (path.dof() != nq) {
-    throw InputError("the path has " + std::to_string(path.dof()) + " joints, the robot " + std::to_string(nq));
-  }
-  const int N = settings.num_points;
-  PathParameterData out;
-  out.num_points = N;
-  out.s_begin = settings.s_begin;
-  out.ds = (1.0 - settings.s_begin) / (N - 1);
-  out.b_init = settings.b_init;
-  out.b_end = settings.b_end;
-  out.t_catch = settings.t_catch;
-  out.objective = settings.objective;
-  out.gamma = settings.gamma;
+  PathParameterBuilder builder;
+  return builder.build(model, data, path, settings);
+}
 
+namespace {
+// The limits of settings (or the model's) into out; InputError as documented.
+void fillLimits(const Model& model, const PathParameterSettings& settings, PathParameterData& out) {
+  const int nq = model.nq;
   if (settings.tau_max.size() > 0) {
     if (settings.tau_max.size() != nq) throw InputError("torque limits must have dim " + std::to_string(nq));
     out.tau_min = settings.tau_min;
@@ -63,38 +55,69 @@ PathParameterData buildPathParameterData(const Model& model, Data& data, const G
     out.tau_min = -model.effort_limit;
     out.tau_max = model.effort_limit;
   }
+  if (!settings.velocity_limits) out.velocity_limit.resize(0);
   if (settings.velocity_limits) {
     if (!(model.velocity_limit.size() == nq && (model.velocity_limit.array() > 0.0).all())) {
       throw InputError("velocity limits are on but the robot has no positive velocity limit for every joint");
     }
     out.velocity_limit = model.velocity_limit;
   }
+  if (!settings.acceleration_limits) out.acceleration_limit.resize(0);
   if (settings.acceleration_limits) {
     if (settings.acceleration_limit.size() != nq) {
       throw InputError("acceleration_limit must have dim " + std::to_string(nq));
     }
     out.acceleration_limit = settings.acceleration_limit;
   }
+}
+}  // namespace
+
+const PathParameterData& PathParameterBuilder::build(const Model& model, Data& data, const GeometricPath& path,
+                                                     const PathParameterSettings& settings) {
+  if (std::string error; !settings.IsValid(&error)) throw InputError("path-parameter settings: " + error);
+  const int nq = model.nq;
+  if (path.dof() != nq) {
+    throw InputError("the path has " + std::to_string(path.dof()) + " joints, the robot " + std::to_string(nq));
+  }
+  const int N = settings.num_points;
+  const bool same_sizes = data_.num_points == N && data_.m_mid.rows() == nq;
+  PathParameterData& out = data_;
+  out.num_points = N;
+  out.s_begin = settings.s_begin;
+  out.ds = (1.0 - settings.s_begin) / (N - 1);
+  out.b_init = settings.b_init;
+  out.b_end = settings.b_end;
+  out.t_catch = settings.t_catch;
+  out.objective = settings.objective;
+  out.gamma = settings.gamma;
+  fillLimits(model, settings, out);
 
   // Midpoints s_{i+1/2} and grid points s_i, each in one computePathDynamics call.
   const int K = N - 1;
-  Eigen::VectorXd s_mid(K), s_grid(N);
-  for (int i = 0; i < N; ++i) s_grid[i] = std::min(out.gridPoint(i), 1.0);
-  for (int i = 0; i < K; ++i) s_mid[i] = out.gridPoint(i) + 0.5 * out.ds;
-  PathDynamicsCoefficients coefficients;
-  computePathDynamics(model, data, path, s_mid, coefficients);
-  out.m_mid = coefficients.m;
-  out.c_mid = coefficients.c;
-  out.g_mid = coefficients.g;
-  out.dq_mid = coefficients.dq;
-  out.ddq_mid = coefficients.ddq;
-  computePathDynamics(model, data, path, s_grid, coefficients);
-  out.m_grid = coefficients.m;
-  out.c_grid = coefficients.c;
-  out.g_grid = coefficients.g;
-  out.dq_grid = coefficients.dq;
-  out.ddq_grid = coefficients.ddq;
-  validatePathParameterData(out);
+  s_mid_.resize(K);
+  s_grid_.resize(N);
+  for (int i = 0; i < N; ++i) s_grid_[i] = std::min(out.gridPoint(i), 1.0);
+  for (int i = 0; i < K; ++i) s_mid_[i] = out.gridPoint(i) + 0.5 * out.ds;
+  computePathDynamics(model, data, path, s_mid_, mid_);
+  out.m_mid = mid_.m;
+  out.c_mid = mid_.c;
+  out.g_mid = mid_.g;
+  out.dq_mid = mid_.dq;
+  out.ddq_mid = mid_.ddq;
+  computePathDynamics(model, data, path, s_grid_, grid_);
+  out.m_grid = grid_.m;
+  out.c_grid = grid_.c;
+  out.g_grid = grid_.g;
+  out.dq_grid = grid_.dq;
+  out.ddq_grid = grid_.ddq;
+  if (!same_sizes) {
+    validatePathParameterData(out);
+    return out;
+  }
+  for (const Eigen::MatrixXd* m : {&out.m_mid, &out.c_mid, &out.g_mid, &out.dq_mid, &out.ddq_mid, &out.m_grid,
+                                   &out.c_grid, &out.g_grid, &out.dq_grid, &out.ddq_grid}) {
+    if (!m->allFinite()) validatePathParameterData(out);  // throws, naming the matrix
+  }
   return out;
 }
 

@@ -44,16 +44,7 @@ PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathProb
   e_offset_ = speed_variables_ ? b_offset_ + N : -1;
   num_variables_ = b_offset_ + N + (speed_variables_ ? N : 0);
 
-  // Joint velocity limits |q'(s_i)| s' <= qd_max are the bounds b_i <= (qd_max / q')^2.
-  b_upper_ = Eigen::VectorXd::Constant(N, kInfinity);
-  if (data_.velocity_limit.size() == nq_) {
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < nq_; ++j) {
-        const double dq = std::abs(data_.dq_grid(j, i));
-        if (dq > 0.0) b_upper_[i] = std::min(b_upper_[i], std::pow(data_.velocity_limit[j] / dq, 2));
-      }
-    }
-  }
+  fillVelocityBounds();
   if (data_.b_init > b_upper_[0] * (1.0 + 1e-12)) {
     throw InputError("b_init = " + std::to_string(data_.b_init) + " exceeds the joint velocity limit at s_begin (b <= " +
                      std::to_string(b_upper_[0]) + ")");
@@ -83,28 +74,39 @@ PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathProb
   if (data_.t_catch) time_row_ = row++;
   num_constraints_ = row;
 
-  const double ds = data_.ds;
-  const Eigen::ArrayXd inv_tau_max2 = data_.tau_max.array().square().inverse();
   intervals_.resize(static_cast<std::size_t>(K));
+  inverse_tau_max2_.resize(nq_);
+  weighted_tau_coef_.resize(eliminated_ ? 2 : 3, nq_);
+  terms_.tau.resize(nq_);
+  for (auto& in : intervals_) {
+    const int num_tau = eliminated_ ? 2 : 3;
+    in.tau_coef.resize(nq_, num_tau);
+    in.acc_coef.resize(nq_, num_tau);
+    in.hess_p.resize(num_tau, num_tau);
+  }
+  fillIntervals();
+  buildStructure();
+}
+
+void PathParameterNlp::fillIntervals() {
+  const int K = num_intervals_;
+  const double ds = data_.ds;
+  inverse_tau_max2_ = data_.tau_max.array().square().inverse();
   for (int i = 0; i < K; ++i) {
     Interval& in = intervals_[static_cast<std::size_t>(i)];
-    const Eigen::VectorXd m = data_.m_mid.col(i), c = data_.c_mid.col(i);
-    const Eigen::VectorXd dq = data_.dq_mid.col(i), ddq = data_.ddq_mid.col(i);
+    const auto m = data_.m_mid.col(i), c = data_.c_mid.col(i);
+    const auto dq = data_.dq_mid.col(i), ddq = data_.ddq_mid.col(i);
     if (!eliminated_) {
       in.index = {i, bIndex(i), bIndex(i + 1), 0, 0};
       in.num_tau = 3;
-      in.tau_coef.resize(nq_, 3);
       in.tau_coef << m, 0.5 * c, 0.5 * c;
-      in.acc_coef.resize(nq_, 3);
       in.acc_coef << dq, 0.5 * ddq, 0.5 * ddq;
       in.speed = {1, 2};
     } else {
       // a_i = (b_{i+1} - b_i) / (2 ds) substituted.
       in.index = {bIndex(i), bIndex(i + 1), 0, 0, 0};
       in.num_tau = 2;
-      in.tau_coef.resize(nq_, 2);
       in.tau_coef << -m / (2.0 * ds) + 0.5 * c, m / (2.0 * ds) + 0.5 * c;
-      in.acc_coef.resize(nq_, 2);
       in.acc_coef << -dq / (2.0 * ds) + 0.5 * ddq, dq / (2.0 * ds) + 0.5 * ddq;
       in.speed = {0, 1};
     }
@@ -115,9 +117,53 @@ PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathProb
       in.speed = {in.num_local, in.num_local + 1};
       in.num_local += 2;
     }
-    in.hess_p = 2.0 * in.tau_coef.transpose() * inv_tau_max2.matrix().asDiagonal() * in.tau_coef;
+    // 2 C^T diag(1 / tau_max^2) C, its left factor formed first (as the one
+    // expression evaluates it) in a scratch matrix: no temporary, same sums.
+    weighted_tau_coef_.noalias() = 2.0 * in.tau_coef.transpose() * inverse_tau_max2_.matrix().asDiagonal();
+    in.hess_p.noalias() = weighted_tau_coef_ * in.tau_coef;
   }
-  buildStructure();
+}
+
+void PathParameterNlp::fillVelocityBounds() {
+  // Joint velocity limits |q'(s_i)| s' <= qd_max are the bounds b_i <= (qd_max / q')^2.
+  const int N = data_.num_points;
+  b_upper_.setConstant(N, kInfinity);
+  if (data_.velocity_limit.size() != nq_) return;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < nq_; ++j) {
+      const double dq = std::abs(data_.dq_grid(j, i));
+      if (dq > 0.0) b_upper_[i] = std::min(b_upper_[i], std::pow(data_.velocity_limit[j] / dq, 2));
+    }
+  }
+}
+
+bool PathParameterNlp::update(const PathParameterData& data) {
+  // The structure: sizes, which limits and boundary values exist, the
+  // objective (it selects alpha and beta, and the residual layout).
+  const bool same = data.num_points == data_.num_points && data.numJoints() == nq_ &&
+                    data.m_mid.cols() == data_.m_mid.cols() && data.m_grid.cols() == data_.m_grid.cols() &&
+                    data.objective == data_.objective && data.b_end.has_value() == data_.b_end.has_value() &&
+                    data.t_catch.has_value() == data_.t_catch.has_value() &&
+                    data.velocity_limit.size() == data_.velocity_limit.size() &&
+                    data.acceleration_limit.size() == data_.acceleration_limit.size();
+  if (!same) return false;
+  if (data.velocity_limit.size() == nq_) {
+    // The constructor refuses boundary values above the velocity limit;
+    // leave that case (and its message) to it.
+    for (int j = 0; j < nq_; ++j) {
+      for (int i : {0, data.num_points - 1}) {
+        const double dq = std::abs(data.dq_grid(j, i));
+        const double b = i == 0 ? data.b_init : data.b_end.value_or(0.0);
+        if (dq > 0.0 && b > std::pow(data.velocity_limit[j] / dq, 2) * (1.0 + 1e-12)) return false;
+      }
+    }
+  }
+  data_ = data;  // every matrix has its size already: no allocation
+  if (data_.objective == PathObjective::kTimeEnergy) beta_ = data_.gamma;
+  fillVelocityBounds();
+  fillIntervals();
+  fillJacobianConstants();
+  return true;
 }
 
 void PathParameterNlp::buildStructure() {
@@ -207,6 +253,27 @@ void PathParameterNlp::buildStructure() {
     }
   }
   num_residuals_ = r;
+}
+
+void PathParameterNlp::fillJacobianConstants() {
+  // The linear rows' values in buildStructure()'s order; the speed and time
+  // rows' constants do not depend on the data.
+  int e = 0;
+  if (!eliminated_) {
+    for (int i = 0; i < num_intervals_; ++i) {
+      jacobian_constant_[e++] = -2.0 * data_.ds;
+      jacobian_constant_[e++] = -1.0;
+      jacobian_constant_[e++] = 1.0;
+    }
+  }
+  for (const Eigen::MatrixXd Interval::*coef : {&Interval::tau_coef, &Interval::acc_coef}) {
+    if (coef == &Interval::acc_coef && accel_row_ < 0) break;
+    for (const auto& in : intervals_) {
+      for (int j = 0; j < nq_; ++j) {
+        for (int l = 0; l < in.num_tau; ++l) jacobian_constant_[e++] = (in.*coef)(j, l);
+      }
+    }
+  }
 }
 
 double PathParameterNlp::speedSum(double v0, double v1, double* dw, double* d2w) const {
@@ -320,7 +387,7 @@ void PathParameterNlp::startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const {
 }
 
 double PathParameterNlp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   double f = 0.0;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 0, t);
@@ -332,7 +399,7 @@ double PathParameterNlp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) c
 void PathParameterNlp::objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>& x,
                                          Eigen::Ref<Eigen::VectorXd> gradient) const {
   gradient.setZero();
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 1, t);
     const Interval& in = intervals_[static_cast<std::size_t>(i)];
@@ -345,7 +412,7 @@ void PathParameterNlp::objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>
 
 void PathParameterNlp::constraints(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const {
   const int K = num_intervals_;
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   double total_time = 0.0;
   for (int i = 0; i < K; ++i) {
     if (!eliminated_) values[dynamics_row_ + i] = x[bIndex(i + 1)] - x[bIndex(i)] - 2.0 * data_.ds * x[i];
@@ -375,7 +442,7 @@ void PathParameterNlp::jacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x
   if (time_row_ >= 0) {
     auto row = values.segment(jacobian_time_begin_, data_.num_points);
     row.setZero();
-    IntervalTerms t;
+    IntervalTerms& t = terms_;
     for (int i = 0; i < num_intervals_; ++i) {
       evaluateInterval(i, x, 1, t);
       const Interval& in = intervals_[static_cast<std::size_t>(i)];
@@ -390,7 +457,7 @@ void PathParameterNlp::hessianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                                      Eigen::Ref<Eigen::VectorXd> values) const {
   values.setZero();
   const double time_multiplier = time_row_ >= 0 ? multipliers[time_row_] : 0.0;
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 2, t);
     const Interval& in = intervals_[static_cast<std::size_t>(i)];
@@ -417,7 +484,7 @@ std::vector<bool> PathParameterNlp::linearConstraints() const {
 }
 
 void PathParameterNlp::residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const {
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   int r = 0;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 0, t);
@@ -432,7 +499,7 @@ void PathParameterNlp::residuals(const Eigen::Ref<const Eigen::VectorXd>& x, Eig
 
 void PathParameterNlp::residualJacobianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                                               Eigen::Ref<Eigen::VectorXd> values) const {
-  IntervalTerms t;
+  IntervalTerms& t = terms_;
   int k = 0;
   for (int i = 0; i < num_intervals_; ++i) {
     evaluateInterval(i, x, 1, t);
@@ -461,10 +528,19 @@ Eigen::VectorXd PathParameterNlp::pack(const Eigen::Ref<const Eigen::VectorXd>& 
     throw std::invalid_argument("PathParameterProblem::pack: a must have dim N - 1 and b dim N");
   }
   Eigen::VectorXd x(num_variables_);
+  packInto(a, b, x);
+  return x;
+}
+
+void PathParameterNlp::packInto(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                Eigen::Ref<Eigen::VectorXd> x) const {
+  const int N = data_.num_points;
+  if (a.size() != N - 1 || b.size() != N || x.size() != num_variables_) {
+    throw std::invalid_argument("PathParameterProblem::packInto: a must have dim N - 1, b dim N, x dim numVariables()");
+  }
   if (!eliminated_) x.head(N - 1) = a;  // eliminated: a follows from b
   x.segment(b_offset_, N) = b;
   if (speed_variables_) x.segment(e_offset_, N) = b.cwiseMax(0.0).cwiseSqrt();
-  return x;
 }
 
 void PathParameterNlp::unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const {

@@ -49,8 +49,12 @@ class PathParameterNlp final : public PathParameterProblem {
                               Eigen::Ref<Eigen::VectorXd> values) const override;
 
   const PathParameterData& data() const override { return data_; }
+  /// Replaces every number keeping the structure (see PathParameterProblem).
+  bool update(const PathParameterData& data) override;
   Eigen::VectorXd pack(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b) const override;
+  void packInto(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                Eigen::Ref<Eigen::VectorXd> x) const override;
   void unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const override;
 
  private:
@@ -76,6 +80,13 @@ class PathParameterNlp final : public PathParameterProblem {
     Eigen::Matrix<double, kMaxLocal, kMaxLocal> d2h = Eigen::Matrix<double, kMaxLocal, kMaxLocal>::Zero();
   };
 
+  /// Interval coefficients (tau_coef, acc_coef, hess_p) from data_, into
+  /// matrices sized by the constructor.
+  void fillIntervals();
+  /// b_upper_ from data_'s velocity limits.
+  void fillVelocityBounds();
+  /// jacobian_constant_'s linear-row values from data_ and the intervals.
+  void fillJacobianConstants();
   void evaluateInterval(int i, const Eigen::Ref<const Eigen::VectorXd>& x, int order, IntervalTerms& out) const;
   double speedSum(double v0, double v1, double* dw, double* d2w) const;
   int bIndex(int i) const { return b_offset_ + i; }
@@ -97,6 +108,15 @@ class PathParameterNlp final : public PathParameterProblem {
   Eigen::VectorXd b_upper_;        ///< velocity-limit bound on b_i (kInfinity: none)
 
   std::vector<Interval> intervals_;
+  Eigen::ArrayXd inverse_tau_max2_;  ///< 1 / tau_max_j^2
+  /// Scratch of fillIntervals(): 2 C^T diag(1 / tau_max^2), row-major as
+  /// Eigen's own temporary of C^T (the products' sums then run in the
+  /// same order: hess_p is bit-identical to the one expression's).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weighted_tau_coef_;
+  /// Scratch of the evaluations, sized once: evaluating allocates nothing
+  /// (the online loop evaluates every 4 ms). Evaluations of one problem are
+  /// therefore not reentrant.
+  mutable IntervalTerms terms_;
   SparsityPattern jacobian_, hessian_, residual_jacobian_;
   Eigen::VectorXd jacobian_constant_;  ///< values of the linear rows; nonlinear ones follow
   int jacobian_speed_begin_ = 0, jacobian_time_begin_ = 0;

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <limits>
 #include <stdexcept>
 
 namespace catchopt {
@@ -45,6 +45,13 @@ double violation(double value, double lo, double hi) { return std::max({0.0, lo 
 
 PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                     const VerificationTolerances& tolerances) {
+  PathVerification v;
+  verifyPathSolution(data, a, b, tolerances, v);
+  return v;
+}
+
+void verifyPathSolution(const PathParameterData& data, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                        const VerificationTolerances& tolerances, PathVerification& v) {
   const int N = data.num_points;
   const int K = data.numIntervals();
   const int nq = data.numJoints();
@@ -52,16 +59,28 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
     throw std::invalid_argument("verifyPathSolution: a must have dim N - 1 = " + std::to_string(K) + " and b dim N = " +
                                 std::to_string(N));
   }
-  PathVerification v;
-  std::ostringstream failure;
+  // Every figure back to its initial value; the matrices keep their storage.
+  v.max_torque_violation = v.max_relative_torque_violation = 0.0;
+  v.max_grid_torque_violation = v.max_relative_grid_torque_violation = 0.0;
+  v.max_dynamics_residual = v.boundary_residual = 0.0;
+  v.max_relative_velocity_violation = v.max_relative_acceleration_violation = 0.0;
+  v.min_b = v.duration = v.energy = v.objective = std::numeric_limits<double>::quiet_NaN();
+  v.t_catch_violation = 0.0;
+  v.passed = false;
+  v.failure.clear();
+  // The first failed check, one line (a message is built only on failure).
   auto fail = [&](const std::string& text) {
-    if (failure.tellp() == 0) failure << text;
+    if (v.failure.empty()) v.failure = text;
   };
   if (!a.allFinite() || !b.allFinite()) {
+    v.tau_mid.resize(0, 0);
+    v.tau_grid.resize(0, 0);
+    v.dt.resize(0);
     v.failure = "the solution is not finite";
-    return v;
+    return;
   }
-  const Eigen::ArrayXd limit_scale = data.tau_min.array().abs().max(data.tau_max.array().abs());
+  // max(|tau_min_j|, |tau_max_j|), the scale of joint j's relative violations.
+  auto limitScale = [&](int j) { return std::max(std::abs(data.tau_min[j]), std::abs(data.tau_max[j])); };
 
   v.tau_mid.resize(nq, K);
   v.tau_grid.resize(nq, N);
@@ -81,7 +100,7 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
     for (int j = 0; j < nq; ++j) {
       const double excess = violation(v.tau_mid(j, i), data.tau_min[j], data.tau_max[j]);
       v.max_torque_violation = std::max(v.max_torque_violation, excess);
-      v.max_relative_torque_violation = std::max(v.max_relative_torque_violation, excess / limit_scale[j]);
+      v.max_relative_torque_violation = std::max(v.max_relative_torque_violation, excess / limitScale(j));
     }
     if (data.acceleration_limit.size() == nq) {
       for (int j = 0; j < nq; ++j) {
@@ -96,12 +115,12 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
   for (int i = 0; i < N; ++i) {
     for (int side = 0; side < 2; ++side) {
       const int interval = side == 0 ? std::min(i, K - 1) : std::max(i - 1, 0);
-      const Eigen::VectorXd tau = data.m_grid.col(i) * a[interval] + data.c_grid.col(i) * b[i] + data.g_grid.col(i);
-      if (side == 0) v.tau_grid.col(i) = tau;
       for (int j = 0; j < nq; ++j) {
-        const double excess = violation(tau[j], data.tau_min[j], data.tau_max[j]);
+        const double tau = data.m_grid(j, i) * a[interval] + data.c_grid(j, i) * b[i] + data.g_grid(j, i);
+        if (side == 0) v.tau_grid(j, i) = tau;
+        const double excess = violation(tau, data.tau_min[j], data.tau_max[j]);
         v.max_grid_torque_violation = std::max(v.max_grid_torque_violation, excess);
-        v.max_relative_grid_torque_violation = std::max(v.max_relative_grid_torque_violation, excess / limit_scale[j]);
+        v.max_relative_grid_torque_violation = std::max(v.max_relative_grid_torque_violation, excess / limitScale(j));
       }
     }
     if (data.velocity_limit.size() == nq) {
@@ -143,9 +162,7 @@ PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::
   if (data.t_catch && v.t_catch_violation > tolerances.limit_relative * *data.t_catch) {
     fail("T = " + std::to_string(v.duration) + " s exceeds T_catch = " + std::to_string(*data.t_catch) + " s");
   }
-  v.failure = failure.str();
   v.passed = v.failure.empty();
-  return v;
 }
 
 PathVerification verifyAndDowngrade(const PathParameterProblem& problem, SolveResult& result,

@@ -2,3 +2,6 @@
 catchopt_add_test(test_control
   SOURCES test_plant.cpp test_path_estimator.cpp test_interpolation_termination.cpp test_closed_loop.cpp
   LIBS catchopt::control catchopt::solvers catchopt::problems catchopt::core)
+# Its own program: it replaces malloc to count every allocation.
+catchopt_add_test(test_controller_no_allocation SOURCES test_controller_no_allocation.cpp
+  LIBS catchopt::control catchopt::solvers catchopt::problems catchopt::core)

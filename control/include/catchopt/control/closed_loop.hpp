@@ -29,6 +29,11 @@
 // mapped onto the new path's s (s_new = (s - s_now) / (1 - s_now),
 // b_new = b / (1 - s_now)^2, a_new = a / (1 - s_now)), and the loop goes on
 // towards the new q_end and T_catch.
+//
+// The pieces: ShrinkingHorizonController (shrinking_horizon_controller.hpp)
+// owns the path, the problem and the solver session and turns a measurement
+// into a command; CatchCheck (catch_check.hpp) advances the plant and judges
+// the catch; runClosedLoop() is the plant loop around them.
 
 #include <Eigen/Core>
 #include <functional>

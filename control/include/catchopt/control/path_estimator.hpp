@@ -77,6 +77,15 @@ struct PathEstimate {
 PathEstimate estimatePathParameter(const GeometricPath& path, const Eigen::VectorXd& q_now,
                                    const Eigen::VectorXd& dq_ds_now, double s_old,
                                    const PathEstimatorOptions& options = {});
+/// Scratch of estimatePathParameter(): q, q', q'' of the path, dim
+/// path.dof(), sized by the first call.
+struct PathEstimatorWorkspace {
+  Eigen::VectorXd q, dq, ddq;
+};
+/// The same on a workspace: no allocation once it has its sizes.
+PathEstimate estimatePathParameter(const GeometricPath& path, const Eigen::VectorXd& q_now,
+                                   const Eigen::VectorXd& dq_ds_now, double s_old, const PathEstimatorOptions& options,
+                                   PathEstimatorWorkspace& workspace);
 
 /// The discrete path: K samples of a path.
 struct DiscretePath {

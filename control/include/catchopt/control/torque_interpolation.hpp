@@ -58,6 +58,13 @@ struct InterpolatedCommand {
   double b_inter = 0.0;    ///< [1/s^2]
   double delta_s = 0.0;    ///< path advance in one sample
   double s_ref = 0.0;      ///< s_now + delta_s, clamped to [0, 1]
+
+  /// Scratch of interpolateTorque(), sized by its first call: a command
+  /// reused from sample to sample makes it allocation-free.
+  struct Scratch {
+    Eigen::VectorXd q_path, dq_path, ddq_path, dq_ds, path_acceleration, inertial, coriolis;
+    Eigen::MatrixXd mass;
+  } scratch;
 };
 
 /// The algorithm above. model/data: the controller's model; path.dof() ==

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "catchopt/core/geometric_path.hpp"
+#include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 
 namespace catchopt {
@@ -49,5 +50,26 @@ struct PathParameterSettings {
 /// effort limit that is not positive when tau_min/tau_max are empty.
 PathParameterData buildPathParameterData(const Model& model, Data& data, const GeometricPath& path,
                                          const PathParameterSettings& settings);
+
+/// buildPathParameterData() on a workspace, for a loop that builds the
+/// data of one grid size again and again (the shrinking horizon): the grid,
+/// the path-dynamics coefficients and the data live here, so a build with
+/// the sizes of the previous one allocates nothing. The numbers are those
+/// of buildPathParameterData(); a build with new sizes validates the data
+/// in full, one with the previous sizes checks that the coefficients are
+/// finite (the rest holds by construction once the settings are valid).
+class PathParameterBuilder {
+ public:
+  /// Same arguments and errors as buildPathParameterData(); the result
+  /// stays valid until the next build.
+  const PathParameterData& build(const Model& model, Data& data, const GeometricPath& path,
+                                 const PathParameterSettings& settings);
+  const PathParameterData& data() const { return data_; }
+
+ private:
+  PathParameterData data_;
+  Eigen::VectorXd s_mid_, s_grid_;
+  PathDynamicsCoefficients mid_, grid_;
+};
 
 }  // namespace catchopt

@@ -71,6 +71,11 @@ struct PathVerification {
 PathVerification verifyPathSolution(const PathParameterData& data, const Eigen::VectorXd& a,
                                     const Eigen::VectorXd& b, const VerificationTolerances& tolerances = {});
 
+/// The same into v (its matrices reused: no allocation once they have their
+/// sizes, unless a check fails and its message is written).
+void verifyPathSolution(const PathParameterData& data, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                        const VerificationTolerances& tolerances, PathVerification& v);
+
 /// Verifies result.x (unpacked by problem) and: stores the figures in
 /// result.diagnostics (prefixed "verify."), sets result.objective_value to the
 /// verifier's objective, and downgrades a claimed kOptimal that fails to

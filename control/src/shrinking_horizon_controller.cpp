@@ -1,0 +1,305 @@
+// The shrinking-horizon controller (shrinking_horizon_controller.hpp).
+#include "catchopt/control/shrinking_horizon_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+
+#include "catchopt/core/dynamics.hpp"
+#include "catchopt/core/error.hpp"
+#include "catchopt/core/path/cubic_path.hpp"
+#include "catchopt/core/path/quartic_path.hpp"
+
+namespace catchopt {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}  // namespace
+
+const char* toString(ControllerMode mode) {
+  switch (mode) {
+    case ControllerMode::kWait: return "wait";
+    case ControllerMode::kTrack: return "track";
+    case ControllerMode::kTerminate: return "terminate";
+    case ControllerMode::kHold: return "hold";
+  }
+  return "?";
+}
+
+int ShrinkingHorizonController::StoredSolution::intervalAt(double s_now) const {
+  const int intervals = static_cast<int>(a.size());
+  for (int j = 0; j < intervals; ++j)
+    if (s_now < s[j + 1]) return j;
+  return intervals - 1;
+}
+
+double ShrinkingHorizonController::StoredSolution::bAt(double s_query) const {
+  if (s_query <= s[0]) return b[0];
+  const int j = intervalAt(s_query);
+  const double w = std::clamp((s_query - s[j]) / (s[j + 1] - s[j]), 0.0, 1.0);
+  return (1.0 - w) * b[j] + w * b[j + 1];
+}
+
+void ShrinkingHorizonController::StoredSolution::mapOntoRegeneratedPath(double s_now) {
+  // The report's reparameterisation onto a path regenerated at s_now.
+  const double scale = 1.0 - s_now;
+  s = ((s.array() - s_now) / scale).matrix();
+  b /= scale * scale;
+  a /= scale;
+}
+
+ShrinkingHorizonController::ShrinkingHorizonController(const Model& model, Solver& solver,
+                                                       const ClosedLoopOptions& options)
+    : model_(model), data_(model_), solver_(solver), options_(options), n_(model_.nq) {
+  for (Eigen::VectorXd* v : {&q_path_, &dq_path_, &ddq_path_, &dq_ds_}) v->resize(n_);
+}
+
+void ShrinkingHorizonController::startPath(const CatchTarget& target, const Eigen::VectorXd& q_from,
+                                           const Eigen::VectorXd& dq_start, const Eigen::VectorXd& dq_end) {
+  target_ = target;
+  const Eigen::VectorXd chord = target.q_catch - q_from;
+  const Eigen::VectorXd dq0 = dq_start.size() ? dq_start : chord;
+  const Eigen::VectorXd dq1 = dq_end.size() ? dq_end : chord;
+  path_ = std::make_shared<CubicPath>(q_from, target.q_catch, dq0, dq1);
+  if (options_.estimator.kind == PathEstimatorKind::kDiscrete)
+    discrete_ = samplePath(*path_, options_.estimator.discrete_samples);
+  stored_.valid = false;
+  s_old_ = s_true_old_ = 0.0;
+  b_ref_ = 0.0;
+  first_solve_ = true;
+  samples_left_ = 0;
+  mode_ = ControllerMode::kTrack;
+}
+
+void ShrinkingHorizonController::regenerate(const CatchTarget& target) {
+  const double s_now = std::min(s_old_, 1.0 - 1e-6);
+  path_ = std::make_shared<QuarticPath>(QuarticPath::regenerate(*path_, s_now, target.q_catch));
+  if (options_.estimator.kind == PathEstimatorKind::kDiscrete)
+    discrete_ = samplePath(*path_, options_.estimator.discrete_samples);
+  if (stored_.valid) stored_.mapOntoRegeneratedPath(s_now);
+  const double scale = 1.0 - s_now;
+  b_ref_ /= scale * scale;
+  s_true_old_ = std::max(0.0, (s_true_old_ - s_now) / scale);
+  s_old_ = 0.0;
+  samples_left_ = 0;
+  target_ = target;
+  ++regenerations_;
+}
+
+double ShrinkingHorizonController::estimate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double s_old,
+                                            double b) {
+  if (options_.estimator.kind == PathEstimatorKind::kDiscrete) return estimatePathParameterDiscrete(discrete_, q).s;
+  if (b > options_.interpolation.slope_floor_b) {
+    dq_ds_ = qd / std::sqrt(b);
+  } else {
+    path_->evaluate(s_old, q_path_, dq_path_, ddq_path_);
+    dq_ds_ = dq_path_;  // at rest the slope carries no information: take the path's own
+  }
+  return estimatePathParameter(*path_, q, dq_ds_, s_old, options_.estimator, estimator_workspace_).s;
+}
+
+const PlantCommand& ShrinkingHorizonController::hold(const Eigen::VectorXd& q_hold) {
+  computeGravity(model_, data_, q_hold);
+  command_.tau_ff = data_.g;
+  command_.q_ref = q_hold;
+  command_.qd_ref.setZero(n_);
+  return command_;
+}
+
+const PlantCommand& ShrinkingHorizonController::step(double t, const Eigen::VectorXd& q_measured,
+                                                      const Eigen::VectorXd& qd_measured, ClosedLoopSample& sample) {
+  sample.status.clear();
+  sample.mode.clear();
+  sample.s_estimated = sample.b_inter = sample.first_interval_dt = 0.0;
+  sample.solve_ms = sample.solve_cpu_ms = 0.0;
+  sample.grid_points = 0;
+  tau_nlp_set_ = false;
+  if (mode_ == ControllerMode::kTrack) track(t, q_measured, qd_measured, sample);
+  if (mode_ == ControllerMode::kTerminate) {
+    const TerminationStep& next = termination_[termination_index_];
+    command_.tau_ff = next.tau;
+    command_.q_ref = next.q_ref;
+    command_.qd_ref = next.qd_ref;
+    if (sample.status.empty()) sample.status = "termination";
+    if (++termination_index_ + 1 >= termination_.size()) mode_ = ControllerMode::kHold;
+    sample.mode = "terminate";
+  } else if (mode_ == ControllerMode::kHold) {
+    if (!holding_) {
+      holding_ = true;
+      hold(target_.q_catch);
+    }
+    if (sample.status.empty()) sample.status = "hold";
+  } else if (mode_ == ControllerMode::kWait) {
+    sample.status = "wait";
+  }
+  if (sample.mode.empty()) sample.mode = toString(mode_);
+  if (sample.s_estimated == 0.0 && mode_ != ControllerMode::kTrack) sample.s_estimated = s_old_;
+  if (!tau_nlp_set_) sample.tau_nlp = command_.tau_ff;
+  return command_;
+}
+
+void ShrinkingHorizonController::track(double t, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm,
+                                       ClosedLoopSample& sample) {
+  const double ts = options_.sample_time;
+  const double s_est = estimate(qm, qdm, s_old_, b_ref_);
+  sample.s_estimated = s_est;
+  const double s_now = std::clamp(s_est, 0.0, 1.0);
+  s_old_ = s_now;
+  bool solved_now = false;
+  if (s_now >= 1.0 - 1e-9) {
+    mode_ = ControllerMode::kHold;
+  } else if (options_.resolve == ResolvePolicy::kEverySample || samples_left_ <= 0 || !stored_.valid) {
+    // b_init = the least-squares s' of qd = q' s', squared (closed_loop.hpp).
+    path_->evaluate(s_now, q_path_, dq_path_, ddq_path_);
+    const double speed = std::max(0.0, dq_path_.dot(qdm) / std::max(dq_path_.squaredNorm(), 1e-12));
+    double b_init = speed * speed;
+    if (first_solve_ && options_.first_b_init) b_init = *options_.first_b_init;
+    first_solve_ = false;
+    solved_now = solve(s_now, b_init, t, sample);
+    if (solved_now) {
+      samples_left_ = std::max(1, static_cast<int>(std::floor(stored_.dt[0] / ts)));
+      if (stored_.dt[0] < options_.termination_tolerance * ts) {
+        termination_ = planTermination(model_, data_, stored_.tau_mid, stored_.dt, ts, qm, qdm, target_.q_catch,
+                                       options_.averaging);
+        termination_index_ = 0;
+        mode_ = ControllerMode::kTerminate;
+        terminated_ = true;
+      }
+    }
+  }
+  if (mode_ != ControllerMode::kTrack) return;
+  if (stored_.valid) {
+    interpolate(s_now, qm, qdm, solved_now, sample);
+  } else {
+    hold(qm);  // no solution yet: hold where the arm is
+    if (sample.status.empty()) sample.status = "no_solution";
+  }
+  --samples_left_;
+}
+
+void ShrinkingHorizonController::interpolate(double s_now, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm,
+                                             bool solved_now, ClosedLoopSample& sample) {
+  const int j = stored_.intervalAt(s_now);
+  const SolutionInterval interval{stored_.s[j], stored_.s[j + 1], stored_.a[j], stored_.b[j], stored_.b[j + 1]};
+  interpolateTorque(model_, data_, *path_, interval, s_now, qm, qdm, options_.sample_time, interpolated_,
+                    options_.interpolation);
+  command_.tau_ff = interpolated_.tau;
+  command_.q_ref = interpolated_.q_ref;
+  command_.qd_ref = interpolated_.qd_ref;
+  b_ref_ = std::max(0.0, stored_.bAt(interpolated_.s_ref));
+  sample.b_inter = interpolated_.b_inter;
+  sample.first_interval_dt = stored_.dt[j];
+  sample.tau_nlp = stored_.tau_mid.col(j);
+  tau_nlp_set_ = true;
+  if (!solved_now && sample.status.empty()) sample.status = "interpolate";
+}
+
+void ShrinkingHorizonController::updateProblem(double s_now, double b_init, double t) {
+  settings_.num_points = options_.num_points;
+  settings_.s_begin = s_now;
+  settings_.b_init = b_init;
+  settings_.b_end = 0.0;
+  settings_.objective = options_.objective;
+  settings_.gamma = options_.gamma;
+  const double remaining = target_.t_catch - t;
+  settings_.t_catch.reset();
+  if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;
+  const PathParameterData& data = builder_.build(model_, data_, *path_, settings_);
+  if (problem_ && problem_->update(data)) return;
+  // First solve, or the structure changed (T_catch dropped): a new problem
+  // and a session prepared for it.
+  session_.reset();
+  problem_.reset();
+  problem_ = makePathParameterProblem(data, options_.problem);
+  session_ = solver_.prepare(*problem_);
+  // The warm start's storage, sized with the problem (the first warm start
+  // comes a step later).
+  x0_.resize(problem_->numVariables());
+  warm_a_.resize(data.num_points - 1);
+  warm_b_.resize(data.num_points);
+}
+
+void ShrinkingHorizonController::prepareWarmStart(double b_init) {
+  use_x0_ = false;
+  if (!(options_.warm_start && stored_.valid)) {
+    session_->clearWarmStart();
+    return;
+  }
+  // Shift the previous solution onto the new grid: b interpolated in s,
+  // the boundary values imposed, a from b' = 2a.
+  const PathParameterData& data = problem_->data();
+  const int N = data.num_points;
+  warm_b_.resize(N);
+  warm_a_.resize(N - 1);
+  for (int i = 0; i < N; ++i) warm_b_[i] = std::max(0.0, stored_.bAt(data.gridPoint(i)));
+  warm_b_[0] = b_init;
+  warm_b_[N - 1] = 0.0;
+  for (int i = 0; i + 1 < N; ++i) warm_a_[i] = (warm_b_[i + 1] - warm_b_[i]) / (2.0 * data.ds);
+  x0_.resize(problem_->numVariables());
+  problem_->packInto(warm_a_, warm_b_, x0_);
+  use_x0_ = true;
+  // The multipliers of the previous step belong to the same grid indices on
+  // a slightly shorter horizon: a good dual start for an interior-point
+  // backend (the primal start is the shifted profile).
+  if (stored_.point.x.size() == x0_.size()) {
+    session_->setWarmStart(x0_, stored_.point);
+  } else {
+    session_->clearWarmStart();
+  }
+}
+
+bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, ClosedLoopSample& sample) {
+  const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
+  sample.grid_points = options_.num_points;
+  const SolveResult* result = nullptr;
+  SolveStatus status = SolveStatus::kInvalidProblem;
+  try {
+    updateProblem(s_now, b_init, t);
+    prepareWarmStart(b_init);
+    static const Eigen::VectorXd kProblemsOwnStart;
+    result = &session_->solve(use_x0_ ? x0_ : kProblemsOwnStart);
+    status = result->status;
+  } catch (const InputError&) {
+    // A problem that cannot be built here (e.g. an unreachable remaining
+    // time) is a failed solve of this step, not of the run.
+    result = nullptr;
+    problem_.reset();
+    session_.reset();
+  }
+  // The independent verifier downgrades a claimed optimum that fails
+  // (as verifyAndDowngrade, on the controller's own storage).
+  bool verified = false;
+  if (result != nullptr && result->hasSolution() && result->x.size() == problem_->numVariables()) {
+    problem_->unpack(result->x, solution_a_, solution_b_);
+    verifyPathSolution(problem_->data(), solution_a_, solution_b_, VerificationTolerances{}, verification_);
+    verified = true;
+    if (status == SolveStatus::kOptimal && !verification_.passed) status = SolveStatus::kVerificationFailed;
+  }
+  sample.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  sample.solve_cpu_ms = 1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  ++solves_;
+  if (sample.solve_ms > 1e3 * options_.sample_time) ++solves_over_sample_time_;
+  if (status != SolveStatus::kOptimal || !verified) {
+    ++failed_solves_;
+    sample.status = "fallback:" + std::string(toString(status));
+    return false;
+  }
+  sample.status = "optimal";
+  stored_.valid = true;
+  stored_.a = solution_a_;
+  stored_.b = solution_b_;
+  const int N = problem_->data().num_points;
+  stored_.s.resize(N);
+  for (int i = 0; i < N; ++i) stored_.s[i] = problem_->data().gridPoint(i);
+  stored_.tau_mid = verification_.tau_mid;
+  stored_.dt = verification_.dt;
+  stored_.point.x = result->x;
+  stored_.point.multipliers = result->multipliers;
+  stored_.point.lower_bound_multipliers = result->lower_bound_multipliers;
+  stored_.point.upper_bound_multipliers = result->upper_bound_multipliers;
+  return true;
+}
+
+}  // namespace catchopt
