@@ -115,6 +115,9 @@ class ReusableLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Ei
   void factorizeValues(const SparseMatrix& lower);
   /// sol = K^-1 rhs (dims of K); sol must not alias rhs.
   void solveInto(const Eigen::VectorXd& rhs, Eigen::VectorXd& sol);
+  /// D of K = L D L^T (in the permuted order), by reference: Eigen's
+  /// vectorD() returns a copy.
+  const Eigen::VectorXd& pivots() const { return m_diag; }
 
  private:
   SparseMatrix permuted_;         ///< upper triangle of P K P^T

@@ -289,7 +289,7 @@ FactorStatus KktSystem::factorize(const SlackProblem& problem, const Eigen::Vect
   // eigenvalues; the step is a descent direction of the barrier problem
   // only when W + Sigma is positive definite on the null space of A,
   // i.e. K has nw positive and m negative eigenvalues (WB06 sec. 3.1).
-  const Eigen::VectorXd& d = ldlt_.vectorD();
+  const Eigen::VectorXd& d = ldlt_.pivots();
   int positive = 0, negative = 0;
   for (int i = 0; i < d.size(); ++i) {
     if (!std::isfinite(d[i]) || d[i] == 0.0) return FactorStatus::kSingular;

@@ -19,7 +19,13 @@ class IpmSession final : public SolverSession {
     result_.solver = solver.name();
     result_.options = solver.options();
     if (unsupported_.empty()) workspace_.prepare(program, options_.max_iterations);
-    start_.resize(program.numVariables());
+    const int n = program.numVariables(), m = program.numConstraints();
+    start_.resize(n);
+    // Sized now, so that neither the first warm start nor the first result
+    // allocates on a later solve.
+    for (Eigen::VectorXd* v : {&warm_.x, &warm_.lower_bound_multipliers, &warm_.upper_bound_multipliers}) v->resize(n);
+    warm_.multipliers.resize(m);
+    result_.message.reserve(512);
   }
 
   void setWarmStart(const Eigen::VectorXd& x, const SolveResult& duals) override {
