@@ -44,6 +44,7 @@ class OneShotSession final : public SolverSession {
  public:
   OneShotSession(Solver& solver, const NonlinearProgram& program) : SolverSession(program), solver_(solver) {}
 
+  using SolverSession::setWarmStart;
   void setWarmStart(const Eigen::VectorXd& x, const SolveResult& duals) override {
     warm_ = duals;
     warm_.x = x;
@@ -61,6 +62,7 @@ class OneShotSession final : public SolverSession {
       solver_.clearWarmStart();
       result_ = solver_.solve(program(), x0);
     }
+    if (result_.isOptimal()) setWarmStart(result_);
     return result_;
   }
 

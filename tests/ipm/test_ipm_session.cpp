@@ -75,13 +75,36 @@ TEST(IpmSession, FixedVariablesMayChangeBetweenSolves) {
   InteriorPointSolver solver;
   auto problem = makePathParameterProblem(shrunk(PathObjective::kEnergy, 20, 0.1, 0.5));
   auto session = solver.prepare(*problem);
+  SolveResult previous;
   for (double b_init : {0.5, 0.0, 0.7}) {
     const PathParameterData data = shrunk(PathObjective::kEnergy, 20, 0.1, b_init);
     ASSERT_TRUE(problem->update(data));
     InteriorPointSolver reference;
+    // The session starts from its previous optimum by itself.
+    if (previous.hasSolution()) reference.setWarmStart(previous);
     auto fresh = makePathParameterProblem(data);
-    expectSameResult(session->solve(), reference.solve(*fresh));
+    const SolveResult& ours = session->solve();
+    expectSameResult(ours, reference.solve(*fresh));
+    previous = ours;
   }
+}
+
+// OSQP's warm start: the same numbers again start from the optimum and
+// take fewer iterations; clearWarmStart() gives the cold solve back.
+TEST(IpmSession, AnOptimumWarmStartsTheNextSolve) {
+  InteriorPointSolver solver;
+  auto problem = makePathParameterProblem(shrunk(PathObjective::kTimeEnergy, 30, 0.2, 1.0));
+  auto session = solver.prepare(*problem);
+  const SolveResult cold = session->solve();
+  ASSERT_EQ(cold.status, SolveStatus::kOptimal) << cold.message;
+  EXPECT_EQ(cold.diagnostics.at("ipm.warm_start"), 0.0);
+  const SolveResult& warm = session->solve();
+  ASSERT_EQ(warm.status, SolveStatus::kOptimal) << warm.message;
+  EXPECT_EQ(warm.diagnostics.at("ipm.warm_start"), 1.0);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_NEAR(warm.objective_value, cold.objective_value, 1e-8 * cold.objective_value);
+  session->clearWarmStart();
+  expectSameResult(session->solve(), cold);
 }
 
 TEST(IpmSession, BadStartPointIsAnInvalidProblem) {

@@ -28,6 +28,7 @@ class IpmSession final : public SolverSession {
     result_.message.reserve(512);
   }
 
+  using SolverSession::setWarmStart;
   void setWarmStart(const Eigen::VectorXd& x, const SolveResult& duals) override {
     warm_.x = x;
     warm_.multipliers = duals.multipliers;
@@ -58,6 +59,7 @@ class IpmSession final : public SolverSession {
     if (result_.hasSolution() && result_.x.size() == n && result_.x.allFinite()) {
       result_.objective_value = program().objective(result_.x);
     }
+    if (result_.isOptimal()) setWarmStart(result_);  // copies into storage of the same sizes
     return result_;
   }
 

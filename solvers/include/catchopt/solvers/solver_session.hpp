@@ -6,9 +6,13 @@
 //   auto session = solver.prepare(program);   // structure: pattern, ordering, workspace
 //   for (...) {
 //     problem.update(new_data);               // the caller changes numbers in place
-//     session->setWarmStart(x_start, previous);
-//     const SolveResult& result = session->solve();
+//     const SolveResult& result = session->solve();  // warm: from the previous optimum
 //   }
+//
+// As OSQP's warm start, a solve that returns an optimum becomes the start
+// of the next one (its primal point and multipliers); setWarmStart() puts
+// another start in its place (a shrinking horizon shifts the previous
+// profile onto the new grid), clearWarmStart() makes the next solve cold.
 //
 // prepare() reads the program's structure (sizes, sparsity patterns, which
 // rows are equalities, which variables are fixed) and allocates everything a
@@ -51,9 +55,10 @@ class SolverSession {
   virtual void clearWarmStart() = 0;
 
   /// Solves the program with its current numbers, from the warm start if
-  /// one was given, else from x0 (dim numVariables(); empty: the program's
-  /// own starting point). The result lives in the session until the next
-  /// solve. Never throws for a solver failure.
+  /// there is one (the last optimum or setWarmStart()), else from x0 (dim
+  /// numVariables(); empty: the program's own starting point). An optimum
+  /// becomes the next solve's warm start. The result lives in the session
+  /// until the next solve. Never throws for a solver failure.
   virtual const SolveResult& solve(const Eigen::VectorXd& x0 = Eigen::VectorXd()) = 0;
 
  private:
