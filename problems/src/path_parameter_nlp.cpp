@@ -555,15 +555,20 @@ void PathParameterNlp::residualJacobianValues(const Eigen::Ref<const Eigen::Vect
 
 Eigen::VectorXd PathParameterNlp::pack(const Eigen::Ref<const Eigen::VectorXd>& a,
                                        const Eigen::Ref<const Eigen::VectorXd>& b) const {
-  const int N = data_.num_points;
-  if (a.size() != N - 1 || b.size() != N) {
-    throw std::invalid_argument("PathParameterProblem::pack: a must have dim N - 1 and b dim N");
-  }
   Eigen::VectorXd x(num_variables_);
+  packInto(a, b, x);
+  return x;
+}
+
+void PathParameterNlp::packInto(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                Eigen::Ref<Eigen::VectorXd> x) const {
+  const int N = data_.num_points;
+  if (a.size() != N - 1 || b.size() != N || x.size() != num_variables_) {
+    throw std::invalid_argument("PathParameterProblem::packInto: a must have dim N - 1, b dim N, x dim numVariables()");
+  }
   if (!eliminated_) x.head(N - 1) = a;  // eliminated: a follows from b
   x.segment(b_offset_, N) = b;
   if (speed_variables_) x.segment(e_offset_, N) = b.cwiseMax(0.0).cwiseSqrt();
-  return x;
 }
 
 void PathParameterNlp::unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const {

@@ -63,6 +63,8 @@ class PathParameterNlp final : public PathParameterProblem {
   bool update(const PathParameterData& data) override;
   Eigen::VectorXd pack(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b) const override;
+  void packInto(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                Eigen::Ref<Eigen::VectorXd> x) const override;
   void unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const override;
 
  private:

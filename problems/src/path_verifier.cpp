@@ -51,7 +51,8 @@ void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, cons
   const int N = data.num_points;
   const int K = data.numIntervals();
   const int nq = data.numJoints();
-  const Eigen::ArrayXd limit_scale = data.tau_min.array().abs().max(data.tau_max.array().abs());
+  // max(|tau_min_j|, |tau_max_j|), the scale of joint j's relative violations.
+  auto limitScale = [&data](int j) { return std::max(std::abs(data.tau_min[j]), std::abs(data.tau_max[j])); };
   v.tau_mid.resize(nq, K);
   v.tau_grid.resize(nq, N);
   v.dt.resize(K);
@@ -72,12 +73,12 @@ void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, cons
   for (int i = 0; i < N; ++i) {
     for (int side = 0; side < 2; ++side) {
       const int interval = side == 0 ? std::min(i, K - 1) : std::max(i - 1, 0);
-      const Eigen::VectorXd tau = data.m_grid.col(i) * a[interval] + data.c_grid.col(i) * b[i] + data.g_grid.col(i);
-      if (side == 0) v.tau_grid.col(i) = tau;
       for (int j = 0; j < nq; ++j) {
-        const double excess = boundViolation(tau[j], data.tau_min[j], data.tau_max[j]);
+        const double tau = data.m_grid(j, i) * a[interval] + data.c_grid(j, i) * b[i] + data.g_grid(j, i);
+        if (side == 0) v.tau_grid(j, i) = tau;
+        const double excess = boundViolation(tau, data.tau_min[j], data.tau_max[j]);
         v.max_grid_torque_violation = std::max(v.max_grid_torque_violation, excess);
-        v.max_relative_grid_torque_violation = std::max(v.max_relative_grid_torque_violation, excess / limit_scale[j]);
+        v.max_relative_grid_torque_violation = std::max(v.max_relative_grid_torque_violation, excess / limitScale(j));
       }
     }
   }
@@ -121,23 +122,47 @@ void fillNamedFigures(const ConstraintCheck& check, PathVerification& v) {
 PathVerification verifyPathSolution(const PathConstraintSet& constraints, const PathParameterData& data,
                                     const PathObjectiveSpec& objective, const Eigen::VectorXd& a,
                                     const Eigen::VectorXd& b, const VerificationTolerances& tolerances) {
+  PathVerification v;
+  verifyPathSolution(constraints, data, objective, a, b, tolerances, v);
+  return v;
+}
+
+namespace {
+// Every figure of v back to its initial value; matrices and the check list
+// keep their storage, so a verifier called every sample allocates nothing.
+void resetVerification(PathVerification& v) {
+  v.max_torque_violation = v.max_relative_torque_violation = 0.0;
+  v.max_grid_torque_violation = v.max_relative_grid_torque_violation = 0.0;
+  v.max_dynamics_residual = v.boundary_residual = 0.0;
+  v.max_relative_velocity_violation = v.max_relative_acceleration_violation = 0.0;
+  v.min_b = v.duration = v.energy = v.objective = std::numeric_limits<double>::quiet_NaN();
+  v.t_catch_violation = 0.0;
+  v.constraint_checks.clear();
+  v.passed = false;
+  v.failure.clear();
+}
+}  // namespace
+
+void verifyPathSolution(const PathConstraintSet& constraints, const PathParameterData& data,
+                        const PathObjectiveSpec& objective, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                        const VerificationTolerances& tolerances, PathVerification& v) {
   const int N = data.num_points;
   const int K = data.numIntervals();
   if (a.size() != K || b.size() != N) {
     throw std::invalid_argument("verifyPathSolution: a must have dim N - 1 = " + std::to_string(K) + " and b dim N = " +
                                 std::to_string(N));
   }
-  PathVerification v;
+  resetVerification(v);
   if (!a.allFinite() || !b.allFinite()) {
     v.failure = "the solution is not finite";
-    return v;
+    return;
   }
   measureMotion(data, a, b, v);
   v.objective = objective.value(v.duration, v.energy);
 
-  std::string failure;
-  auto fail = [&failure](const std::string& text) {
-    if (failure.empty()) failure = text;
+  // The first failed check, one line (a message is built only on failure).
+  auto fail = [&v](const std::string& text) {
+    if (v.failure.empty()) v.failure = text;
   };
   for (const auto& constraint : constraints) {
     if (constraint->rowsPerInterval(data) > 0 || constraint->boundsPoints(data)) {
@@ -165,9 +190,7 @@ PathVerification verifyPathSolution(const PathConstraintSet& constraints, const 
       fail(constraint->failureMessage(data, violation, v.duration));
     }
   }
-  v.failure = failure;
   v.passed = v.failure.empty();
-  return v;
 }
 
 PathVerification verifyPathSolution(const PathParameterData& data, const PathObjectiveSpec& objective,

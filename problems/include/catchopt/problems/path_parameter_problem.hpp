@@ -45,6 +45,9 @@ class PathParameterProblem : public NonlinearProgram {
   /// their consistent values (e.g. e_i = sqrt(b_i)). Returns dim numVariables().
   virtual Eigen::VectorXd pack(const Eigen::Ref<const Eigen::VectorXd>& a,
                                const Eigen::Ref<const Eigen::VectorXd>& b) const = 0;
+  /// pack() into x (dim numVariables()), without allocating.
+  virtual void packInto(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                        Eigen::Ref<Eigen::VectorXd> x) const = 0;
   /// a (dim N - 1) and b (dim N) from x (dim numVariables()).
   virtual void unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const = 0;
 };

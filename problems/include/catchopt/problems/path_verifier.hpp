@@ -93,6 +93,12 @@ struct PathVerification {
 PathVerification verifyPathSolution(const PathConstraintSet& constraints, const PathParameterData& data,
                                     const PathObjectiveSpec& objective, const Eigen::VectorXd& a,
                                     const Eigen::VectorXd& b, const VerificationTolerances& tolerances = {});
+/// The same into v: its matrices and check list are reused, so once they
+/// have their sizes nothing is allocated unless a check fails and its
+/// message is written (the online loop verifies every sample).
+void verifyPathSolution(const PathConstraintSet& constraints, const PathParameterData& data,
+                        const PathObjectiveSpec& objective, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                        const VerificationTolerances& tolerances, PathVerification& v);
 /// The same with defaultPathConstraints().
 PathVerification verifyPathSolution(const PathParameterData& data, const PathObjectiveSpec& objective,
                                     const Eigen::VectorXd& a, const Eigen::VectorXd& b,
