@@ -3,14 +3,14 @@
 # t = 0), a fixed catch point from its true flight, a mismatched plant.
 # Every key is checked (unknown keys are errors); omitted keys take the
 # documented defaults of control/catch_simulation.hpp and closed_loop.hpp.
-robot: ""                                    # URDF; "" = the shipped IRB 120
+robot: ""                                    # robot description (robots/NAME/NAME.yaml) or URDF; "" = the shipped IRB 120
 q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]       # start configuration [rad], at rest
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
   velocity: [-3.15, 0.0, 2.86]               # [m/s]
   drag: false
 catch_point:
-  workspace_radius: 0.58                     # [m] about the shoulder
+  workspace_radius: 0.58                     # [m] about the shoulder (default: the robot's workspace_sphere)
   tool_offset: 0.0                           # tool tip along tool0 z [m]
 plant:                                       # the simulated robot
   mass_scale: 1.05                           # link masses +5 % against the controller's model
