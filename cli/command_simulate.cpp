@@ -69,9 +69,7 @@ void setupSimulate(CLI::App& app) {
   addJsonFlag(command, args->json, "Print the summary as one JSON line");
   command->add_option("--N", args->num_points, "Points of the shrinking grid (overrides the file)");
   command->add_option("--ts", args->sample_time, "Controller sample time [s] (overrides the file)");
-  std::string backends;
-  for (const std::string& name : availableSolvers()) backends += (backends.empty() ? "" : ", ") + name;
-  command->add_option("--solver", args->solver, "Backend: " + backends + " (overrides the file)");
+  command->add_option("--solver", args->solver, "Backend: " + backendList() + " (overrides the file)");
   command->add_option("--objective", args->objective, "time, energy or time-energy (overrides the file)");
   command->add_option("--b-init", args->first_b_init, "b_init of the first solve [1/s^2] (overrides the file)");
 }

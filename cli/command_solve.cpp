@@ -84,9 +84,7 @@ void setup(CLI::App& app) {
   auto [command, args] = addCommand(app, "solve", "solve a scenario's path-parameter problem once", &run);
   command->add_option("--config", args->config, "scenario YAML file (e.g. experiments/reference.yaml)")->required();
   command->add_option("--objective", args->objective, "time, energy or time-energy");
-  std::string backends;
-  for (const std::string& name : availableSolvers()) backends += (backends.empty() ? "" : ", ") + name;
-  command->add_option("--solver", args->solver, "backend: " + backends + " (`catchopt solvers` lists their options)");
+  command->add_option("--solver", args->solver, "backend: " + backendList() + " (`catchopt solvers` lists their options)");
   command->add_option("--N", args->N, "number of grid points, >= 2");
   command->add_option("--b-init", args->b_init, "b_0 = s'(s_begin)^2 [1/s^2], >= 0");
   command->add_option("--t-catch", args->t_catch, "T <= T_catch [s], > 0");

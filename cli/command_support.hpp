@@ -16,6 +16,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/problems/path_objective.hpp"
+#include "catchopt/solvers/solver.hpp"
 
 namespace catchopt::cli {
 
@@ -33,6 +34,13 @@ std::pair<CLI::App*, std::shared_ptr<Arguments>> addCommand(CLI::App& app, const
 
 inline void addJsonFlag(CLI::App* command, bool& json, const std::string& description = "Print one JSON object") {
   command->add_flag("--json", json, description);
+}
+
+/// Every registered backend, "a, b, c" (the --solver help).
+inline std::string backendList() {
+  std::string list;
+  for (const std::string& name : availableSolvers()) list += (list.empty() ? "" : ", ") + name;
+  return list;
 }
 
 /// --urdf FILE, its default (the shipped robot) shown in --help.

@@ -17,6 +17,23 @@ function(catchopt_register_backend name function)
   set_property(GLOBAL APPEND PROPERTY CATCHOPT_BACKEND_FUNCTIONS ${function})
 endfunction()
 
+# A backend folder's whole CMakeLists.txt:
+#   catchopt_add_backend(<name> REGISTER register<Name>Backend
+#                        SOURCES src/... [LIBRARIES <private imported targets>])
+# defines catchopt_solver_<name> (alias catchopt::solver_<name>) from SOURCES
+# with the folder's include/ as its public headers, links catchopt::solver_base
+# publicly and LIBRARIES privately, and registers it (catchopt_register_backend).
+function(catchopt_add_backend name)
+  cmake_parse_arguments(PARSE_ARGV 1 BACKEND "" "REGISTER" "SOURCES;LIBRARIES")
+  set(target catchopt_solver_${name})
+  add_library(${target} ${BACKEND_SOURCES})
+  add_library(catchopt::solver_${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${target} PUBLIC catchopt::solver_base PRIVATE ${BACKEND_LIBRARIES})
+  catchopt_target_defaults(${target})
+  catchopt_register_backend(${name} ${BACKEND_REGISTER})
+endfunction()
+
 # Every folder with a CMakeLists.txt is a backend. The order of this list is
 # the registry's order (availableSolvers(), `catchopt solvers`): ipopt, the
 # default backend, first, the others in the order they were added.

@@ -5,7 +5,7 @@
 
 #include "ball_drag_fit.hpp"
 
-namespace catchopt::internal {
+namespace catchopt::detail {
 
 namespace {
 // Residuals of every observation in one functor: the flight is integrated once
@@ -126,4 +126,4 @@ BallEstimate fitWithDrag(const std::vector<BallObservation>& observations, const
   return estimate;
 }
 
-}  // namespace catchopt::internal
+}  // namespace catchopt::detail

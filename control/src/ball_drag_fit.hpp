@@ -5,11 +5,11 @@
 
 #include "catchopt/control/ball_estimator.hpp"
 
-namespace catchopt::internal {
+namespace catchopt::detail {
 
 /// Nonlinear least squares over (p_ref, v_ref) at start.t through the RK4
 /// flight with drag; start is the initial guess (the drag-free estimate).
 BallEstimate fitWithDrag(const std::vector<BallObservation>& observations, const BallState& start,
                          const BallEstimatorOptions& options);
 
-}  // namespace catchopt::internal
+}  // namespace catchopt::detail

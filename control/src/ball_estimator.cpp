@@ -152,7 +152,7 @@ BallEstimate fitBallTrajectory(const std::vector<BallObservation>& observations,
   if (count < minimumObservations(options)) return notEnough(count, options);
   BallEstimate estimate = fitParabola(observations, options);
   if (!estimate.valid || !options.ball.drag_enabled) return estimate;
-  return internal::fitWithDrag(observations, estimate.trajectory.reference(), options);
+  return detail::fitWithDrag(observations, estimate.trajectory.reference(), options);
 }
 
 BallTrajectoryEstimator::BallTrajectoryEstimator(const BallEstimatorOptions& options) : options_(options) {
@@ -204,7 +204,7 @@ BallEstimate BallTrajectoryEstimator::estimate() const {
   const Eigen::Matrix2d r_inverse = upper.solve(Eigen::Matrix2d::Identity());
   fillCovariance(r_inverse * r_inverse.transpose(), residual_squares_.sum(), count, options_, estimate);
   if (!options_.ball.drag_enabled) return estimate;
-  return internal::fitWithDrag(observations_, reference, options_);
+  return detail::fitWithDrag(observations_, reference, options_);
 }
 
 }  // namespace catchopt

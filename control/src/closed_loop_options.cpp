@@ -1,15 +1,13 @@
 // ClosedLoopOptions::IsValid (closed_loop.hpp).
 #include <cmath>
 
+#include "catchopt/core/error.hpp"
 #include "catchopt/control/closed_loop.hpp"
 
 namespace catchopt {
 
 bool ClosedLoopOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   if (!positive(sample_time)) return fail("sample_time must be > 0");

@@ -10,10 +10,7 @@
 namespace catchopt {
 
 bool PathEstimatorOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (!(std::isfinite(gamma) && gamma >= 0.0)) return fail("gamma must be >= 0");
   if (!(std::isfinite(search_half_width) && search_half_width > 0.0 && search_half_width <= 1.0))
     return fail("search_half_width must be in (0, 1]");

@@ -14,10 +14,7 @@ double BallParameters::dragPerMass() const {
 }
 
 bool BallParameters::IsValid(std::string* error) const {
-  auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (!(std::isfinite(radius) && radius > 0.0)) return fail("ball radius must be finite and > 0");
   if (!(std::isfinite(mass) && mass > 0.0)) return fail("ball mass must be finite and > 0");
   if (!(std::isfinite(drag_coefficient) && drag_coefficient >= 0.0)) return fail("drag coefficient must be >= 0");

@@ -8,10 +8,7 @@
 namespace catchopt {
 
 bool BallObservationOptions::IsValid(std::string* error) const {
-  auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (!(std::isfinite(rate) && rate > 0.0)) return fail("observation rate must be finite and > 0");
   if (!(std::isfinite(noise_std) && noise_std >= 0.0)) return fail("observation noise_std must be finite and >= 0");
   if (!std::isfinite(start_time)) return fail("observation start_time must be finite");

@@ -10,10 +10,7 @@
 namespace catchopt {
 
 bool CatchPointOptions::IsValid(std::string* error) const {
-  auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (!workspace_centre.allFinite()) return fail("workspace centre must be finite");
   if (!(std::isfinite(workspace_radius) && workspace_radius > 0.0)) {
     return fail("workspace radius must be > 0 (the robot's workspace_sphere)");

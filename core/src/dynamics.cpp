@@ -8,7 +8,7 @@
 
 namespace catchopt {
 
-namespace internal {
+namespace detail {
 
 void checkSize(const char* function, const char* argument, Eigen::Index size, Eigen::Index expected) {
   if (size != expected) {
@@ -33,7 +33,7 @@ void updateKinematics(const Model& model, Data& data, const Eigen::Ref<const Eig
     const BodyInertia& body = model.inertias[k];
     const Eigen::Vector3d com = data.placements[k] * body.com;
     const Eigen::Matrix3d inertia = R * body.inertia * R.transpose();
-    data.inertias[k] = spatial::spatialInertia(body.mass, com, inertia);
+    data.inertias[k] = detail::spatialInertia(body.mass, com, inertia);
   }
 }
 
@@ -49,10 +49,10 @@ void rneaAfterKinematics(const Model& model, Data& data, const Eigen::Ref<const 
     const std::size_t k = static_cast<std::size_t>(i);
     const Vector6d& S = data.axes[k];
     data.velocities[k] = data.velocities[k - 1] + S * qd[i - 1];
-    data.axes_rate[k] = spatial::crossMotion(data.velocities[k], S);
+    data.axes_rate[k] = detail::crossMotion(data.velocities[k], S);
     data.accelerations[k] = data.accelerations[k - 1] + S * qdd[i - 1] + data.axes_rate[k] * qd[i - 1];
     const Vector6d momentum = data.inertias[k] * data.velocities[k];
-    data.forces[k] = data.inertias[k] * data.accelerations[k] + spatial::crossForce(data.velocities[k], momentum);
+    data.forces[k] = data.inertias[k] * data.accelerations[k] + detail::crossForce(data.velocities[k], momentum);
   }
   for (int i = model.nq; i >= 1; --i) {
     const std::size_t k = static_cast<std::size_t>(i);
@@ -61,13 +61,13 @@ void rneaAfterKinematics(const Model& model, Data& data, const Eigen::Ref<const 
   }
 }
 
-}  // namespace internal
+}  // namespace detail
 
-using internal::checkSize;
+using detail::checkSize;
 
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   checkSize("forwardKinematics", "q", q.size(), model.nq);
-  internal::updateKinematics(model, data, q);
+  detail::updateKinematics(model, data, q);
 }
 
 const Eigen::Isometry3d& flangePlacement(const Model& model, const Data& data) {
@@ -91,7 +91,7 @@ void computeJacobian(const Model& model, Data& data, const Eigen::Ref<const Eige
     throw std::invalid_argument("computeJacobian: link " + std::to_string(link) + " is not in 0.." +
                                 std::to_string(model.nq));
   }
-  internal::updateKinematics(model, data, q);
+  detail::updateKinematics(model, data, q);
   const Eigen::Vector3d origin = data.placements[static_cast<std::size_t>(link)].translation();
   J.setZero();
   for (int j = 1; j <= link; ++j) {
@@ -110,8 +110,8 @@ void checkedRnea(const char* function, const Model& model, Data& data, const Eig
   checkSize(function, "q", q.size(), model.nq);
   checkSize(function, "qd", qd.size(), model.nq);
   checkSize(function, "qdd", qdd.size(), model.nq);
-  internal::updateKinematics(model, data, q);
-  internal::rneaAfterKinematics(model, data, qd, qdd, with_gravity, data.tau);
+  detail::updateKinematics(model, data, q);
+  detail::rneaAfterKinematics(model, data, qd, qdd, with_gravity, data.tau);
 }
 }  // namespace
 
@@ -127,7 +127,7 @@ void rneaNoGravity(const Model& model, Data& data, const Eigen::Ref<const Eigen:
 
 void crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   checkSize("crba", "q", q.size(), model.nq);
-  internal::updateKinematics(model, data, q);
+  detail::updateKinematics(model, data, q);
   // In base-frame coordinates the composite inertia of the subtree at i is a
   // plain sum, and M_ij = S_i^T Ic_max(i,j) S_j.
   for (int i = model.nq; i >= 1; --i) {
@@ -146,20 +146,20 @@ void crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
 
 void computeGravity(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   checkSize("computeGravity", "q", q.size(), model.nq);
-  internal::updateKinematics(model, data, q);
-  internal::rneaAfterKinematics(model, data, data.zero, data.zero, true, data.g);
+  detail::updateKinematics(model, data, q);
+  detail::rneaAfterKinematics(model, data, data.zero, data.zero, true, data.g);
 }
 
 void computeCoriolisMatrix(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& qd) {
   checkSize("computeCoriolisMatrix", "q", q.size(), model.nq);
   checkSize("computeCoriolisMatrix", "qd", qd.size(), model.nq);
-  internal::updateKinematics(model, data, q);
+  detail::updateKinematics(model, data, q);
   data.velocities[0].setZero();
   for (int i = 1; i <= model.nq; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     data.velocities[k] = data.velocities[k - 1] + data.axes[k] * qd[i - 1];
-    data.axes_rate[k] = spatial::crossMotion(data.velocities[k], data.axes[k]);
+    data.axes_rate[k] = detail::crossMotion(data.velocities[k], data.axes[k]);
   }
   // C_ij = sum_{k >= max(i,j)} S_i^T (I_k dS_j/dt + (v_k x*) I_k S_j)
   //      = S_i^T (Ic_m dS_j/dt + Bc_m S_j),  m = max(i, j),
@@ -169,7 +169,7 @@ void computeCoriolisMatrix(const Model& model, Data& data, const Eigen::Ref<cons
   for (int m = model.nq; m >= 1; --m) {
     const std::size_t k = static_cast<std::size_t>(m);
     data.composite[k] = data.inertias[k];
-    data.composite_gyro[k].noalias() = spatial::crossForceMatrix(data.velocities[k]) * data.inertias[k];
+    data.composite_gyro[k].noalias() = detail::crossForceMatrix(data.velocities[k]) * data.inertias[k];
     if (m < model.nq) {
       data.composite[k] += data.composite[k + 1];
       data.composite_gyro[k] += data.composite_gyro[k + 1];
@@ -202,7 +202,7 @@ void forwardDynamics(const Model& model, Data& data, const Eigen::Ref<const Eige
   checkSize("forwardDynamics", "qd", qd.size(), model.nq);
   checkSize("forwardDynamics", "tau", tau.size(), model.nq);
   crba(model, data, q);
-  internal::rneaAfterKinematics(model, data, qd, data.zero, true, data.tau);
+  detail::rneaAfterKinematics(model, data, qd, data.zero, true, data.tau);
   data.qdd = tau - data.tau;
   data.llt.compute(data.M);
   if (data.llt.info() != Eigen::Success) {
@@ -222,7 +222,7 @@ double kineticEnergy(const Model& model, Data& data, const Eigen::Ref<const Eige
 
 double potentialEnergy(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   checkSize("potentialEnergy", "q", q.size(), model.nq);
-  internal::updateKinematics(model, data, q);
+  detail::updateKinematics(model, data, q);
   double energy = 0.0;
   for (int i = 1; i <= model.nq; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);

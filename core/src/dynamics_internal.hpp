@@ -4,7 +4,7 @@
 
 #include "catchopt/core/model.hpp"
 
-namespace catchopt::internal {
+namespace catchopt::detail {
 
 /// Spatial kinematics and world-frame inertias for q (fills data.placements,
 /// data.axes, data.inertias). q: dim nq, already checked.
@@ -19,4 +19,4 @@ void rneaAfterKinematics(const Model& model, Data& data, const Eigen::Ref<const 
 /// Throws std::invalid_argument naming the function and argument if size != expected.
 void checkSize(const char* function, const char* argument, Eigen::Index size, Eigen::Index expected);
 
-}  // namespace catchopt::internal
+}  // namespace catchopt::detail

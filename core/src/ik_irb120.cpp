@@ -83,10 +83,7 @@ void addWithinLimits(const double (&raw)[6], const Model& robot, std::vector<Eig
 }  // namespace
 
 bool Irb120InverseKinematics::applies(const Model& model, std::string* reason) {
-  auto fail = [reason](const std::string& message) {
-    if (reason != nullptr) *reason = message;
-    return false;
-  };
+  const auto fail = [reason](std::string_view message) { return failValidation(reason, message); };
   if (model.nq != 6) return fail("the closed form needs 6 joints, the model has " + std::to_string(model.nq));
   const Eigen::Vector3d expected_axes[6] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
                                             Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),

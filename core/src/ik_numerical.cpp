@@ -12,10 +12,7 @@
 namespace catchopt {
 
 bool NumericalIkOptions::IsValid(std::string* error) const {
-  auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (num_starts < 1) return fail("num_starts must be >= 1");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(std::isfinite(damping) && damping > 0.0)) return fail("damping must be > 0");

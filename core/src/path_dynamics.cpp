@@ -26,15 +26,15 @@ void computePathDynamics(const Model& model, Data& data, const GeometricPath& pa
   out.s = s;
   for (int k = 0; k < num_points; ++k) {
     path.evaluate(s[k], out.q.col(k), out.dq.col(k), out.ddq.col(k));
-    internal::updateKinematics(model, data, out.q.col(k));
+    detail::updateKinematics(model, data, out.q.col(k));
     // With qd = q' s' and qdd = q' s'' + q'' s'^2, inverse dynamics is
     // affine in (s'', s'^2); each coefficient is one RNEA pass on the same
     // kinematics (TOPP-RA's joint_torque.cpp does the same):
     //   m = ID(q, 0, q'),  c = ID(q, q', q'')  (both without gravity),
     //   G = ID(q, 0, 0) with gravity.
-    internal::rneaAfterKinematics(model, data, data.zero, out.dq.col(k), false, out.m.col(k));
-    internal::rneaAfterKinematics(model, data, out.dq.col(k), out.ddq.col(k), false, out.c.col(k));
-    internal::rneaAfterKinematics(model, data, data.zero, data.zero, true, out.g.col(k));
+    detail::rneaAfterKinematics(model, data, data.zero, out.dq.col(k), false, out.m.col(k));
+    detail::rneaAfterKinematics(model, data, out.dq.col(k), out.ddq.col(k), false, out.c.col(k));
+    detail::rneaAfterKinematics(model, data, data.zero, data.zero, true, out.g.col(k));
     for (int j = 0; j < model.nq; ++j) {
       const double slope = out.dq(j, k);
       // sgn(q') with sgn(0) = 0: where a joint is stationary along the path

@@ -13,16 +13,11 @@
 namespace catchopt {
 
 bool ModelScaling::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
-  if (!(std::isfinite(mass_scale) && mass_scale > 0.0)) return fail("mass_scale must be > 0");
-  if (!(std::isfinite(inertia_scale) && inertia_scale > 0.0)) return fail("inertia_scale must be > 0");
-  if (!(std::isfinite(viscous_friction_scale) && viscous_friction_scale >= 0.0))
-    return fail("viscous_friction_scale must be >= 0");
-  if (!(std::isfinite(coulomb_friction_scale) && coulomb_friction_scale >= 0.0))
-    return fail("coulomb_friction_scale must be >= 0");
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
+  if (!isFinitePositive(mass_scale)) return fail("mass_scale must be > 0");
+  if (!isFinitePositive(inertia_scale)) return fail("inertia_scale must be > 0");
+  if (!isFiniteNonNegative(viscous_friction_scale)) return fail("viscous_friction_scale must be >= 0");
+  if (!isFiniteNonNegative(coulomb_friction_scale)) return fail("coulomb_friction_scale must be >= 0");
   return true;
 }
 
@@ -41,18 +36,13 @@ Model scaledModel(const Model& model, const ModelScaling& scaling) {
 }
 
 bool PlantOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
-  if (!(std::isfinite(integration_step) && integration_step > 0.0)) return fail("integration_step must be > 0");
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
+  if (!isFinitePositive(integration_step)) return fail("integration_step must be > 0");
   if (kp.size() > 0 && !(kp.allFinite() && (kp.array() >= 0.0).all())) return fail("kp must be finite and >= 0");
   if (kd.size() > 0 && !(kd.allFinite() && (kd.array() >= 0.0).all())) return fail("kd must be finite and >= 0");
-  if (!(std::isfinite(damping_ratio) && damping_ratio > 0.0)) return fail("damping_ratio must be > 0");
-  if (!(std::isfinite(position_noise_std) && position_noise_std >= 0.0))
-    return fail("position_noise_std must be >= 0");
-  if (!(std::isfinite(velocity_noise_std) && velocity_noise_std >= 0.0))
-    return fail("velocity_noise_std must be >= 0");
+  if (!isFinitePositive(damping_ratio)) return fail("damping_ratio must be > 0");
+  if (!isFiniteNonNegative(position_noise_std)) return fail("position_noise_std must be >= 0");
+  if (!isFiniteNonNegative(velocity_noise_std)) return fail("velocity_noise_std must be >= 0");
   return true;
 }
 

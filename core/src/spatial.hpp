@@ -8,7 +8,7 @@
 
 #include "catchopt/core/model.hpp"
 
-namespace catchopt::spatial {
+namespace catchopt::detail {
 
 inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
@@ -55,4 +55,4 @@ inline Matrix6d spatialInertia(double mass, const Eigen::Vector3d& c, const Eige
   return I;
 }
 
-}  // namespace catchopt::spatial
+}  // namespace catchopt::detail

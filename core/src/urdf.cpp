@@ -210,7 +210,7 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const std
 
 Model parseUrdf(const std::string& xml, const std::string& source_name) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) throw ModelError(source_name + ": empty file");
-  internal::checkUrdfNumbers(xml, source_name);
+  detail::checkUrdfNumbers(xml, source_name);
   const urdf::ModelInterfaceSharedPtr parsed = parseWithUrdfdom(xml, source_name);
   ModelBuilder builder(source_name);
 

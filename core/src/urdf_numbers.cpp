@@ -10,7 +10,7 @@
 
 #include "catchopt/core/error.hpp"
 
-namespace catchopt::internal {
+namespace catchopt::detail {
 
 namespace {
 
@@ -85,4 +85,4 @@ void checkUrdfNumbers(const std::string& xml, const std::string& source_name) {
   checkElement(robot, source_name);
 }
 
-}  // namespace catchopt::internal
+}  // namespace catchopt::detail

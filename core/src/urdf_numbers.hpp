@@ -5,11 +5,11 @@
 
 #include <string>
 
-namespace catchopt::internal {
+namespace catchopt::detail {
 
 /// Throws ModelError("<source>: <link|joint 'name'> <element attr="...">: ...")
 /// for a value that is not a finite number (or a wrong count of them), and
 /// ModelError("<source>: not XML: ...") for text TinyXML cannot parse.
 void checkUrdfNumbers(const std::string& xml, const std::string& source_name);
 
-}  // namespace catchopt::internal
+}  // namespace catchopt::detail

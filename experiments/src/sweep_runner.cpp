@@ -341,10 +341,7 @@ class Scheduler {
 }  // namespace
 
 bool SweepOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (jobs < 0) return fail("jobs must be >= 0 (0: one per core)");
   if (out_dir.empty()) return fail("an output folder is needed");
   if (!(cell_timeout_s > 0.0)) return fail("cell_timeout_s must be > 0");

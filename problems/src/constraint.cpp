@@ -13,30 +13,6 @@
 
 namespace catchopt {
 
-std::string_view toString(LimitKind kind) {
-  switch (kind) {
-    case LimitKind::kTorqueMax:
-      return "torque_max";
-    case LimitKind::kTorqueMin:
-      return "torque_min";
-    case LimitKind::kAccelerationMax:
-      return "acceleration_max";
-    case LimitKind::kAccelerationMin:
-      return "acceleration_min";
-    case LimitKind::kVelocity:
-      return "velocity";
-    case LimitKind::kNonNegative:
-      return "non_negative";
-    case LimitKind::kBoundary:
-      return "boundary";
-    case LimitKind::kNeighbourSet:
-      return "neighbour_set";
-    case LimitKind::kOther:
-      return "other";
-  }
-  return "unknown";
-}
-
 double boundViolation(double value, double lower, double upper) {
   return std::max({0.0, lower - value, value - upper});
 }

@@ -11,11 +11,21 @@
 
 namespace catchopt {
 
+namespace {
+// The coefficients PathParameterData keeps of one computePathDynamics call
+// (copies into matrices of the same size allocate nothing).
+void copyCoefficients(const PathDynamicsCoefficients& from, Eigen::MatrixXd& m, Eigen::MatrixXd& c,
+                      Eigen::MatrixXd& g, Eigen::MatrixXd& dq, Eigen::MatrixXd& ddq) {
+  m = from.m;
+  c = from.c;
+  g = from.g;
+  dq = from.dq;
+  ddq = from.ddq;
+}
+}  // namespace
+
 bool PathParameterSettings::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (num_points < 2) return fail("N = " + std::to_string(num_points) + " must be >= 2");
   if (!(std::isfinite(s_begin) && s_begin >= 0.0 && s_begin < 1.0)) return fail("s_begin must be in [0, 1)");
   if (!(std::isfinite(b_init) && b_init >= 0.0)) return fail("b_init must be a finite number >= 0");
@@ -97,17 +107,9 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   for (int i = 0; i < N; ++i) s_grid_[i] = std::min(out.gridPoint(i), 1.0);
   for (int i = 0; i < K; ++i) s_mid_[i] = out.gridPoint(i) + 0.5 * out.ds;
   computePathDynamics(model, data, path, s_mid_, mid_);
-  out.m_mid = mid_.m;
-  out.c_mid = mid_.c;
-  out.g_mid = mid_.g;
-  out.dq_mid = mid_.dq;
-  out.ddq_mid = mid_.ddq;
+  copyCoefficients(mid_, out.m_mid, out.c_mid, out.g_mid, out.dq_mid, out.ddq_mid);
   computePathDynamics(model, data, path, s_grid_, grid_);
-  out.m_grid = grid_.m;
-  out.c_grid = grid_.c;
-  out.g_grid = grid_.g;
-  out.dq_grid = grid_.dq;
-  out.ddq_grid = grid_.ddq;
+  copyCoefficients(grid_, out.m_grid, out.c_grid, out.g_grid, out.dq_grid, out.ddq_grid);
   if (!same_sizes) {
     validatePathParameterData(out);
     return out;

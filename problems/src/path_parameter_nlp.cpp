@@ -421,28 +421,29 @@ void PathParameterNlp::startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const {
   x0 = pack(a, b);
 }
 
-double PathParameterNlp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  IntervalTerms& t = terms_;
-  double f = 0.0;
+template <class Visit>
+void PathParameterNlp::forEachObjectiveTerm(const Eigen::Ref<const Eigen::VectorXd>& x, int order,
+                                            Visit visit) const {
   for (int i = 0; i < num_intervals_; ++i) {
-    evaluateInterval(i, x, 0, t);
-    f += (alpha_ + beta_ * t.p) * t.h;
+    evaluateInterval(i, x, order, terms_);
+    visit(intervals_[static_cast<std::size_t>(i)], terms_, alpha_ + beta_ * terms_.p);
   }
+}
+
+double PathParameterNlp::objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  double f = 0.0;
+  forEachObjectiveTerm(x, 0, [&f](const Interval&, const IntervalTerms& t, double weight) { f += weight * t.h; });
   return f;
 }
 
 void PathParameterNlp::objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>& x,
                                          Eigen::Ref<Eigen::VectorXd> gradient) const {
   gradient.setZero();
-  IntervalTerms& t = terms_;
-  for (int i = 0; i < num_intervals_; ++i) {
-    evaluateInterval(i, x, 1, t);
-    const Interval& in = intervals_[static_cast<std::size_t>(i)];
-    const double weight = alpha_ + beta_ * t.p;
+  forEachObjectiveTerm(x, 1, [&](const Interval& in, const IntervalTerms& t, double weight) {
     for (int l = 0; l < in.num_local; ++l) {
       gradient[in.index[static_cast<std::size_t>(l)]] += beta_ * t.h * t.dp[l] + weight * t.dh[l];
     }
-  }
+  });
 }
 
 void PathParameterNlp::constraints(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> values) const {
@@ -489,11 +490,7 @@ void PathParameterNlp::hessianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
                                      Eigen::Ref<Eigen::VectorXd> values) const {
   values.setZero();
   const double time_multiplier = time_row_ >= 0 ? multipliers[time_row_] : 0.0;
-  IntervalTerms& t = terms_;
-  for (int i = 0; i < num_intervals_; ++i) {
-    evaluateInterval(i, x, 2, t);
-    const Interval& in = intervals_[static_cast<std::size_t>(i)];
-    const double weight = alpha_ + beta_ * t.p;
+  forEachObjectiveTerm(x, 2, [&](const Interval& in, const IntervalTerms& t, double weight) {
     for (int l = 0; l < in.num_local; ++l) {
       for (int m = 0; m <= l; ++m) {
         double h = weight * t.d2h(l, m) + beta_ * (t.dp[l] * t.dh[m] + t.dh[l] * t.dp[m]);
@@ -502,7 +499,7 @@ void PathParameterNlp::hessianValues(const Eigen::Ref<const Eigen::VectorXd>& x,
             objective_factor * h + time_multiplier * t.d2h(l, m);
       }
     }
-  }
+  });
   for (std::size_t k = 0; k < speed_rows_b_.size(); ++k) {
     values[speed_hess_pos_[k]] += 2.0 * multipliers[speed_row_ + static_cast<int>(k)];
   }

@@ -109,6 +109,11 @@ class PathParameterNlp final : public PathParameterProblem {
   void fillInterval(int i);
 
   void evaluateInterval(int i, const Eigen::Ref<const Eigen::VectorXd>& x, int order, IntervalTerms& out) const;
+  /// The objective's sum over the intervals: evaluates each interval's terms
+  /// at x to `order` derivatives and calls visit(interval, terms, weight),
+  /// weight = alpha + beta p, the factor of h in f = sum (alpha + beta p) h.
+  template <class Visit>
+  void forEachObjectiveTerm(const Eigen::Ref<const Eigen::VectorXd>& x, int order, Visit visit) const;
   double speedSum(double v0, double v1, double* dw, double* d2w) const;
   double pathRowValue(int k, const Eigen::Ref<const Eigen::VectorXd>& x) const;
   int bIndex(int i) const { return b_offset_ + i; }

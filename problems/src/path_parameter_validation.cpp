@@ -10,27 +10,8 @@
 
 namespace catchopt {
 
-std::string_view toString(SqrtDevice device) {
-  switch (device) {
-    case SqrtDevice::kSpeedVariables:
-      return "speed_variables";
-    case SqrtDevice::kFloor:
-      return "floor";
-  }
-  return "unknown";
-}
-
-std::optional<SqrtDevice> sqrtDeviceFromString(std::string_view name) {
-  if (name == "speed_variables") return SqrtDevice::kSpeedVariables;
-  if (name == "floor") return SqrtDevice::kFloor;
-  return std::nullopt;
-}
-
 bool PathProblemOptions::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (device == SqrtDevice::kFloor && !(std::isfinite(floor_epsilon) && floor_epsilon > 0.0)) {
     return fail("floor_epsilon must be a finite number > 0 with the floor device");
   }

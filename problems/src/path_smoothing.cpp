@@ -11,10 +11,7 @@
 namespace catchopt {
 
 bool PathSmoothingSettings::IsValid(std::string* error) const {
-  auto fail = [error](const char* message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (num_points < 3) return fail("num_points must be >= 3");
   for (double weight : {weight_gravity, weight_velocity, weight_acceleration}) {
     if (!(std::isfinite(weight) && weight >= 0.0)) return fail("weights must be finite and >= 0");

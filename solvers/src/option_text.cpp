@@ -12,29 +12,36 @@ namespace {
                            const std::string& expected) {
   throw InputError(backend + " option '" + key + "': bad value '" + value + "' (expected " + expected + ")");
 }
+
+
+// value read whole by parse(value, &used) (std::stod, std::stol); anything
+// else, or text left over, is a bad value.
+template <typename Parse>
+auto parseWhole(const std::string& backend, const std::string& key, const std::string& value,
+                const std::string& expected, Parse parse) {
+  std::size_t used = 0;
+  decltype(parse(value, &used)) parsed{};
+  try {
+    parsed = parse(value, &used);
+  } catch (const std::exception&) {
+    badValue(backend, key, value, expected);
+  }
+  if (used != value.size()) badValue(backend, key, value, expected);
+  return parsed;
+}
 }  // namespace
 
 double parseOptionDouble(const std::string& backend, const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double parsed = 0.0;
-  try {
-    parsed = std::stod(value, &used);
-  } catch (const std::exception&) {
-    badValue(backend, key, value, "a finite number");
-  }
-  if (used != value.size() || !std::isfinite(parsed)) badValue(backend, key, value, "a finite number");
+  const double parsed = parseWhole(backend, key, value, "a finite number",
+                                   [](const std::string& text, std::size_t* used) { return std::stod(text, used); });
+  if (!std::isfinite(parsed)) badValue(backend, key, value, "a finite number");
   return parsed;
 }
 
 int parseOptionInt(const std::string& backend, const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  long parsed = 0;
-  try {
-    parsed = std::stol(value, &used);
-  } catch (const std::exception&) {
-    badValue(backend, key, value, "an integer");
-  }
-  if (used != value.size() || parsed > 1000000000L || parsed < -1000000000L) badValue(backend, key, value, "an integer");
+  const long parsed = parseWhole(backend, key, value, "an integer",
+                                 [](const std::string& text, std::size_t* used) { return std::stol(text, used); });
+  if (parsed > 1000000000L || parsed < -1000000000L) badValue(backend, key, value, "an integer");
   return static_cast<int>(parsed);
 }
 

@@ -10,6 +10,7 @@
 
 namespace catchopt {
 namespace {
+namespace ipm = detail::ipm;
 
 // x^2 + y^2 <= 1 and x + y >= 2 cannot both hold: the smallest l1 violation
 // is on the diagonal at the disc's edge, x = y = 1 / sqrt(2), where only the

@@ -7,7 +7,7 @@
 
 #include "half_plane.hpp"
 
-namespace catchopt::reachability {
+namespace catchopt::detail::reachability {
 namespace {
 
 struct Line {
@@ -134,4 +134,4 @@ TEST(IntervalProjection, UnboundedAboveStaysInfinite) {
 }
 
 }  // namespace
-}  // namespace catchopt::reachability
+}  // namespace catchopt::detail::reachability

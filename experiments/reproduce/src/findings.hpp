@@ -4,6 +4,7 @@
 // thrown by one is recorded by the driver as the failure of each member.
 
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,11 @@ Finding failedFinding(const std::string& id, const std::string& reason);
 
 /// A finding with its id, title and the report's claim filled in.
 Finding startFinding(const std::string& id, const std::string& title, const std::string& report_claim);
+
+/// A sweep finding's last outputs and its experiments: a link to each named
+/// file of the sweep's folder, then the sweep's spec and the scenario it
+/// varies (a file of experiments/).
+void linkSweep(Finding& f, const Context& context, const fs::path& folder, std::initializer_list<const char*> files,
+               const fs::path& spec, const std::string& scenario);
 
 }  // namespace catchopt::reproduce

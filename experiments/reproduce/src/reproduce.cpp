@@ -41,10 +41,7 @@ fs::path preparedOutDir(const std::string& out_dir) {
 }  // namespace
 
 bool ReproduceOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (out_dir.empty()) return fail("an output folder is needed");
   if (jobs < 0) return fail("jobs must be >= 0 (0: one per core)");
   const std::vector<std::string> ids = findingIds();
@@ -86,6 +83,12 @@ Finding startFinding(const std::string& id, const std::string& title, const std:
   finding.title = title;
   finding.report_claim = report_claim;
   return finding;
+}
+
+void linkSweep(Finding& f, const Context& context, const fs::path& folder, std::initializer_list<const char*> files,
+               const fs::path& spec, const std::string& scenario) {
+  for (const Link& link : context.folderLinks(folder, files)) f.outputs.push_back(link);
+  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment(scenario))};
 }
 
 Finding failedFinding(const std::string& id, const std::string& reason) {

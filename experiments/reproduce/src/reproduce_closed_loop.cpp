@@ -80,7 +80,7 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
   }
   f.details.push_back(table);
   const std::string script =
-      "set terminal pngcairo size 1000,500 noenhanced\nset output 'tracking_error.png'\nset datafile separator ','\n"
+      plotHeader("tracking_error", 1000, 500) + "set datafile separator ','\n"
       "set key autotitle columnhead bottom left\nset xlabel 't [s]'; set ylabel 'joint 5 velocity error [rad/s]'\n"
       "set title 'Tracking error of joint 5, qd5(t + Ts) - qd_ref5'\nset grid\n"
       "plot " + csvOf("n15_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 15, Ts = 4 ms', \\\n     " +
@@ -122,7 +122,7 @@ Finding firstStepError(const Context& context, const Runs& runs, const fs::path&
   }
   f.details.push_back(table);
   const std::string script =
-      "set terminal pngcairo size 1000,500 noenhanced\nset output 'b_init_first_steps.png'\nset datafile separator ','\n"
+      plotHeader("b_init_first_steps", 1000, 500) + "set datafile separator ','\n"
       "set xrange [0:0.06]\nset xlabel 't [s]'; set ylabel 'joint 5 velocity error [rad/s]'\n"
       "set title 'First steps: joint 5 velocity error against the first solve b_init'\nset grid\n"
       "plot " + csvOf("n15_ts4") + " using 't':'qd_err5' with linespoints title 'b_init from the state (0)', \\\n     " +
@@ -162,7 +162,7 @@ Finding movingCatchPoint(const Context& context, const Runs& runs, const fs::pat
                                   : "\"caught\" also asks for a tool speed below " + fixed(rest_speed, 2) +
                                         " m/s at arrival, which this run " + (slow_enough ? "meets." : "misses."));
   const std::string script =
-      "set terminal pngcairo size 1000,750 noenhanced\nset output 'moving_catch_point.png'\nset datafile separator ','\n"
+      plotHeader("moving_catch_point", 1000, 750) + "set datafile separator ','\n"
       "set grid\nset multiplot layout 2,1\nset xlabel 't [s]'; set ylabel 'q [rad]'\n"
       "set title 'Moving catch point: q (solid) and q_ref (dashed)'\n"
       "plot for [j=1:6] 'moving/closed_loop.csv' using 't':sprintf('q%d', j) with lines lc j title sprintf('q%d', j), \\\n"
@@ -236,7 +236,7 @@ Finding solveTimes(const Context& context, const Runs& runs, const fs::path& fol
             run.value("solver", "") + ")'";
     first = false;
   }
-  const std::string script = "set terminal pngcairo size 1000,550 noenhanced\nset output 'solve_times.png'\n"
+  const std::string script = plotHeader("solve_times", 1000, 550) +
                              "set datafile separator ','\nset logscale y\nset grid\nset key outside right\n"
                              "set xlabel 't [s]'; set ylabel 'solve time per step [ms, CPU]'\n"
                              "set title 'Per-step solve time against the 4 ms sample (dashed)'\n"

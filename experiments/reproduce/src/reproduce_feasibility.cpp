@@ -11,6 +11,8 @@ namespace catchopt::reproduce {
 
 namespace {
 const char* const kLimitSets[] = {"peak", "holding"};
+// The sweep's files each finding links to.
+constexpr std::initializer_list<const char*> kSweepFiles = {"cells.md", "summary.md", "results.csv", "results.sqlite"};
 
 /// The cell of a limit set and backend whose parameter `name` is `value`.
 const SweepCell* findCell(const SweepRun& run, const std::string& limits, const std::string& solver,
@@ -60,25 +62,22 @@ int contradictions(const SweepRun& run) {
   return count;
 }
 
-std::vector<Link> sweepLinks(const Context& context, const fs::path& folder) {
-  return context.folderLinks(folder, {"cells.md", "summary.md", "results.csv", "results.sqlite"});
-}
-
-std::vector<Link> experimentLinks(const Context& context, const fs::path& spec) {
-  return {context.experimentLink(spec), context.experimentLink(context.experiment("report_ball.yaml"))};
-}
 // The oracle's verdict, T_min and Ipopt's energy status per value of one
 // swept parameter and torque-limit set: the Markdown table, the gnuplot data
-// (value, then per set [feasible flag] and T_min) and the scenario's T_catch.
+// (data_header, then per value: the value, then per set [feasible flag] and
+// T_min) and the scenario's T_catch.
 struct OracleTable {
   std::string table, data;
   double t_catch = std::nan("");
 };
 
-OracleTable oracleTable(const SweepRun& run, const std::string& parameter, const std::string& header,
-                        bool feasible_flags) {
+OracleTable oracleTable(const SweepRun& run, const std::string& parameter, const std::string& parameter_column,
+                        const std::string& data_header, bool feasible_flags) {
   OracleTable out;
-  out.table = std::string{header};
+  out.data = data_header;
+  out.table = "| " + parameter_column +
+              " | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | holding: T_min [s] | "
+              "holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n";
   for (const double value : valuesOf(run, parameter)) {
     out.table += "| " + number(value);
     out.data += number(value);
@@ -106,12 +105,7 @@ std::vector<Finding> feasibilityAgainstN(const Context& context) {
       runFindingSweep(context, f.id, context.quick() ? "report/feasibility_n_quick.yaml" : "report/feasibility_n.yaml");
   const std::vector<double> grid = valuesOf(run, "N");
   const OracleTable oracle =
-      oracleTable(run, "N",
-                  "| N | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | holding: T_min [s] | "
-                  "holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n",
-                  true);
-  const std::string& table = oracle.table;
-  const std::string data = std::string{"# N peak_feasible peak_T_min holding_feasible holding_T_min\n"} + oracle.data;
+      oracleTable(run, "N", "N", "# N peak_feasible peak_T_min holding_feasible holding_T_min\n", true);
   const double t_catch = oracle.t_catch;
   int best = 0;
   std::string per_set;
@@ -136,18 +130,17 @@ std::vector<Finding> feasibilityAgainstN(const Context& context) {
                   "b_init are not public, and with ours the first stage's inequality holds at every N tried.") +
                   " Ipopt's verdicts contradict the oracle in " + std::to_string(contradictions(run)) + " cells.";
   if (context.quick()) f.quick_note = "--quick tries N = 5 ... 50 (6 grids) instead of 5 ... 200 (10 grids).";
-  f.details.push_back(table);
-  writeText(folder / "feasibility_vs_n.dat", data);
+  f.details.push_back(oracle.table);
+  writeText(folder / "feasibility_vs_n.dat", oracle.data);
   const std::string script =
-      "set terminal pngcairo size 900,500 noenhanced\nset output 'feasibility_vs_n.png'\nset grid\n"
+      plotHeader("feasibility_vs_n", 900, 500) + "set grid\n"
       "set xlabel 'N (grid points)'; set ylabel 'least duration T_min [s]'\nset key bottom right\n"
       "set title 'Report ball: exact least duration against N (filled: feasible), and T_catch'\n"
       "plot 'feasibility_vs_n.dat' using 1:3 with linespoints pt 7 title 'peak limits', \\\n"
       "     '' using 1:5 with linespoints pt 5 title 'holding limits', \\\n"
       "     " + fixed(t_catch, 6) + " with lines dt 2 lw 2 title 'T_catch'\n";
   f.outputs.push_back(drawPlot(context, folder, "feasibility_vs_n", script, folder / "feasibility_vs_n.dat"));
-  for (const Link& link : sweepLinks(context, folder)) f.outputs.push_back(link);
-  f.experiments = experimentLinks(context, spec);
+  linkSweep(f, context, folder, kSweepFiles, spec, "report_ball.yaml");
   return {f};
 }
 
@@ -159,12 +152,7 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
       context, f.id, context.quick() ? "report/b_init_feasibility_quick.yaml" : "report/b_init_feasibility.yaml");
   const std::vector<double> values = valuesOf(run, "b_init");
   const OracleTable oracle =
-      oracleTable(run, "b_init",
-                  "| b_init [1/s^2] | peak: oracle | peak: T_min [s] | peak: Ipopt energy | holding: oracle | "
-                  "holding: T_min [s] | holding: Ipopt energy |\n|---|---|---|---|---|---|---|\n",
-                  false);
-  const std::string& table = oracle.table;
-  const std::string data = std::string{"# b_init peak_T_min holding_T_min\n"} + oracle.data;
+      oracleTable(run, "b_init", "b_init [1/s^2]", "# b_init peak_T_min holding_T_min\n", false);
   const double t_catch = oracle.t_catch;
   int best = 0;
   std::string per_set, intervals;
@@ -193,9 +181,9 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
                   "or a later stage cannot brake in time): every b_init above it is infeasible. Ipopt's verdicts "
                   "contradict the oracle in " + std::to_string(contradictions(run)) + " cells.";
   if (context.quick()) f.quick_note = "--quick tries 7 values of b_init (decades 1e-6 ... 1e4) instead of 14.";
-  f.details.push_back(table);
-  writeText(folder / "b_init_feasibility.dat", data);
-  std::string script = "set terminal pngcairo size 900,500 noenhanced\nset output 'b_init_feasibility.png'\nset grid\n"
+  f.details.push_back(oracle.table);
+  writeText(folder / "b_init_feasibility.dat", oracle.data);
+  std::string script = plotHeader("b_init_feasibility", 900, 500) + "set grid\n"
                        "set logscale x\nset format x '%g'\nset xlabel 'b_init [1/s^2]'; set ylabel 'least duration T_min [s]'\n"
                        "set key bottom left\nset title 'Report ball, N = 50: exact least duration against b_init; "
                        "dotted: upper ends of K_0'\n";
@@ -208,8 +196,7 @@ std::vector<Finding> bInitFeasibility(const Context& context) {
             "     '' using 1:3 with linespoints pt 5 title 'holding limits', \\\n     " +
             fixed(t_catch, 6) + " with lines dt 2 lw 2 title 'T_catch'\n";
   f.outputs.push_back(drawPlot(context, folder, "b_init_feasibility", script, folder / "b_init_feasibility.dat"));
-  for (const Link& link : sweepLinks(context, folder)) f.outputs.push_back(link);
-  f.experiments = experimentLinks(context, spec);
+  linkSweep(f, context, folder, kSweepFiles, spec, "report_ball.yaml");
   return {f};
 }
 

@@ -155,7 +155,7 @@ std::vector<Finding> pathSmoothing(const Context& context) {
   }
   f.details.push_back(table);
   const std::string script =
-      "set terminal pngcairo size 1000,800 noenhanced\nset output 'path_smoothing.png'\nset datafile separator ','\n"
+      plotHeader("path_smoothing", 1000, 800) + "set datafile separator ','\n"
       "set key autotitle columnhead outside right\nset grid\nset multiplot layout 2,1\nset xlabel 's'; set ylabel 'q [rad]'\n"
       "set title 'Large w_d, w_a: smoothed path (solid) and straight joint line (dashed)'\n"
       "plot for [j=1:6] 'large_smoothness.csv' using 's':sprintf('q%d', j) with lines lw 2 lc j title sprintf('q%d', j), \\\n"

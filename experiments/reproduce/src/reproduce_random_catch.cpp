@@ -67,17 +67,14 @@ std::vector<Finding> timeConstraintActivity(const Context& context) {
   f.details.push_back(table);
   writeText(folder / "activity.dat", data);
   const std::string script =
-      "set terminal pngcairo size 900,500 noenhanced\nset output 'time_constraint_activity.png'\nset grid\n"
+      plotHeader("time_constraint_activity", 900, 500) + "set grid\n"
       "set xlabel 'throw (random seed)'; set ylabel 'energy-optimal T / T_catch'\nset yrange [0:1.1]\n"
       "set title 'Energy optimum: share of T_catch used per random throw (1 = constraint active)'\n"
       "plot 'activity.dat' using 1:(strcol(2) eq 'peak' ? $3 : NaN) with points pt 7 title 'peak limits', \\\n"
       "     '' using 1:(strcol(2) eq 'holding' ? $3 : NaN) with points pt 5 title 'holding limits', \\\n"
       "     1 with lines dt 2 notitle\n";
   f.outputs.push_back(drawPlot(context, folder, "time_constraint_activity", script, folder / "activity.dat"));
-  for (const Link& link : context.folderLinks(folder, {"cells.md", "summary.md", "results.sqlite"})) {
-    f.outputs.push_back(link);
-  }
-  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment("random_catch.yaml"))};
+  linkSweep(f, context, folder, {"cells.md", "summary.md", "results.sqlite"}, spec, "random_catch.yaml");
   return {f};
 }
 

@@ -64,10 +64,7 @@ std::vector<Finding> solverComparison(const Context& context) {
                    "experiments/solver_comparison.yaml.";
   }
   f.details.push_back(table);
-  for (const Link& link : context.folderLinks(folder, {"summary.md", "cells.md", "results.csv", "results.sqlite"})) {
-    f.outputs.push_back(link);
-  }
-  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment("reference.yaml"))};
+  linkSweep(f, context, folder, {"summary.md", "cells.md", "results.csv", "results.sqlite"}, spec, "reference.yaml");
   return {f};
 }
 

@@ -140,6 +140,11 @@ Link drawPlot(const Context& context, const fs::path& folder, const std::string&
   return context.link(label, folder / png_name);
 }
 
+std::string plotHeader(const std::string& name, int width, int height) {
+  return "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+         " noenhanced\nset output '" + name + ".png'\n";
+}
+
 std::string fixed(double value, int digits) {
   if (!std::isfinite(value)) return "n/a";
   char text[64];

@@ -81,6 +81,10 @@ SweepRun runJobs(const Context& context, const std::string& description, const s
 Link drawPlot(const Context& context, const fs::path& folder, const std::string& name, const std::string& script,
               const fs::path& data_file);
 
+/// The first lines of a gnuplot script drawing NAME.png of width x height
+/// pixels: terminal and output.
+std::string plotHeader(const std::string& name, int width, int height);
+
 /// Fixed-point text with `digits` decimals ("n/a" for a non-finite value).
 std::string fixed(double value, int digits);
 /// Shortest round-trip-ish text with 4 significant digits.

@@ -81,16 +81,13 @@ std::vector<Finding> timeAgainstEnergy(const Context& context) {
   writeText(folder / "time_vs_energy.dat", data);
   writeText(folder / "time_vs_energy.md", table);
   const std::string script =
-      "set terminal pngcairo size 800,550 noenhanced\nset output 'time_vs_energy.png'\nset grid\n"
+      plotHeader("time_vs_energy", 800, 550) + "set grid\n"
       "set xlabel 'duration T [s]'; set ylabel 'normalized energy E [s]'\nset key top right\n"
       "set title \"Time- and energy-optimal motion: ours (peak, holding limits) and the report's\"\nset offsets 0.05, 0.05, 0.05, 0.05\n"
       "plot 'time_vs_energy.dat' using 2:3:1 with labels point pt 7 ps 2 offset char 1,1 title 'time-optimal', \\\n"
       "     '' using 4:5:1 with labels point pt 9 ps 2 offset char 1,1 title 'energy-optimal'\n";
   f.outputs.push_back(drawPlot(context, folder, "time_vs_energy", script, folder / "time_vs_energy.dat"));
-  for (const Link& link : context.folderLinks(folder, {"time_vs_energy.md", "cells.md", "results.sqlite"})) {
-    f.outputs.push_back(link);
-  }
-  f.experiments = {context.experimentLink(spec), context.experimentLink(context.experiment("reference.yaml"))};
+  linkSweep(f, context, folder, {"time_vs_energy.md", "cells.md", "results.sqlite"}, spec, "reference.yaml");
   return {f};
 }
 

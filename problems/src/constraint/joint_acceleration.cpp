@@ -19,15 +19,10 @@ std::string JointAccelerationConstraint::invalidReason(const PathParameterData& 
 void JointAccelerationConstraint::intervalRows(const PathParameterData& data, int i,
                                                std::span<IntervalRow> rows) const {
   for (int j = 0; j < rowsPerInterval(data); ++j) {
-    IntervalRow& row = rows[static_cast<std::size_t>(j)];
-    row.a = data.dq_mid(j, i);
-    row.b0 = 0.5 * data.ddq_mid(j, i);
-    row.b1 = row.b0;
-    row.offset = 0.0;
-    row.lower = -data.acceleration_limit[j];
-    row.upper = data.acceleration_limit[j];
-    row.lower_source = {LimitKind::kAccelerationMin, j};
-    row.upper_source = {LimitKind::kAccelerationMax, j};
+    const double b = 0.5 * data.ddq_mid(j, i), limit = data.acceleration_limit[j];
+    rows[static_cast<std::size_t>(j)] = {.a = data.dq_mid(j, i), .b0 = b, .b1 = b, .offset = 0.0, .lower = -limit,
+                                         .upper = limit, .lower_source = {LimitKind::kAccelerationMin, j},
+                                         .upper_source = {LimitKind::kAccelerationMax, j}};
   }
 }
 

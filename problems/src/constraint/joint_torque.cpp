@@ -9,15 +9,11 @@ namespace catchopt {
 
 void JointTorqueConstraint::intervalRows(const PathParameterData& data, int i, std::span<IntervalRow> rows) const {
   for (int j = 0; j < data.numJoints(); ++j) {
-    IntervalRow& row = rows[static_cast<std::size_t>(j)];
-    row.a = data.m_mid(j, i);
-    row.b0 = 0.5 * data.c_mid(j, i);
-    row.b1 = row.b0;
-    row.offset = data.g_mid(j, i);
-    row.lower = data.tau_min[j];
-    row.upper = data.tau_max[j];
-    row.lower_source = {LimitKind::kTorqueMin, j};
-    row.upper_source = {LimitKind::kTorqueMax, j};
+    const double b = 0.5 * data.c_mid(j, i);
+    rows[static_cast<std::size_t>(j)] = {.a = data.m_mid(j, i), .b0 = b, .b1 = b, .offset = data.g_mid(j, i),
+                                         .lower = data.tau_min[j], .upper = data.tau_max[j],
+                                         .lower_source = {LimitKind::kTorqueMin, j},
+                                         .upper_source = {LimitKind::kTorqueMax, j}};
   }
 }
 

@@ -38,13 +38,10 @@ const OptionTable<CeresOptions>& CeresOptions::table() {
 }
 
 SolverCapabilities CeresSolver::capabilities() const {
+  // Ceres is a least-squares solver: a general f has no residual form. Every
+  // kind of row and no Hessian: the defaults.
   SolverCapabilities capabilities;
-  // Ceres is a least-squares solver: a general f has no residual form.
   capabilities.general_objective = false;
-  capabilities.equality_constraints = true;
-  capabilities.inequality_constraints = true;
-  capabilities.nonlinear_constraints = true;
-  capabilities.uses_hessian = false;
   capabilities.uses_residuals = true;
   return capabilities;
 }

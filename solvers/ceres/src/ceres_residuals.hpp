@@ -13,14 +13,14 @@
 
 #include "catchopt/problems/nonlinear_program.hpp"
 
-namespace catchopt::ceres_backend {
+namespace catchopt::detail::ceres {
 
 /// Evaluates the whole problem once per point, before Ceres asks the residual
 /// blocks for their values: the problem computes all residuals and
 /// constraints together (shared path-dynamics terms), and each block copies
 /// its own entries. Ceres writes the point into the user's parameter storage
 /// (x) before calling PrepareForEvaluation().
-struct SharedEvaluation : public ceres::EvaluationCallback {
+struct SharedEvaluation : public ::ceres::EvaluationCallback {
   const NonlinearProgram& problem;
   Eigen::VectorXd x;
   Eigen::VectorXd residuals, residual_jacobian, constraints, constraint_jacobian;
@@ -81,7 +81,7 @@ inline bool samePoint(const SharedEvaluation& shared, const SparseRow& row, doub
 }
 
 /// sqrt(residualScale()) r_k(x).
-class ObjectiveResidual : public ceres::CostFunction {
+class ObjectiveResidual : public ::ceres::CostFunction {
  public:
   ObjectiveResidual(const SharedEvaluation& shared, int k, SparseRow row)
       : shared_(shared), k_(k), row_(std::move(row)) {
@@ -130,7 +130,7 @@ struct ConstraintSide {
   double value(double g) const { return sign() * (g - bound); }
 };
 
-class ConstraintResidual : public ceres::CostFunction {
+class ConstraintResidual : public ::ceres::CostFunction {
  public:
   ConstraintResidual(const SharedEvaluation& shared, ConstraintSide side, int multiplier, SparseRow row)
       : shared_(shared), side_(side), multiplier_(multiplier), row_(std::move(row)) {
@@ -166,4 +166,4 @@ class ConstraintResidual : public ceres::CostFunction {
   SparseRow row_;
 };
 
-}  // namespace catchopt::ceres_backend
+}  // namespace catchopt::detail::ceres

@@ -22,7 +22,7 @@ namespace catchopt {
 
 namespace {
 
-using namespace ceres_backend;
+using namespace detail::ceres;
 using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {

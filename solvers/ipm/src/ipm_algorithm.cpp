@@ -18,7 +18,7 @@
 
 #include "ipm_internal.hpp"
 
-namespace catchopt::ipm {
+namespace catchopt::detail::ipm {
 
 namespace {
 
@@ -608,4 +608,4 @@ IpmOutcome runInteriorPoint(const NonlinearProgram& problem, const IpmSettings& 
   return runInteriorPoint(workspace, settings, x0, multipliers, lower_bound_multipliers, upper_bound_multipliers);
 }
 
-}  // namespace catchopt::ipm
+}  // namespace catchopt::detail::ipm

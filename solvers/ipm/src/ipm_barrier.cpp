@@ -7,7 +7,7 @@
 
 #include "ipm_internal.hpp"
 
-namespace catchopt::ipm {
+namespace catchopt::detail::ipm {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -80,4 +80,4 @@ double pushInside(double value, double lower, double upper, bool has_lower, bool
 }
 
 
-}  // namespace catchopt::ipm
+}  // namespace catchopt::detail::ipm

@@ -23,7 +23,7 @@
 #include "catchopt/problems/nonlinear_program.hpp"
 #include "catchopt/solvers/ipm_solver.hpp"
 
-namespace catchopt::ipm {
+namespace catchopt::detail::ipm {
 
 struct SlackProblem {
   const NonlinearProgram* nlp = nullptr;
@@ -265,4 +265,4 @@ struct RestorationOutcome {
 RestorationOutcome restoreFeasibility(const NonlinearProgram& problem, const Eigen::VectorXd& row_scale,
                                       const Eigen::VectorXd& x, double mu, const IpmSettings& settings);
 
-}  // namespace catchopt::ipm
+}  // namespace catchopt::detail::ipm

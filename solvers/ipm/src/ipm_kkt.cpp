@@ -5,7 +5,7 @@
 
 #include "ipm_internal.hpp"
 
-namespace catchopt::ipm {
+namespace catchopt::detail::ipm {
 
 void SlackProblem::setup(const NonlinearProgram& problem) {
   nlp = &problem;
@@ -317,4 +317,4 @@ double KktSystem::primalCurvature(const Eigen::VectorXd& dw) {
   return residual_.dot(product_);
 }
 
-}  // namespace catchopt::ipm
+}  // namespace catchopt::detail::ipm

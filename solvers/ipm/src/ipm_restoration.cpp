@@ -21,7 +21,7 @@
 
 #include "ipm_internal.hpp"
 
-namespace catchopt::ipm {
+namespace catchopt::detail::ipm {
 
 namespace {
 
@@ -188,4 +188,4 @@ RestorationOutcome restoreFeasibility(const NonlinearProgram& problem, const Eig
   return outcome;
 }
 
-}  // namespace catchopt::ipm
+}  // namespace catchopt::detail::ipm

@@ -40,14 +40,14 @@ class IpmSession final : public SolverSession {
 
   const SolveResult& solve(const Eigen::VectorXd& x0) override {
     resetResult();
-    if (!ipm::checkStartAndBounds(program(), x0, workspace_, unsupported_, result_)) return result_;
+    if (!detail::ipm::checkStartAndBounds(program(), x0, workspace_, unsupported_, result_)) return result_;
     if (x0.size() == 0) {
       program().startingPoint(start_);
     } else {
       start_ = x0;
     }
     try {
-      ipm::solveOnWorkspace(workspace_, options_, has_warm_ ? &warm_ : nullptr, start_, result_);
+      detail::ipm::solveOnWorkspace(workspace_, options_, has_warm_ ? &warm_ : nullptr, start_, result_);
     } catch (const std::exception& error) {
       // A program that throws is a failed solve, not a crash of the caller.
       resetResult();
@@ -73,7 +73,7 @@ class IpmSession final : public SolverSession {
 
   InteriorPointSolver::Options options_;
   std::string unsupported_;
-  ipm::IpmWorkspace workspace_;
+  detail::ipm::IpmWorkspace workspace_;
   bool has_warm_ = false;
   SolveResult warm_;
   Eigen::VectorXd start_;

@@ -9,12 +9,6 @@
 
 namespace catchopt {
 
-InteriorPointSolver::InteriorPointSolver() = default;
-
-InteriorPointSolver::InteriorPointSolver(const Options& options) : SolverWithOptions(options) {}
-
-InteriorPointSolver::~InteriorPointSolver() = default;
-
 void InteriorPointSolver::setWarmStart(const SolveResult& previous) { warm_start_ = previous; }
 
 void InteriorPointSolver::clearWarmStart() { warm_start_ = SolveResult{}; }
@@ -25,9 +19,16 @@ SolverCapabilities InteriorPointSolver::capabilities() const {
   return capabilities;
 }
 
-namespace ipm {
+namespace detail::ipm {
 
 namespace {
+
+void clearPoint(SolveResult& result) {
+  for (Eigen::VectorXd* v : {&result.x, &result.multipliers, &result.lower_bound_multipliers,
+                             &result.upper_bound_multipliers}) {
+    v->resize(0);
+  }
+}
 
 // The iteration's outcome as a SolveResult (statuses: ipm_solver.hpp).
 void fillResult(const IpmOutcome& outcome, bool warm, double solve_ms, SolveResult& result) {
@@ -38,43 +39,27 @@ void fillResult(const IpmOutcome& outcome, bool warm, double solve_ms, SolveResu
   result.setup_ms = 0.0;
   result.iterations = outcome.iterations;
   result.message = outcome.message;
-  switch (outcome.kind) {
-    case IpmOutcome::Kind::kOptimal:
-      result.status = SolveStatus::kOptimal;
-      result.solver_status = "converged";
-      result.solver_status_code = 0;
-      break;
-    case IpmOutcome::Kind::kInfeasible:
-      result.status = SolveStatus::kInfeasible;
-      result.solver_status = "infeasible";
-      result.solver_status_code = 1;
-      break;
-    case IpmOutcome::Kind::kIterationLimit:
-      result.status = SolveStatus::kIterationLimit;
-      result.solver_status = "iteration_limit";
-      result.solver_status_code = 2;
-      break;
-    case IpmOutcome::Kind::kTimeLimit:
-      result.status = SolveStatus::kIterationLimit;
-      result.solver_status = "time_limit";
-      result.solver_status_code = 3;
-      break;
-    case IpmOutcome::Kind::kError:
-      result.status = SolveStatus::kSolverError;
-      result.solver_status = "error";
-      result.solver_status_code = 4;
-      break;
-  }
+  // Per IpmOutcome::Kind, in its order: status, solver_status, solver_status_code.
+  struct StatusText {
+    SolveStatus status;
+    const char* text;
+  };
+  static constexpr StatusText kStatus[] = {{SolveStatus::kOptimal, "converged"},
+                                           {SolveStatus::kInfeasible, "infeasible"},
+                                           {SolveStatus::kIterationLimit, "iteration_limit"},
+                                           {SolveStatus::kIterationLimit, "time_limit"},
+                                           {SolveStatus::kSolverError, "error"}};
+  const int code = static_cast<int>(outcome.kind);
+  result.status = kStatus[code].status;
+  result.solver_status = kStatus[code].text;
+  result.solver_status_code = code;
   if (outcome.has_point) {
     result.x = outcome.x;
     result.multipliers = outcome.multipliers;
     result.lower_bound_multipliers = outcome.lower_bound_multipliers;
     result.upper_bound_multipliers = outcome.upper_bound_multipliers;
   } else {
-    for (Eigen::VectorXd* v : {&result.x, &result.multipliers, &result.lower_bound_multipliers,
-                               &result.upper_bound_multipliers}) {
-      v->resize(0);
-    }
+    clearPoint(result);
   }
   result.diagnostics[kWarmKey] = warm ? 1.0 : 0.0;
   result.diagnostics[kRestorationKey] = outcome.restoration_iterations;
@@ -90,10 +75,7 @@ bool usableWarmStart(const InteriorPointSolver::Options& options, const SolveRes
 bool invalid(SolveResult& result, SolveStatus status, const std::string& message) {
   result.status = status;
   result.message = message;
-  for (Eigen::VectorXd* v : {&result.x, &result.multipliers, &result.lower_bound_multipliers,
-                             &result.upper_bound_multipliers}) {
-    v->resize(0);
-  }
+  clearPoint(result);
   result.diagnostics.clear();
   return false;
 }
@@ -144,14 +126,14 @@ bool checkStartAndBounds(const NonlinearProgram& program, const Eigen::VectorXd&
   return true;
 }
 
-}  // namespace ipm
+}  // namespace detail::ipm
 
 SolveResult InteriorPointSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) {
-  ipm::IpmWorkspace workspace;
+  detail::ipm::IpmWorkspace workspace;
   workspace.prepare(problem, options_.max_iterations);
   SolveResult result;
   result.options = options();
-  ipm::solveOnWorkspace(workspace, options_, &warm_start_, x0, result);
+  detail::ipm::solveOnWorkspace(workspace, options_, &warm_start_, x0, result);
   return result;
 }
 

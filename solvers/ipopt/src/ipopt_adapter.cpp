@@ -3,12 +3,33 @@
 
 #include <exception>
 
-namespace catchopt::ipopt_detail {
+namespace catchopt::detail::ipopt {
 
 using Ipopt::Index;
 using Ipopt::Number;
 using ConstMap = Eigen::Map<const Eigen::VectorXd>;
 using Map = Eigen::Map<Eigen::VectorXd>;
+
+namespace {
+// The first `count` entries of a pattern in Ipopt's triplet form (Ipopt's
+// structure call of eval_jac_g and eval_h, values == nullptr).
+void copyPattern(const SparsityPattern& pattern, Index count, Index* iRow, Index* jCol) {
+  for (Index k = 0; k < count; ++k) {
+    iRow[k] = pattern.rows[static_cast<std::size_t>(k)];
+    jCol[k] = pattern.cols[static_cast<std::size_t>(k)];
+  }
+}
+
+// Ipopt asks for f, grad f and g at the same x more than once: each is
+// evaluated on the first call after newPoint() cleared its flag.
+template <class Evaluate>
+void evaluateOnce(bool& evaluated, Evaluate evaluate) {
+  if (!evaluated) {
+    evaluate();
+    evaluated = true;
+  }
+}
+}  // namespace
 
 NlpAdapter::NlpAdapter(const NonlinearProgram& problem, StartPoint start)
     : problem_(problem), start_(std::move(start)), n_(problem.numVariables()), m_(problem.numConstraints()) {
@@ -63,10 +84,7 @@ bool NlpAdapter::get_starting_point(Index n, bool init_x, Number* x, bool init_z
 bool NlpAdapter::eval_f(Index n, const Number* x, bool new_x, Number& obj_value) {
   newPoint(new_x);
   CATCHOPT_IPOPT_GUARD({
-    if (!have_f_) {
-      f_ = problem_.objective(ConstMap(x, n));
-      have_f_ = true;
-    }
+    evaluateOnce(have_f_, [&] { f_ = problem_.objective(ConstMap(x, n)); });
     obj_value = f_;
   })
 }
@@ -74,10 +92,7 @@ bool NlpAdapter::eval_f(Index n, const Number* x, bool new_x, Number& obj_value)
 bool NlpAdapter::eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) {
   newPoint(new_x);
   CATCHOPT_IPOPT_GUARD({
-    if (!have_grad_) {
-      problem_.objectiveGradient(ConstMap(x, n), grad_);
-      have_grad_ = true;
-    }
+    evaluateOnce(have_grad_, [&] { problem_.objectiveGradient(ConstMap(x, n), grad_); });
     Map(grad_f, n) = grad_;
   })
 }
@@ -85,10 +100,7 @@ bool NlpAdapter::eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_
 bool NlpAdapter::eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) {
   newPoint(new_x);
   CATCHOPT_IPOPT_GUARD({
-    if (!have_g_) {
-      problem_.constraints(ConstMap(x, n), g_);
-      have_g_ = true;
-    }
+    evaluateOnce(have_g_, [&] { problem_.constraints(ConstMap(x, n), g_); });
     Map(g, m) = g_;
   })
 }
@@ -96,11 +108,7 @@ bool NlpAdapter::eval_g(Index n, const Number* x, bool new_x, Index m, Number* g
 bool NlpAdapter::eval_jac_g(Index n, const Number* x, bool new_x, Index /*m*/, Index nele_jac, Index* iRow,
                             Index* jCol, Number* values) {
   if (values == nullptr) {
-    const SparsityPattern& pattern = problem_.jacobianStructure();
-    for (Index k = 0; k < nele_jac; ++k) {
-      iRow[k] = pattern.rows[static_cast<std::size_t>(k)];
-      jCol[k] = pattern.cols[static_cast<std::size_t>(k)];
-    }
+    copyPattern(problem_.jacobianStructure(), nele_jac, iRow, jCol);
     return true;
   }
   newPoint(new_x);
@@ -110,11 +118,7 @@ bool NlpAdapter::eval_jac_g(Index n, const Number* x, bool new_x, Index /*m*/, I
 bool NlpAdapter::eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda,
                         bool /*new_lambda*/, Index nele_hess, Index* iRow, Index* jCol, Number* values) {
   if (values == nullptr) {
-    const SparsityPattern& pattern = problem_.hessianStructure();
-    for (Index k = 0; k < nele_hess; ++k) {
-      iRow[k] = pattern.rows[static_cast<std::size_t>(k)];
-      jCol[k] = pattern.cols[static_cast<std::size_t>(k)];
-    }
+    copyPattern(problem_.hessianStructure(), nele_hess, iRow, jCol);
     return true;
   }
   newPoint(new_x);
@@ -135,4 +139,4 @@ void NlpAdapter::finalize_solution(Ipopt::SolverReturn status, Index n, const Nu
   if (lambda != nullptr) final_.lambda = ConstMap(lambda, m);
 }
 
-}  // namespace catchopt::ipopt_detail
+}  // namespace catchopt::detail::ipopt

@@ -6,7 +6,7 @@
 
 #include "catchopt/problems/nonlinear_program.hpp"
 
-namespace catchopt::ipopt_detail {
+namespace catchopt::detail::ipopt {
 
 /// Start point handed to Ipopt; multipliers only for a warm start.
 struct StartPoint {
@@ -62,4 +62,4 @@ class NlpAdapter final : public Ipopt::TNLP {
   Eigen::VectorXd grad_, g_;
 };
 
-}  // namespace catchopt::ipopt_detail
+}  // namespace catchopt::detail::ipopt

@@ -89,7 +89,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 struct IpoptSolver::Impl {
   /// The previous result's primal-dual point (setWarmStart).
   bool has_warm_start = false;
-  ipopt_detail::StartPoint warm;
+  detail::ipopt::StartPoint warm;
 };
 
 IpoptSolver::IpoptSolver() : impl_(std::make_unique<Impl>()) {}
@@ -126,7 +126,7 @@ SolveResult IpoptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   const bool warm = options_.warm_start && impl_->has_warm_start &&
                     impl_->warm.x.size() == problem.numVariables() &&
                     impl_->warm.lambda.size() == problem.numConstraints();
-  ipopt_detail::StartPoint start;
+  detail::ipopt::StartPoint start;
   if (warm) {
     start = impl_->warm;
   } else {
@@ -162,7 +162,7 @@ SolveResult IpoptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
     result.message = std::string("Ipopt initialization failed: ") + result.solver_status;
     return result;
   }
-  Ipopt::SmartPtr<ipopt_detail::NlpAdapter> adapter = new ipopt_detail::NlpAdapter(problem, std::move(start));
+  Ipopt::SmartPtr<detail::ipopt::NlpAdapter> adapter = new detail::ipopt::NlpAdapter(problem, std::move(start));
   result.setup_ms = millisecondsSince(setup_start);
 
   const auto solve_start = std::chrono::steady_clock::now();
@@ -172,7 +172,7 @@ SolveResult IpoptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   result.status = normalize(status);
   result.solver_status = applicationStatusName(status);
   result.solver_status_code = static_cast<int>(status);
-  const ipopt_detail::FinalPoint& final_point = adapter->finalPoint();
+  const detail::ipopt::FinalPoint& final_point = adapter->finalPoint();
   result.message = std::string("Ipopt: ") + result.solver_status + " (SolverReturn " +
                    solverReturnName(final_point.status) + ")" + (warm ? ", warm start" : "");
   result.diagnostics["ipopt.solver_return"] = static_cast<double>(final_point.status);

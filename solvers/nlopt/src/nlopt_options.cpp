@@ -28,11 +28,9 @@ const OptionTable<NloptOptions>& NloptOptions::table() {
 }
 
 SolverCapabilities NloptSolver::capabilities() const {
+  // Any f and every kind of row, no Hessian, no residual form (the defaults)
+  // but for the algorithms below.
   SolverCapabilities capabilities;
-  capabilities.general_objective = true;
-  capabilities.nonlinear_constraints = true;
-  capabilities.uses_hessian = false;
-  capabilities.uses_residuals = false;
   const std::string& algorithm = options_.algorithm;
   // MMA and CCSAQ (Svanberg 2002) are conservative convex approximations of
   // inequality constraints only; NLopt rejects equality constraints for them.

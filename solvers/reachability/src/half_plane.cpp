@@ -5,7 +5,7 @@
 #include <limits>
 #include <span>
 
-namespace catchopt::reachability {
+namespace catchopt::detail::reachability {
 
 namespace {
 
@@ -168,4 +168,4 @@ void projectStage(const std::vector<HalfPlane>& rows, const PointBounds& x_box, 
   }
 }
 
-}  // namespace catchopt::reachability
+}  // namespace catchopt::detail::reachability

@@ -8,7 +8,7 @@
 #include "catchopt/problems/path_parameter_data.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
 
-namespace catchopt::reachability {
+namespace catchopt::detail::reachability {
 
 /// alpha x + beta y <= gamma with (x, y) = (b_i, b_{i+1}), scaled so that
 /// max(|alpha|, |beta|) == 1 (or both 0: a constant row 0 <= gamma).
@@ -78,4 +78,4 @@ struct ProjectionWorkspace {
 void projectStage(const std::vector<HalfPlane>& rows, const PointBounds& x_box, const PointBounds& y_box, bool keep_x,
                   double zero_tolerance, double tolerance, ProjectionWorkspace& workspace, Projection& out);
 
-}  // namespace catchopt::reachability
+}  // namespace catchopt::detail::reachability

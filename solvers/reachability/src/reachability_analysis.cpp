@@ -13,16 +13,13 @@
 
 namespace catchopt {
 
-using reachability::HalfPlane;
-using reachability::PointBounds;
-using reachability::Projection;
-using reachability::ProjectionWorkspace;
+using detail::reachability::HalfPlane;
+using detail::reachability::PointBounds;
+using detail::reachability::Projection;
+using detail::reachability::ProjectionWorkspace;
 
 bool ReachabilityOptions::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
+  const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (!(interval_tolerance >= 0.0 && interval_tolerance < 1e-3)) {
     return fail("interval_tolerance must be in [0, 1e-3)");
   }
@@ -107,7 +104,7 @@ ReachabilityReport analyzeReachability(const PathParameterData& data, const Reac
 
 ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, const PathParameterData& data,
                                        const ReachabilityOptions& options) {
-  reachability::validate(constraints, data, options);
+  detail::reachability::validate(constraints, data, options);
   const int n = data.num_points;
   const double zero_tolerance = options.zero_coefficient_tolerance;
   const double tolerance = options.interval_tolerance;
@@ -116,18 +113,18 @@ ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, con
   report.controllable.assign(static_cast<std::size_t>(n), emptyInterval());
   report.reachable.assign(static_cast<std::size_t>(n), emptyInterval());
 
-  reachability::StageConstraints stage(constraints, data);
+  detail::reachability::StageConstraints stage(constraints, data);
   ProjectionWorkspace workspace;
   Projection projection;
 
   // Backward: K_i = projection onto b_i of S_i with b_{i+1} in K_{i+1}.
   // K_0 leaves out b_0 = b_init, so that it is the set of feasible b_init.
-  const PointBounds last = reachability::pointBounds(constraints, data, n - 1, true);
+  const PointBounds last = detail::reachability::pointBounds(constraints, data, n - 1, true);
   if (!last.interval.empty()) {
     report.controllable[static_cast<std::size_t>(n - 1)] = last.interval;
     for (int i = n - 2; i >= 0; --i) {
-      reachability::stageHalfPlanes(data, i, zero_tolerance, stage);
-      const PointBounds own = reachability::pointBounds(constraints, data, i, false);
+      detail::reachability::stageHalfPlanes(data, i, zero_tolerance, stage);
+      const PointBounds own = detail::reachability::pointBounds(constraints, data, i, false);
       projectStage(stage.rows, own, carried(report.controllable[static_cast<std::size_t>(i + 1)]), true, zero_tolerance,
                    tolerance, workspace, projection);
       if (projection.empty) break;  // K_i and every earlier set stay empty
@@ -142,15 +139,15 @@ ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, con
   // where the motion from b_init first cannot go on.
   std::vector<LimitRef> limits;
   int first_empty = -1;
-  const PointBounds first = reachability::pointBounds(constraints, data, 0, true);
+  const PointBounds first = detail::reachability::pointBounds(constraints, data, 0, true);
   if (first.interval.empty()) {
     first_empty = 0;
     limits = {first.lower_source, first.upper_source};
   } else {
     report.reachable[0] = first.interval;
     for (int i = 0; i + 1 < n; ++i) {
-      reachability::stageHalfPlanes(data, i, zero_tolerance, stage);
-      const PointBounds own = reachability::pointBounds(constraints, data, i + 1, true);
+      detail::reachability::stageHalfPlanes(data, i, zero_tolerance, stage);
+      const PointBounds own = detail::reachability::pointBounds(constraints, data, i + 1, true);
       projectStage(stage.rows, carried(report.reachable[static_cast<std::size_t>(i)]), own, false, zero_tolerance,
                    tolerance, workspace, projection);
       if (projection.empty) {

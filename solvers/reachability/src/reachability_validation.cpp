@@ -5,7 +5,7 @@
 
 #include "catchopt/core/error.hpp"
 
-namespace catchopt::reachability {
+namespace catchopt::detail::reachability {
 
 namespace {
 
@@ -58,4 +58,4 @@ void validate(const PathConstraintSet& constraints, const PathParameterData& dat
   }
 }
 
-}  // namespace catchopt::reachability
+}  // namespace catchopt::detail::reachability

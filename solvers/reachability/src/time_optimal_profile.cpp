@@ -12,10 +12,10 @@ namespace catchopt {
 
 namespace {
 
-using reachability::HalfPlane;
+using detail::reachability::HalfPlane;
 
-reachability::PointBounds box(const BInterval& interval) {
-  reachability::PointBounds bounds;
+detail::reachability::PointBounds box(const BInterval& interval) {
+  detail::reachability::PointBounds bounds;
   bounds.interval = interval;
   return bounds;
 }
@@ -36,14 +36,14 @@ BInterval intersect(const BInterval& a, const BInterval& b) {
 // stage where some such row is not redundant on the box, or -1.
 int firstUncertifiedStage(const PathConstraintSet& constraints, const PathParameterData& data,
                           const ReachabilityReport& report, const ReachabilityOptions& options) {
-  reachability::StageConstraints stage(constraints, data);
+  detail::reachability::StageConstraints stage(constraints, data);
   const std::vector<HalfPlane>& rows = stage.rows;
   for (int i = 0; i + 1 < data.num_points; ++i) {
     const BInterval bx = intersect(report.controllable[static_cast<std::size_t>(i)],
                                    report.reachable[static_cast<std::size_t>(i)]);
     const BInterval by = intersect(report.controllable[static_cast<std::size_t>(i + 1)],
                                    report.reachable[static_cast<std::size_t>(i + 1)]);
-    reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, stage);
+    detail::reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, stage);
     for (const HalfPlane& row : rows) {
       if (!(row.alpha * row.beta > 0.0)) continue;
       const double x = row.alpha > 0.0 ? bx.upper : bx.lower;
@@ -76,11 +76,11 @@ TimeOptimalProfile computeTimeOptimalProfile(const PathConstraintSet& constraint
   const BInterval& k0 = profile.report.controllable[0];
   b[0] = std::min(std::max(data.b_init, k0.lower), k0.upper);  // within tolerance of b_init
 
-  reachability::StageConstraints stage(constraints, data);
-  reachability::ProjectionWorkspace workspace;
-  reachability::Projection projection;
+  detail::reachability::StageConstraints stage(constraints, data);
+  detail::reachability::ProjectionWorkspace workspace;
+  detail::reachability::Projection projection;
   for (int i = 0; i + 1 < n; ++i) {
-    reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, stage);
+    detail::reachability::stageHalfPlanes(data, i, options.zero_coefficient_tolerance, stage);
     projectStage(stage.rows, box(BInterval{b[i], b[i]}), box(profile.report.controllable[static_cast<std::size_t>(i + 1)]),
                  false, options.zero_coefficient_tolerance, options.interval_tolerance, workspace, projection);
     if (projection.empty) {

@@ -6,8 +6,10 @@
 // prints it on stderr and exits non-zero. Solver failures are never thrown:
 // they are results with a status (see problems/solve_result.hpp).
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace catchopt {
 
@@ -23,5 +25,16 @@ class ModelError : public InputError {
  public:
   using InputError::InputError;
 };
+
+/// The failing end of an IsValid(std::string* error): writes message to
+/// *error when error is given and returns false.
+inline bool failValidation(std::string* error, std::string_view message) {
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+/// The usual range tests of IsValid: finite and > 0, finite and >= 0.
+inline bool isFinitePositive(double value) { return std::isfinite(value) && value > 0.0; }
+inline bool isFiniteNonNegative(double value) { return std::isfinite(value) && value >= 0.0; }
 
 }  // namespace catchopt

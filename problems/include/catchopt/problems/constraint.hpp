@@ -22,6 +22,7 @@
 // problem's update() compares them to decide whether the structure is the
 // same.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <span>
@@ -29,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "catchopt/core/enum_text.hpp"
 #include "catchopt/problems/nonlinear_program.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 
@@ -50,9 +52,13 @@ enum class LimitKind {
   kOther,            ///< a kind without a name of its own here: LimitRef::name says which
 };
 
-/// "torque_max", "torque_min", "acceleration_max", "acceleration_min",
-/// "velocity", "non_negative", "boundary", "neighbour_set", "other".
-std::string_view toString(LimitKind kind);
+/// The names of LimitKind in diagnostics (enum_text.hpp: toString).
+constexpr std::array<EnumName<LimitKind>, 9> enumNames(LimitKind) {
+  using enum LimitKind;
+  return {{{kTorqueMax, "torque_max"}, {kTorqueMin, "torque_min"}, {kAccelerationMax, "acceleration_max"},
+           {kAccelerationMin, "acceleration_min"}, {kVelocity, "velocity"}, {kNonNegative, "non_negative"},
+           {kBoundary, "boundary"}, {kNeighbourSet, "neighbour_set"}, {kOther, "other"}}};
+}
 
 struct LimitRef {
   LimitKind kind = LimitKind::kNonNegative;

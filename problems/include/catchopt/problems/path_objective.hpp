@@ -5,9 +5,12 @@
 //   T = sum_i dt_i,   E = sum_i sum_j (tau_ij / tau_max_j)^2 dt_i
 // (path_parameter_data.hpp; Verscheure et al. 2009).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "catchopt/core/enum_text.hpp"
 
 namespace catchopt {
 
@@ -17,10 +20,18 @@ enum class PathObjective {
   kTimeEnergy,  ///< min T + gamma E (Verscheure et al. 2009)
 };
 
-/// "time", "energy", "time-energy".
-std::string_view toString(PathObjective objective);
+/// The names of PathObjective in files and flags (enum_text.hpp: toString, parseEnum).
+constexpr std::array<EnumName<PathObjective>, 3> enumNames(PathObjective) {
+  return {{
+      {PathObjective::kTime, "time"},
+      {PathObjective::kEnergy, "energy"},
+      {PathObjective::kTimeEnergy, "time-energy"},
+  }};
+}
 /// Inverse of toString; nullopt for an unknown name.
-std::optional<PathObjective> pathObjectiveFromString(std::string_view name);
+inline std::optional<PathObjective> pathObjectiveFromString(std::string_view name) {
+  return parseEnum<PathObjective>(name);
+}
 
 struct PathObjectiveSpec {
   PathObjective kind = PathObjective::kTime;

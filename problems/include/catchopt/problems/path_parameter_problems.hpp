@@ -50,11 +50,13 @@
 // part, w = 1 or gamma), so the residual form is offered for all of them
 // (residualScale() == 2).
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "catchopt/core/enum_text.hpp"
 #include "catchopt/problems/path_parameter_problem.hpp"
 
 namespace catchopt {
@@ -64,10 +66,12 @@ enum class SqrtDevice {
   kFloor,           ///< dt_i = 2 ds / (sqrt(b_i + eps) + sqrt(b_{i+1} + eps))
 };
 
-/// "speed_variables", "floor".
-std::string_view toString(SqrtDevice device);
+/// The names of SqrtDevice in files and flags (enum_text.hpp: toString, parseEnum).
+constexpr std::array<EnumName<SqrtDevice>, 2> enumNames(SqrtDevice) {
+  return {{{SqrtDevice::kSpeedVariables, "speed_variables"}, {SqrtDevice::kFloor, "floor"}}};
+}
 /// Inverse of toString; nullopt for an unknown name.
-std::optional<SqrtDevice> sqrtDeviceFromString(std::string_view name);
+inline std::optional<SqrtDevice> sqrtDeviceFromString(std::string_view name) { return parseEnum<SqrtDevice>(name); }
 
 struct PathProblemOptions {
   /// How sqrt(b) is made smooth at b = 0 (see the file comment).

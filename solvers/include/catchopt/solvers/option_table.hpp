@@ -79,7 +79,7 @@ std::string shortestOptionText(double value);
 /// One line per option: "key (type, default D, range R): doc".
 std::string optionsHelp(const std::vector<OptionInfo>& options);
 
-namespace option_detail {
+namespace detail {
 inline std::string valueText(double value) { return optionText(value); }
 inline std::string valueText(int value) { return std::to_string(value); }
 inline std::string valueText(bool value) { return value ? "true" : "false"; }
@@ -103,7 +103,7 @@ constexpr OptionType typeOf() {
   if constexpr (std::is_same_v<T, bool>) return OptionType::kBool;
   return OptionType::kString;
 }
-}  // namespace option_detail
+}  // namespace detail
 
 /// One option of Options: key, field, range, doc. The field is a member
 /// pointer, or a member of a member (e.g. the reachability backend's
@@ -135,10 +135,10 @@ struct OptionEntry {
   template <class Access>
   void bind(Access access) {
     using T = std::remove_cvref_t<decltype(access(std::declval<Options&>()))>;
-    type = option_detail::typeOf<T>();
-    read = [access](const Options& options) { return option_detail::valueText(access(options)); };
+    type = detail::typeOf<T>();
+    read = [access](const Options& options) { return detail::valueText(access(options)); };
     write = [access, key = key](Options& options, const std::string& backend, const std::string& text) {
-      access(options) = option_detail::parseValue<T>(backend, key, text);
+      access(options) = detail::parseValue<T>(backend, key, text);
     };
     in_range = [access, range = range](const Options& options) {
       const T& value = access(options);
@@ -191,10 +191,7 @@ class OptionTable {
   /// True if every field is in its range and every cross check holds;
   /// otherwise false and, if error is given, one line saying which.
   bool isValid(const Options& options, std::string* error) const {
-    auto fail = [error](const std::string& message) {
-      if (error != nullptr) *error = message;
-      return false;
-    };
+    const auto fail = [error](std::string_view message) { return failValidation(error, message); };
     for (const OptionEntry<Options>& entry : entries_) {
       if (!entry.in_range(options)) {
         return fail(entry.key + " must be " + entry.range.text() + " (is " + entry.read(options) + ")");
@@ -235,6 +232,13 @@ class OptionTable {
   std::string backend_;
   std::vector<OptionEntry<Options>> entries_;
   std::vector<CrossCheck<Options>> cross_checks_;
+};
+
+/// The base of a backend's Options struct O, which declares
+/// `static const OptionTable<O>& table();`: IsValid checks O against it.
+template <class O>
+struct TableOptions {
+  bool IsValid(std::string* error) const { return O::table().isValid(static_cast<const O&>(*this), error); }
 };
 
 }  // namespace catchopt

@@ -85,12 +85,24 @@ class Solver {
   virtual SolveResult solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& x0) = 0;
 };
 
-/// A backend whose options are an Options struct with a table: Options must
-/// have `static const OptionTable<Options>& table()` and IsValid(). The
-/// backend reads its options as options_.
-template <class Options>
+/// A backend whose options are an Options struct with a table: Options
+/// derives from TableOptions<Options> (IsValid) and has
+/// `static const OptionTable<Options>& table()`. The backend reads its
+/// options as options_.
+template <class O>
 class SolverWithOptions : public Solver {
  public:
+  using Options = O;
+
+  /// Default options; a backend takes both constructors with
+  /// `using SolverWithOptions::SolverWithOptions;`.
+  SolverWithOptions() = default;
+  /// Throws InputError if !options.IsValid().
+  explicit SolverWithOptions(const Options& options) { setOptions(options); }
+
+  /// The command-line name: the table's backend name.
+  std::string name() const override { return Options::table().backend(); }
+
   const Options& getOptions() const { return options_; }
   /// Throws InputError if !options.IsValid().
   void setOptions(const Options& options) {
@@ -106,9 +118,6 @@ class SolverWithOptions : public Solver {
   std::vector<OptionInfo> optionInfo() const override { return Options::table().describe(); }
 
  protected:
-  SolverWithOptions() = default;
-  explicit SolverWithOptions(const Options& options) { setOptions(options); }
-
   Options options_;
 };
 

@@ -4,7 +4,7 @@
 //
 // The built-in backends are added by an explicit call, registerBuiltinBackends(),
 // whose body CMake generates from the backend folders it builds (each folder's
-// CMakeLists.txt calls catchopt_register_backend(<name> <function>); see
+// CMakeLists.txt calls catchopt_add_backend(<name> REGISTER <function> ...); see
 // docs/extending.md). A self-registering static object would be dropped by
 // the linker from a static or installed library that nothing references; a
 // generated call is not, so a program, an installed library and a Python

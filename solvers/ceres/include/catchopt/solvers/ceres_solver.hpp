@@ -44,7 +44,7 @@
 
 namespace catchopt {
 
-struct CeresOptions {
+struct CeresOptions : TableOptions<CeresOptions> {
   /// Ceres' linear solver for the Gauss-Newton / LM step:
   /// "sparse_normal_cholesky" (SuiteSparse CHOLMOD, for the sparse path
   /// problems), "dense_normal_cholesky" or "dense_qr" (small dense problems).
@@ -84,18 +84,12 @@ struct CeresOptions {
 
   /// Key (the field's name), field, range and doc of every option (ceres_options.cpp).
   static const OptionTable<CeresOptions>& table();
-  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
 };
 
 class CeresSolver : public SolverWithOptions<CeresOptions> {
  public:
-  using Options = CeresOptions;
+  using SolverWithOptions::SolverWithOptions;
 
-  CeresSolver() = default;
-  /// Throws InputError if !options.IsValid().
-  explicit CeresSolver(const Options& options) : SolverWithOptions(options) {}
-
-  std::string name() const override { return "ceres"; }
   /// Least-squares objectives only; every kind of constraint (via the
   /// augmented Lagrangian); uses the residual form, no Hessian.
   SolverCapabilities capabilities() const override;

@@ -35,7 +35,7 @@
 namespace catchopt {
 
 /// Keys of setOption() follow each field.
-struct InteriorPointOptions {
+struct InteriorPointOptions : TableOptions<InteriorPointOptions> {
   /// "tol": tolerance of the scaled optimality error (WB06 eq. 5), > 0.
   double tolerance = 1e-8;
   /// "constr_viol_tol": largest absolute constraint violation of an
@@ -64,27 +64,19 @@ struct InteriorPointOptions {
 
   /// Key, field, range and doc of every option (ipm_options.cpp).
   static const OptionTable<InteriorPointOptions>& table();
-  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
 };
 
 class InteriorPointSolver : public SolverWithOptions<InteriorPointOptions> {
  public:
-  using Options = InteriorPointOptions;
-
-  InteriorPointSolver();
-  /// Throws InputError if !options.IsValid().
-  explicit InteriorPointSolver(const Options& options);
-  ~InteriorPointSolver() override;
+  using SolverWithOptions::SolverWithOptions;
+  InteriorPointSolver() = default;
   InteriorPointSolver(const InteriorPointSolver&) = delete;
   InteriorPointSolver& operator=(const InteriorPointSolver&) = delete;
 
-  /// Keeps previous.x, multipliers and bound multipliers for the next solve
-  /// (used when Options::warm_start and the sizes match the next problem;
-  /// previous.x is then the start point and solve()'s x0 is ignored).
+  /// Solver::setWarmStart, used when Options::warm_start.
   void setWarmStart(const SolveResult& previous) override;
   void clearWarmStart() override;
 
-  std::string name() const override { return "ipm"; }
   SolverCapabilities capabilities() const override;
 
   /// The slack layout, KKT pattern, AMD ordering and symbolic factorization

@@ -31,7 +31,7 @@ namespace catchopt {
 /// Defaults chosen by measurement on the reference scenario (see
 /// benchmarks/path_parameter and docs/formulation.md); keys of setOption()
 /// are Ipopt's own option names, given after each field.
-struct IpoptOptions {
+struct IpoptOptions : TableOptions<IpoptOptions> {
   /// Ipopt "tol": relative convergence tolerance of the scaled NLP error, > 0.
   double tolerance = 1e-8;
   /// Ipopt "acceptable_tol": a point that meets it for acceptable_iter (15)
@@ -74,13 +74,10 @@ struct IpoptOptions {
 
   /// Key, field, range and doc of every option (ipopt_options.cpp).
   static const OptionTable<IpoptOptions>& table();
-  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
 };
 
 class IpoptSolver : public SolverWithOptions<IpoptOptions> {
  public:
-  using Options = IpoptOptions;
-
   IpoptSolver();
   /// Throws InputError if !options.IsValid().
   explicit IpoptSolver(const Options& options);
@@ -88,13 +85,10 @@ class IpoptSolver : public SolverWithOptions<IpoptOptions> {
   IpoptSolver(const IpoptSolver&) = delete;
   IpoptSolver& operator=(const IpoptSolver&) = delete;
 
-  /// Keeps previous.x, multipliers and bound multipliers for the next solve
-  /// (used when Options::warm_start and the sizes match the next problem;
-  /// previous.x is then the start point and solve()'s x0 is ignored).
+  /// Solver::setWarmStart, used when Options::warm_start.
   void setWarmStart(const SolveResult& previous) override;
   void clearWarmStart() override;
 
-  std::string name() const override { return "ipopt"; }
   SolverCapabilities capabilities() const override;
 
  protected:

@@ -27,7 +27,7 @@
 
 namespace catchopt {
 
-struct NloptOptions {
+struct NloptOptions : TableOptions<NloptOptions> {
   /// "slsqp" (Kraft 1988, sequential quadratic programming: equalities and
   /// inequalities, dense O(n^3) per iteration), "auglag" (augmented
   /// Lagrangian, Conn et al. 1991 / Birgin & Martinez 2008, both kinds of
@@ -62,18 +62,12 @@ struct NloptOptions {
 
   /// Key (the field's name), field, range and doc of every option (nlopt_options.cpp).
   static const OptionTable<NloptOptions>& table();
-  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
 };
 
 class NloptSolver : public SolverWithOptions<NloptOptions> {
  public:
-  using Options = NloptOptions;
+  using SolverWithOptions::SolverWithOptions;
 
-  NloptSolver() = default;
-  /// Throws InputError if !options.IsValid().
-  explicit NloptSolver(const Options& options) : SolverWithOptions(options) {}
-
-  std::string name() const override { return "nlopt"; }
   /// Depends on the algorithm: "mma"/"ccsaq" take no equality rows,
   /// "auglag_eq" with "lbfgs" takes no inequality rows.
   SolverCapabilities capabilities() const override;

@@ -28,7 +28,7 @@
 
 namespace catchopt {
 
-struct ReachabilitySolverOptions {
+struct ReachabilitySolverOptions : TableOptions<ReachabilitySolverOptions> {
   /// Tolerances of the set computation (keys interval_tolerance,
   /// zero_coefficient_tolerance).
   ReachabilityOptions analysis;
@@ -38,18 +38,12 @@ struct ReachabilitySolverOptions {
 
   /// Key, field, range and doc of every option (reachability_solver.cpp).
   static const OptionTable<ReachabilitySolverOptions>& table();
-  bool IsValid(std::string* error) const { return table().isValid(*this, error); }
 };
 
 class ReachabilitySolver : public SolverWithOptions<ReachabilitySolverOptions> {
  public:
-  using Options = ReachabilitySolverOptions;
+  using SolverWithOptions::SolverWithOptions;
 
-  ReachabilitySolver() = default;
-  /// Throws InputError if options are invalid.
-  explicit ReachabilitySolver(const Options& options) : SolverWithOptions(options) {}
-
-  std::string name() const override { return "reachability"; }
   SolverCapabilities capabilities() const override;
 
  protected:
