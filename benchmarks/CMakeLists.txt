@@ -1,5 +1,6 @@
-# Google Benchmark programs, one per module. Run them on a Release build:
-#   build/benchmarks/bench_<module> --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+# Google Benchmark programs, one folder per module (benchmarks/solvers/<backend>
+# per backend). Run them on a Release build, e.g.
+#   build/benchmarks/solvers/ipm/bench_ipm --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 function(catchopt_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -8,9 +9,15 @@ function(catchopt_add_benchmark name)
   catchopt_target_defaults(${name})
 endfunction()
 
-file(GLOB CATCHOPT_BENCHMARK_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir IN LISTS CATCHOPT_BENCHMARK_DIRS)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# Adds every subfolder of the calling folder that has a CMakeLists.txt, so the
+# folders nest as the modules do (benchmarks/solvers/<backend>).
+function(catchopt_add_benchmark_subdirectories)
+  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  foreach(dir IN LISTS dirs)
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()
+
+catchopt_add_benchmark_subdirectories()

@@ -1,4 +1,5 @@
-# One folder of tests per module or backend; each folder's CMakeLists.txt calls
+# One folder of tests per module (tests/solvers/<backend> per backend), mirroring
+# the library layout; each folder's CMakeLists.txt calls
 # catchopt_add_test(). Test data paths come from CATCHOPT_SOURCE_DIR; shared
 # fixtures come from catchopt::test_support (tests/support).
 include(GoogleTest)
@@ -17,12 +18,18 @@ function(catchopt_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+# Adds every subfolder of the calling folder that has a CMakeLists.txt, so the
+# folders nest as the modules do (tests/solvers/<backend>, tests/experiments/reproduce).
 # tests/support (catchopt::test_support) is added by the top-level CMakeLists.txt:
 # the benchmarks use it too.
-file(GLOB CATCHOPT_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(REMOVE_ITEM CATCHOPT_TEST_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/support)
-foreach(dir IN LISTS CATCHOPT_TEST_DIRS)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+function(catchopt_add_test_subdirectories)
+  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(REMOVE_ITEM dirs ${PROJECT_SOURCE_DIR}/tests/support)
+  foreach(dir IN LISTS dirs)
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()
+
+catchopt_add_test_subdirectories()

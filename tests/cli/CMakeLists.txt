@@ -7,3 +7,7 @@ catchopt_add_test(test_cli_solvers
 # The tests run the program itself.
 add_dependencies(test_cli_dynamics catchopt)
 add_dependencies(test_cli_solvers catchopt)
+catchopt_add_test(test_planning_cli SOURCES test_planning_cli.cpp LIBS catchopt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_planning_cli catchopt)
+catchopt_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS catchopt::experiments)
+add_dependencies(test_sweep_cli catchopt)

@@ -5,3 +5,9 @@ catchopt_add_test(test_core_dynamics
 catchopt_add_test(test_core_no_allocation
   SOURCES test_no_allocation.cpp
   LIBS catchopt::core catchopt::test_support)
+
+# Ball flight, catch point, inverse kinematics, quartic and spline paths. The
+# ball estimator lives in control (its drag fit needs Ceres).
+catchopt_add_test(test_planning_core
+  SOURCES test_ball.cpp test_catch_point.cpp test_inverse_kinematics.cpp test_paths.cpp
+  LIBS catchopt::control catchopt::core catchopt::test_support)

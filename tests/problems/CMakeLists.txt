@@ -5,3 +5,7 @@ catchopt_add_test(test_path_parameter_problems
 catchopt_add_test(test_problem_update
   SOURCES test_problem_update.cpp
   LIBS catchopt::problems catchopt::core catchopt::test_support)
+# The path-smoothing problem.
+catchopt_add_test(test_path_smoothing
+  SOURCES test_path_smoothing.cpp
+  LIBS catchopt::problems catchopt::solvers catchopt::core)

@@ -1,6 +1,6 @@
 #pragma once
 // Small NonlinearPrograms with known optima, shared by the backend tests
-// (tests/nlopt, tests/ceres, tests/ipm, tests/cross_backend). Each states its problem,
+// (tests/solvers/nlopt, tests/solvers/ceres, tests/solvers/ipm, tests/solvers). Each states its problem,
 // start point and optimum; derivatives are exact (checked against finite
 // differences in test_small_problems.cpp).
 

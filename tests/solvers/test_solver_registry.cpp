@@ -157,7 +157,7 @@ TEST(SolverRegistry, RunTimeBackendIsListedMadeAndDescribed) {
 }
 
 TEST(SolverRegistry, ListingFunctionOfTheParameterizedTestsSeesIt) {
-  // backendsAccepting() is what tests/cross_backend instantiates its TEST_P
+  // backendsAccepting() is what tests/solvers instantiates its TEST_P
   // cases from: the run-time backend is there for a problem it takes and
   // absent, by capability, for one it does not.
   EXPECT_TRUE(contains(backendsAccepting(BoxProjection()), "projected_gradient"));

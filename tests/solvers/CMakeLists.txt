@@ -1,3 +1,7 @@
+# The backend registry and the tests run over every registered backend.
 catchopt_add_test(test_small_problems SOURCES test_small_problems.cpp LIBS catchopt::problems catchopt::test_support)
 catchopt_add_test(test_cross_backend SOURCES test_cross_backend.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
 catchopt_add_test(test_solver_registry SOURCES test_solver_registry.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
+
+# One folder per backend.
+catchopt_add_test_subdirectories()

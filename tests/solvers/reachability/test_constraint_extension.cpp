@@ -43,7 +43,7 @@ PathConstraintSet withFloor(double floor, int first, int last) {
   return set;
 }
 
-// The one-joint line (tests/problems/synthetic_data.hpp): path a_max = 5,
+// The one-joint line (catchopt/test_support/synthetic_data.hpp): path a_max = 5,
 // ds = 0.05 on 21 points.
 PathParameterData line() { return testing::lineData(21, 0.8, 0.5, 2.0); }
 
