@@ -1,11 +1,9 @@
 // A controller step of the shrinking-horizon loop with the ipm backend
 // allocates nothing once the first step has prepared the problem and the
-// session: every heap allocation of this test program is counted (malloc
-// replaced, as in tests/core/test_no_allocation.cpp: Eigen and operator new
-// both allocate through it) around each later step.
+// session: every heap allocation of this test program is counted
+// (catchopt/test_support/allocation_counter.hpp) around each later step.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <memory>
 
@@ -13,39 +11,8 @@
 #include "catchopt/core/ball/catch_plan.hpp"
 #include "catchopt/core/kinematics/inverse_kinematics.hpp"
 #include "catchopt/core/urdf.hpp"
+#include "catchopt/test_support/allocation_counter.hpp"
 #include "catchopt/test_support/irb120_robot.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
-                                                         void (*free_hook)(const volatile void*));
-namespace {
-void countAllocation(const volatile void*, std::size_t) { ++g_allocations; }
-void ignoreFree(const volatile void*) {}
-const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
-}  // namespace
-#else
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* realloc(void* pointer, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(pointer, size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(count, size);
-}
-}
-#endif
 
 namespace catchopt {
 namespace {
@@ -87,9 +54,9 @@ void expectAllocationFreeSteps(int num_points, PathObjective objective) {
   // comes after about 20 samples here.
   int steps = 0;
   for (int k = 0; k < 40; ++k, ++steps) {
-    const long before = g_allocations.load();
+    const long before = test::allocationCount();
     const PlantCommand& command = controller.step(k * options.sample_time, q, qd, sample);
-    const long allocations = g_allocations.load() - before;
+    const long allocations = test::allocationCount() - before;
     if (controller.mode() != ControllerMode::kTrack) break;
     EXPECT_EQ(sample.status, "optimal") << "step " << k;
     EXPECT_EQ(sample.grid_points, num_points);
@@ -116,9 +83,9 @@ TEST(ControllerNoAllocation, TheFirstStepAllocates) {
   ShrinkingHorizonController controller(scene.model, *solver, options);
   controller.startPath(scene.target, scene.q_init, Eigen::VectorXd(), Eigen::VectorXd());
   ClosedLoopSample sample;
-  const long before = g_allocations.load();
+  const long before = test::allocationCount();
   controller.step(0.0, scene.q_init, Eigen::VectorXd::Zero(6), sample);
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_GT(test::allocationCount(), before);
   EXPECT_EQ(sample.status, "optimal");
 }
 

@@ -4,7 +4,7 @@ catchopt_add_test(test_core_dynamics
 # Own program: it replaces the global operator new to count allocations.
 catchopt_add_test(test_core_no_allocation
   SOURCES test_no_allocation.cpp
-  LIBS catchopt::core catchopt::test_support)
+  LIBS catchopt::core catchopt::test_support catchopt::test_allocation_counter)
 
 # Ball flight, catch point, inverse kinematics, quartic and spline paths. The
 # ball estimator lives in control (its drag fit needs Ceres).

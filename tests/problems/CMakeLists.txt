@@ -4,7 +4,7 @@ catchopt_add_test(test_path_parameter_problems
 # Own program: it replaces malloc to count allocations in update() and the evaluations.
 catchopt_add_test(test_problem_update
   SOURCES test_problem_update.cpp
-  LIBS catchopt::problems catchopt::core catchopt::test_support)
+  LIBS catchopt::problems catchopt::core catchopt::test_support catchopt::test_allocation_counter)
 # The path-smoothing problem.
 catchopt_add_test(test_path_smoothing
   SOURCES test_path_smoothing.cpp

@@ -1,51 +1,18 @@
 // PathParameterProblem::update: the numbers of new data with the structure
 // kept (setup once, update many times), nothing allocated in update or in
 // any evaluation, and a refused update leaves the problem as it was. Every
-// heap allocation is counted for this test program only, as in
-// tests/core/test_no_allocation.cpp: malloc itself is replaced (forwarding to
-// glibc's __libc_malloc) or, under AddressSanitizer, observed through the
-// sanitizer's allocation hooks.
+// heap allocation is counted for this test program only
+// (catchopt/test_support/allocation_counter.hpp: malloc replaced, or the
+// sanitizer's allocation hooks under AddressSanitizer).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <memory>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/test_support/allocation_counter.hpp"
 #include "catchopt/test_support/synthetic_data.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
-                                                         void (*free_hook)(const volatile void*));
-namespace {
-void countAllocation(const volatile void*, std::size_t) { ++g_allocations; }
-void ignoreFree(const volatile void*) {}
-const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
-}  // namespace
-#else
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* realloc(void* pointer, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(pointer, size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(count, size);
-}
-}
-#endif
 
 namespace catchopt {
 namespace {
@@ -118,19 +85,19 @@ TEST_P(ProblemUpdate, GivesTheNumbersOfAFreshProblemWithoutAllocating) {
   Snapshot updated(*problem), expected(*fresh);
   expected.take(*fresh, x);
 
-  const long before = g_allocations.load();
+  const long before = test::allocationCount();
   const bool accepted = problem->update(next);
   updated.take(*problem, x);
-  const long after = g_allocations.load();
+  const long after = test::allocationCount();
 
   ASSERT_TRUE(accepted);
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(updated == expected) << "update must give exactly the numbers of a problem built from the data";
   EXPECT_EQ(problem->data().s_begin, 0.1);
   // The counter works: an Eigen temporary of dynamic size allocates.
-  const long probe = g_allocations.load();
+  const long probe = test::allocationCount();
   const Eigen::VectorXd copy = 2.0 * x;
-  EXPECT_GT(g_allocations.load(), probe);
+  EXPECT_GT(test::allocationCount(), probe);
   EXPECT_TRUE(copy.allFinite());
 }
 
