@@ -9,15 +9,6 @@ function(catchopt_add_benchmark name)
   catchopt_target_defaults(${name})
 endfunction()
 
-# Adds every subfolder of the calling folder that has a CMakeLists.txt, so the
-# folders nest as the modules do (benchmarks/solvers/<backend>).
-function(catchopt_add_benchmark_subdirectories)
-  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-  foreach(dir IN LISTS dirs)
-    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-      add_subdirectory(${dir})
-    endif()
-  endforeach()
-endfunction()
-
-catchopt_add_benchmark_subdirectories()
+# The folders nest as the modules do (benchmarks/solvers/<backend>): each
+# folder adds its own subfolders (catchopt_add_subdirectories, tests/support).
+catchopt_add_subdirectories()

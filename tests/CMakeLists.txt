@@ -18,18 +18,8 @@ function(catchopt_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-# Adds every subfolder of the calling folder that has a CMakeLists.txt, so the
-# folders nest as the modules do (tests/solvers/<backend>, tests/experiments/reproduce).
-# tests/support (catchopt::test_support) is added by the top-level CMakeLists.txt:
-# the benchmarks use it too.
-function(catchopt_add_test_subdirectories)
-  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-  list(REMOVE_ITEM dirs ${PROJECT_SOURCE_DIR}/tests/support)
-  foreach(dir IN LISTS dirs)
-    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-      add_subdirectory(${dir})
-    endif()
-  endforeach()
-endfunction()
-
-catchopt_add_test_subdirectories()
+# The folders nest as the modules do (tests/solvers/<backend>,
+# tests/experiments/reproduce): each folder adds its own subfolders with
+# catchopt_add_subdirectories() (tests/support/CMakeLists.txt). tests/support
+# itself is added by the top-level CMakeLists.txt: the benchmarks use it too.
+catchopt_add_subdirectories()

@@ -2,4 +2,4 @@
 catchopt_add_benchmark(bench_backends SOURCES bench_backends.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
 
 # One folder per backend.
-catchopt_add_benchmark_subdirectories()
+catchopt_add_subdirectories()

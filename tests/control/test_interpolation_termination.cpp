@@ -10,17 +10,14 @@
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_verifier.hpp"
+#include "catchopt/test_support/robot_fixtures.hpp"
 
 namespace catchopt {
 namespace {
 
 CubicPath testPath() {
-  Eigen::VectorXd q0(6), q1(6), d0(6), d1(6);
-  q0 << 0.0, 0.0, 0.0, 0.0, 0.5, 0.0;
-  q1 << 0.6, 0.5, -0.2, 0.3, -0.3, 0.7;
-  d0 << 0.3, 0.8, -0.4, 0.1, -0.6, 1.0;
-  d1 << 0.9, 0.1, 0.2, 0.4, -1.0, 0.5;
-  return CubicPath(q0, q1, d0, d1);
+  return test::sixJointCubic({0.0, 0.0, 0.0, 0.0, 0.5, 0.0}, {0.6, 0.5, -0.2, 0.3, -0.3, 0.7},
+                             {0.3, 0.8, -0.4, 0.1, -0.6, 1.0}, {0.9, 0.1, 0.2, 0.4, -1.0, 0.5});
 }
 
 TEST(Interpolation, ReproducesTheNlpTorqueAtGridPoints) {

@@ -6,17 +6,14 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/solvers/solver.hpp"
+#include "catchopt/test_support/robot_fixtures.hpp"
 
 namespace catchopt {
 namespace {
 
 CubicPath curvedPath() {
-  Eigen::VectorXd q0(6), q1(6), d0(6), d1(6);
-  q0 << 0.0, 0.0, 0.0, 0.0, 0.5, 0.0;
-  q1 << 0.8, 0.6, -0.3, 0.4, -0.4, 0.9;
-  d0 << 0.2, 1.0, -0.5, 0.0, 0.3, 1.5;
-  d1 << 1.5, -0.2, 0.4, 0.8, -1.2, 0.3;
-  return CubicPath(q0, q1, d0, d1);
+  return test::sixJointCubic({0.0, 0.0, 0.0, 0.0, 0.5, 0.0}, {0.8, 0.6, -0.3, 0.4, -0.4, 0.9},
+                             {0.2, 1.0, -0.5, 0.0, 0.3, 1.5}, {1.5, -0.2, 0.4, 0.8, -1.2, 0.3});
 }
 
 struct PathPoint {

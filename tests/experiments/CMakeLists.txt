@@ -4,4 +4,4 @@ catchopt_add_test(test_experiments_sweep
   LIBS catchopt::experiments catchopt::test_support SQLite::SQLite3)
 
 # `catchopt reproduce` (experiments/reproduce).
-catchopt_add_test_subdirectories()
+catchopt_add_subdirectories()

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/test_support/finite_differences.hpp"
 #include "catchopt/test_support/synthetic_data.hpp"
 
 namespace catchopt {
@@ -18,17 +19,8 @@ namespace {
 
 using Case = std::tuple<PathObjective, SqrtDevice, bool /*eliminate*/, bool /*t_catch*/, bool /*limits*/>;
 
-Eigen::MatrixXd denseFromTriplets(const SparsityPattern& pattern, const Eigen::VectorXd& values, int rows, int cols,
-                                  bool symmetric) {
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(rows, cols);
-  for (int k = 0; k < pattern.size(); ++k) {
-    dense(pattern.rows[static_cast<std::size_t>(k)], pattern.cols[static_cast<std::size_t>(k)]) += values[k];
-    if (symmetric && pattern.rows[static_cast<std::size_t>(k)] != pattern.cols[static_cast<std::size_t>(k)]) {
-      dense(pattern.cols[static_cast<std::size_t>(k)], pattern.rows[static_cast<std::size_t>(k)]) += values[k];
-    }
-  }
-  return dense;
-}
+using testing::centralDifferenceJacobian;
+using testing::denseFromTriplets;
 
 class DerivativeTest : public ::testing::TestWithParam<Case> {
  protected:
@@ -123,15 +115,8 @@ TEST_P(DerivativeTest, GradientJacobianHessianAndResidualsMatchFiniteDifferences
     Eigen::VectorXd rj_values(p.residualJacobianStructure().size());
     p.residualJacobianValues(x, rj_values);
     const Eigen::MatrixXd rj = denseFromTriplets(p.residualJacobianStructure(), rj_values, nr, n, false);
-    Eigen::MatrixXd fd_rj(nr, n);
-    for (int k = 0; k < n; ++k) {
-      Eigen::VectorXd xp = x, xm = x, rp(nr), rm(nr);
-      xp[k] += h;
-      xm[k] -= h;
-      p.residuals(xp, rp);
-      p.residuals(xm, rm);
-      fd_rj.col(k) = (rp - rm) / (2 * h);
-    }
+    const Eigen::MatrixXd fd_rj = centralDifferenceJacobian(
+        [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) { p.residuals(at, out); }, x, nr, h);
     EXPECT_LE((rj - fd_rj).lpNorm<Eigen::Infinity>(), 1e-6 * (1.0 + rj.lpNorm<Eigen::Infinity>())) << p.name();
   }
 }

@@ -4,4 +4,4 @@ catchopt_add_test(test_cross_backend SOURCES test_cross_backend.cpp LIBS catchop
 catchopt_add_test(test_solver_registry SOURCES test_solver_registry.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
 
 # One folder per backend.
-catchopt_add_test_subdirectories()
+catchopt_add_subdirectories()

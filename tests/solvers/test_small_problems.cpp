@@ -6,16 +6,11 @@
 
 #include <memory>
 
+#include "catchopt/test_support/finite_differences.hpp"
 #include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
 namespace {
-
-Eigen::MatrixXd dense(const SparsityPattern& pattern, const Eigen::VectorXd& values, int rows, int cols) {
-  Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(rows, cols);
-  for (int k = 0; k < pattern.size(); ++k) matrix(pattern.rows[k], pattern.cols[k]) += values[k];
-  return matrix;
-}
 
 void checkDerivatives(const NonlinearProgram& problem, const Eigen::VectorXd& x) {
   const int n = problem.numVariables();
@@ -25,17 +20,17 @@ void checkDerivatives(const NonlinearProgram& problem, const Eigen::VectorXd& x)
   problem.objectiveGradient(x, gradient);
   Eigen::VectorXd jacobian_values(problem.jacobianStructure().size());
   problem.jacobianValues(x, jacobian_values);
-  const Eigen::MatrixXd jacobian = dense(problem.jacobianStructure(), jacobian_values, m, n);
+  const Eigen::MatrixXd jacobian = denseFromTriplets(problem.jacobianStructure(), jacobian_values, m, n);
   Eigen::VectorXd multipliers = Eigen::VectorXd::LinSpaced(m, 0.7, -1.3);
   Eigen::VectorXd hessian_values(problem.hessianStructure().size());
   problem.hessianValues(x, 0.9, multipliers, hessian_values);
-  Eigen::MatrixXd hessian = dense(problem.hessianStructure(), hessian_values, n, n);
+  Eigen::MatrixXd hessian = denseFromTriplets(problem.hessianStructure(), hessian_values, n, n);
   hessian = hessian.selfadjointView<Eigen::Lower>();
   auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
     Eigen::VectorXd grad(n), values(problem.jacobianStructure().size());
     problem.objectiveGradient(at, grad);
     problem.jacobianValues(at, values);
-    return Eigen::VectorXd(0.9 * grad + dense(problem.jacobianStructure(), values, m, n).transpose() * multipliers);
+    return Eigen::VectorXd(0.9 * grad + denseFromTriplets(problem.jacobianStructure(), values, m, n).transpose() * multipliers);
   };
   for (int i = 0; i < n; ++i) {
     Eigen::VectorXd plus = x, minus = x;
@@ -55,15 +50,10 @@ void checkDerivatives(const NonlinearProgram& problem, const Eigen::VectorXd& x)
     problem.residuals(x, r);
     EXPECT_NEAR(problem.objective(x), problem.residualScale() * 0.5 * r.squaredNorm(), 1e-12);
     problem.residualJacobianValues(x, values);
-    const Eigen::MatrixXd residual_jacobian = dense(problem.residualJacobianStructure(), values, k, n);
-    for (int i = 0; i < n; ++i) {
-      Eigen::VectorXd plus = x, minus = x, r_plus(k), r_minus(k);
-      plus[i] += h;
-      minus[i] -= h;
-      problem.residuals(plus, r_plus);
-      problem.residuals(minus, r_minus);
-      EXPECT_LT((residual_jacobian.col(i) - (r_plus - r_minus) / (2 * h)).cwiseAbs().maxCoeff(), 1e-6);
-    }
+    const Eigen::MatrixXd residual_jacobian = denseFromTriplets(problem.residualJacobianStructure(), values, k, n);
+    const Eigen::MatrixXd finite_differences = centralDifferenceJacobian(
+        [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) { problem.residuals(at, out); }, x, k, h);
+    EXPECT_LT((residual_jacobian - finite_differences).cwiseAbs().maxCoeff(), 1e-6) << "dr/dx";
   }
 }
 

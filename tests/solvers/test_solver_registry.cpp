@@ -21,15 +21,12 @@ namespace {
 class BoxProjection : public SmallProblem {
  public:
   static constexpr double kOptimum = 0.25;
-  BoxProjection() {
+  BoxProjection() : SmallProblem("test/box_projection", 3, 0) {
     for (int i = 0; i < 3; ++i) {
       hessian_.rows.push_back(i);
       hessian_.cols.push_back(i);
     }
   }
-  std::string name() const override { return "test/box_projection"; }
-  int numVariables() const override { return 3; }
-  int numConstraints() const override { return 0; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower.setZero();
     upper.setOnes();

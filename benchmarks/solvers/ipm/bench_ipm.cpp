@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "catchopt/test_support/reference_scenario.hpp"
+#include "catchopt/test_support/solve_benchmark.hpp"
 
 #include <memory>
 
@@ -28,20 +29,7 @@ void solveBenchmark(benchmark::State& state, PathObjective objective, bool warm)
   const PathParameterData d = reference().problemData(static_cast<int>(state.range(0)), objective);
   const auto problem = makePathParameterProblem(d, {objective});
   SolverType solver;
-  const SolveResult result = solver.solve(*problem);
-  if (!result.isOptimal()) {
-    state.SkipWithError(("not optimal: " + result.message).c_str());
-    return;
-  }
-  if (warm) solver.setWarmStart(result);
-  int iterations = 0;
-  for (auto _ : state) {
-    const SolveResult r = solver.solve(*problem);
-    iterations = r.iterations;
-    benchmark::DoNotOptimize(r.objective_value);
-  }
-  state.counters["iterations"] = iterations;
-  state.counters["cold_iterations"] = result.iterations;
+  benchmarks::timeSolves(state, solver, *problem, warm);
 }
 
 void BM_IpmTimeCold(benchmark::State& s) { solveBenchmark<InteriorPointSolver>(s, PathObjective::kTime, false); }

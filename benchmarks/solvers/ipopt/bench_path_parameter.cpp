@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "catchopt/test_support/reference_scenario.hpp"
+#include "catchopt/test_support/solve_benchmark.hpp"
 
 #include <memory>
 
@@ -40,21 +41,7 @@ void solveBenchmark(benchmark::State& state, PathObjective objective, bool warm)
       buildPathParameterData(ref.model, ref.data, *ref.path, ref.settings(static_cast<int>(state.range(0)), objective));
   const auto problem = makePathParameterProblem(d, {objective});
   IpoptSolver solver;
-  SolveResult result = solver.solve(*problem);
-  if (!result.isOptimal()) {
-    state.SkipWithError(("not optimal: " + result.message).c_str());
-    return;
-  }
-  const int cold_iterations = result.iterations;
-  if (warm) solver.setWarmStart(result);
-  int iterations = 0;
-  for (auto _ : state) {
-    const SolveResult r = solver.solve(*problem);
-    iterations = r.iterations;
-    benchmark::DoNotOptimize(r.objective_value);
-  }
-  state.counters["iterations"] = iterations;
-  state.counters["cold_iterations"] = cold_iterations;
+  benchmarks::timeSolves(state, solver, *problem, warm);
 }
 
 void BM_SolveTime(benchmark::State& state) { solveBenchmark(state, PathObjective::kTime, false); }

@@ -35,21 +35,25 @@ void gridSizes(benchmark::internal::Benchmark* bench) {
   bench->Unit(benchmark::kMicrosecond);
 }
 
-void BM_Feasibility(benchmark::State& state) {
+// Times answer(data) on the reference data of state.range(0) points, the
+// coefficients built once outside the loop.
+template <typename Answer>
+void timeOnReferenceData(benchmark::State& state, Answer answer) {
   const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
-  for (auto _ : state) {
-    catchopt::ReachabilityReport report = catchopt::analyzeReachability(data);
-    benchmark::DoNotOptimize(report.feasible);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(answer(data));
+}
+
+void BM_Feasibility(benchmark::State& state) {
+  timeOnReferenceData(state, [](const catchopt::PathParameterData& data) {
+    return catchopt::analyzeReachability(data).feasible;
+  });
 }
 BENCHMARK(BM_Feasibility)->Apply(gridSizes);
 
 void BM_TimeOptimal(benchmark::State& state) {
-  const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
-  for (auto _ : state) {
-    catchopt::TimeOptimalProfile profile = catchopt::computeTimeOptimalProfile(data);
-    benchmark::DoNotOptimize(profile.duration);
-  }
+  timeOnReferenceData(state, [](const catchopt::PathParameterData& data) {
+    return catchopt::computeTimeOptimalProfile(data).duration;
+  });
 }
 BENCHMARK(BM_TimeOptimal)->Apply(gridSizes);
 
@@ -69,14 +73,13 @@ void BM_TimeOptimalWithCoefficients(benchmark::State& state) {
 BENCHMARK(BM_TimeOptimalWithCoefficients)->Apply(gridSizes);
 
 void BM_IpoptTimeOptimal(benchmark::State& state) {
-  const catchopt::PathParameterData data = robot().build(static_cast<int>(state.range(0)), kBInit);
-  for (auto _ : state) {
+  timeOnReferenceData(state, [](const catchopt::PathParameterData& data) {
     const auto problem = catchopt::makePathParameterProblem(data, {catchopt::PathObjective::kTime});
     catchopt::IpoptSolver ipopt;
     const catchopt::SolveResult result = ipopt.solve(*problem);
     if (!result.isOptimal()) throw std::runtime_error("Ipopt failed on the reference problem: " + result.message);
-    benchmark::DoNotOptimize(result.objective_value);
-  }
+    return result.objective_value;
+  });
 }
 BENCHMARK(BM_IpoptTimeOptimal)->Apply(gridSizes);
 

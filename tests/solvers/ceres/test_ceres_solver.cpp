@@ -6,6 +6,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/ceres_solver.hpp"
+#include "catchopt/test_support/small_problem_checks.hpp"
 #include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
@@ -16,15 +17,12 @@ namespace {
 /// the case where Ceres' projected steps stall without the active set.
 class BoundedRosenbrock : public SmallProblem {
  public:
-  BoundedRosenbrock() {
+  BoundedRosenbrock() : SmallProblem("test/bounded_rosenbrock", 2, 0) {
     residual_jacobian_.rows = {0, 0, 1};
     residual_jacobian_.cols = {0, 1, 0};
     hessian_.rows = {0, 1, 1};
     hessian_.cols = {0, 0, 1};
   }
-  std::string name() const override { return "test/bounded_rosenbrock"; }
-  int numVariables() const override { return 2; }
-  int numConstraints() const override { return 0; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower << -kInfinity, -kInfinity;
     upper << 0.5, kInfinity;
@@ -79,11 +77,11 @@ TEST(CeresOptions, IsValidAndSetOptionRefuseBadValues) {
   EXPECT_THROW(CeresSolver{options}, InputError);
 
   CeresSolver solver;
-  EXPECT_THROW(solver.setOption("penalty", "10"), InputError);
-  EXPECT_THROW(solver.setOption("linear_solver", "iterative_schur"), InputError);
-  EXPECT_THROW(solver.setOption("initial_penalty", "nan"), InputError);
-  EXPECT_THROW(solver.setOption("max_outer_iterations", "0"), InputError);
-  EXPECT_THROW(solver.setOption("num_threads", "two"), InputError);
+  expectOptionsRefused(solver, {{"penalty", "10"},
+                                {"linear_solver", "iterative_schur"},
+                                {"initial_penalty", "nan"},
+                                {"max_outer_iterations", "0"},
+                                {"num_threads", "two"}});
   EXPECT_EQ(solver.getOptions().max_outer_iterations, 40);
   solver.setOption("initial_penalty", "100");
   solver.setOption("linear_solver", "dense_qr");
@@ -129,11 +127,7 @@ TEST(CeresSolver, DiscProblemThroughAugmentedLagrangian) {
 TEST(CeresSolver, SimplexProjectionWithScaledResiduals) {
   CeresSolver solver;
   const SolveResult result = solver.solve(SimplexProjection());
-  ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
-  EXPECT_NEAR(result.objective_value, SimplexProjection::kOptimum, 1e-7);
-  EXPECT_NEAR(result.x[0], 0.75, 1e-6);
-  EXPECT_NEAR(result.x[1], 0.25, 1e-6);
-  EXPECT_NEAR(result.x[2], 0.0, 1e-9);
+  expectSimplexProjectionOptimum(result, 1e-9);
   EXPECT_GT(result.iterations, 0);
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "catchopt/test_support/small_problem_checks.hpp"
 #include "catchopt/test_support/small_problems.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/ipm_solver.hpp"
@@ -15,13 +16,10 @@ namespace {
 /// the optimal vertex is (3, 1), f* = -5 (the others give -4).
 class SmallLp : public testing::SmallProblem {
  public:
-  SmallLp() {
+  SmallLp() : testing::SmallProblem("test/lp", 2, 2) {
     jacobian_.rows = {0, 0, 1, 1};
     jacobian_.cols = {0, 1, 0, 1};
   }
-  std::string name() const override { return "test/lp"; }
-  int numVariables() const override { return 2; }
-  int numConstraints() const override { return 2; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower.setZero();
     upper.setConstant(kInfinity);
@@ -49,12 +47,7 @@ class SmallLp : public testing::SmallProblem {
 TEST(IpmSmall, Hs071ReachesKnownOptimum) {
   InteriorPointSolver solver;
   const testing::Hs071 problem;
-  const SolveResult result = solver.solve(problem);
-  ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
-  EXPECT_NEAR(result.objective_value, testing::Hs071::kOptimum, 1e-6);
-  EXPECT_NEAR(result.x[1], 4.7430, 1e-3);
-  EXPECT_NEAR(result.x[2], 3.8211, 1e-3);
-  EXPECT_GT(result.iterations, 0);
+  testing::expectHs071Optimum(solver.solve(problem), 1e-6, 1e-3);
 }
 
 TEST(IpmSmall, LinearProgramEndsAtTheOptimalVertex) {
@@ -73,12 +66,7 @@ TEST(IpmSmall, LinearProgramEndsAtTheOptimalVertex) {
 TEST(IpmSmall, SimplexProjectionQpWithActiveBound) {
   InteriorPointSolver solver;
   const testing::SimplexProjection problem;
-  const SolveResult result = solver.solve(problem);
-  ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
-  EXPECT_NEAR(result.objective_value, testing::SimplexProjection::kOptimum, 1e-7);
-  EXPECT_NEAR(result.x[0], 0.75, 1e-6);
-  EXPECT_NEAR(result.x[1], 0.25, 1e-6);
-  EXPECT_NEAR(result.x[2], 0.0, 1e-6);
+  testing::expectSimplexProjectionOptimum(solver.solve(problem), 1e-6);
 }
 
 TEST(IpmSmall, InfeasibleDiscIsReportedInfeasible) {
@@ -112,11 +100,8 @@ TEST(IpmSmall, WarmStartFromTheOptimumTakesFewerIterations) {
 
 TEST(IpmOptions, BadValuesAndUnknownKeysAreRefused) {
   InteriorPointSolver solver;
-  EXPECT_THROW(solver.setOption("tol", "-1"), InputError);
-  EXPECT_THROW(solver.setOption("tol", "abc"), InputError);
-  EXPECT_THROW(solver.setOption("max_iter", "-3"), InputError);
-  EXPECT_THROW(solver.setOption("bound_push", "0.7"), InputError);
-  EXPECT_THROW(solver.setOption("warm_start", "maybe"), InputError);
+  testing::expectOptionsRefused(
+      solver, {{"tol", "-1"}, {"tol", "abc"}, {"max_iter", "-3"}, {"bound_push", "0.7"}, {"warm_start", "maybe"}});
   try {
     solver.setOption("no_such_option", "1");
     FAIL() << "unknown key accepted";

@@ -5,6 +5,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/nlopt_solver.hpp"
+#include "catchopt/test_support/small_problem_checks.hpp"
 #include "catchopt/test_support/small_problems.hpp"
 
 namespace catchopt::testing {
@@ -55,12 +56,12 @@ TEST(NloptOptions, IsValidRejectsBadFields) {
 
 TEST(NloptOptions, SetOptionRefusesUnknownKeysAndBadValues) {
   NloptSolver solver;
-  EXPECT_THROW(solver.setOption("tolerance", "1e-6"), InputError);
-  EXPECT_THROW(solver.setOption("xtol_rel", "small"), InputError);
-  EXPECT_THROW(solver.setOption("xtol_rel", "1e-6x"), InputError);
-  EXPECT_THROW(solver.setOption("xtol_rel", "-1"), InputError);
-  EXPECT_THROW(solver.setOption("max_evaluations", "2.5"), InputError);
-  EXPECT_THROW(solver.setOption("algorithm", "nelder-mead"), InputError);
+  expectOptionsRefused(solver, {{"tolerance", "1e-6"},
+                                {"xtol_rel", "small"},
+                                {"xtol_rel", "1e-6x"},
+                                {"xtol_rel", "-1"},
+                                {"max_evaluations", "2.5"},
+                                {"algorithm", "nelder-mead"}});
   // A refused value leaves the options as they were.
   EXPECT_EQ(solver.getOptions().algorithm, "slsqp");
   solver.setOption("max_evaluations", "123");
@@ -73,13 +74,8 @@ TEST(NloptOptions, SetOptionRefusesUnknownKeysAndBadValues) {
 TEST(NloptSolver, SlsqpSolvesHs071) {
   NloptSolver solver;
   const SolveResult result = solver.solve(Hs071());
-  ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
-  EXPECT_NEAR(result.objective_value, Hs071::kOptimum, 1e-6);
-  EXPECT_NEAR(result.x[1], 4.74299963, 1e-4);
-  EXPECT_NEAR(result.x[2], 3.82114998, 1e-4);
-  EXPECT_NEAR(result.x[3], 1.37940829, 1e-4);
+  expectHs071Optimum(result, 1e-6, 1e-4);
   EXPECT_EQ(result.solver, "nlopt");
-  EXPECT_GT(result.iterations, 0);
   EXPECT_GE(result.solver_status_code, 1);
 }
 

@@ -1,7 +1,7 @@
 # Hand-made data only: the analysis, the projection and the known optima.
 catchopt_add_test(test_reachability_analysis
   SOURCES test_reachability_analysis.cpp test_interval_projection.cpp
-  LIBS catchopt::solver_reachability catchopt::core)
+  LIBS catchopt::solver_reachability catchopt::core catchopt::test_support)
 # The internal projection (src/half_plane.hpp) is tested against brute force.
 target_include_directories(test_reachability_analysis PRIVATE ${PROJECT_SOURCE_DIR}/solvers/reachability/src)
 

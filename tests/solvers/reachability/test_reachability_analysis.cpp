@@ -13,6 +13,7 @@ namespace {
 
 using testing::doubleIntegrator;
 using testing::emptyData;
+using testing::greedyIsNotOptimalData;
 
 // Closed-form discrete optimum of the double integrator with |s''| <= A and
 // b_0 = b_{N-1} = 0: the greatest feasible profile is
@@ -226,16 +227,9 @@ TEST(Degenerate, NearZeroInertiaCoefficientActsAsZero) {
 }
 
 TEST(Certificate, GreedyIsNotOptimalWhenACouplingRowBinds) {
-  // Interval 1 has a joint with m = 0, c = 1: b_1 + b_2 <= 2, a row whose
-  // coefficients have the same sign. Greedy takes b_1 = 2, forcing b_2 = 0;
-  // b_1 = b_2 = 1 is faster. The certificate must not hold.
-  PathParameterData data = emptyData(3, 2);
-  data.m_mid.row(0).setConstant(1.0);
-  data.tau_min[0] = -100.0;
-  data.tau_max[0] = 100.0;
-  data.c_mid(1, 1) = 1.0;
-  data.b_init = 2.0;
-  data.b_end.reset();
+  // A coupling row b_1 + b_2 <= 2 (greedyIsNotOptimalData): greedy takes
+  // b_1 = 2, forcing b_2 = 0; b_1 = b_2 = 1 is faster. The certificate must not hold.
+  const PathParameterData data = greedyIsNotOptimalData();
   const TimeOptimalProfile profile = computeTimeOptimalProfile(data);
   ASSERT_TRUE(profile.report.feasible);
   EXPECT_FALSE(profile.optimality_certified);

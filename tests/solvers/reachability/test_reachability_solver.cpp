@@ -232,13 +232,7 @@ TEST(ReachabilitySolverOptions, SetOptionValidates) {
 TEST(ReachabilitySolverCertificate, UncertifiedGreedyIsNotCalledOptimal) {
   // The constructed case of test_reachability_analysis (Certificate.*): the
   // greedy profile is feasible but slower than another one.
-  PathParameterData data = testing::emptyData(3, 2);
-  data.m_mid.row(0).setConstant(1.0);
-  data.tau_min[0] = -100.0;
-  data.tau_max[0] = 100.0;
-  data.c_mid(1, 1) = 1.0;
-  data.b_init = 2.0;
-  data.b_end.reset();
+  const PathParameterData data = testing::greedyIsNotOptimalData();
   const auto problem = makePathParameterProblem(data, {PathObjective::kTime});
   ReachabilitySolver solver;
   const SolveResult strict = solver.solve(*problem);

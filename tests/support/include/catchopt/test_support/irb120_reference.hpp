@@ -1,36 +1,21 @@
 #pragma once
 // The reference problems of the reachability tests and benchmark: the
-// shipped IRB 120 model and the CubicPath from q = 0 to
-// (0.5, 0.6, -0.3, 0.3, -0.5, 0.2) with end tangents q'(0) = q'(1) = q_end
-// (a straight joint-space line, so q' never vanishes), torque limits
+// shipped IRB 120 model and data, kept, with the reference path of
+// reference_problems.hpp (a straight joint-space line from q = 0 to
+// referenceEnd(), so q' never vanishes, or a curved variant), torque limits
 // -/+ effort_limit.
-
-#include <Eigen/Core>
-#include <memory>
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/model.hpp"
-#include "catchopt/core/path/cubic_path.hpp"
-#include "catchopt/core/urdf.hpp"
-#include "catchopt/problems/path_parameter_builder.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
 
 namespace catchopt::testing {
-
-inline Eigen::VectorXd referenceEnd() {
-  Eigen::VectorXd q_end(6);
-  q_end << 0.5, 0.6, -0.3, 0.3, -0.5, 0.2;
-  return q_end;
-}
 
 struct Irb120Reference {
   Model model = loadUrdf(defaultRobotPath());
   Data data{model};
-  /// curvature 0: tangents q_end at both ends (a line); otherwise
-  /// q'(0) = (1 - curvature) q_end, q'(1) = (1 + curvature) q_end.
-  CubicPath path(double curvature = 0.0) const {
-    const Eigen::VectorXd q_end = referenceEnd();
-    return CubicPath(Eigen::VectorXd::Zero(6), q_end, (1.0 - curvature) * q_end, (1.0 + curvature) * q_end);
-  }
+  /// referencePath(curvature) (reference_problems.hpp).
+  CubicPath path(double curvature = 0.0) const { return referencePath(curvature); }
   PathParameterData build(int num_points, double b_init = 0.0, double s_begin = 0.0, double curvature = 0.0) {
     PathParameterSettings settings;
     settings.num_points = num_points;

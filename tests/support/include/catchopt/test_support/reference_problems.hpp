@@ -22,17 +22,22 @@ inline Eigen::VectorXd referenceEnd() {
   return q;
 }
 
+/// The reference path from q = 0 to referenceEnd(). curvature 0: tangents
+/// q_end at both ends (the straight line); otherwise
+/// q'(0) = (1 - curvature) q_end, q'(1) = (1 + curvature) q_end.
+inline CubicPath referencePath(double curvature = 0.0) {
+  const Eigen::VectorXd q_end = referenceEnd();
+  return CubicPath(Eigen::VectorXd::Zero(6), q_end, (1.0 - curvature) * q_end, (1.0 + curvature) * q_end);
+}
+
 /// settings.num_points and objective set here; the rest as given.
 inline PathParameterData referenceData(PathObjective objective, int num_points,
                                        PathParameterSettings settings = {}) {
   const Model model = loadUrdf(defaultRobotPath());
   Data data(model);
-  const Eigen::VectorXd q_start = Eigen::VectorXd::Zero(6);
-  const Eigen::VectorXd q_end = referenceEnd();
-  const CubicPath path(q_start, q_end, q_end - q_start, q_end - q_start);
   settings.num_points = num_points;
   settings.objective = objective;
-  return buildPathParameterData(model, data, path, settings);
+  return buildPathParameterData(model, data, referencePath(), settings);
 }
 
 /// One joint q = L s with inertia I and |tau| <= tau_max, no gravity, no

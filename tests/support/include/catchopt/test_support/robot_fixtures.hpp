@@ -3,10 +3,12 @@
 // joint limits, and a small URDF chain to break in controlled ways.
 
 #include <Eigen/Core>
+#include <array>
 #include <random>
 #include <string>
 
 #include "catchopt/core/model.hpp"
+#include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt::test {
@@ -24,6 +26,17 @@ inline Eigen::VectorXd randomConfiguration(const Model& model, std::mt19937& rng
     q[i] = u(rng);
   }
   return q;
+}
+
+using SixJoints = std::array<double, 6>;
+
+/// The cubic Hermite path of a six-joint arm from q0 to q1 with end tangents
+/// q'(0) = d0 and q'(1) = d1, written out joint by joint.
+inline CubicPath sixJointCubic(const SixJoints& q0, const SixJoints& q1, const SixJoints& d0, const SixJoints& d1) {
+  const auto vector = [](const SixJoints& values) {
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(values.data(), 6));
+  };
+  return CubicPath(vector(q0), vector(q1), vector(d0), vector(d1));
 }
 
 /// Uniform in [-scale, scale]^n.

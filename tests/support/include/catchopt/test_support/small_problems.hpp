@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "catchopt/problems/nonlinear_program.hpp"
@@ -15,14 +16,26 @@
 namespace catchopt::testing {
 
 /// Base for small problems: sparse structures given as explicit triplets.
+/// Name and sizes are given to the constructor.
 class SmallProblem : public NonlinearProgram {
  public:
+  std::string name() const override { return name_; }
+  int numVariables() const override { return num_variables_; }
+  int numConstraints() const override { return num_constraints_; }
   const SparsityPattern& jacobianStructure() const override { return jacobian_; }
   const SparsityPattern& hessianStructure() const override { return hessian_; }
   const SparsityPattern& residualJacobianStructure() const override { return residual_jacobian_; }
 
  protected:
+  SmallProblem(std::string name, int num_variables, int num_constraints)
+      : name_(std::move(name)), num_variables_(num_variables), num_constraints_(num_constraints) {}
+
   SparsityPattern jacobian_, hessian_, residual_jacobian_;
+
+ private:
+  std::string name_;
+  int num_variables_;
+  int num_constraints_;
 };
 
 /// Hock & Schittkowski problem 71 (Ipopt's examples/hs071_cpp):
@@ -33,7 +46,7 @@ class SmallProblem : public NonlinearProgram {
 class Hs071 : public SmallProblem {
  public:
   static constexpr double kOptimum = 17.014017289;
-  Hs071() {
+  Hs071() : SmallProblem("test/hs071", 4, 2) {
     for (int r = 0; r < 2; ++r) {
       for (int c = 0; c < 4; ++c) {
         jacobian_.rows.push_back(r);
@@ -47,9 +60,6 @@ class Hs071 : public SmallProblem {
       }
     }
   }
-  std::string name() const override { return "test/hs071"; }
-  int numVariables() const override { return 4; }
-  int numConstraints() const override { return 2; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower.setConstant(1.0);
     upper.setConstant(5.0);
@@ -99,7 +109,7 @@ class DiscLeastSquares : public SmallProblem {
  public:
   static double optimum() { return 0.5 * std::pow(std::sqrt(5.0) - 1.0, 2) + 0.25; }
   static Eigen::Vector4d solution() { return {2.0 / std::sqrt(5.0), 1.0 / std::sqrt(5.0), 0.5, 2.5}; }
-  DiscLeastSquares() {
+  DiscLeastSquares() : SmallProblem("test/disc_least_squares", 4, 2) {
     jacobian_.rows = {0, 0, 1, 1};
     jacobian_.cols = {0, 1, 0, 1};
     hessian_.rows = {0, 1, 2, 3};
@@ -107,9 +117,6 @@ class DiscLeastSquares : public SmallProblem {
     residual_jacobian_.rows = {0, 1, 2, 3};
     residual_jacobian_.cols = {0, 1, 2, 3};
   }
-  std::string name() const override { return "test/disc_least_squares"; }
-  int numVariables() const override { return 4; }
-  int numConstraints() const override { return 2; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower << -kInfinity, -kInfinity, 0.5, -kInfinity;
     upper << kInfinity, kInfinity, 0.5, 2.5;
@@ -156,7 +163,7 @@ class DiscLeastSquares : public SmallProblem {
 class SimplexProjection : public SmallProblem {
  public:
   static constexpr double kOptimum = 1.5 * 0.1875;
-  SimplexProjection() {
+  SimplexProjection() : SmallProblem("test/simplex_projection", 3, 1) {
     jacobian_.rows = {0, 0, 0};
     jacobian_.cols = {0, 1, 2};
     hessian_.rows = {0, 1, 2};
@@ -164,9 +171,6 @@ class SimplexProjection : public SmallProblem {
     residual_jacobian_.rows = {0, 1, 2};
     residual_jacobian_.cols = {0, 1, 2};
   }
-  std::string name() const override { return "test/simplex_projection"; }
-  int numVariables() const override { return 3; }
-  int numConstraints() const override { return 1; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower.setZero();
     upper.setConstant(kInfinity);
@@ -212,7 +216,7 @@ class SimplexProjection : public SmallProblem {
 ///   min 1/2 (x0^2 + x1^2)  s.t.  x0^2 + x1^2 <= 1,  x0 + x1 >= 2.
 class InfeasibleDisc : public SmallProblem {
  public:
-  InfeasibleDisc() {
+  InfeasibleDisc() : SmallProblem("test/infeasible_disc", 2, 2) {
     jacobian_.rows = {0, 0, 1, 1};
     jacobian_.cols = {0, 1, 0, 1};
     hessian_.rows = {0, 1};
@@ -220,9 +224,6 @@ class InfeasibleDisc : public SmallProblem {
     residual_jacobian_.rows = {0, 1};
     residual_jacobian_.cols = {0, 1};
   }
-  std::string name() const override { return "test/infeasible_disc"; }
-  int numVariables() const override { return 2; }
-  int numConstraints() const override { return 2; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower.setConstant(-kInfinity);
     upper.setConstant(kInfinity);

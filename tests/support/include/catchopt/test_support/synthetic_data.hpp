@@ -10,7 +10,7 @@
 namespace catchopt::testing {
 
 /// Empty data of the right sizes on the grid of N points from s_begin.
-inline PathParameterData emptyData(int nq, int N, double s_begin = 0.0) {
+inline PathParameterData emptyDataOfJoints(int nq, int N, double s_begin = 0.0) {
   PathParameterData d;
   d.num_points = N;
   d.s_begin = s_begin;
@@ -25,7 +25,7 @@ inline PathParameterData emptyData(int nq, int N, double s_begin = 0.0) {
 /// Smooth pseudo-random coefficients (seeded) of a plausible magnitude:
 /// m ~ 1-3, c ~ +-1, g ~ +-2, limits 6-10 Nm.
 inline PathParameterData randomData(int nq, int N, unsigned seed) {
-  PathParameterData d = emptyData(nq, N);
+  PathParameterData d = emptyDataOfJoints(nq, N);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::MatrixXd amp(nq, 8);
@@ -56,7 +56,7 @@ inline PathParameterData randomData(int nq, int N, unsigned seed) {
 /// motion rest-to-rest is bang-bang with T* = 2 sqrt(L / a_max),
 /// a_max = tau_max / I.
 inline PathParameterData lineData(int N, double L, double inertia, double tau_max) {
-  PathParameterData d = emptyData(1, N);
+  PathParameterData d = emptyDataOfJoints(1, N);
   d.m_mid.setConstant(inertia * L);
   d.m_grid.setConstant(inertia * L);
   d.dq_mid.setConstant(L);
