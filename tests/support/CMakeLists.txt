@@ -1,7 +1,8 @@
 # catchopt::test_support: the fixtures shared by the tests and the benchmarks
 # (small problems with known optima, the IRB 120 reference problems and
-# scenario, synthetic path-parameter data, robot and sweep fixtures), header
-# only, included as "catchopt/test_support/<name>.hpp". Not a layer of the
+# scenario, synthetic path-parameter data, robot and sweep fixtures, shared
+# checks and finite differences, the benchmarks' timing loop), header only,
+# included as "catchopt/test_support/<name>.hpp". Not a layer of the
 # library graph: it sits above every library it serves.
 add_library(catchopt_test_support INTERFACE)
 add_library(catchopt::test_support ALIAS catchopt_test_support)
