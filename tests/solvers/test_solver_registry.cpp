@@ -21,15 +21,12 @@ namespace {
 class BoxProjection : public SmallProblem {
  public:
   static constexpr double kOptimum = 0.25;
-  BoxProjection() {
+  BoxProjection() : SmallProblem("test/box_projection", 3, 0) {
     for (int i = 0; i < 3; ++i) {
       hessian_.rows.push_back(i);
       hessian_.cols.push_back(i);
     }
   }
-  std::string name() const override { return "test/box_projection"; }
-  int numVariables() const override { return 3; }
-  int numConstraints() const override { return 0; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override {
     lower.setZero();
     upper.setOnes();
@@ -157,7 +154,7 @@ TEST(SolverRegistry, RunTimeBackendIsListedMadeAndDescribed) {
 }
 
 TEST(SolverRegistry, ListingFunctionOfTheParameterizedTestsSeesIt) {
-  // backendsAccepting() is what tests/cross_backend instantiates its TEST_P
+  // backendsAccepting() is what tests/solvers instantiates its TEST_P
   // cases from: the run-time backend is there for a problem it takes and
   // absent, by capability, for one it does not.
   EXPECT_TRUE(contains(backendsAccepting(BoxProjection()), "projected_gradient"));
