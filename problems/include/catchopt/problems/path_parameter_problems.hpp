@@ -17,7 +17,7 @@
 //  * SqrtDevice::kFloor: dt_i = 2 ds / (sqrt(b_i + eps) + sqrt(b_{i+1} + eps)),
 //    eps = floor_epsilon. Every dt_i comes out short by O(sqrt(eps)) near
 //    b = 0, so an active T_catch is overrun and the energy optimum moves by
-//    about 4 sqrt(eps) relative (measured in tests/ipopt); the time optimum
+//    about 4 sqrt(eps) relative (measured in tests/solvers/ipopt); the time optimum
 //    does not move (its b is the largest profile the limits allow).
 //
 // Variable layouts (x):

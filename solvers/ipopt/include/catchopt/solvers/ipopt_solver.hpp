@@ -29,7 +29,7 @@
 namespace catchopt {
 
 /// Defaults chosen by measurement on the reference scenario (see
-/// benchmarks/path_parameter and docs/formulation.md); keys of setOption()
+/// benchmarks/solvers/ipopt and docs/formulation.md); keys of setOption()
 /// are Ipopt's own option names, given after each field.
 struct IpoptOptions : TableOptions<IpoptOptions> {
   /// Ipopt "tol": relative convergence tolerance of the scaled NLP error, > 0.
