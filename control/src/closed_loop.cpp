@@ -157,16 +157,6 @@ void PlantLoop::summarize() {
 
 }  // namespace
 
-std::string toString(ResolvePolicy policy) {
-  return policy == ResolvePolicy::kEverySample ? "every_sample" : "per_interval";
-}
-
-ResolvePolicy resolvePolicyFromString(const std::string& name) {
-  if (name == "every_sample") return ResolvePolicy::kEverySample;
-  if (name == "per_interval") return ResolvePolicy::kPerInterval;
-  throw InputError("unknown resolve policy '" + name + "' (expected every_sample or per_interval)");
-}
-
 void toolState(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                double tool_offset, Eigen::Vector3d& position, Eigen::Vector3d& velocity) {
   Eigen::MatrixXd J(6, model.nq);

@@ -77,11 +77,9 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
     o.averaging = *averaging;
   }
   if (auto name = node.optionalString("resolve")) {
-    try {
-      o.resolve = resolvePolicyFromString(*name);
-    } catch (const InputError& e) {
-      node.fail("resolve", e.what());
-    }
+    const auto resolve = parseEnum<ResolvePolicy>(*name);
+    if (!resolve) node.fail("resolve", "expected " + enumNameList<ResolvePolicy>() + ", got '" + *name + "'");
+    o.resolve = *resolve;
   }
   o.warm_start = node.optionalBool("warm_start").value_or(o.warm_start);
   if (auto name = node.optionalString("estimator")) {

@@ -36,6 +36,7 @@
 // the catch; runClosedLoop() is the plant loop around them.
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -59,9 +60,10 @@ enum class ResolvePolicy {
   kEverySample,  ///< re-solve at every sample (the default)
   kPerInterval,  ///< the report's loop: re-solve after floor(dt_0 / Ts) samples of one solution
 };
-std::string toString(ResolvePolicy policy);
-/// "every_sample", "per_interval"; InputError otherwise.
-ResolvePolicy resolvePolicyFromString(const std::string& name);
+/// Names for toString / parseEnum (core/enum_text.hpp).
+constexpr std::array<EnumName<ResolvePolicy>, 2> enumNames(ResolvePolicy) {
+  return {{{ResolvePolicy::kEverySample, "every_sample"}, {ResolvePolicy::kPerInterval, "per_interval"}}};
+}
 
 struct ClosedLoopOptions {
   /// Controller sample time Ts [s], > 0 (250 Hz).
