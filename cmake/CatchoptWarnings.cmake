@@ -9,6 +9,14 @@ endif()
 if(CATCHOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen switches to its hand-made aligned allocator when it sees
+  # __SANITIZE_ADDRESS__, but Debian's static libceres.a was compiled without
+  # sanitizers and so with the system allocator: the Eigen templates both
+  # instantiate (e.g. the AMD ordering of SimplicialLDLT) would then allocate
+  # one way and free the other, depending on which copy the linker keeps.
+  # glibc's and ASan's malloc both return 16-byte aligned blocks, so every
+  # translation unit of a program uses the system allocator, as Ceres does.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 function(catchopt_target_defaults target)
