@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libceres-dev libsuitesparse-dev
   libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox python3
 )
 
 missing=()
