@@ -13,7 +13,11 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/kinematics/inverse_kinematics.hpp"
 #include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/ball_section.hpp"
+#include "catchopt/experiments/config.hpp"
+#include "catchopt/experiments/path_section.hpp"
 #include "catchopt/experiments/robot_description.hpp"
+#include "catchopt/experiments/scenario.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
 #include "vector_arguments.hpp"
@@ -28,15 +32,31 @@ struct CatchPointArguments {
   std::optional<double> workspace_radius;  ///< default: the robot's workspace sphere
   double tool_offset = 0.0;
   bool drag = false;
-  std::string robot = "default";
+  std::string robot = "irb120";
+  std::string config;
   bool json = false;
 };
 
-void runCatchPoint(const CatchPointArguments& args) {
-  const RobotDescription robot = experiments::resolveRobot(args.robot, "");
-  if (!robot.workspace_sphere) throw InputError("--robot: robot '" + robot.name + "' defines no workspace sphere");
-  const Model model = loadUrdf(robot.urdf_path);
+// --config FILE: the robot, ball and (for q_current) path.q_init of a
+// configuration file; the flags for the throw are then not given.
+CatchPlan planFromConfig(const CatchPointArguments& args, const Model& model, const RobotDescription& robot) {
+  if (!args.ball_position.empty() || !args.ball_velocity.empty() || args.workspace_radius || args.drag) {
+    throw InputError("--config: the throw and catch-point options come from the file's ball section");
+  }
+  const experiments::ConfigDocument document = experiments::loadConfig(args.config);
+  document.require({"ball"}, "catch-point");
+  Eigen::VectorXd q_current = Eigen::VectorXd::Zero(model.nq);
+  if (!args.q_current.empty()) {
+    q_current = parseVectorArgument(args.q_current, "--q-current", model.nq);
+  } else if (document.has("path")) {
+    q_current = experiments::readPathSection(document.section("path"), document.baseDir()).q_init;
+  }
+  return experiments::readBallSection(document.section("ball"), robot, q_current).plan;
+}
+
+CatchPlan planFromFlags(const CatchPointArguments& args, const Model& model, const RobotDescription& robot) {
   Data data(model);
+  if (args.ball_position.empty() || args.ball_velocity.empty()) throw InputError("--ball-pos and --ball-vel (or --config) are required");
   BallState start;
   start.position = parseVectorArgument(args.ball_position, "--ball-pos", 3);
   start.velocity = parseVectorArgument(args.ball_velocity, "--ball-vel", 3);
@@ -50,8 +70,20 @@ void runCatchPoint(const CatchPointArguments& args) {
   if (args.workspace_radius) options.workspace_radius = *args.workspace_radius;
   options.tool_offset = args.tool_offset;
   const auto ik = makeInverseKinematics(model);
-  const CatchPlan plan = planCatch(model, data, *ik, flight, 0.0, q_current, options);
+  return planCatch(model, data, *ik, flight, 0.0, q_current, options);
+}
 
+void runCatchPoint(const CatchPointArguments& args) {
+  RobotDescription robot;
+  if (!args.config.empty()) {
+    robot = experiments::robotFromConfig(experiments::loadConfig(args.config));
+  } else {
+    robot = experiments::resolveRobot(args.robot, "");
+  }
+  if (!robot.workspace_sphere) throw InputError("--robot: robot '" + robot.name + "' defines no workspace sphere");
+  const Model model = loadUrdf(robot.urdf_path);
+  const CatchPlan plan = args.config.empty() ? planFromFlags(args, model, robot) : planFromConfig(args, model, robot);
+  const auto ik = makeInverseKinematics(model);
   const CatchPoint& point = plan.point;
   const bool has_point = point.catchable;
   nlohmann::json solutions = nlohmann::json::array();
@@ -90,15 +122,17 @@ void runCatchPoint(const CatchPointArguments& args) {
 void setupCatchPoint(CLI::App& app) {
   auto [command, args] =
       addCommand(app, "catch-point", "Catch point (report's heuristic) and IK for a thrown ball", &runCatchPoint);
-  command->add_option("--ball-pos", args->ball_position, "Ball position at t = 0, x,y,z [m]")->required();
-  command->add_option("--ball-vel", args->ball_velocity, "Ball velocity at t = 0, u,v,w [m/s]")->required();
+  command->add_option("--ball-pos", args->ball_position, "Ball position at t = 0, x,y,z [m]");
+  command->add_option("--ball-vel", args->ball_velocity, "Ball velocity at t = 0, u,v,w [m/s]");
+  command->add_option("--config", args->config,
+                      "Configuration file with a ball section (robot, throw, catch-point options; q_current = path.q_init)");
   command->add_option("--q-current", args->q_current, "Current joint configuration [rad] (default: zeros)");
   command->add_option("--workspace-radius", args->workspace_radius,
                       "Workspace sphere radius about the shoulder [m] (default: the robot's)");
   command->add_option("--tool-offset", args->tool_offset, "Tool tip distance along tool0 z [m]")->capture_default_str();
   command->add_flag("--drag", args->drag, "Quadratic air drag in the flight model");
   command->add_option("--robot", args->robot,
-                      "Robot description (robots/<name>/<name>.yaml) or URDF; default: the shipped IRB 120")
+                      "Robot name (robots/NAME/NAME.yaml), robot YAML or URDF")
       ->capture_default_str();
   addJsonFlag(command, args->json);
 }

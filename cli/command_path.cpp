@@ -1,6 +1,6 @@
 // catchopt path --config FILE --kind cubic|quartic|smooth [--samples K] [--out FILE]
-// Builds one of the planning paths from a path config (experiments/path.yaml)
-// and writes K samples of s, q, q', q'' as CSV.
+// Builds one of the planning paths from the path section of any configuration
+// file (experiments/path.yaml, experiments/reference.yaml ...) and writes K samples of s, q, q', q'' as CSV.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -11,7 +11,10 @@
 #include "catchopt/core/path/quartic_path.hpp"
 #include "catchopt/core/path/spline_path.hpp"
 #include "catchopt/core/urdf.hpp"
-#include "catchopt/experiments/yaml_reader.hpp"
+#include "catchopt/experiments/ball_section.hpp"
+#include "catchopt/experiments/config.hpp"
+#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/scenario.hpp"
 #include "catchopt/problems/path_smoothing.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
@@ -26,22 +29,6 @@ struct PathArguments {
   int samples = 101;
   std::string out;
 };
-
-Eigen::VectorXd joints(const experiments::YamlReader& node, const std::string& key, int nq) {
-  const std::vector<double> values = node.getDoubles(key);
-  if (static_cast<int>(values.size()) != nq) {
-    node.fail(key, "expected " + std::to_string(nq) + " values, got " + std::to_string(values.size()));
-  }
-  return Eigen::Map<const Eigen::VectorXd>(values.data(), nq);
-}
-
-CubicPath cubicFrom(const experiments::YamlReader& config, const Eigen::VectorXd& q_init,
-                    const Eigen::VectorXd& q_catch) {
-  const auto cubic = config.child("cubic");
-  cubic.rejectUnknownKeys({"dq_start", "dq_end"});
-  const int nq = static_cast<int>(q_init.size());
-  return CubicPath(q_init, q_catch, joints(cubic, "dq_start", nq), joints(cubic, "dq_end", nq));
-}
 
 void writeSamples(const GeometricPath& path, int samples, std::ostream& out) {
   const int n = path.dof();
@@ -62,45 +49,56 @@ void writeSamples(const GeometricPath& path, int samples, std::ostream& out) {
   }
 }
 
+// q_catch from the path section, or from the ball section's catch point.
+Eigen::VectorXd catchConfiguration(const experiments::ConfigDocument& document, const RobotDescription& robot,
+                                   const experiments::PathSection& path) {
+  if (path.q_catch) return *path.q_catch;
+  const auto ball = document.optionalSection("ball");
+  if (!ball) document.section("path").fail("q_catch", "missing required list of numbers (or give a ball section)");
+  return experiments::readBallSection(*ball, robot, path.q_init).plan.q_catch;
+}
+
+std::unique_ptr<GeometricPath> smoothPath(const Model& model, const Eigen::VectorXd& q_init,
+                                          const Eigen::VectorXd& q_catch, const experiments::SmoothSection& smooth) {
+  const PathSmoothingProblem problem(model, q_init, q_catch, smooth.settings);
+  auto solver = makeSolver(smooth.solver);
+  const SolveResult result = solver->solve(problem);
+  std::cerr << "path smoothing (" << solver->name() << ", N = " << smooth.settings.num_points
+            << "): " << toString(result.status) << ", cost " << result.objective_value << ", " << result.solve_ms
+            << " ms" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
+  if (!result.hasSolution()) throw std::runtime_error("path smoothing returned no solution");
+  return std::make_unique<SplinePath>(problem.toPath(result.x));
+}
+
 void runPath(const PathArguments& args) {
   if (args.samples < 2) throw InputError("--samples must be >= 2");
-  const auto config = experiments::YamlReader::fromFile(args.config);
-  config.rejectUnknownKeys({"robot", "q_init", "q_catch", "cubic", "quartic", "smooth"});
-  const std::string robot = config.optionalString("robot").value_or("");
-  const Model model = loadUrdf(robot.empty() ? defaultRobotPath() : robot);
-  const Eigen::VectorXd q_init = joints(config, "q_init", model.nq);
-  const Eigen::VectorXd q_catch = joints(config, "q_catch", model.nq);
+  if (args.kind != "cubic" && args.kind != "quartic" && args.kind != "smooth") {
+    throw InputError("--kind must be cubic, quartic or smooth, got '" + args.kind + "'");
+  }
+  const experiments::ConfigDocument document = experiments::loadConfig(args.config);
+  document.require({"path"}, "path");
+  const RobotDescription robot = experiments::robotFromConfig(document);
+  const Model model = loadUrdf(robot.urdf_path);
+  const experiments::YamlReader node = document.section("path");
+  const experiments::PathSection section = experiments::readPathSection(node, document.baseDir());
+  if (section.q_init.size() != model.nq) {
+    node.fail("q_init", "expected " + std::to_string(model.nq) + " values, got " + std::to_string(section.q_init.size()));
+  }
+  const Eigen::VectorXd q_catch = catchConfiguration(document, robot, section);
+  const auto [dq_start, dq_end] = section.tangents(q_catch);
+  const CubicPath cubic(section.q_init, q_catch, dq_start, dq_end);
 
   std::unique_ptr<GeometricPath> path;
   if (args.kind == "cubic") {
-    path = std::make_unique<CubicPath>(cubicFrom(config, q_init, q_catch));
+    path = std::make_unique<CubicPath>(cubic);
   } else if (args.kind == "quartic") {
-    const CubicPath old_path = cubicFrom(config, q_init, q_catch);
-    const auto quartic = config.child("quartic");
-    quartic.rejectUnknownKeys({"s_now", "q_catch_new", "num_samples"});
-    path = std::make_unique<QuarticPath>(QuarticPath::regenerate(old_path, quartic.getDouble("s_now"),
-                                                                 joints(quartic, "q_catch_new", model.nq),
-                                                                 quartic.optionalInt("num_samples").value_or(50)));
-  } else if (args.kind == "smooth") {
-    const auto smooth = config.child("smooth");
-    smooth.rejectUnknownKeys({"num_points", "weight_gravity", "weight_velocity", "weight_acceleration", "solver"});
-    PathSmoothingSettings settings;
-    settings.num_points = smooth.optionalInt("num_points").value_or(settings.num_points);
-    settings.weight_gravity = smooth.optionalDouble("weight_gravity").value_or(settings.weight_gravity);
-    settings.weight_velocity = smooth.optionalDouble("weight_velocity").value_or(settings.weight_velocity);
-    settings.weight_acceleration = smooth.optionalDouble("weight_acceleration").value_or(settings.weight_acceleration);
-    std::string error;
-    if (!settings.IsValid(&error)) throw InputError(args.config + ": smooth: " + error);
-    const PathSmoothingProblem problem(model, q_init, q_catch, settings);
-    auto solver = makeSolver(smooth.optionalString("solver").value_or("ceres"));
-    const SolveResult result = solver->solve(problem);
-    std::cerr << "path smoothing (" << solver->name() << ", N = " << settings.num_points
-              << "): " << toString(result.status) << ", cost " << result.objective_value << ", "
-              << result.solve_ms << " ms" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
-    if (!result.hasSolution()) throw std::runtime_error("path smoothing returned no solution");
-    path = std::make_unique<SplinePath>(problem.toPath(result.x));
+    if (!section.quartic) node.fail("quartic", "missing section (needed by path --kind quartic)");
+    path = std::make_unique<QuarticPath>(QuarticPath::regenerate(cubic, section.quartic->s_now,
+                                                                 section.quartic->q_catch_new,
+                                                                 section.quartic->num_samples));
   } else {
-    throw InputError("--kind must be cubic, quartic or smooth, got '" + args.kind + "'");
+    if (!section.smooth) node.fail("smooth", "missing section (needed by path --kind smooth)");
+    path = smoothPath(model, section.q_init, q_catch, *section.smooth);
   }
 
   if (args.out.empty()) {
@@ -115,7 +113,7 @@ void runPath(const PathArguments& args) {
 void setupPath(CLI::App& app) {
   auto [command, args] =
       addCommand(app, "path", "Cubic, quartic (regenerated) or smoothed joint path as CSV samples", &runPath);
-  command->add_option("--config", args->config, "Path config (YAML, see experiments/path.yaml)")->required();
+  command->add_option("--config", args->config, "Configuration file with a path section (e.g. experiments/path.yaml)")->required();
   command->add_option("--kind", args->kind, "cubic, quartic or smooth")->required();
   command->add_option("--samples", args->samples, "Number of samples of s in [0, 1]")->capture_default_str();
   command->add_option("--out", args->out, "CSV output file (default: stdout)");

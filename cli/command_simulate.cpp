@@ -10,6 +10,7 @@
 
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
+#include "catchopt/experiments/config.hpp"
 #include "catchopt/control/closed_loop_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -31,12 +32,13 @@ struct SimulateArguments {
 };
 
 void runSimulate(const SimulateArguments& args) {
-  CatchSimulationConfig config = loadCatchSimulationConfig(args.config);
+  const experiments::ConfigDocument document = experiments::loadConfig(args.config);
+  CatchSimulationConfig config = catchSimulationFromConfig(document);
   if (args.num_points != 0) config.loop.num_points = args.num_points;
   if (args.sample_time != 0.0) config.loop.sample_time = args.sample_time;
   if (!args.solver.empty()) {
     config.solver = args.solver;
-    config.solver_options.clear();  // the file's options belong to its own solver
+    config.solver_options = experiments::solverOptionsFromConfig(document, args.solver);
   }
   if (!args.objective.empty()) config.loop.objective = objectiveOption(args.objective);
   if (args.first_b_init >= 0.0) config.loop.first_b_init = args.first_b_init;
@@ -63,7 +65,7 @@ void runSimulate(const SimulateArguments& args) {
 void setupSimulate(CLI::App& app) {
   auto [command, args] =
       addCommand(app, "simulate", "Online shrinking-horizon closed loop against a simulated arm", &runSimulate);
-  command->add_option("--config", args->config, "Closed-loop config (YAML, see experiments/closed_loop.yaml)")
+  command->add_option("--config", args->config, "Configuration with path, problem, ball and loop sections (e.g. experiments/closed_loop.yaml)")
       ->required();
   command->add_option("--out", args->out, "Directory for closed_loop.csv and summary.json");
   addJsonFlag(command, args->json, "Print the summary as one JSON line");

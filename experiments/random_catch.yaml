@@ -1,7 +1,7 @@
 # A random catchable throw, drawn from ball.random_seed (see
 # experiments/src/scenario_ball.cpp for the distribution); the sweep
 # experiments/random_catch_points.yaml varies the seed.
-robot: default
+robot: irb120
 
 ball:
   random_seed: 1

@@ -1,6 +1,6 @@
 # The reference scenario: the report's rest-to-catch motion of the IRB 120
 # along a cubic joint path, solved as one path-parameter NLP.
-robot: default            # robots/irb120/irb120.yaml (and its irb120.urdf)
+robot: irb120             # robots/irb120/irb120.yaml (and its irb120.urdf)
 
 path:
   type: cubic

@@ -3,7 +3,7 @@
 # report's heuristic (workspace entry, linearization, nearest point to the
 # flange) and q_catch from the closed-form inverse kinematics; T_catch is
 # the flight time to the catch point.
-robot: default
+robot: irb120
 
 ball:
   position: [2, 0, 0]

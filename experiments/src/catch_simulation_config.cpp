@@ -1,27 +1,23 @@
-// Strict reading of the closed-loop configuration (catch_simulation_config.hpp).
+// The closed loop from a configuration document (catch_simulation_config.hpp).
 #include "catchopt/experiments/catch_simulation_config.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/ball_section.hpp"
+#include "catchopt/experiments/path_section.hpp"
 #include "catchopt/experiments/robot_description.hpp"
+#include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
 namespace catchopt {
 
 namespace {
+using experiments::ConfigDocument;
 using experiments::YamlReader;
 
 Eigen::VectorXd vectorOf(const std::vector<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
-Eigen::Vector3d vector3(const YamlReader& node, const std::string& key) {
-  const std::vector<double> v = node.getDoubles(key);
-  if (v.size() != 3) node.fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
-  return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 template <class T>
@@ -31,9 +27,7 @@ void checkValid(const YamlReader& node, const std::string& key, const T& options
 }
 
 void readPlant(const YamlReader& node, CatchSimulationConfig& c) {
-  node.rejectUnknownKeys({"mass_scale", "inertia_scale", "viscous_friction_scale", "coulomb_friction_scale",
-                          "integration_step", "kp", "kd", "saturate", "position_noise_std", "velocity_noise_std",
-                          "seed"});
+  node.rejectUnknownKeys(experiments::keyNames(experiments::loopConfigKeys(), "loop.plant"));
   auto& s = c.plant_scaling;
   s.mass_scale = node.optionalDouble("mass_scale").value_or(s.mass_scale);
   s.inertia_scale = node.optionalDouble("inertia_scale").value_or(s.inertia_scale);
@@ -54,33 +48,95 @@ void readPlant(const YamlReader& node, CatchSimulationConfig& c) {
   checkValid(node, "integration_step", p);
 }
 
-void readController(const YamlReader& node, CatchSimulationConfig& c) {
-  node.rejectUnknownKeys({"sample_time", "num_points", "objective", "gamma", "time_constraint", "first_b_init",
-                          "termination_tolerance", "averaging", "resolve", "warm_start", "estimator",
-                          "estimator_gamma", "search_half_width", "discrete_samples", "measured_slope",
-                          "sqrt_device", "time_after_catch", "catch_radius", "rest_speed"});
+void readMoving(const YamlReader& mv, CatchSimulationConfig& c) {
+  mv.rejectUnknownKeys(experiments::keyNames(experiments::loopConfigKeys(), "loop.moving_catch_point"));
+  c.moving = true;
+  c.observations.rate = mv.optionalDouble("camera_rate").value_or(c.observations.rate);
+  c.observations.noise_std = mv.optionalDouble("noise_std").value_or(c.observations.noise_std);
+  if (auto seed = mv.optionalInt("seed")) {
+    if (*seed < 0) mv.fail("seed", "must be >= 0");
+    c.observations.seed = static_cast<std::uint64_t>(*seed);
+  }
+  checkValid(mv, "camera_rate", c.observations);
+  c.ball_estimator.noise_std = c.observations.noise_std;
+  c.min_observations = mv.optionalInt("min_observations").value_or(c.min_observations);
+  if (c.min_observations < 3) mv.fail("min_observations", "must be >= 3");
+  c.loop.regeneration_tolerance = mv.optionalDouble("regeneration_tolerance").value_or(c.loop.regeneration_tolerance);
+  c.loop.regeneration_min_time = mv.optionalDouble("regeneration_min_time").value_or(c.loop.regeneration_min_time);
+  c.loop.camera_period = 1.0 / c.observations.rate;
+}
+
+// The problem each solve of the loop poses. Defaults are the schema's
+// (problem.N 50, objective time), not ClosedLoopOptions'.
+void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
+  node.rejectUnknownKeys(experiments::keyNames(experiments::problemConfigKeys(), "problem"));
+  auto unsupported = [&](const std::string& key, const std::string& why) { node.fail(key, "simulate: " + why); };
+  if (node.optionalDouble("s_begin").value_or(0.0) != 0.0) unsupported("s_begin", "the closed loop starts at s = 0");
+  if (node.has("b_end") && node.optionalString("b_end") != std::optional<std::string>("0")) {
+    unsupported("b_end", "the closed loop stops at the catch point (b_end: 0)");
+  }
+  if (node.has("torque_limits") && node.optionalString("torque_limits") != std::optional<std::string>("peak")) {
+    unsupported("torque_limits", "the closed loop uses the URDF's effort limits (peak)");
+  }
+  if (node.optionalBool("velocity_limits").value_or(false)) unsupported("velocity_limits", "not in the closed loop");
+  if (node.has("acceleration_limits")) unsupported("acceleration_limits", "not in the closed loop");
+  auto& o = c.loop;
+  o.num_points = node.optionalInt("N").value_or(PathParameterSettings{}.num_points);
+  const std::string objective = node.optionalString("objective").value_or("time");
+  const auto parsed = pathObjectiveFromString(objective);
+  if (!parsed) node.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
+  o.objective = *parsed;
+  o.gamma = node.optionalDouble("gamma").value_or(1.0);
+  const std::string t_catch = node.optionalString("t_catch").value_or("ball");
+  if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got '" + t_catch + "'");
+  o.time_constraint = t_catch == "ball";
+  if (auto b = node.optionalDouble("b_init")) o.first_b_init = *b;
+  const std::string device = node.optionalString("sqrt_device").value_or("speed_variables");
+  const auto parsed_device = sqrtDeviceFromString(device);
+  if (!parsed_device) node.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
+  o.problem.device = *parsed_device;
+  o.problem.floor_epsilon = node.optionalDouble("floor_epsilon").value_or(o.problem.floor_epsilon);
+  o.problem.eliminate_acceleration = node.optionalBool("eliminate_acceleration").value_or(false);
+}
+
+// q_init and the initial cubic's slopes; the ball's catch plan from q_init.
+void readPathAndBall(const ConfigDocument& document, const RobotDescription& robot, CatchSimulationConfig& c) {
+  const YamlReader node = document.section("path");
+  const experiments::PathSection path = experiments::readPathSection(node, document.baseDir());
+  if (path.q_catch) node.fail("q_catch", "simulate: q_catch comes from the ball's catch point: leave it out");
+  c.q_init = path.q_init;
+  const experiments::BallSection ball = experiments::readBallSection(document.section("ball"), robot, c.q_init);
+  c.ball.t = 0.0;
+  c.ball.position = ball.flight.position;
+  c.ball.velocity = ball.flight.velocity;
+  c.ball_parameters = ball.parameters;
+  c.catch_point = ball.catch_point;
+  c.loop.tool_offset = c.catch_point.tool_offset;
+  // The loop's own default slope is the chord q_catch - q_init (factors [1, 1], dq left empty).
+  const bool chord = !path.explicit_tangents && path.tangent_factors == Eigen::Vector2d(1.0, 1.0);
+  if (chord) return;
+  if (c.moving && !path.explicit_tangents) {
+    node.fail("tangent_factors", "simulate: a moving catch point takes [1, 1] (the chord) or dq_start/dq_end");
+  }
+  std::tie(c.dq_start, c.dq_end) = path.tangents(ball.plan.q_catch);
+}
+
+template <class E>
+void readEnum(const YamlReader& node, const std::string& key, E& value) {
+  if (auto name = node.optionalString(key)) {
+    const auto parsed = parseEnum<E>(*name);
+    if (!parsed) node.fail(key, "expected " + enumNameList<E>() + ", got '" + *name + "'");
+    value = *parsed;
+  }
+}
+
+void readLoop(const YamlReader& node, CatchSimulationConfig& c) {
+  node.rejectUnknownKeys(experiments::keyNames(experiments::loopConfigKeys(), "loop"));
   auto& o = c.loop;
   o.sample_time = node.optionalDouble("sample_time").value_or(o.sample_time);
-  o.num_points = node.optionalInt("num_points").value_or(o.num_points);
-  if (auto name = node.optionalString("objective")) {
-    auto objective = pathObjectiveFromString(*name);
-    if (!objective) node.fail("objective", "expected time, energy or time-energy, got '" + *name + "'");
-    o.objective = *objective;
-  }
-  o.gamma = node.optionalDouble("gamma").value_or(o.gamma);
-  o.time_constraint = node.optionalBool("time_constraint").value_or(o.time_constraint);
-  if (auto b = node.optionalDouble("first_b_init")) o.first_b_init = *b;
   o.termination_tolerance = node.optionalDouble("termination_tolerance").value_or(o.termination_tolerance);
-  if (auto name = node.optionalString("averaging")) {
-    const auto averaging = parseEnum<TerminationAveraging>(*name);
-    if (!averaging) node.fail("averaging", "expected " + enumNameList<TerminationAveraging>() + ", got '" + *name + "'");
-    o.averaging = *averaging;
-  }
-  if (auto name = node.optionalString("resolve")) {
-    const auto resolve = parseEnum<ResolvePolicy>(*name);
-    if (!resolve) node.fail("resolve", "expected " + enumNameList<ResolvePolicy>() + ", got '" + *name + "'");
-    o.resolve = *resolve;
-  }
+  readEnum(node, "averaging", o.averaging);
+  readEnum(node, "resolve", o.resolve);
   o.warm_start = node.optionalBool("warm_start").value_or(o.warm_start);
   if (auto name = node.optionalString("estimator")) {
     try {
@@ -93,87 +149,91 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
   o.estimator.search_half_width = node.optionalDouble("search_half_width").value_or(o.estimator.search_half_width);
   o.estimator.discrete_samples = node.optionalInt("discrete_samples").value_or(o.estimator.discrete_samples);
   o.interpolation.measured_slope = node.optionalBool("measured_slope").value_or(o.interpolation.measured_slope);
-  if (auto name = node.optionalString("sqrt_device")) {
-    auto device = sqrtDeviceFromString(*name);
-    if (!device) node.fail("sqrt_device", "expected speed_variables or floor, got '" + *name + "'");
-    o.problem.device = *device;
-  }
   o.time_after_catch = node.optionalDouble("time_after_catch").value_or(o.time_after_catch);
   o.catch_radius = node.optionalDouble("catch_radius").value_or(o.catch_radius);
   o.rest_speed = node.optionalDouble("rest_speed").value_or(o.rest_speed);
+  if (auto plant = node.optionalChild("plant")) readPlant(*plant, c);
+  if (auto moving = node.optionalChild("moving_catch_point")) readMoving(*moving, c);
 }
 
 }  // namespace
 
-CatchSimulationConfig parseCatchSimulationConfig(const std::string& yaml_text, const std::string& source) {
-  return [&] {
-    const YamlReader root = YamlReader::fromString(yaml_text, source);
-    root.rejectUnknownKeys({"robot", "q_init", "dq_start", "dq_end", "ball", "catch_point", "moving_catch_point",
-                            "plant", "controller", "solver"});
-    CatchSimulationConfig c;
-    const RobotDescription robot = experiments::resolveRobot(root.optionalString("robot").value_or("default"), "");
-    if (!robot.workspace_sphere) root.fail("robot", "robot '" + robot.name + "' defines no workspace sphere");
-    c.robot = robot.urdf_path;
-    c.catch_point = robot.catchPointOptions();
-    c.q_init = vectorOf(root.getDoubles("q_init"));
-    if (auto v = root.optionalDoubles("dq_start")) c.dq_start = vectorOf(*v);
-    if (auto v = root.optionalDoubles("dq_end")) c.dq_end = vectorOf(*v);
+CatchSimulationConfig catchSimulationFromConfig(const ConfigDocument& document) {
+  document.require({"path", "problem", "ball", "loop"}, "simulate");
+  CatchSimulationConfig c;
+  const RobotDescription robot = experiments::robotFromConfig(document);
+  if (!robot.workspace_sphere) document.root().fail("robot", "robot '" + robot.name + "' defines no workspace sphere");
+  c.robot = robot.urdf_path;
+  readLoop(document.section("loop"), c);  // first: whether the catch point moves
+  readPathAndBall(document, robot, c);
+  readLoopProblem(document.section("problem"), c);
+  if (std::string error; !c.loop.IsValid(&error)) document.section("loop").fail("", error);
+  c.solver = document.root().optionalString("solver").value_or(c.solver);
+  c.solver_options = experiments::solverOptionsFromConfig(document, c.solver);
+  return c;
+}
 
-    const YamlReader ball = root.child("ball");
-    ball.rejectUnknownKeys({"position", "velocity", "drag"});
-    c.ball.t = 0.0;
-    c.ball.position = vector3(ball, "position");
-    c.ball.velocity = vector3(ball, "velocity");
-    c.ball_parameters.drag_enabled = ball.optionalBool("drag").value_or(false);
-
-    if (auto cp = root.optionalChild("catch_point")) {
-      cp->rejectUnknownKeys({"workspace_radius", "tool_offset", "ground_height"});
-      c.catch_point.workspace_radius = cp->optionalDouble("workspace_radius").value_or(c.catch_point.workspace_radius);
-      c.catch_point.tool_offset = cp->optionalDouble("tool_offset").value_or(c.catch_point.tool_offset);
-      c.catch_point.ground_height = cp->optionalDouble("ground_height").value_or(c.catch_point.ground_height);
-      checkValid(*cp, "tool_offset", c.catch_point);
-    }
-    c.loop.tool_offset = c.catch_point.tool_offset;
-
-    if (auto mv = root.optionalChild("moving_catch_point")) {
-      mv->rejectUnknownKeys({"camera_rate", "noise_std", "seed", "min_observations", "regeneration_tolerance",
-                             "regeneration_min_time"});
-      c.moving = true;
-      c.observations.rate = mv->optionalDouble("camera_rate").value_or(c.observations.rate);
-      c.observations.noise_std = mv->optionalDouble("noise_std").value_or(c.observations.noise_std);
-      if (auto seed = mv->optionalInt("seed")) {
-        if (*seed < 0) mv->fail("seed", "must be >= 0");
-        c.observations.seed = static_cast<std::uint64_t>(*seed);
-      }
-      checkValid(*mv, "camera_rate", c.observations);
-      c.ball_estimator.noise_std = c.observations.noise_std;
-      c.min_observations = mv->optionalInt("min_observations").value_or(c.min_observations);
-      if (c.min_observations < 3) mv->fail("min_observations", "must be >= 3");
-      c.loop.regeneration_tolerance = mv->optionalDouble("regeneration_tolerance").value_or(c.loop.regeneration_tolerance);
-      c.loop.regeneration_min_time = mv->optionalDouble("regeneration_min_time").value_or(c.loop.regeneration_min_time);
-      c.loop.camera_period = 1.0 / c.observations.rate;
-    }
-    if (auto plant = root.optionalChild("plant")) readPlant(*plant, c);
-    if (auto controller = root.optionalChild("controller")) readController(*controller, c);
-    std::string error;
-    if (!c.loop.IsValid(&error)) throw InputError(source + ": controller: " + error);
-
-    if (auto solver = root.optionalChild("solver")) {
-      solver->rejectUnknownKeys({"name", "options"});
-      c.solver = solver->optionalString("name").value_or(c.solver);
-      if (auto options = solver->optionalChild("options"))
-        for (const std::string& key : options->keys()) c.solver_options[key] = options->getString(key);
-    }
-    return c;
-  }();
+CatchSimulationConfig parseCatchSimulationConfig(const std::string& yaml_text, const std::string& source,
+                                                 const std::string& base_dir) {
+  return catchSimulationFromConfig(experiments::parseConfig(yaml_text, source, base_dir.empty() ? "." : base_dir));
 }
 
 CatchSimulationConfig loadCatchSimulationConfig(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot read");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseCatchSimulationConfig(text.str(), path);
+  return catchSimulationFromConfig(experiments::loadConfig(path));
 }
+
+namespace experiments {
+
+std::map<std::string, std::string> solverOptionsFromConfig(const ConfigDocument& document, const std::string& name) {
+  std::map<std::string, std::string> options;
+  if (const auto section = document.optionalSection(name)) {
+    for (const std::string& key : section->keys()) options[key] = section->getString(key);
+  }
+  return options;
+}
+
+const std::vector<ConfigKey>& loopConfigKeys() {
+  static const std::vector<ConfigKey> keys = {
+      {"loop", "map", "required by simulate", "", "the online shrinking-horizon closed loop (control/closed_loop.hpp)"},
+      {"loop.sample_time", "number", "0.004", "s", "controller sample time Ts (250 Hz)"},
+      {"loop.termination_tolerance", "number", "1", "",
+       "terminate when the first interval of a solution lasts less than this times Ts"},
+      {"loop.averaging", "string", "count", "", "termination averaging: count (the report's) or duration"},
+      {"loop.resolve", "string", "every_sample", "", "when to re-solve: every_sample or per_interval (the report's)"},
+      {"loop.warm_start", "boolean", "true", "", "warm-start each solve from the previous solution"},
+      {"loop.estimator", "string", "continuous", "", "path estimator of s_now: continuous or discrete"},
+      {"loop.estimator_gamma", "number", "0.001", "", "weight of the slope residual of the path estimator"},
+      {"loop.search_half_width", "number", "0.05", "", "half width of the estimator's search about the last s"},
+      {"loop.discrete_samples", "integer", "200", "", "samples of the discrete estimator"},
+      {"loop.measured_slope", "boolean", "true", "", "interpolate the torque with the measured path slope"},
+      {"loop.time_after_catch", "number", "0.2", "s", "simulated time after T_catch"},
+      {"loop.catch_radius", "number", "0.02", "m", "a catch: the tool within this distance of the ball"},
+      {"loop.rest_speed", "number", "0.1", "m/s", "a catch: the tool slower than this"},
+      {"loop.plant", "map", "the controller's model", "", "the simulated robot"},
+      {"loop.plant.mass_scale", "number", "1", "", "link masses against the controller's model"},
+      {"loop.plant.inertia_scale", "number", "1", "", "link inertias against the controller's model"},
+      {"loop.plant.viscous_friction_scale", "number", "1", "", "viscous friction Fv of the URDF, scaled"},
+      {"loop.plant.coulomb_friction_scale", "number", "1", "", "Coulomb friction Fc of the URDF, scaled"},
+      {"loop.plant.integration_step", "number", "0.00025", "s", "RK4 step of the plant"},
+      {"loop.plant.kp", "list of numbers", "10 effort_limit per rad", "N m/rad", "drive PD proportional gains"},
+      {"loop.plant.kd", "list of numbers", "damping ratio 0.7", "N m s/rad", "drive PD derivative gains"},
+      {"loop.plant.saturate", "boolean", "true", "", "clip the applied torque at the effort limits"},
+      {"loop.plant.position_noise_std", "number", "0", "rad", "measurement noise of q"},
+      {"loop.plant.velocity_noise_std", "number", "0", "rad/s", "measurement noise of qd"},
+      {"loop.plant.seed", "integer", "1", "", "seed of the measurement noise"},
+      {"loop.moving_catch_point", "map", "none (a fixed catch point)", "",
+       "the catch point follows a ball estimate from noisy camera observations"},
+      {"loop.moving_catch_point.camera_rate", "number", "100", "Hz", "camera frame rate"},
+      {"loop.moving_catch_point.noise_std", "number", "0.005", "m", "observation noise per axis"},
+      {"loop.moving_catch_point.seed", "integer", "1", "", "seed of the observation noise"},
+      {"loop.moving_catch_point.min_observations", "integer", "5", "", "observations before the first plan, >= 3"},
+      {"loop.moving_catch_point.regeneration_tolerance", "number", "0.01", "m",
+       "a catch-point move beyond this regenerates the path"},
+      {"loop.moving_catch_point.regeneration_min_time", "number", "0.05", "s", "no regeneration this close to T_catch"},
+  };
+  return keys;
+}
+
+}  // namespace experiments
 
 }  // namespace catchopt

@@ -1,6 +1,7 @@
 // Robot description files (robot_description.hpp).
 #include "catchopt/experiments/robot_description.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -51,15 +52,60 @@ RobotDescription loadRobotDescription(const std::string& yaml_path) {
   return robot;
 }
 
-RobotDescription resolveRobot(const std::string& robot, const std::string& base_dir) {
-  if (robot.empty() || robot == "default") return loadRobotDescription(defaultRobotDescriptionPath());
-  const std::string path = pathFrom(base_dir, robot);
-  if (std::filesystem::path(path).extension() == ".urdf") {
-    RobotDescription bare;
-    bare.name = std::filesystem::path(path).stem().string();
-    bare.urdf_path = path;
-    return bare;
+std::string robotsFolder() { return std::filesystem::path(defaultRobotDescriptionPath()).parent_path().parent_path().string(); }
+
+std::vector<std::string> knownRobots() {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(robotsFolder(), error)) {
+    const std::string name = entry.path().filename().string();
+    if (std::filesystem::is_regular_file(entry.path() / (name + ".yaml"))) names.push_back(name);
   }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+namespace {
+
+// A URDF, with the robot description of the same stem beside it when there is one.
+RobotDescription urdfRobot(const std::string& urdf_path) {
+  const std::filesystem::path urdf(urdf_path);
+  if (!std::filesystem::is_regular_file(urdf)) throw InputError(urdf_path + ": cannot read");
+  const std::filesystem::path yaml = std::filesystem::path(urdf).replace_extension(".yaml");
+  if (std::filesystem::is_regular_file(yaml)) {
+    RobotDescription robot = loadRobotDescription(yaml.string());
+    std::error_code error;
+    if (!std::filesystem::equivalent(robot.urdf_path, urdf, error)) {
+      throw InputError(yaml.string() + ": urdf: names " + robot.urdf_path + ", not " + urdf_path);
+    }
+    robot.urdf_path = urdf_path;
+    return robot;
+  }
+  RobotDescription bare;
+  bare.name = urdf.stem().string();
+  bare.urdf_path = urdf_path;
+  return bare;
+}
+
+}  // namespace
+
+RobotDescription resolveRobot(const std::string& robot, const std::string& base_dir) {
+  const std::filesystem::path given(robot);
+  const std::string extension = given.extension().string();
+  const bool is_file = robot.find('/') != std::string::npos || extension == ".yaml" || extension == ".urdf";
+  if (!is_file) {
+    const std::vector<std::string> known = knownRobots();
+    if (std::find(known.begin(), known.end(), robot) == known.end()) {
+      std::string list;
+      for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+      throw InputError("unknown robot '" + robot + "' (known robots in " + robotsFolder() + ": " + list +
+                       "; or give a robot YAML or a URDF file)");
+    }
+    return loadRobotDescription((std::filesystem::path(robotsFolder()) / robot / (robot + ".yaml")).string());
+  }
+  const std::string path = pathFrom(base_dir, robot);
+  if (extension == ".urdf") return urdfRobot(path);
+  if (extension != ".yaml") throw InputError("'" + robot + "': expected a robot name, a robot YAML (.yaml) or a URDF (.urdf)");
   return loadRobotDescription(path);
 }
 

@@ -1,16 +1,14 @@
-// Scenario files: strict reading of robot, path, problem and solver sections.
+// Scenarios: the robot, path, problem and solver sections of a configuration document.
 #include "catchopt/experiments/scenario.hpp"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <tuple>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
-#include "scenario_ball.hpp"
 
 namespace catchopt::experiments {
 
@@ -24,44 +22,30 @@ Eigen::VectorXd vectorOf(const YamlReader& node, const std::string& key, int siz
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-// Reads the path; with a ball section q_catch comes from the catch point,
-// so the tangents (multiples of q_catch - q_init) are set after readBall.
-void readPath(const YamlReader& path, Scenario& scenario, const std::optional<YamlReader>& ball) {
-  path.rejectUnknownKeys({"type", "q_init", "q_catch", "tangent_factors", "dq_start", "dq_end"});
-  const std::string type = path.optionalString("type").value_or("cubic");
-  if (type != "cubic") path.fail("type", "only 'cubic' is supported here, got '" + type + "'");
-  scenario.q_init = vectorOf(path, "q_init", -1);
-  const int nq = static_cast<int>(scenario.q_init.size());
-  if (ball) {
-    if (path.has("q_catch")) path.fail("q_catch", "comes from the ball section's catch point: leave it out");
-    readBall(*ball, scenario);
+// The path's ends: with a ball section q_catch comes from the catch point,
+// so the tangents (multiples of q_catch - q_init) are set after the ball.
+void setPath(const ConfigDocument& document, Scenario& scenario) {
+  const YamlReader node = document.section("path");
+  scenario.path = readPathSection(node, document.baseDir());
+  scenario.q_init = scenario.path.q_init;
+  if (const auto ball = document.optionalSection("ball")) {
+    if (scenario.path.q_catch) node.fail("q_catch", "comes from the ball section's catch point: leave it out");
+    const BallSection section = readBallSection(*ball, scenario.robot, scenario.q_init);
+    scenario.ball = section.flight;
+    scenario.q_catch = section.plan.q_catch;
   } else {
-    scenario.q_catch = vectorOf(path, "q_catch", nq);
+    if (!scenario.path.q_catch) node.fail("q_catch", "missing required list of numbers (or give a ball section)");
+    scenario.q_catch = *scenario.path.q_catch;
   }
-  const Eigen::VectorXd delta = scenario.q_catch - scenario.q_init;
-  const bool explicit_tangents = path.has("dq_start") || path.has("dq_end");
-  if (explicit_tangents && path.has("tangent_factors")) {
-    path.fail("tangent_factors", "give either tangent_factors or dq_start/dq_end, not both");
-  }
-  if (explicit_tangents) {
-    scenario.dq_start = vectorOf(path, "dq_start", nq);
-    scenario.dq_end = vectorOf(path, "dq_end", nq);
-  } else {
-    const Eigen::VectorXd factors =
-        path.has("tangent_factors") ? vectorOf(path, "tangent_factors", 2) : Eigen::VectorXd(Eigen::Vector2d(0.5, 1.5));
-    scenario.dq_start = factors[0] * delta;
-    scenario.dq_end = factors[1] * delta;
-  }
+  std::tie(scenario.dq_start, scenario.dq_end) = scenario.path.tangents(scenario.q_catch);
 }
 
 void readProblem(const YamlReader& problem, Scenario& scenario) {
-  problem.rejectUnknownKeys({"N", "s_begin", "b_init", "b_end", "t_catch", "objective", "gamma", "torque_limits",
-                             "velocity_limits", "acceleration_limits", "sqrt_device", "floor_epsilon",
-                             "eliminate_acceleration"});
+  problem.rejectUnknownKeys(keyNames(problemConfigKeys(), "problem"));
   PathParameterSettings& s = scenario.settings;
   s.num_points = problem.optionalInt("N").value_or(s.num_points);
   s.s_begin = problem.optionalDouble("s_begin").value_or(s.s_begin);
-  s.b_init = problem.getDouble("b_init");
+  s.b_init = problem.optionalDouble("b_init").value_or(s.b_init);
   if (problem.optionalString("b_end") == std::optional<std::string>("free")) {
     s.b_end.reset();
   } else {
@@ -134,40 +118,36 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
 
 }  // namespace
 
-Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
-  const YamlReader root = YamlReader::fromString(yaml_text, source);
-  // One options section per registered backend, named after it.
-  const std::vector<std::string> backend_sections = availableSolvers();
-  std::vector<std::string> allowed = {"robot", "path", "problem", "solver", "ball"};
-  allowed.insert(allowed.end(), backend_sections.begin(), backend_sections.end());
-  root.rejectUnknownKeys(allowed);
-  Scenario scenario;
-  scenario.source = source;
+RobotDescription robotFromConfig(const ConfigDocument& document) {
   try {
-    scenario.robot = resolveRobot(root.optionalString("robot").value_or("default"), base_dir);
+    return resolveRobot(document.root().optionalString("robot").value_or("irb120"), document.baseDir());
   } catch (const InputError& error) {
-    root.fail("robot", error.what());
+    document.root().fail("robot", error.what());
   }
+}
+
+Scenario scenarioFromConfig(const ConfigDocument& document) {
+  document.require({"path", "problem"}, "solve, feasibility and sweeps");
+  Scenario scenario;
+  scenario.source = document.source();
+  scenario.robot = robotFromConfig(document);
   scenario.robot_path = scenario.robot.urdf_path;
-  readPath(root.child("path"), scenario, root.optionalChild("ball"));
-  readProblem(root.child("problem"), scenario);
-  scenario.solver = root.optionalString("solver").value_or("ipopt");
-  for (const std::string& section : backend_sections) {
-    const auto node = root.optionalChild(section);
+  setPath(document, scenario);
+  readProblem(document.section("problem"), scenario);
+  scenario.solver = document.root().optionalString("solver").value_or("ipopt");
+  for (const std::string& section : availableSolvers()) {
+    const auto node = document.optionalSection(section);
     if (!node) continue;
     for (const std::string& key : node->keys()) scenario.solver_options[section][key] = node->getString(key);
   }
   return scenario;
 }
 
-Scenario loadScenario(const std::string& yaml_path) {
-  const YamlReader check = YamlReader::fromFile(yaml_path);  // "cannot read" / malformed
-  (void)check;
-  std::ifstream file(yaml_path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseScenario(text.str(), yaml_path, std::filesystem::path(yaml_path).parent_path().string());
+Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
+  return scenarioFromConfig(parseConfig(yaml_text, source, base_dir));
 }
+
+Scenario loadScenario(const std::string& yaml_path) { return scenarioFromConfig(loadConfig(yaml_path)); }
 
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario) {
   return std::make_unique<CubicPath>(scenario.q_init, scenario.q_catch, scenario.dq_start, scenario.dq_end);
@@ -177,6 +157,29 @@ void applySolverOptions(const Scenario& scenario, Solver& solver) {
   const auto section = scenario.solver_options.find(solver.name());
   if (section == scenario.solver_options.end()) return;
   for (const auto& [key, value] : section->second) solver.setOption(key, value);
+}
+
+const std::vector<ConfigKey>& problemConfigKeys() {
+  static const std::vector<ConfigKey> keys = {
+      {"problem", "map", "required", "", "the path-parameter problem in b = s'^2, a = s'' (docs/formulation.md)"},
+      {"problem.N", "integer", "50", "", "grid points s_i, ends included, >= 2 (simulate: of the shrinking grid)"},
+      {"problem.s_begin", "number", "0", "", "first grid point s_0 in [0, 1)"},
+      {"problem.b_init", "number", "0", "1/s^2",
+       "b_0 = s'(s_begin)^2 (simulate: of the first solve; left out: from the measured state)"},
+      {"problem.b_end", "number or free", "0", "1/s^2", "b at s = 1, or free"},
+      {"problem.t_catch", "number, none or ball", "ball with a ball section, else none", "s",
+       "T <= t_catch; ball: the flight time to the catch point (simulate: ball or none)"},
+      {"problem.objective", "string", "time", "", "time, energy or time-energy"},
+      {"problem.gamma", "number", "1", "", "weight of the energy in time-energy, >= 0"},
+      {"problem.torque_limits", "peak, holding or list of numbers", "peak", "N m",
+       "peak: the URDF's effort limits; holding: the robot's holding set; or symmetric limits per joint"},
+      {"problem.velocity_limits", "boolean", "false", "", "impose the URDF's joint speed limits at the grid points"},
+      {"problem.acceleration_limits", "list of numbers", "none", "rad/s^2", "symmetric joint acceleration limits"},
+      {"problem.sqrt_device", "string", "speed_variables", "", "how sqrt(b) enters: speed_variables or floor"},
+      {"problem.floor_epsilon", "number", "1e-6", "1/s^2", "the floor of b under sqrt_device: floor"},
+      {"problem.eliminate_acceleration", "boolean", "false", "", "substitute a = (b_{i+1} - b_i) / (2 ds)"},
+  };
+  return keys;
 }
 
 }  // namespace catchopt::experiments

@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,9 +11,6 @@
 namespace catchopt::experiments {
 
 namespace {
-constexpr std::array<const char*, 12> kProblemKeys = {
-    "N",           "b_init",          "b_end",       "t_catch",       "objective",     "gamma",
-    "s_begin",     "torque_limits",   "velocity_limits", "sqrt_device", "floor_epsilon", "eliminate_acceleration"};
 
 std::vector<std::string> splitPath(const std::string& path) {
   std::vector<std::string> parts;
@@ -43,8 +39,8 @@ std::string valueText(const ParameterValue& value) {
 
 std::string scenarioKeyPath(const std::string& parameter_name) {
   if (parameter_name.find('.') != std::string::npos || parameter_name == "solver") return parameter_name;
-  for (const char* key : kProblemKeys) {
-    if (parameter_name == key) return std::string("problem.") + key;
+  for (const std::string& key : keyNames(problemConfigKeys(), "problem")) {
+    if (parameter_name == key) return "problem." + key;
   }
   return parameter_name;
 }

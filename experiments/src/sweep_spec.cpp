@@ -7,6 +7,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/text_file.hpp"
+#include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
 namespace catchopt::experiments {
@@ -164,16 +165,18 @@ std::string SweepSpec::specHash() const {
 }
 
 SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source_path) {
-  const YamlReader root = YamlReader::fromString(yaml_text, source_path);
-  root.rejectUnknownKeys({"sweep", "description"});
-  const YamlReader sweep = root.child("sweep");
-  sweep.rejectUnknownKeys({"scenario", "combine", "parameters", "exclude"});
+  const std::string folder = std::filesystem::path(source_path).parent_path().string();
+  const ConfigDocument document = parseConfig(yaml_text, source_path, folder.empty() ? "." : folder);
+  document.require({"sweep"}, "sweep");
+  const YamlReader sweep = document.section("sweep");
+  sweep.rejectUnknownKeys(keyNames(sweepConfigKeys(), "sweep"));
 
   SweepSpec spec;
   spec.source_path = source_path;
   spec.source_text = yaml_text;
-  const std::filesystem::path folder = std::filesystem::path(source_path).parent_path();
-  spec.scenario_path = (folder / sweep.getString("scenario")).lexically_normal().string();
+  // The base scenario: another file, relative to this one, or this file's own sections.
+  spec.scenario_path = sweep.has("scenario") ? pathFromConfig(document.baseDir(), sweep.getString("scenario"))
+                                             : source_path;
 
   const std::string combine = sweep.optionalString("combine").value_or("product");
   if (combine != "product" && combine != "zip") sweep.fail("combine", "expected product or zip, got '" + combine + "'");
@@ -239,6 +242,20 @@ Shard parseShard(const std::string& text) {
     throw InputError("--shard: need 1 <= i <= n, got '" + text + "'");
   }
   return shard;
+}
+
+const std::vector<ConfigKey>& sweepConfigKeys() {
+  static const std::vector<ConfigKey> keys = {
+      {"sweep", "map", "none", "", "a parameter sweep: every cell is the base scenario with some keys set"},
+      {"sweep.scenario", "string", "this file", "",
+       "the base scenario file, relative to this file; left out: this file's own robot, path, problem ... sections"},
+      {"sweep.combine", "string", "product", "", "product (every combination, the last parameter fastest) or zip"},
+      {"sweep.parameters", "map of name: values", "required", "",
+       "key path (problem keys by their short name, e.g. N) -> a list, or {range: [from, to, step]}, "
+       "{linspace: [from, to, count]}, {logspace: [from, to, count]}"},
+      {"sweep.exclude", "list of maps", "[]", "", "cells to drop: each {name: value, ...} drops the cells that match it all"},
+  };
+  return keys;
 }
 
 }  // namespace catchopt::experiments

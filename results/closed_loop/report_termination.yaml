@@ -1,32 +1,23 @@
-# Closed-loop config for `catchopt simulate --config experiments/closed_loop.yaml`.
-# The report's ball (position (2, 0, 0) m, velocity (-3.15, 0, 2.86) m/s at
-# t = 0), a fixed catch point from its true flight, a mismatched plant.
-# Every key is checked (unknown keys are errors); omitted keys take the
-# documented defaults of control/catch_simulation.hpp and closed_loop.hpp.
-robot: ""                                    # robot description (robots/NAME/NAME.yaml) or URDF; "" = the shipped IRB 120
-q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]       # start configuration [rad], at rest
+# The closed loop of results/closed_loop/ with the report's termination
+# tolerance (loop.termination_tolerance: 1); otherwise experiments/closed_loop.yaml:
+# `catchopt simulate --config results/closed_loop/report_termination.yaml`.
+robot: irb120                                # robots/irb120/irb120.yaml
+path:
+  type: cubic
+  q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]     # start configuration [rad], at rest
+  tangent_factors: [1, 1]                    # the loop's cubic: the chord q_catch - q_init at both ends
+problem:                                     # the problem every solve of the loop poses
+  N: 15                                      # points of the shrinking grid
+  objective: energy                          # time | energy | time-energy
+  t_catch: ball                              # ball: T <= T_catch - t in every solve; none: no time constraint
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
   velocity: [-3.15, 0.0, 2.86]               # [m/s]
   drag: false
-catch_point:
   workspace_radius: 0.58                     # [m] about the shoulder (default: the robot's workspace_sphere)
   tool_offset: 0.0                           # tool tip along tool0 z [m]
-plant:                                       # the simulated robot
-  mass_scale: 1.05                           # link masses +5 % against the controller's model
-  inertia_scale: 1.05
-  viscous_friction_scale: 1.0                # Fv as in the URDF (the optimizer leaves it out)
-  coulomb_friction_scale: 1.0
-  integration_step: 0.00025                  # RK4 step [s]
-  saturate: true                             # clip at the effort limits
-  position_noise_std: 0.0                    # [rad]
-  velocity_noise_std: 0.0                    # [rad/s]
-  seed: 1
-controller:
+loop:
   sample_time: 0.004                         # Ts [s], 250 Hz
-  num_points: 15                             # N of the shrinking grid
-  objective: energy                          # time | energy | time-energy
-  time_constraint: true                      # T <= T_catch - t
   # Terminate when dt_0 < this * Ts. The report used 1; with sub-millisecond
   # solves the loop can keep re-solving until the first interval is a quarter
   # of a sample, which shortens the blind termination phase whose error grows
@@ -41,5 +32,14 @@ controller:
   time_after_catch: 0.2                      # [s] simulated after T_catch
   catch_radius: 0.02                         # [m]
   rest_speed: 0.1                            # [m/s]
-solver:
-  name: ipm                                  # sparse interior point: < 4 ms per solve (docs/backends.md)
+  plant:                                     # the simulated robot
+    mass_scale: 1.05                         # link masses +5 % against the controller's model
+    inertia_scale: 1.05
+    viscous_friction_scale: 1.0              # Fv as in the URDF (the optimizer leaves it out)
+    coulomb_friction_scale: 1.0
+    integration_step: 0.00025                # RK4 step [s]
+    saturate: true                           # clip at the effort limits
+    position_noise_std: 0.0                  # [rad]
+    velocity_noise_std: 0.0                  # [rad/s]
+    seed: 1
+solver: ipm                                  # sparse interior point: < 4 ms per solve (docs/backends.md)

@@ -11,7 +11,11 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
-#include "catchopt/experiments/yaml_reader.hpp"
+#include "catchopt/experiments/config.hpp"
+#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_overrides.hpp"
+#include "catchopt/experiments/sweep_spec.hpp"
 #include "catchopt/problems/path_smoothing.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "findings.hpp"
@@ -23,30 +27,37 @@ const char* const kSettings[] = {"large_gravity", "large_smoothness"};
 // A departure from the straight line that shows in the report's kind of plot [rad].
 constexpr double kVisibleBend = 0.01;
 
-Eigen::VectorXd joints(const experiments::YamlReader& node, const std::string& key, int nq) {
-  const std::vector<double> values = node.getDoubles(key);
-  if (static_cast<int>(values.size()) != nq) node.fail(key, "expected " + std::to_string(nq) + " values");
-  return Eigen::Map<const Eigen::VectorXd>(values.data(), nq);
+// The weighting named setting: its cell of the file's sweep (kSettings order).
+experiments::PathSection smoothingSection(const fs::path& config_path, const std::string& setting,
+                                          RobotDescription& robot) {
+  const experiments::SweepSpec spec = experiments::loadSweepSpec(config_path.string());
+  const std::vector<experiments::Cell> cells = spec.cells();
+  const auto index = static_cast<std::size_t>(std::find(std::begin(kSettings), std::end(kSettings), setting) - std::begin(kSettings));
+  if (cells.size() != std::size(kSettings) || index >= cells.size()) {
+    throw InputError(config_path.string() + ": sweep: expected one cell per weighting (large_gravity, large_smoothness)");
+  }
+  const std::string text = experiments::overrideScenarioText(spec.source_text, cells[index].values);
+  const experiments::ConfigDocument document =
+      experiments::parseConfig(text, config_path.string(), config_path.parent_path().string());
+  robot = experiments::robotFromConfig(document);
+  const experiments::YamlReader node = document.section("path");
+  experiments::PathSection section = experiments::readPathSection(node, document.baseDir());
+  if (!section.q_catch) node.fail("q_catch", "missing required list of numbers");
+  if (!section.smooth) node.fail("smooth", "missing section");
+  return section;
 }
 
 // Runs in a worker: solves one weighting, writes its points, returns its figures.
 std::string smoothOne(const fs::path& config_path, const std::string& setting, const fs::path& folder) {
-  const auto config = experiments::YamlReader::fromFile(config_path.string());
-  config.rejectUnknownKeys({"robot", "q_init", "q_catch", "num_points", "solver", "large_gravity", "large_smoothness"});
-  const std::string robot = config.optionalString("robot").value_or("");
-  const Model model = loadUrdf(robot.empty() ? defaultRobotPath() : (config_path.parent_path() / robot).string());
-  const Eigen::VectorXd q_init = joints(config, "q_init", model.nq), q_catch = joints(config, "q_catch", model.nq);
-  const auto weights = config.child(setting);
-  weights.rejectUnknownKeys({"weight_gravity", "weight_velocity", "weight_acceleration"});
-  PathSmoothingSettings settings;
-  settings.num_points = config.optionalInt("num_points").value_or(settings.num_points);
-  settings.weight_gravity = weights.getDouble("weight_gravity");
-  settings.weight_velocity = weights.getDouble("weight_velocity");
-  settings.weight_acceleration = weights.getDouble("weight_acceleration");
-  if (std::string error; !settings.IsValid(&error)) throw InputError(config_path.string() + ": " + setting + ": " + error);
-
+  RobotDescription robot;
+  const experiments::PathSection section = smoothingSection(config_path, setting, robot);
+  const Model model = loadUrdf(robot.urdf_path);
+  const Eigen::VectorXd& q_init = section.q_init;
+  const Eigen::VectorXd& q_catch = *section.q_catch;
+  if (q_init.size() != model.nq) throw InputError(config_path.string() + ": path.q_init: expected one value per joint");
+  const PathSmoothingSettings& settings = section.smooth->settings;
   const PathSmoothingProblem problem(model, q_init, q_catch, settings);
-  const auto solver = makeSolver(config.optionalString("solver").value_or("ceres"));
+  const auto solver = makeSolver(section.smooth->solver);
   const SolveResult result = solver->solve(problem);
   nlohmann::json out;
   out["status"] = std::string(toString(result.status));

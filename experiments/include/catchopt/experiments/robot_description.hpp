@@ -13,6 +13,7 @@
 // InputError naming the file and key) into core's plain RobotDescription.
 
 #include <string>
+#include <vector>
 
 #include "catchopt/core/robot_description.hpp"
 
@@ -21,10 +22,21 @@ namespace catchopt::experiments {
 /// Reads a robot description file.
 RobotDescription loadRobotDescription(const std::string& yaml_path);
 
-/// The robot a configuration names: "default" or "" for the shipped IRB 120
-/// (defaultRobotDescriptionPath()), a robot description (*.yaml), or a bare
-/// URDF (*.urdf: no holding set, no workspace sphere). A relative path is
-/// taken from base_dir.
+/// The robot a configuration names:
+///  - a name, e.g. "irb120": the description robots/irb120/irb120.yaml in
+///    the robots folder (robotsFolder()); an unknown name is refused with
+///    the list of known robots;
+///  - a robot description file (*.yaml);
+///  - a URDF (*.urdf), with the robot description of the same stem beside
+///    it when there is one (it must name this URDF), else bare: no holding
+///    set, no workspace sphere.
+/// A relative file path is taken from base_dir (the folder of the file that
+/// names it). Throws InputError.
 RobotDescription resolveRobot(const std::string& robot, const std::string& base_dir);
+
+/// The folder of the shipped robots (the parent of defaultRobotDescriptionPath()'s folder).
+std::string robotsFolder();
+/// The robot names of robotsFolder(): every NAME with NAME/NAME.yaml, sorted.
+std::vector<std::string> knownRobots();
 
 }  // namespace catchopt::experiments

@@ -1,45 +1,32 @@
 #pragma once
-// A scenario: robot, path, path-parameter problem and solver, read from one
-// YAML file (experiments/reference.yaml is the reference). Used by
-// `catchopt solve` and `catchopt feasibility`.
+// A scenario: robot, path, path-parameter problem and solver, the sections
+// of a configuration document (config.hpp) that `catchopt solve`,
+// `catchopt feasibility` and every sweep cell need (experiments/reference.yaml
+// is the reference; docs/experiments.md has every key):
 //
-//   robot: default                 # or a robot description (robots/NAME/NAME.yaml) or a
-//                                  # bare URDF, relative to the YAML file (resolveRobot)
-//   path:
-//     type: cubic                  # Hermite cubic: q(0), q(1), q'(0), q'(1)
-//     q_init: [6 numbers]          # rad
-//     q_catch: [6 numbers]         # rad
-//     tangent_factors: [0.5, 1.5]  # q'(0) = f0 (q_catch - q_init), q'(1) = f1 (...)
-//     # or dq_start: [...] and dq_end: [...] given explicitly
+//   robot: irb120                  # a name in robots/, a robot YAML or a URDF
+//   path: {...}                    # path_section.hpp
 //   problem:
 //     N: 50
 //     s_begin: 0
 //     b_init: 2.5                  # 1/s^2
 //     b_end: 0                     # or "free"
-//     t_catch: 0.6                 # s; or "none"
+//     t_catch: 0.6                 # s; or "none", or "ball" (the ball's flight time)
 //     objective: energy            # time | energy | time-energy
 //     gamma: 1
-//     torque_limits: peak          # peak | holding (the robot's set) | [6 numbers] (symmetric)
+//     torque_limits: peak          # peak | holding (the robot's set) | [nq numbers] (symmetric)
 //     velocity_limits: false
 //     acceleration_limits: [...]   # optional, rad/s^2
 //     sqrt_device: speed_variables # or floor
 //     floor_epsilon: 1e-6
 //     eliminate_acceleration: false
-//   ball:                          # optional: q_catch and T_catch from a throw
-//     position: [2, 0, 0]          # m, at t = 0 (base frame)
-//     velocity: [-3.15, 0, 2.86]   # m/s
-//     # or random_seed: 7          # a random catchable throw (scenario_ball.cpp)
-//     workspace_radius: 0.58       # m; default: the robot's workspace_sphere
-//     tool_offset: 0               # m along tool0's z axis
-//   (with ball:, path.q_catch is left out, and problem.t_catch may be "ball":
-//   the time from the throw to the catch point)
+//   ball: {...}                    # optional: q_catch and T_catch from a throw (ball_section.hpp)
 //   solver: ipopt
 //   ipopt: {key: value, ...}       # one section per backend, applied through
 //   nlopt: {...}                   # Solver::setOption when that backend runs
-//   ceres: {...}
-//   reachability: {...}
 //
-// Every map is read strictly: an unknown key is refused with its path.
+// Other sections (loop, sweep) may be present: they are checked on load and
+// not used here.
 
 #include <Eigen/Core>
 #include <map>
@@ -50,6 +37,9 @@
 #include "catchopt/core/geometric_path.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/robot_description.hpp"
+#include "catchopt/experiments/ball_section.hpp"
+#include "catchopt/experiments/config.hpp"
+#include "catchopt/experiments/path_section.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -65,20 +55,10 @@ namespace catchopt::experiments {
 ///    rated payload at the flange, [DER]); refused for a robot without one.
 ///  - "custom": a list in the YAML file.
 
-/// The throw a ball scenario was made from, and what the catch-point
-/// heuristic and the inverse kinematics made of it.
-struct BallThrow {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< at t = 0 [m]
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< at t = 0 [m/s]
-  std::optional<int> random_seed;  ///< set when the throw was drawn at random
-  int draws = 1;                   ///< throws drawn until one was catchable
-  Eigen::Vector3d catch_point = Eigen::Vector3d::Zero();
-  double t_catch = 0.0;  ///< flight time to the catch point [s]
-};
-
 struct Scenario {
   std::string source;      ///< the YAML file
   RobotDescription robot;  ///< `robot:` (resolveRobot, robot_description.hpp)
+  PathSection path;        ///< `path:` as read
   std::string robot_path;  ///< URDF file, robot.urdf_path
   Eigen::VectorXd q_init, q_catch, dq_start, dq_end;  ///< the cubic path's four conditions per joint
   PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
@@ -90,11 +70,21 @@ struct Scenario {
   std::map<std::string, std::map<std::string, std::string>> solver_options;
 };
 
-/// Reads and checks a scenario file. Throws InputError (one line, with the
-/// file and key path) for anything malformed or unknown.
+/// The scenario of a document: needs path and problem (robot, solver and
+/// ball optional). Throws InputError (one line, with the file and key path)
+/// for anything malformed, unknown or missing.
+Scenario scenarioFromConfig(const ConfigDocument& document);
+/// loadConfig then scenarioFromConfig.
 Scenario loadScenario(const std::string& yaml_path);
-/// The same from text; relative robot paths are resolved against base_dir.
+/// The same from text; relative paths are resolved against base_dir.
 Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
+
+/// The robot a document names (`robot:`, default irb120), its relative path
+/// from the document's folder.
+RobotDescription robotFromConfig(const ConfigDocument& document);
+
+/// The ConfigKey rows of `problem:`.
+const std::vector<ConfigKey>& problemConfigKeys();
 
 /// The scenario's path (a CubicPath).
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario);

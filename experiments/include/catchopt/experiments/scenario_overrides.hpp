@@ -5,10 +5,9 @@
 // path, and the result is read by the ordinary scenario parser, so a swept
 // value is checked exactly like one written in the file (and "torque_limits:
 // holding" means the same in both). Short names stand for their key under
-// problem: (N, b_init, b_end, t_catch, objective, gamma, s_begin,
-// torque_limits, velocity_limits, sqrt_device, floor_epsilon,
-// eliminate_acceleration); "solver" is the top-level key; any dotted name is
-// a full path ("ipopt.tol", "path.tangent_factors").
+// problem: (every key of problemConfigKeys(): N, b_init, t_catch, objective,
+// torque_limits, ...); "solver" is the top-level key; any dotted name is a
+// full path ("ipopt.tol", "path.tangent_factors", "ball.random_seed").
 
 #include <string>
 #include <utility>

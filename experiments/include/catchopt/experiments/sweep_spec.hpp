@@ -2,7 +2,8 @@
 // SweepSpec: a parameter sweep read from an experiment file.
 //
 //   sweep:
-//     scenario: reference.yaml        # base scenario, relative to this file
+//     scenario: reference.yaml        # base scenario, relative to this file;
+//                                     # left out: this file's own sections
 //     combine: product                # product (default) or zip
 //     parameters:
 //       solver: [ipopt, nlopt, ceres]
@@ -22,6 +23,8 @@
 #include <string>
 #include <variant>
 #include <vector>
+
+#include "catchopt/experiments/config_schema.hpp"
 
 namespace catchopt::experiments {
 
@@ -77,5 +80,8 @@ struct Shard {
 };
 /// Parses "i/n"; throws InputError for anything else.
 Shard parseShard(const std::string& text);
+
+/// The ConfigKey rows of `sweep:`.
+const std::vector<ConfigKey>& sweepConfigKeys();
 
 }  // namespace catchopt::experiments
