@@ -16,11 +16,11 @@ namespace {
 // The report's ball, a perfect plant (no mismatch, no friction difference,
 // no noise), a coarse grid to keep the test short.
 const char* kPerfectConfig = R"(
-q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]
+path: {q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0], tangent_factors: [1, 1]}
+problem: {N: 10, objective: energy}
 ball: {position: [2.0, 0.0, 0.0], velocity: [-3.15, 0.0, 2.86]}
-plant: {viscous_friction_scale: 0.0}
-controller: {num_points: 10, objective: energy, time_after_catch: 0.05}
-solver: {name: ipopt}
+loop: {time_after_catch: 0.05, plant: {viscous_friction_scale: 0.0}}
+solver: ipopt
 )";
 
 // The controller's model has no viscous friction either: the plant's is
@@ -142,17 +142,23 @@ void expectRefused(const std::string& yaml, const std::string& fragment) {
 }
 
 TEST(ClosedLoop, RefusesBadConfigs) {
-  const std::string base = "q_init: [0, 0, 0, 0, 0.5, 0]\nball: {position: [2, 0, 0], velocity: [-3.15, 0, 2.86]}\n";
-  expectRefused(base + "controller: {num_pints: 15}\n", "num_pints");
-  expectRefused(base + "controller: {num_points: 2}\n", "num_points");
-  expectRefused(base + "controller: {sample_time: -0.004}\n", "sample_time");
-  expectRefused(base + "controller: {objective: fastest}\n", "objective");
-  expectRefused(base + "plant: {mass_scale: 0}\n", "mass_scale");
-  expectRefused(base + "solver: {name: simplex}\n", "simplex");
-  expectRefused("q_init: [0, 0, 0]\nball: {position: [2, 0, 0], velocity: [-3.15, 0, 2.86]}\n", "q_init");
-  expectRefused("q_init: [0, 0, 0, 0, 0.5, 0]\nball: {position: [2, 0], velocity: [-3.15, 0, 2.86]}\n", "position");
+  const std::string path = "path: {q_init: [0, 0, 0, 0, 0.5, 0], tangent_factors: [1, 1]}\n";
+  const std::string ball = "ball: {position: [2, 0, 0], velocity: [-3.15, 0, 2.86]}\n";
+  const std::string base = path + ball;
+  const std::string loop = "loop: {}\n";
+  expectRefused(base + loop + "problem: {Nn: 15}\n", "problem.Nn: unknown key");
+  expectRefused(base + loop + "problem: {N: 2}\n", "num_points");
+  expectRefused(base + "problem: {}\nloop: {sample_time: -0.004}\n", "sample_time");
+  expectRefused(base + loop + "problem: {objective: fastest}\n", "objective");
+  expectRefused(base + "problem: {}\nloop: {plant: {mass_scale: 0}}\n", "mass_scale");
+  expectRefused(base + loop + "problem: {}\nsolver: simplex\n", "simplex");
+  expectRefused(base + loop + "problem: {torque_limits: holding}\n", "problem.torque_limits: simulate");
+  expectRefused(base + loop + "problem: {t_catch: 0.5}\n", "problem.t_catch: simulate");
+  expectRefused(base + "problem: {}\n", "loop: missing section (needed by simulate");
+  expectRefused("path: {q_init: [0, 0, 0], tangent_factors: [1, 1]}\n" + ball + loop + "problem: {}\n", "q_init");
+  expectRefused(path + "ball: {position: [2, 0], velocity: [-3.15, 0, 2.86]}\n" + loop + "problem: {}\n", "position");
   // A ball thrown away from the robot is never within reach.
-  expectRefused("q_init: [0, 0, 0, 0, 0.5, 0]\nball: {position: [2, 0, 0], velocity: [3.15, 0, 2.86]}\n", "caught");
+  expectRefused(path + "ball: {position: [2, 0, 0], velocity: [3.15, 0, 2.86]}\n" + loop + "problem: {}\n", "catchable");
 }
 
 }  // namespace

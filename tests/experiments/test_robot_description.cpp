@@ -69,7 +69,7 @@ TEST(RobotDescription, ShippedIrb120CarriesTheFiguresOfModelMd) {
 }
 
 TEST(RobotDescription, DefaultScenarioRobotIsTheShippedOneWithItsHoldingSet) {
-  const Scenario scenario = parseScenario(scenarioText("default", "holding"), "robot.yaml", ".");
+  const Scenario scenario = parseScenario(scenarioText("irb120", "holding"), "robot.yaml", ".");
   EXPECT_EQ(scenario.robot.name, "irb120");
   EXPECT_EQ(scenario.robot_path, scenario.robot.urdf_path);
   EXPECT_EQ(scenario.settings.tau_max, *scenario.robot.holding_torque_limits);
@@ -78,9 +78,10 @@ TEST(RobotDescription, DefaultScenarioRobotIsTheShippedOneWithItsHoldingSet) {
 
 TEST(RobotDescription, HoldingLimitsNeedARobotThatDefinesThem) {
   const auto folder = testing::scratchFolder("robot_description");
-  // A bare URDF has no description, so no holding set.
-  const std::string bare = scenarioError(scenarioText(defaultRobotPath(), "holding"), folder.string());
-  EXPECT_NE(bare.find("robot 'irb120' defines no holding torque set"), std::string::npos) << bare;
+  // A bare URDF (no robot YAML of its stem beside it) has no holding set.
+  std::filesystem::copy_file(defaultRobotPath(), folder / "bare_arm.urdf");
+  const std::string bare = scenarioError(scenarioText("bare_arm.urdf", "holding"), folder.string());
+  EXPECT_NE(bare.find("robot 'bare_arm' defines no holding torque set"), std::string::npos) << bare;
   EXPECT_EQ(bare.find('\n'), std::string::npos) << bare;
   // Nor has a description without holding_torque_limits; peak still works.
   writeFile(folder / "plain.yaml", "name: plain\nurdf: " + defaultRobotPath() + "\n");

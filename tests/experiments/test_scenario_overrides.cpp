@@ -7,7 +7,7 @@
 namespace catchopt::experiments {
 namespace {
 
-const std::string kBase = R"(robot: default
+const std::string kBase = R"(robot: irb120
 path:
   type: cubic
   q_init: [0, 0, 0, 0, 0, 0]

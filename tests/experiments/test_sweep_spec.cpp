@@ -74,7 +74,8 @@ TEST(SweepSpec, RefusesMalformedSpecsNamingTheKey) {
       {"sweep:\n  scenario: b.yaml\n  parameters:\n    b: {linspace: [0, 1, 2.5]}\n", "whole number"},
       {"sweep:\n  scenario: b.yaml\n  parameters:\n    b: {spiral: [0, 1, 2]}\n", "unknown generator"},
       {"sweep:\n  scenario: b.yaml\n  parameters:\n    b: [.nan]\n", "finite"},
-      {"sweep:\n  parameters:\n    b: [1]\n", "sweep.scenario: missing"},
+      {"description: no sweep here\n", "sweep: missing section (needed by sweep"},
+      {"sweep:\n  scenario: b.yaml\n  parameters:\n    N: [1]\nloop: {sample_tme: 1}\n", "loop.sample_tme: unknown key"},
       {"sweep: [1, 2\n", "malformed YAML"},
       {"sweep:\n  scenario: b.yaml\n  parameters:\n    N: {range: [1, 1e9, 1]}\n", "too many"},
   };
