@@ -10,6 +10,8 @@ problem:                                     # the problem every solve of the lo
   N: 15                                      # points of the shrinking grid
   objective: energy                          # time | energy | time-energy
   t_catch: ball                              # ball: T <= T_catch - t in every solve; none: no time constraint
+  torque_limits: peak                        # the URDF's effort limits (the only set the loop takes)
+  velocity_limits: false                     # the report's torque-only problem
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
   velocity: [-3.15, 0.0, 2.86]               # [m/s]

@@ -91,7 +91,7 @@ TEST(PathCommand, WritesSamplesOfEveryKindThatStartAndEndWhereTheConfigSays) {
 TEST(PathCommand, BadConfigsAreRefused) {
   const auto bad = kScratch / "bad.yaml";
   std::filesystem::create_directories(kScratch);
-  std::ofstream(bad) << "q_init: [0, 0, 0, 0, 0, 0]\nq_catch: [0, 1, 0, 0, 0, 0]\ncolour: blue\n";
+  std::ofstream(bad) << "path: {q_init: [0, 0, 0, 0, 0, 0], q_catch: [0, 1, 0, 0, 0, 0]}\ncolour: blue\n";
   const std::vector<std::string> cases = {"path --config " + bad.string() + " --kind cubic",
                                          "path --config " CATCHOPT_SOURCE_DIR "/experiments/path.yaml --kind spiral",
                                          "path --config /nonexistent.yaml --kind cubic"};
