@@ -1,6 +1,8 @@
-# The closed loop of results/closed_loop/ with the report's re-solve policy
-# (loop.resolve: per_interval); otherwise experiments/closed_loop.yaml:
-# `catchopt simulate --config results/closed_loop/per_interval.yaml`.
+# Closed loop of `catchopt simulate --config experiments/closed_loop.yaml`.
+# The report's ball (position (2, 0, 0) m, velocity (-3.15, 0, 2.86) m/s at
+# t = 0), a fixed catch point from its true flight, a mismatched plant.
+# Every key is checked (unknown keys are errors); omitted keys take the
+# defaults of docs/experiments.md's key reference.
 robot: irb120                                # robots/irb120/irb120.yaml
 path:
   type: cubic
