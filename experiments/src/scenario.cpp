@@ -40,6 +40,44 @@ void setPath(const ConfigDocument& document, Scenario& scenario) {
   std::tie(scenario.dq_start, scenario.dq_end) = scenario.path.tangents(scenario.q_catch);
 }
 
+// torque_limits: a rule name (peak, holding) or a list of symmetric limits.
+void readTorqueLimits(const YamlReader& problem, Scenario& scenario) {
+  PathParameterSettings& s = scenario.settings;
+  const int nq = static_cast<int>(scenario.q_init.size());
+  if (problem.has("torque_limits")) {
+    bool is_list = false;
+    try {
+      (void)problem.optionalString("torque_limits");
+    } catch (const InputError&) {
+      is_list = true;
+    }
+    if (is_list) {
+      scenario.torque_limit_rule = "custom";
+      s.tau_max = vectorOf(problem, "torque_limits", nq);
+      if (!(s.tau_max.array() > 0.0).all()) problem.fail("torque_limits", "every limit must be > 0");
+      s.tau_min = -s.tau_max;
+    } else {
+      scenario.torque_limit_rule = *problem.optionalString("torque_limits");
+    }
+  }
+  if (scenario.torque_limit_rule == "holding") {
+    const RobotDescription& robot = scenario.robot;
+    if (!robot.holding_torque_limits) {
+      problem.fail("torque_limits", "robot '" + robot.name + "' defines no holding torque set");
+    }
+    if (robot.holding_torque_limits->size() != nq) {
+      problem.fail("torque_limits", "the holding set of robot '" + robot.name + "' has " +
+                                        std::to_string(robot.holding_torque_limits->size()) + " entries, the path " +
+                                        std::to_string(nq) + " joints");
+    }
+    s.tau_max = *robot.holding_torque_limits;
+    s.tau_min = -s.tau_max;
+  } else if (scenario.torque_limit_rule != "peak" && scenario.torque_limit_rule != "custom") {
+    problem.fail("torque_limits", "expected peak, holding or a list of " + std::to_string(nq) + " numbers, got '" +
+                                      scenario.torque_limit_rule + "'");
+  }
+}
+
 void readProblem(const YamlReader& problem, Scenario& scenario) {
   problem.rejectUnknownKeys(keyNames(problemConfigKeys(), "problem"));
   PathParameterSettings& s = scenario.settings;
@@ -78,40 +116,7 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
       problem.optionalDouble("floor_epsilon").value_or(scenario.problem_options.floor_epsilon);
   scenario.problem_options.eliminate_acceleration = problem.optionalBool("eliminate_acceleration").value_or(false);
 
-  // torque_limits: a rule name or a list.
-  const int nq = static_cast<int>(scenario.q_init.size());
-  if (problem.has("torque_limits")) {
-    bool is_list = false;
-    try {
-      (void)problem.optionalString("torque_limits");
-    } catch (const InputError&) {
-      is_list = true;
-    }
-    if (is_list) {
-      scenario.torque_limit_rule = "custom";
-      s.tau_max = vectorOf(problem, "torque_limits", nq);
-      if (!(s.tau_max.array() > 0.0).all()) problem.fail("torque_limits", "every limit must be > 0");
-      s.tau_min = -s.tau_max;
-    } else {
-      scenario.torque_limit_rule = *problem.optionalString("torque_limits");
-    }
-  }
-  if (scenario.torque_limit_rule == "holding") {
-    const RobotDescription& robot = scenario.robot;
-    if (!robot.holding_torque_limits) {
-      problem.fail("torque_limits", "robot '" + robot.name + "' defines no holding torque set");
-    }
-    if (robot.holding_torque_limits->size() != nq) {
-      problem.fail("torque_limits", "the holding set of robot '" + robot.name + "' has " +
-                                        std::to_string(robot.holding_torque_limits->size()) + " entries, the path " +
-                                        std::to_string(nq) + " joints");
-    }
-    s.tau_max = *robot.holding_torque_limits;
-    s.tau_min = -s.tau_max;
-  } else if (scenario.torque_limit_rule != "peak" && scenario.torque_limit_rule != "custom") {
-    problem.fail("torque_limits", "expected peak, holding or a list of " + std::to_string(nq) + " numbers, got '" +
-                                      scenario.torque_limit_rule + "'");
-  }
+  readTorqueLimits(problem, scenario);
   if (std::string error; !s.IsValid(&error)) problem.fail("", error);
   if (std::string error; !scenario.problem_options.IsValid(&error)) problem.fail("", error);
 }
