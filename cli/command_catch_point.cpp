@@ -54,7 +54,8 @@ CatchPlan planFromConfig(const CatchPointArguments& args, const Model& model, co
   return experiments::readBallSection(document.section("ball"), robot, q_current).plan;
 }
 
-CatchPlan planFromFlags(const CatchPointArguments& args, const Model& model, const RobotDescription& robot) {
+CatchPlan planFromFlags(const CatchPointArguments& args, const Model& model, const RobotDescription& robot,
+                        const InverseKinematics& ik) {
   Data data(model);
   if (args.ball_position.empty() || args.ball_velocity.empty()) throw InputError("--ball-pos and --ball-vel (or --config) are required");
   BallState start;
@@ -69,8 +70,7 @@ CatchPlan planFromFlags(const CatchPointArguments& args, const Model& model, con
   CatchPointOptions options = robot.catchPointOptions();
   if (args.workspace_radius) options.workspace_radius = *args.workspace_radius;
   options.tool_offset = args.tool_offset;
-  const auto ik = makeInverseKinematics(model);
-  return planCatch(model, data, *ik, flight, 0.0, q_current, options);
+  return planCatch(model, data, ik, flight, 0.0, q_current, options);
 }
 
 void runCatchPoint(const CatchPointArguments& args) {
@@ -82,8 +82,8 @@ void runCatchPoint(const CatchPointArguments& args) {
   }
   if (!robot.workspace_sphere) throw InputError("--robot: robot '" + robot.name + "' defines no workspace sphere");
   const Model model = loadUrdf(robot.urdf_path);
-  const CatchPlan plan = args.config.empty() ? planFromFlags(args, model, robot) : planFromConfig(args, model, robot);
   const auto ik = makeInverseKinematics(model);
+  const CatchPlan plan = args.config.empty() ? planFromFlags(args, model, robot, *ik) : planFromConfig(args, model, robot);
   const CatchPoint& point = plan.point;
   const bool has_point = point.catchable;
   nlohmann::json solutions = nlohmann::json::array();
