@@ -2,6 +2,7 @@
 // against the schema's rows.
 #include "catchopt/experiments/config.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -24,6 +25,44 @@ const ConfigKey* findRow(const std::vector<ConfigKey>& rows, const std::string& 
   return nullptr;
 }
 
+// The alternatives of a type such as "number, none or ball".
+std::vector<std::string> alternatives(const std::string& type) {
+  std::vector<std::string> out(1);
+  for (std::size_t i = 0; i < type.size(); ++i) {
+    const std::size_t separator = type.compare(i, 2, ", ") == 0 ? 2 : type.compare(i, 4, " or ") == 0 ? 4 : 0;
+    if (separator == 0) {
+      out.back() += type[i];
+    } else {
+      out.emplace_back();
+      i += separator - 1;
+    }
+  }
+  return out;
+}
+
+bool isNumber(const YamlReader& parent, const std::string& key) {
+  try {
+    return parent.optionalDouble(key).has_value();
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+// A value of one of several kinds: a number, a list of numbers or one of the words.
+void checkAlternatives(const YamlReader& parent, const std::string& key, const std::vector<std::string>& kinds) {
+  auto allows = [&](const std::string& kind) { return std::find(kinds.begin(), kinds.end(), kind) != kinds.end(); };
+  std::string list;
+  for (const std::string& kind : kinds) list += (list.empty() ? "" : ", ") + kind;
+  if (parent.at(key).isSequence()) {
+    if (!allows("list of numbers")) parent.fail(key, "expected one of " + list + ", got a list");
+    (void)parent.optionalDoubles(key);
+    return;
+  }
+  const std::string text = parent.getString(key);
+  if (allows(text) || (allows("number") && isNumber(parent, key))) return;
+  parent.fail(key, "expected one of " + list + ", got '" + text + "'");
+}
+
 // Reading a key as its row's type throws the one-line error of a wrong type.
 void checkType(const YamlReader& parent, const std::string& key, const ConfigKey& row) {
   if (row.type == "number") (void)parent.optionalDouble(key);
@@ -31,6 +70,8 @@ void checkType(const YamlReader& parent, const std::string& key, const ConfigKey
   if (row.type == "boolean") (void)parent.optionalBool(key);
   if (row.type == "string") (void)parent.optionalString(key);
   if (row.type == "list of numbers") (void)parent.optionalDoubles(key);
+  const std::vector<std::string> kinds = alternatives(row.type);
+  if (kinds.size() > 1) checkAlternatives(parent, key, kinds);
 }
 
 // Every key of the map at path must have a row; maps are walked down.

@@ -145,6 +145,11 @@ TEST(Config, WrongTypesAreRefusedWithTheirPath) {
   expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"ball.drag", std::string("maybe")}})),
                 "ball.drag: expected true or false");
   expectOneLine(scenarioError(kScenario + "loop: 3\n"), "loop: expected a map");
+  // Keys of several kinds: a word, a number or a list.
+  expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"problem.b_end", std::string("fre")}})),
+                "problem.b_end: expected one of number, free, got 'fre'");
+  expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"problem.t_catch", std::string("[1, 2]")}})),
+                "problem.t_catch: expected one of number, none, ball, got a list");
   expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"ipopt.tol", std::string("small")}})), "ipopt.tol");
 }
 
