@@ -1,10 +1,19 @@
 // catchopt solve --config FILE [--objective time|energy|time-energy]
 //   [--solver NAME] [--N N] [--b-init B] [--t-catch T] [--gamma G]
 //   [--torque-limits peak|holding] [--solver-option key=value ...] [--json] [--out DIR]
+//   [--trajectory-out FILE.csv] [--sample-rate HZ] [--json-trajectory]
 //
 // Solves the scenario's path-parameter problem once and reports the verified
-// result. Exit status: 0 when the run completed, whatever the solver's status
-// (it is in the output); 2 for bad input (one line on stderr).
+// result. With --trajectory-out, a verified optimum is also resampled in time
+// (problems/time_trajectory.hpp) and written as CSV (trajectory_output.hpp);
+// --json-trajectory puts the same samples into the JSON object under
+// "trajectory" (it implies --json). Any of the two adds "trajectory":
+// {"status": "sampled" | "none", "message", ...} to the JSON; a result that is
+// not optimal writes no CSV and says so there and on stderr.
+// Exit status: 0 when the run completed, whatever the solver's status
+// (it is in the output); 2 for bad input (one line on stderr), including a
+// sample rate that is not a finite number > 0 or that asks for more than
+// 10^6 samples.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -16,6 +25,7 @@
 #include "catchopt/experiments/result_output.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
+#include "catchopt/experiments/trajectory_output.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
@@ -35,7 +45,29 @@ struct SolveArguments {
   bool json = false;
   bool oracle = false;
   std::string out;
+  std::string trajectory_out;
+  std::optional<double> sample_rate;  ///< default TrajectorySamplingOptions::sample_rate
+  bool json_trajectory = false;
 };
+
+/// "trajectory" of the JSON output, and the CSV file when one was asked for.
+nlohmann::json reportTrajectory(const SolveArguments& args, const experiments::ScenarioSolve& solve) {
+  nlohmann::json out;
+  if (!solve.trajectory) {
+    out["status"] = "none";
+    out["message"] = solve.trajectory_message;
+    out["file"] = nullptr;
+    std::cerr << "catchopt solve: " << solve.trajectory_message
+              << (args.trajectory_out.empty() ? "" : "; " + args.trajectory_out + " not written") << "\n";
+    return out;
+  }
+  out = experiments::trajectoryJson(*solve.trajectory, args.json_trajectory);
+  out["status"] = "sampled";
+  out["message"] = solve.trajectory_message;
+  out["file"] = args.trajectory_out.empty() ? nlohmann::json() : nlohmann::json(args.trajectory_out);
+  if (!args.trajectory_out.empty()) experiments::writeTrajectoryCsv(args.trajectory_out, *solve.trajectory);
+  return out;
+}
 
 void run(const SolveArguments& args) {
   experiments::Scenario scenario = experiments::loadScenario(args.config);
@@ -69,13 +101,28 @@ void run(const SolveArguments& args) {
   experiments::ScenarioRunOptions options;
   options.with_oracle = args.oracle;
   options.solver_options = args.solver_options;
+  const bool with_trajectory = !args.trajectory_out.empty() || args.json_trajectory;
+  if (args.sample_rate && !with_trajectory) {
+    throw InputError("--sample-rate: needs --trajectory-out or --json-trajectory");
+  }
+  if (with_trajectory) {
+    TrajectorySamplingOptions sampling;
+    sampling.sample_rate = args.sample_rate.value_or(sampling.sample_rate);
+    if (std::string error; !sampling.IsValid(&error)) throw InputError("--sample-rate: " + error);
+    options.trajectory = sampling;
+  }
   experiments::ScenarioSolve solve = experiments::solveScenario(scenario, options);
   nlohmann::json& summary = solve.summary;
   summary["config"] = args.config;
-  if (args.json) {
+  if (with_trajectory) summary["trajectory"] = reportTrajectory(args, solve);
+  if (args.json || args.json_trajectory) {
     std::cout << summary.dump() << "\n";
   } else {
     experiments::printSummary(std::cout, *solve.problem, solve.result, solve.verification, solve.times);
+    if (solve.trajectory && !args.trajectory_out.empty()) {
+      std::cout << "trajectory: " << solve.trajectory->numSamples() << " samples at " << solve.trajectory->sample_rate
+                << " Hz over " << solve.trajectory->duration() << " s -> " << args.trajectory_out << "\n";
+    }
   }
   if (!args.out.empty()) experiments::writeProfiles(args.out, *solve.problem, solve.result, solve.verification, summary);
 }
@@ -94,6 +141,12 @@ void setup(CLI::App& app) {
   addJsonFlag(command, args->json, "print one JSON object instead of the summary");
   command->add_flag("--oracle", args->oracle, "add the reachability oracle's exact verdict (oracle_* fields)");
   command->add_option("--out", args->out, "directory for result.json, midpoints.csv and grid.csv");
+  command->add_option("--trajectory-out", args->trajectory_out,
+                      "CSV file for the optimum resampled in time: t,s,sdot,sddot,q1..,qd1..,qdd1..,tau1..");
+  command->add_option("--sample-rate", args->sample_rate, "samples per second of the trajectory [Hz], > 0")
+      ->default_str("1000");
+  command->add_flag("--json-trajectory", args->json_trajectory,
+                    "print JSON with the trajectory's samples under \"trajectory\" (implies --json)");
 }
 
 const CommandRegistrar registrar(20, setup);

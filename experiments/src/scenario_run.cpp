@@ -29,6 +29,21 @@ const Model& cachedModel(const std::string& urdf_path) {
 }
 
 nlohmann::json jsonNumber(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+// Only a verified optimum has a motion worth sending to a robot: a failed,
+// infeasible or unverified result gets a message instead.
+void sampleScenarioTrajectory(const Model& model, const GeometricPath& path, const PathParameterProblem& problem,
+                              const TrajectorySamplingOptions& sampling, ScenarioSolve& out) {
+  if (std::string error; !sampling.IsValid(&error)) throw InputError("trajectory sampling: " + error);
+  if (!out.result.isOptimal()) {
+    out.trajectory_message = "no trajectory: the solve's status is " + std::string(toString(out.result.status));
+    return;
+  }
+  Eigen::VectorXd a, b;
+  problem.unpack(out.result.x, a, b);
+  out.trajectory = sampleTrajectory(model, path, problem.data(), b, sampling);
+  out.trajectory_message = "sampled";
+}
 }  // namespace
 
 ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& options) {
@@ -57,6 +72,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
 
   out.result = solver->solve(*out.problem);
   out.verification = verifyAndDowngrade(*out.problem, out.result);
+  if (options.trajectory) sampleScenarioTrajectory(model, *path, *out.problem, *options.trajectory, out);
   const PathVerification& verification = out.verification;
   nlohmann::json& summary = out.summary;
   summary = resultJson(*out.problem, out.result, verification, times);
