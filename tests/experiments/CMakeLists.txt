@@ -5,3 +5,8 @@ catchopt_add_test(test_experiments_sweep
 
 # `catchopt reproduce` (experiments/reproduce).
 catchopt_add_subdirectories()
+
+# The trajectory of a solved scenario against the torque limits (ipopt).
+catchopt_add_test(test_scenario_trajectory
+  SOURCES test_scenario_trajectory.cpp
+  LIBS catchopt::experiments)
