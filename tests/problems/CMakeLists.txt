@@ -9,3 +9,7 @@ catchopt_add_test(test_problem_update
 catchopt_add_test(test_path_smoothing
   SOURCES test_path_smoothing.cpp
   LIBS catchopt::problems catchopt::solvers catchopt::core)
+# The trajectory resampled in time.
+catchopt_add_test(test_time_trajectory
+  SOURCES test_time_trajectory.cpp
+  LIBS catchopt::problems catchopt::core catchopt::test_support)
