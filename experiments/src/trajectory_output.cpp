@@ -1,7 +1,8 @@
 #include "catchopt/experiments/trajectory_output.hpp"
 
+#include <array>
+#include <charconv>
 #include <fstream>
-#include <limits>
 
 #include "catchopt/core/error.hpp"
 
@@ -15,16 +16,31 @@ std::vector<std::string> trajectoryColumns(int num_joints) {
   return columns;
 }
 
+namespace {
+// The shortest text that reads back as the same double (std::to_chars), so
+// 0.004 is written 0.004, not 0.0040000000000000001; -0 is written 0.
+void writeNumber(std::ostream& out, double value) {
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value + 0.0);
+  out.write(text.data(), result.ptr - text.data());
+}
+}  // namespace
+
 void writeTrajectoryCsv(std::ostream& out, const TimeTrajectory& trajectory) {
   const int nq = trajectory.numJoints();
   const std::vector<std::string> columns = trajectoryColumns(nq);
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c == 0 ? "" : ",") << columns[c];
   out << "\n";
-  out.precision(std::numeric_limits<double>::max_digits10);
   for (int k = 0; k < trajectory.numSamples(); ++k) {
-    out << trajectory.t[k] << "," << trajectory.s[k] << "," << trajectory.sdot[k] << "," << trajectory.sddot[k];
+    for (const Eigen::VectorXd* v : {&trajectory.t, &trajectory.s, &trajectory.sdot, &trajectory.sddot}) {
+      if (v != &trajectory.t) out << ",";
+      writeNumber(out, (*v)[k]);
+    }
     for (const Eigen::MatrixXd* m : {&trajectory.q, &trajectory.qd, &trajectory.qdd, &trajectory.tau}) {
-      for (int j = 0; j < nq; ++j) out << "," << (*m)(j, k);
+      for (int j = 0; j < nq; ++j) {
+        out << ",";
+        writeNumber(out, (*m)(j, k));
+      }
     }
     out << "\n";
   }

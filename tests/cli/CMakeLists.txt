@@ -13,3 +13,10 @@ catchopt_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS catchopt::exper
 add_dependencies(test_sweep_cli catchopt)
 catchopt_add_test(test_cli_trajectory SOURCES test_cli_trajectory.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_trajectory catchopt)
+
+# Every command marked in docs/cli.md (<!-- run: ... -->, scripts/make_cli_docs.py)
+# still runs with the exit status the document shows; timings are not compared.
+add_test(NAME cli_docs_examples
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/make_cli_docs.py --check --root ${PROJECT_SOURCE_DIR}
+                 --catchopt $<TARGET_FILE:catchopt>)
+set_tests_properties(cli_docs_examples PROPERTIES TIMEOUT 600)

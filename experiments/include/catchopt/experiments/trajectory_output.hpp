@@ -3,8 +3,8 @@
 // JSON: what `catchopt solve --trajectory-out FILE.csv` writes and what
 // `--json-trajectory` adds to the JSON object under "trajectory".
 //
-// CSV: one header line, then one row per sample, every number with 17
-// significant digits (a double read back is the double written):
+// CSV: one header line, then one row per sample, every number in full
+// precision: the shortest text that reads back as the same double:
 //   t,s,sdot,sddot,q1..qn,qd1..qdn,qdd1..qddn,tau1..taun
 // in s, 1, 1/s, 1/s^2, rad, rad/s, rad/s^2, Nm.
 #include <nlohmann/json.hpp>
