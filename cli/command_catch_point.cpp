@@ -34,8 +34,8 @@ struct CatchPointArguments {
 
 void runCatchPoint(const CatchPointArguments& args) {
   const RobotDescription robot = experiments::resolveRobot(args.robot, "");
-  if (!robot.workspace_sphere) throw InputError("--robot: robot '" + robot.name + "' defines no workspace sphere");
-  const Model model = loadUrdf(robot.urdf_path);
+  (void)robot.workspaceSphere();  // refused with the robot's name before any work
+  const Model model = robot.loadModel();
   Data data(model);
   BallState start;
   start.position = parseVectorArgument(args.ball_position, "--ball-pos", 3);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catchopt/core/dynamics.hpp"
+#include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
@@ -18,6 +19,7 @@ namespace {
 struct DynamicsArguments {
   std::string urdf = defaultRobotPath();
   std::string q, qd, qdd;
+  std::string tool_link;  ///< "" = the URDF's last link
   bool json = false;
 };
 
@@ -33,7 +35,14 @@ void printMatrix(const std::string& label, const Eigen::MatrixXd& m) {
 }
 
 void runDynamics(const DynamicsArguments& args) {
-  const Model model = loadUrdf(args.urdf);
+  Model model = loadUrdf(args.urdf);
+  if (!args.tool_link.empty()) {
+    try {
+      model.setToolLink(args.tool_link);
+    } catch (const InputError& error) {
+      throw InputError(std::string("--tool-link: ") + error.what());
+    }
+  }
   const Eigen::VectorXd q = parseVectorArgument(args.q, "--q", model.nq);
   const Eigen::VectorXd qd =
       args.qd.empty() ? Eigen::VectorXd::Zero(model.nq) : parseVectorArgument(args.qd, "--qd", model.nq);
@@ -54,7 +63,9 @@ void runDynamics(const DynamicsArguments& args) {
         {"g", vectorJson(data.g)},
         {"C", rowsJson(data.C)},
         {"friction", vectorJson(data.friction)},
-        {"flange", {{"position", vectorJson(flange.translation())}, {"rotation", rowsJson(flange.linear())}}}};
+        {"flange", {{"link", model.tool_link},
+                    {"position", vectorJson(flange.translation())},
+                    {"rotation", rowsJson(flange.linear())}}}};
     std::cout << out.dump() << "\n";
     return;
   }
@@ -78,6 +89,8 @@ void setupDynamics(CLI::App& app) {
   command->add_option("--q", args->q, "Joint positions v1,...,vn [rad]")->required();
   command->add_option("--qd", args->qd, "Joint velocities [rad/s] (default 0)");
   command->add_option("--qdd", args->qdd, "Joint accelerations [rad/s^2] (default 0)");
+  command->add_option("--tool-link", args->tool_link,
+                      "Link whose frame is reported as the flange (default: the URDF's last link)");
   addJsonFlag(command, args->json);
 }
 

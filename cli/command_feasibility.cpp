@@ -124,7 +124,7 @@ void run(const FeasibilityArguments& args) {
   if (std::string error; !settings.IsValid(&error)) throw InputError(error);
   const ReachabilityOptions options = analysisOptions(scenario);
 
-  const Model model = loadUrdf(scenario.robot_path);
+  const Model model = scenario.robot.loadModel();
   Data data(model);
   const auto path = experiments::makeScenarioPath(scenario);
   auto start = std::chrono::steady_clock::now();

@@ -38,7 +38,8 @@ nlohmann::json modelJson(const Model& model) {
                      {"merged", model.merged_links[i]}});
   }
   return {{"robot", model.name},  {"source", model.source}, {"nq", model.nq},
-          {"joints", joints},     {"links", links},         {"total_moving_mass", model.movingMass()}};
+          {"joints", joints},     {"links", links},         {"total_moving_mass", model.movingMass()},
+          {"tool_link", model.tool_link}};
 }
 
 void printTable(const Model& model) {

@@ -50,10 +50,11 @@ void run(const SolveArguments& args) {
   if (args.gamma) settings.gamma = *args.gamma;
   if (args.torque_limits) {
     if (*args.torque_limits == "holding") {
-      if (!scenario.robot.holding_torque_limits) {
-        throw InputError("--torque-limits: robot '" + scenario.robot.name + "' defines no holding torque set");
+      try {
+        settings.tau_max = scenario.robot.holdingTorqueLimits(scenario.q_init.size());
+      } catch (const InputError& error) {
+        throw InputError(std::string("--torque-limits holding: ") + error.what());
       }
-      settings.tau_max = *scenario.robot.holding_torque_limits;
       settings.tau_min = -settings.tau_max;
     } else if (*args.torque_limits == "peak") {
       settings.tau_max.resize(0);

@@ -8,7 +8,7 @@
 namespace catchopt {
 
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
-  const Model model = loadUrdf(config.robot.empty() ? defaultRobotPath() : config.robot);
+  const Model model = config.robot.urdf_path.empty() ? loadUrdf(defaultRobotPath()) : config.robot.loadModel();
   if (config.q_init.size() != model.nq)
     throw InputError("q_init has " + std::to_string(config.q_init.size()) + " entries, the robot " +
                      std::to_string(model.nq) + " joints");

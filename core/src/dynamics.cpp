@@ -35,6 +35,7 @@ void updateKinematics(const Model& model, Data& data, const Eigen::Ref<const Eig
     const Eigen::Matrix3d inertia = R * body.inertia * R.transpose();
     data.inertias[k] = detail::spatialInertia(body.mass, com, inertia);
   }
+  data.tool = data.placements[static_cast<std::size_t>(model.tool_body)] * model.tool_placement;
 }
 
 void rneaAfterKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& qd,
@@ -70,9 +71,9 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
   detail::updateKinematics(model, data, q);
 }
 
-const Eigen::Isometry3d& flangePlacement(const Model& model, const Data& data) {
-  return data.placements.at(static_cast<std::size_t>(model.nq));
-}
+const Eigen::Isometry3d& toolPlacement(const Model&, const Data& data) { return data.tool; }
+
+const Eigen::Isometry3d& flangePlacement(const Model& model, const Data& data) { return toolPlacement(model, data); }
 
 const Eigen::Isometry3d& linkPlacement(const Data& data, int link) {
   if (link < 0 || static_cast<std::size_t>(link) >= data.placements.size()) {
@@ -80,6 +81,30 @@ const Eigen::Isometry3d& linkPlacement(const Data& data, int link) {
                                 std::to_string(data.placements.size() - 1));
   }
   return data.placements[static_cast<std::size_t>(link)];
+}
+
+namespace {
+// Columns 1..last_joint of the geometric Jacobian of a point fixed to body
+// last_joint at origin (base frame), after updateKinematics.
+void pointJacobian(const Data& data, int last_joint, const Eigen::Vector3d& origin, Eigen::Ref<Eigen::MatrixXd> J) {
+  J.setZero();
+  for (int j = 1; j <= last_joint; ++j) {
+    const std::size_t k = static_cast<std::size_t>(j);
+    const Eigen::Vector3d z = data.axes[k].head<3>();
+    const Eigen::Vector3d p = data.placements[k].translation();
+    J.col(j - 1).head<3>() = z.cross(origin - p);
+    J.col(j - 1).tail<3>() = z;
+  }
+}
+}  // namespace
+
+void computeToolJacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         Eigen::Ref<Eigen::MatrixXd> J) {
+  checkSize("computeToolJacobian", "q", q.size(), model.nq);
+  checkSize("computeToolJacobian", "J rows", J.rows(), 6);
+  checkSize("computeToolJacobian", "J cols", J.cols(), model.nq);
+  detail::updateKinematics(model, data, q);
+  pointJacobian(data, model.tool_body, data.tool.translation(), J);
 }
 
 void computeJacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q, int link,
@@ -92,15 +117,7 @@ void computeJacobian(const Model& model, Data& data, const Eigen::Ref<const Eige
                                 std::to_string(model.nq));
   }
   detail::updateKinematics(model, data, q);
-  const Eigen::Vector3d origin = data.placements[static_cast<std::size_t>(link)].translation();
-  J.setZero();
-  for (int j = 1; j <= link; ++j) {
-    const std::size_t k = static_cast<std::size_t>(j);
-    const Eigen::Vector3d z = data.axes[k].head<3>();
-    const Eigen::Vector3d p = data.placements[k].translation();
-    J.col(j - 1).head<3>() = z.cross(origin - p);
-    J.col(j - 1).tail<3>() = z;
-  }
+  pointJacobian(data, link, data.placements[static_cast<std::size_t>(link)].translation(), J);
 }
 
 namespace {

@@ -85,6 +85,7 @@ void addWithinLimits(const double (&raw)[6], const Model& robot, std::vector<Eig
 bool Irb120InverseKinematics::applies(const Model& model, std::string* reason) {
   const auto fail = [reason](std::string_view message) { return failValidation(reason, message); };
   if (model.nq != 6) return fail("the closed form needs 6 joints, the model has " + std::to_string(model.nq));
+  if (model.tool_body != 6) return fail("the tool frame (link '" + model.tool_link + "') is not fixed to link 6");
   const Eigen::Vector3d expected_axes[6] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
                                             Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
                                             Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
@@ -111,7 +112,10 @@ bool Irb120InverseKinematics::applies(const Model& model, std::string* reason) {
 
 Irb120InverseKinematics::Irb120InverseKinematics(const Model& model) : InverseKinematics(model) {
   std::string reason;
-  if (!applies(model, &reason)) throw InputError("closed-form IRB 120 inverse kinematics: " + reason);
+  if (!applies(model, &reason)) {
+    throw InputError("robot '" + model.name + "' does not have the IRB 120's geometry that the closed-form inverse "
+                     "kinematics needs: " + reason);
+  }
   const auto& p = model.joint_placements;
   shoulder_height_ = p[0].translation().z() + p[1].translation().z();
   upper_arm_ = Eigen::Vector2d(p[2].translation().z(), p[2].translation().x());
@@ -123,8 +127,11 @@ Irb120InverseKinematics::Irb120InverseKinematics(const Model& model) : InverseKi
 void Irb120InverseKinematics::solveImpl(const Eigen::Isometry3d& target, const Eigen::VectorXd& q_current,
                                         IkResult& result) const {
   const Model& robot = model();
-  const Eigen::Matrix3d& rotation = target.linear();
-  const Eigen::Vector3d wrist = target.translation() - wrist_offset_ * rotation.col(0);
+  // The closed form places link 6; the target is the tool frame's pose.
+  const bool tool_is_link6 = robot.tool_placement.matrix() == Eigen::Matrix4d::Identity();
+  const Eigen::Isometry3d link6 = tool_is_link6 ? target : target * robot.tool_placement.inverse();
+  const Eigen::Matrix3d& rotation = link6.linear();
+  const Eigen::Vector3d wrist = link6.translation() - wrist_offset_ * rotation.col(0);
 
   const std::complex<double> upper(upper_arm_(0), upper_arm_(1));
   const std::complex<double> fore(forearm_(0), forearm_(1));

@@ -31,7 +31,6 @@ void NumericalInverseKinematics::solveImpl(const Eigen::Isometry3d& target, cons
                                            IkResult& result) const {
   const Model& robot = model();
   const int n = robot.nq;
-  const int flange = n;
   Data data(robot);
   Eigen::MatrixXd jacobian(6, n);
   std::mt19937_64 random(options_.seed);
@@ -49,8 +48,8 @@ void NumericalInverseKinematics::solveImpl(const Eigen::Isometry3d& target, cons
     }
     bool converged = false;
     for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
-      computeJacobian(robot, data, q, flange, jacobian);
-      const Eigen::Isometry3d& reached = linkPlacement(data, flange);
+      computeToolJacobian(robot, data, q, jacobian);
+      const Eigen::Isometry3d& reached = toolPlacement(robot, data);
       Vector6d error;
       error.head<3>() = target.translation() - reached.translation();
       const Eigen::AngleAxisd rotation_error(target.linear() * reached.linear().transpose());

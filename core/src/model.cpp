@@ -20,6 +20,19 @@ int Model::linkIndex(const std::string& link_name) const {
   throw InputError("robot '" + name + "' has no link '" + link_name + "'");
 }
 
+void Model::setToolLink(const std::string& link_name) {
+  for (const LinkFrame& frame : link_frames) {
+    if (frame.name != link_name) continue;
+    tool_link = frame.name;
+    tool_body = frame.body;
+    tool_placement = frame.placement;
+    return;
+  }
+  std::string names;
+  for (const LinkFrame& frame : link_frames) names += (names.empty() ? "" : ", ") + frame.name;
+  throw InputError("robot '" + name + "' has no link '" + link_name + "' on its chain (links: " + names + ")");
+}
+
 Data::Data(const Model& model)
     : tau(Eigen::VectorXd::Zero(model.nq)),
       g(Eigen::VectorXd::Zero(model.nq)),

@@ -221,6 +221,7 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
   if (!link) builder.fail("robot '" + model.name + "'", "has no root link");
   model.link_names.push_back(link->name);
   model.merged_links.emplace_back();
+  model.link_frames.push_back({link->name, 0, Eigen::Isometry3d::Identity()});
   builder.addInertial(*link, Eigen::Isometry3d::Identity(), false);
 
   // Walk the chain from the root. body_from_link is the pose of the current
@@ -241,6 +242,7 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
       // current body.
       body_from_link = body_from_link * link_from_joint;
       model.merged_links.back().push_back(child->name);
+      model.link_frames.push_back({child->name, static_cast<int>(model.joint_names.size()), body_from_link});
       builder.addInertial(*child, body_from_link, false);
     } else if (joint.type == urdf::Joint::REVOLUTE) {
       builder.addJoint(model, joint, body_from_link * link_from_joint);
@@ -248,6 +250,7 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
       body_from_link.setIdentity();
       model.link_names.push_back(child->name);
       model.merged_links.emplace_back();
+      model.link_frames.push_back({child->name, static_cast<int>(model.joint_names.size()), body_from_link});
       builder.addInertial(*child, body_from_link, true);
     } else {
       builder.fail(element, std::string("type '") + jointTypeName(joint.type) +
@@ -259,6 +262,9 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
   model.nq = static_cast<int>(model.joint_names.size());
   if (model.nq == 0) builder.fail("robot '" + model.name + "'", "has no revolute joint");
   model.armature = Eigen::VectorXd::Zero(model.nq);
+  // The tool frame is the chain's last link: fixed joints after the last
+  // moving one (a flange, a tool) are kept as a fixed transform.
+  model.setToolLink(model.link_frames.back().name);
   return model;
 }
 

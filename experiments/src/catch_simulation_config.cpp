@@ -113,7 +113,7 @@ CatchSimulationConfig parseCatchSimulationConfig(const std::string& yaml_text, c
     CatchSimulationConfig c;
     const RobotDescription robot = experiments::resolveRobot(root.optionalString("robot").value_or("default"), "");
     if (!robot.workspace_sphere) root.fail("robot", "robot '" + robot.name + "' defines no workspace sphere");
-    c.robot = robot.urdf_path;
+    c.robot = robot;
     c.catch_point = robot.catchPointOptions();
     c.q_init = vectorOf(root.getDoubles("q_init"));
     if (auto v = root.optionalDoubles("dq_start")) c.dq_start = vectorOf(*v);

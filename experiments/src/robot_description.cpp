@@ -27,7 +27,7 @@ bool allFinite(const std::vector<double>& values) {
 
 RobotDescription loadRobotDescription(const std::string& yaml_path) {
   const YamlReader root = YamlReader::fromFile(yaml_path);
-  root.rejectUnknownKeys({"name", "urdf", "holding_torque_limits", "workspace_sphere"});
+  root.rejectUnknownKeys({"name", "urdf", "holding_torque_limits", "workspace_sphere", "armature", "tool_link"});
   RobotDescription robot;
   robot.name = root.getString("name");
   robot.urdf_path = pathFrom(std::filesystem::path(yaml_path).parent_path(), root.getString("urdf"));
@@ -47,6 +47,22 @@ RobotDescription loadRobotDescription(const std::string& yaml_path) {
     workspace.radius = sphere->getDouble("radius");
     if (!(std::isfinite(workspace.radius) && workspace.radius > 0.0)) sphere->fail("radius", "must be > 0 [m]");
     robot.workspace_sphere = workspace;
+  }
+  if (auto armature = root.optionalDoubles("armature")) {
+    for (double inertia : *armature)
+      if (!(std::isfinite(inertia) && inertia >= 0.0)) root.fail("armature", "every entry must be finite and >= 0 [kg m^2]");
+    robot.armature = Eigen::Map<const Eigen::VectorXd>(armature->data(), static_cast<Eigen::Index>(armature->size()));
+  }
+  if (root.has("tool_link")) {
+    robot.tool_link = root.getString("tool_link");
+    if (robot.tool_link.empty()) root.fail("tool_link", "expected a link name of the URDF");
+  }
+  // Per-joint lists and the tool link are checked against the URDF here, so
+  // that a figure that does not fit is refused with the file that holds it.
+  try {
+    (void)robot.loadModel();
+  } catch (const InputError& error) {
+    throw InputError(yaml_path + ": " + error.what());
   }
   return robot;
 }

@@ -113,16 +113,11 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
     }
   }
   if (scenario.torque_limit_rule == "holding") {
-    const RobotDescription& robot = scenario.robot;
-    if (!robot.holding_torque_limits) {
-      problem.fail("torque_limits", "robot '" + robot.name + "' defines no holding torque set");
+    try {
+      s.tau_max = scenario.robot.holdingTorqueLimits(nq);
+    } catch (const InputError& error) {
+      problem.fail("torque_limits", error.what());
     }
-    if (robot.holding_torque_limits->size() != nq) {
-      problem.fail("torque_limits", "the holding set of robot '" + robot.name + "' has " +
-                                        std::to_string(robot.holding_torque_limits->size()) + " entries, the path " +
-                                        std::to_string(nq) + " joints");
-    }
-    s.tau_max = *robot.holding_torque_limits;
     s.tau_min = -s.tau_max;
   } else if (scenario.torque_limit_rule != "peak" && scenario.torque_limit_rule != "custom") {
     problem.fail("torque_limits", "expected peak, holding or a list of " + std::to_string(nq) + " numbers, got '" +

@@ -39,7 +39,7 @@ void readBall(const YamlReader& ball, Scenario& scenario) {
   options.tool_offset = ball.optionalDouble("tool_offset").value_or(options.tool_offset);
   if (std::string error; !options.IsValid(&error)) ball.fail("", error);
 
-  const Model model = loadUrdf(scenario.robot_path);
+  const Model model = scenario.robot.loadModel();
   if (scenario.q_init.size() != model.nq) {
     ball.fail("", "path.q_init has " + std::to_string(scenario.q_init.size()) + " entries, the robot " +
                       std::to_string(model.nq) + " joints");

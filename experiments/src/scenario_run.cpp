@@ -21,10 +21,16 @@ double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-const Model& cachedModel(const std::string& urdf_path) {
+// One Model per robot description (URDF, armature, tool link), read once: a
+// sweep solves many cells of one robot.
+const Model& cachedModel(const RobotDescription& robot) {
   static std::map<std::string, Model> models;
-  auto found = models.find(urdf_path);
-  if (found == models.end()) found = models.emplace(urdf_path, loadUrdf(urdf_path)).first;
+  std::string key = robot.urdf_path + "\n" + robot.tool_link + "\n";
+  if (robot.armature) {
+    for (double inertia : *robot.armature) key += std::to_string(inertia) + " ";
+  }
+  auto found = models.find(key);
+  if (found == models.end()) found = models.emplace(key, robot.loadModel()).first;
   return found->second;
 }
 
@@ -43,7 +49,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
     solver->setOption(option.substr(0, equals), option.substr(equals + 1));
   }
 
-  const Model& model = cachedModel(scenario.robot_path);
+  const Model& model = cachedModel(scenario.robot);
   Data data(model);
   const auto path = experiments::makeScenarioPath(scenario);
   ScenarioSolve out;

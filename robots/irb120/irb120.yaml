@@ -19,3 +19,9 @@ workspace_sphere:
   centre: [0.0, 0.0, 0.29]   # [m]
   # Reach to the wrist centre: 0.27 + sqrt(0.07^2 + 0.302^2) = 0.580 m [DER].
   radius: 0.58               # [m]
+
+# Reflected rotor inertia [kg m^2] at the joint side, J_rotor * N^2
+# (docs/model.md, "Rotor inertia": gear ratios N [DER] from the published top
+# speeds and an assumed 5000 rpm motor top speed, rotor inertias [ASM]). Off
+# until the committed results are re-run with it (they use armature 0):
+# armature: [0.432, 0.432, 0.216, 0.0442, 0.0442, 0.0252]

@@ -3,5 +3,9 @@ catchopt_add_test(test_experiments_sweep
           test_robot_description.cpp
   LIBS catchopt::experiments catchopt::test_support SQLite::SQLite3)
 
+# The 3-joint planar example arm (robots/planar3, experiments/examples/planar3_cubic.yaml).
+catchopt_add_test(test_planar3_example SOURCES test_planar3_example.cpp
+  LIBS catchopt::experiments catchopt::test_support)
+
 # `catchopt reproduce` (experiments/reproduce).
 catchopt_add_subdirectories()

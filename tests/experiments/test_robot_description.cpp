@@ -115,6 +115,56 @@ TEST(RobotDescription, ReadStrictly) {
   std::filesystem::remove_all(folder);
 }
 
+// armature and tool_link: each bad value refused in one line naming the key.
+TEST(RobotDescription, ArmatureAndToolLinkReadStrictly) {
+  const auto folder = testing::scratchFolder("robot_description_armature");
+  const std::string head = "name: x\nurdf: " + defaultRobotPath() + "\n";
+  const std::pair<const char*, std::string> bad[] = {
+      {"armature: [0.1, 0.1, -0.01, 0.1, 0.1, 0.1]", "armature"},
+      {"armature: [0.1, 0.1, .nan, 0.1, 0.1, 0.1]", "armature"},
+      {"armature: [0.1, 0.1]", "armature has 2 entries, its URDF 6 joints"},
+      {"armature: fast", "armature"},
+      {"tool_link: gripper", "tool_link: robot 'abb_irb120' has no link 'gripper' on its chain"},
+      {"tool_link: ''", "tool_link"},
+  };
+  int k = 0;
+  for (const auto& [line, expected] : bad) {
+    const auto path = folder / ("bad" + std::to_string(k++) + ".yaml");
+    writeFile(path, head + line + "\n");
+    try {
+      (void)loadRobotDescription(path.string());
+      ADD_FAILURE() << line << " was accepted";
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find(expected), std::string::npos) << line << ": " << message;
+      EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+  writeFile(folder / "good.yaml", head + "armature: [0.1, 0.2, 0.3, 0.01, 0.02, 0.03]\ntool_link: link_4\n");
+  const RobotDescription robot = loadRobotDescription((folder / "good.yaml").string());
+  const Model model = robot.loadModel();
+  EXPECT_EQ(model.armature, (Eigen::VectorXd(6) << 0.1, 0.2, 0.3, 0.01, 0.02, 0.03).finished());
+  EXPECT_EQ(model.tool_link, "link_4");
+  EXPECT_EQ(model.tool_body, 4);
+  std::filesystem::remove_all(folder);
+}
+
+// The shipped IRB 120 keeps armature 0 in this round (its figures are a
+// commented-out line of irb120.yaml, docs/model.md); the test fixture
+// carries them.
+TEST(RobotDescription, Irb120ArmatureFixtureLoads) {
+  const RobotDescription shipped = loadRobotDescription(defaultRobotDescriptionPath());
+  EXPECT_FALSE(shipped.armature);
+  EXPECT_TRUE(shipped.loadModel().armature.isZero());
+  const RobotDescription fixture =
+      loadRobotDescription(std::string(CATCHOPT_SOURCE_DIR) + "/tests/fixtures/irb120_armature.yaml");
+  ASSERT_TRUE(fixture.armature);
+  const Model model = fixture.loadModel();
+  EXPECT_EQ(model.armature, *fixture.armature);
+  EXPECT_TRUE((model.armature.array() > 0.0).all());
+}
+
 TEST(RobotDescription, CatchPointOptionsNeedAWorkspaceSphere) {
   RobotDescription robot;
   robot.name = "bare";

@@ -19,11 +19,14 @@
 #include "catchopt/core/ball/ball_observations.hpp"
 #include "catchopt/core/ball/catch_point.hpp"
 #include "catchopt/core/plant/plant.hpp"
+#include "catchopt/core/robot_description.hpp"
 
 namespace catchopt {
 
 struct CatchSimulationConfig {
-  std::string robot;         ///< URDF path; "" = the shipped IRB 120 (defaultRobotPath())
+  /// The robot (its model by RobotDescription::loadModel, armature and tool
+  /// link applied); an empty urdf_path = the shipped IRB 120's URDF.
+  RobotDescription robot;
   Eigen::VectorXd q_init;    ///< dim nq [rad]
   BallState ball;            ///< true ball state at t = 0
   BallParameters ball_parameters;

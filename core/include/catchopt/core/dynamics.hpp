@@ -24,7 +24,10 @@ namespace catchopt {
 /// (and the world-frame joint axes used by the other algorithms).
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
 
-/// Pose of the last link (the flange) after forwardKinematics.
+/// Pose of the tool frame (Model::tool_link: by default the URDF's last link,
+/// fixed joints after the last moving joint included) after forwardKinematics.
+const Eigen::Isometry3d& toolPlacement(const Model& model, const Data& data);
+/// The same pose under its older name (the flange is the tool frame).
 const Eigen::Isometry3d& flangePlacement(const Model& model, const Data& data);
 
 /// Pose of body `link` (0 = base .. nq) after forwardKinematics.
@@ -35,6 +38,11 @@ const Eigen::Isometry3d& linkPlacement(const Data& data, int link);
 /// Runs forwardKinematics(q) first.
 void computeJacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q, int link,
                      Eigen::Ref<Eigen::MatrixXd> J);
+
+/// Geometric Jacobian of the tool frame at its origin, base-frame axes
+/// (same layout as computeJacobian). Runs forwardKinematics(q) first.
+void computeToolJacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         Eigen::Ref<Eigen::MatrixXd> J);
 
 /// Recursive Newton-Euler inverse dynamics (Luh, Walker and Paul 1980;
 /// Featherstone 2008, Table 5.1) with gravity, without friction:

@@ -10,7 +10,14 @@
 // i. A body's frame is the frame of the joint that moves it (URDF convention:
 // the child link frame coincides with the joint frame), so the joint axis is
 // constant in it. Links attached by fixed joints are merged into the body
-// they hang from (see urdf.hpp).
+// they hang from (see urdf.hpp); each keeps its frame as a LinkFrame.
+//
+// Tool frame: the frame whose pose forward kinematics reports (toolPlacement,
+// dynamics.hpp) and inverse kinematics targets. By default it is the URDF's
+// last link, so a fixed flange or tool link after the last moving joint is
+// kept as the fixed transform tool_placement in the last body's frame;
+// setToolLink() chooses any other link of the chain (the robot YAML's
+// `tool_link:`).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -28,6 +35,15 @@ struct BodyInertia {
   double mass = 0.0;                                         ///< kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();             ///< centre of mass [m]
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();         ///< about the centre of mass, body axes [kg m^2]
+};
+
+/// Frame of one URDF link of the chain: its pose in the frame of the body it
+/// belongs to (identity for a body's own link, the fixed joints' product for
+/// a merged one).
+struct LinkFrame {
+  std::string name;
+  int body = 0;  ///< 0 (base) .. nq
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
 };
 
 struct Model {
@@ -55,12 +71,22 @@ struct Model {
   std::vector<BodyInertia> inertias;
   /// dim nq + 1: names of the links merged into each body by fixed joints.
   std::vector<std::vector<std::string>> merged_links;
+  /// Every URDF link of the chain, root first, with its frame.
+  std::vector<LinkFrame> link_frames;
+
+  /// The tool frame (see above): link name, body and pose in that body.
+  std::string tool_link;
+  int tool_body = 0;
+  Eigen::Isometry3d tool_placement = Eigen::Isometry3d::Identity();
 
   /// Sum of the masses of bodies 1..nq [kg].
   double movingMass() const;
   /// Index (0..nq) of the body called name (a merged link's name maps to the
   /// body it was merged into); throws InputError if there is none.
   int linkIndex(const std::string& link_name) const;
+  /// Makes link_name's frame the tool frame; throws InputError naming the
+  /// robot and listing its links when the chain has no such link.
+  void setToolLink(const std::string& link_name);
 
 };
 
@@ -80,6 +106,8 @@ struct Data {
 
   /// dim nq + 1: body poses in the base frame after forwardKinematics.
   std::vector<Eigen::Isometry3d> placements;
+  /// Tool frame pose in the base frame after forwardKinematics.
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
 
   // Workspace (world-frame spatial quantities, [angular; linear] about the
   // base-frame origin, Featherstone's Plücker coordinates).

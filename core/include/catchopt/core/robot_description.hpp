@@ -10,6 +10,7 @@
 #include <string>
 
 #include "catchopt/core/ball/catch_point.hpp"
+#include "catchopt/core/model.hpp"
 
 namespace catchopt {
 
@@ -27,14 +28,28 @@ struct RobotDescription {
   std::optional<Eigen::VectorXd> holding_torque_limits;
   /// The catch-point workspace; nullopt when the robot defines none.
   std::optional<WorkspaceSphere> workspace_sphere;
+  /// Reflected rotor inertia per joint [kg m^2] at the joint side
+  /// (J_rotor * gear_ratio^2), added to diag(M); nullopt = zero.
+  std::optional<Eigen::VectorXd> armature;
+  /// Link whose frame is the tool frame; "" = the URDF's last link.
+  std::string tool_link;
 
   /// The holding set; throws InputError "robot '<name>' defines no holding
   /// torque set" when it has none.
   const Eigen::VectorXd& holdingTorqueLimits() const;
+  /// The holding set for a problem of nq joints; also throws when its size
+  /// differs from nq (both messages name the robot).
+  const Eigen::VectorXd& holdingTorqueLimits(Eigen::Index nq) const;
   /// The workspace sphere; throws InputError naming the robot when it has none.
   const WorkspaceSphere& workspaceSphere() const;
   /// CatchPointOptions with this robot's workspace sphere and the defaults otherwise.
   CatchPointOptions catchPointOptions() const;
+
+  /// The robot's Model: its URDF (loadUrdf) with the armature and tool link
+  /// applied. Throws ModelError for a bad URDF and InputError naming the
+  /// robot and key when a figure does not fit the URDF (a per-joint list of
+  /// the wrong length, an unknown tool link).
+  Model loadModel() const;
 };
 
 }  // namespace catchopt

@@ -8,9 +8,13 @@
 //   workspace_sphere:                  # optional
 //     centre: [x, y, z]                # [m], base frame
 //     radius: 0.58                     # [m]
+//   armature: [6 numbers]              # [kg m^2] at the joint side, optional (0)
+//   tool_link: link_6                  # optional; default: the URDF's last link
 //
 // Read strictly (an unknown key, a wrong type or a bad value is an
-// InputError naming the file and key) into core's plain RobotDescription.
+// InputError naming the file and key) into core's plain RobotDescription;
+// the URDF is loaded once to check the per-joint lists' lengths and the tool
+// link (RobotDescription::loadModel).
 
 #include <string>
 
