@@ -8,7 +8,9 @@
   <limit effort>: peak torque proposal [100, 140, 45, 15, 17, 6.3] Nm [DER+ASM].
   <dynamics friction> (Coulomb, Nm) = 0.075 effort; <dynamics damping>
   (viscous, Nm s/rad) = 0.075 effort / max speed [ASM].
-  No motor inertia (armature) is public; the model's armature defaults to 0.
+  No motor inertia (armature) is public; the model's armature defaults to 0
+  (an estimate, commented out in irb120.yaml: docs/model.md, Rotor inertia).
+  Nothing follows joint 6, so the tool frame is link_6 (the flange).
 -->
 <robot name="abb_irb120">
   <link name="base_link">
