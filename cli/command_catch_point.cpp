@@ -80,8 +80,8 @@ void runCatchPoint(const CatchPointArguments& args) {
   } else {
     robot = experiments::resolveRobot(args.robot, "");
   }
-  if (!robot.workspace_sphere) throw InputError("--robot: robot '" + robot.name + "' defines no workspace sphere");
-  const Model model = loadUrdf(robot.urdf_path);
+  (void)robot.workspaceSphere();  // refused with the robot's name before any work
+  const Model model = robot.loadModel();
   const auto ik = makeInverseKinematics(model);
   const CatchPlan plan = args.config.empty() ? planFromFlags(args, model, robot, *ik) : planFromConfig(args, model, robot);
   const CatchPoint& point = plan.point;

@@ -78,7 +78,7 @@ void runPath(const PathArguments& args) {
   const experiments::ConfigDocument document = experiments::loadConfig(args.config);
   document.require({"path"}, "path");
   const RobotDescription robot = experiments::robotFromConfig(document);
-  const Model model = loadUrdf(robot.urdf_path);
+  const Model model = robot.loadModel();
   const experiments::YamlReader node = document.section("path");
   const experiments::PathSection section = experiments::readPathSection(node, document.baseDir());
   if (section.q_init.size() != model.nq) {

@@ -50,7 +50,7 @@ BallSection readBallSection(const YamlReader& ball, const RobotDescription& robo
   BallSection section;
   section.catch_point = catchPointOptions(ball, robot);
   section.parameters.drag_enabled = ball.optionalBool("drag").value_or(false);
-  const Model model = loadUrdf(robot.urdf_path);
+  const Model model = robot.loadModel();
   if (q_init.size() != model.nq) {
     ball.fail("", "path.q_init has " + std::to_string(q_init.size()) + " entries, the robot " +
                       std::to_string(model.nq) + " joints");

@@ -162,8 +162,14 @@ CatchSimulationConfig catchSimulationFromConfig(const ConfigDocument& document) 
   document.require({"path", "problem", "ball", "loop"}, "simulate");
   CatchSimulationConfig c;
   const RobotDescription robot = experiments::robotFromConfig(document);
-  if (!robot.workspace_sphere) document.root().fail("robot", "robot '" + robot.name + "' defines no workspace sphere");
-  c.robot = robot.urdf_path;
+  if (!robot.workspace_sphere) {
+    try {
+      (void)robot.workspaceSphere();
+    } catch (const InputError& error) {
+      document.root().fail("robot", error.what());
+    }
+  }
+  c.robot = robot;
   readLoop(document.section("loop"), c);  // first: whether the catch point moves
   readPathAndBall(document, robot, c);
   readLoopProblem(document.section("problem"), c);

@@ -22,3 +22,5 @@ add_test(NAME cli_docs_examples
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/make_cli_docs.py --check --root ${PROJECT_SOURCE_DIR}
                  --catchopt $<TARGET_FILE:catchopt>)
 set_tests_properties(cli_docs_examples PROPERTIES TIMEOUT 600)
+catchopt_add_test(test_cli_robots SOURCES test_cli_robots.cpp)
+add_dependencies(test_cli_robots catchopt)

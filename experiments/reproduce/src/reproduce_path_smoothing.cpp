@@ -51,7 +51,7 @@ experiments::PathSection smoothingSection(const fs::path& config_path, const std
 std::string smoothOne(const fs::path& config_path, const std::string& setting, const fs::path& folder) {
   RobotDescription robot;
   const experiments::PathSection section = smoothingSection(config_path, setting, robot);
-  const Model model = loadUrdf(robot.urdf_path);
+  const Model model = robot.loadModel();
   const Eigen::VectorXd& q_init = section.q_init;
   const Eigen::VectorXd& q_catch = *section.q_catch;
   if (q_init.size() != model.nq) throw InputError(config_path.string() + ": path.q_init: expected one value per joint");
