@@ -18,7 +18,13 @@
 
 namespace catchopt {
 
-enum class SplineEndCondition { kNatural, kClamped };
+/// End conditions of the C2 cubic splines (SplinePath, KnotSplinePath).
+///  - kNatural: q'' = 0 at the end;
+///  - kClamped: q' given at the end;
+///  - kNotAKnot: q''' continuous across the second (or second-to-last)
+///    knot, i.e. the first two (last two) pieces are one cubic; needs no end
+///    data and keeps the O(h^4) accuracy up to the ends (KnotSplinePath only).
+enum class SplineEndCondition { kNatural, kClamped, kNotAKnot };
 
 class SplinePath : public GeometricPath {
  public:
