@@ -7,7 +7,7 @@ ball:
   random_seed: 1
 
 path:
-  type: cubic
+  kind: cubic
   q_init: [0, 0, 0, 0, 0, 0]
   tangent_factors: [0.5, 1.5]
 

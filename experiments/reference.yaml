@@ -3,7 +3,7 @@
 robot: default            # robots/irb120/irb120.yaml (and its irb120.urdf)
 
 path:
-  type: cubic
+  kind: cubic
   q_init: [0, 0, 0, 0, 0, 0]                 # rad
   q_catch: [0.5, 0.6, -0.3, 0.3, -0.5, 0.2]  # rad
   # The four conditions per joint: q(0) = q_init, q(1) = q_catch,

@@ -10,7 +10,7 @@ ball:
   velocity: [-3.15, 0, 2.86]
 
 path:
-  type: cubic
+  kind: cubic
   q_init: [0, 0, 0, 0, 0, 0]
   tangent_factors: [0.5, 1.5]   # as in reference.yaml
 

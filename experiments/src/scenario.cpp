@@ -5,9 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "catchopt/core/error.hpp"
-#include "catchopt/core/path/cubic_path.hpp"
+#include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 #include "scenario_ball.hpp"
@@ -24,34 +25,29 @@ Eigen::VectorXd vectorOf(const YamlReader& node, const std::string& key, int siz
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-// Reads the path; with a ball section q_catch comes from the catch point,
-// so the tangents (multiples of q_catch - q_init) are set after readBall.
-void readPath(const YamlReader& path, Scenario& scenario, const std::optional<YamlReader>& ball) {
-  path.rejectUnknownKeys({"type", "q_init", "q_catch", "tangent_factors", "dq_start", "dq_end"});
-  const std::string type = path.optionalString("type").value_or("cubic");
-  if (type != "cubic") path.fail("type", "only 'cubic' is supported here, got '" + type + "'");
-  scenario.q_init = vectorOf(path, "q_init", -1);
-  const int nq = static_cast<int>(scenario.q_init.size());
+// Reads the path (path_config.hpp); with a ball section q_catch comes from
+// the catch point, so it is set, and the cubic's tangents computed, after
+// readBall. Scenario::q_init / q_catch are the path's ends for every kind.
+void readPath(const YamlReader& path, Scenario& scenario, const std::optional<YamlReader>& ball,
+              const std::string& base_dir) {
+  scenario.path = readPathConfig(path, base_dir);
+  PathConfig& config = scenario.path;
+  if (!config.needsCatch()) {
+    if (ball) path.fail("kind", "'" + config.kind + "' fixes its own end; a ball section needs cubic, quartic or smooth");
+    scenario.q_init = config.start();
+    scenario.q_catch = config.end();
+    return;
+  }
+  scenario.q_init = *config.q_init;
   if (ball) {
-    if (path.has("q_catch")) path.fail("q_catch", "comes from the ball section's catch point: leave it out");
+    if (config.q_catch) path.fail("q_catch", "comes from the ball section's catch point: leave it out");
     readBall(*ball, scenario);
+    config.q_catch = scenario.q_catch;
   } else {
-    scenario.q_catch = vectorOf(path, "q_catch", nq);
+    if (!config.q_catch) path.fail("q_catch", "missing required list of numbers (or a ball section)");
+    scenario.q_catch = *config.q_catch;
   }
-  const Eigen::VectorXd delta = scenario.q_catch - scenario.q_init;
-  const bool explicit_tangents = path.has("dq_start") || path.has("dq_end");
-  if (explicit_tangents && path.has("tangent_factors")) {
-    path.fail("tangent_factors", "give either tangent_factors or dq_start/dq_end, not both");
-  }
-  if (explicit_tangents) {
-    scenario.dq_start = vectorOf(path, "dq_start", nq);
-    scenario.dq_end = vectorOf(path, "dq_end", nq);
-  } else {
-    const Eigen::VectorXd factors =
-        path.has("tangent_factors") ? vectorOf(path, "tangent_factors", 2) : Eigen::VectorXd(Eigen::Vector2d(0.5, 1.5));
-    scenario.dq_start = factors[0] * delta;
-    scenario.dq_end = factors[1] * delta;
-  }
+  if (config.kind != "smooth") std::tie(scenario.dq_start, scenario.dq_end) = config.cubicTangents();
 }
 
 void readProblem(const YamlReader& problem, Scenario& scenario) {
@@ -149,7 +145,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source, 
     root.fail("robot", error.what());
   }
   scenario.robot_path = scenario.robot.urdf_path;
-  readPath(root.child("path"), scenario, root.optionalChild("ball"));
+  readPath(root.child("path"), scenario, root.optionalChild("ball"), base_dir);
   readProblem(root.child("problem"), scenario);
   scenario.solver = root.optionalString("solver").value_or("ipopt");
   for (const std::string& section : backend_sections) {
@@ -169,8 +165,12 @@ Scenario loadScenario(const std::string& yaml_path) {
   return parseScenario(text.str(), yaml_path, std::filesystem::path(yaml_path).parent_path().string());
 }
 
+std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario, const Model& model) {
+  return makePath(scenario.path, model);
+}
+
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario) {
-  return std::make_unique<CubicPath>(scenario.q_init, scenario.q_catch, scenario.dq_start, scenario.dq_end);
+  return makeScenarioPath(scenario, loadUrdf(scenario.robot_path));
 }
 
 void applySolverOptions(const Scenario& scenario, Solver& solver) {

@@ -45,7 +45,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
 
   const Model& model = cachedModel(scenario.robot_path);
   Data data(model);
-  const auto path = experiments::makeScenarioPath(scenario);
+  const auto path = experiments::makeScenarioPath(scenario, model);
   ScenarioSolve out;
   StageTimes& times = out.times;
   auto start = std::chrono::steady_clock::now();

@@ -5,8 +5,8 @@
 //
 //   robot: default                 # or a robot description (robots/NAME/NAME.yaml) or a
 //                                  # bare URDF, relative to the YAML file (resolveRobot)
-//   path:
-//     type: cubic                  # Hermite cubic: q(0), q(1), q'(0), q'(1)
+//   path:                          # path_config.hpp, docs/paths.md
+//     kind: cubic                  # cubic | quartic | smooth | waypoints | samples
 //     q_init: [6 numbers]          # rad
 //     q_catch: [6 numbers]         # rad
 //     tangent_factors: [0.5, 1.5]  # q'(0) = f0 (q_catch - q_init), q'(1) = f1 (...)
@@ -50,6 +50,7 @@
 #include "catchopt/core/geometric_path.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/robot_description.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -80,7 +81,10 @@ struct Scenario {
   std::string source;      ///< the YAML file
   RobotDescription robot;  ///< `robot:` (resolveRobot, robot_description.hpp)
   std::string robot_path;  ///< URDF file, robot.urdf_path
-  Eigen::VectorXd q_init, q_catch, dq_start, dq_end;  ///< the cubic path's four conditions per joint
+  PathConfig path;         ///< `path:` (path_config.hpp); q_catch set from the ball section if any
+  /// The path's ends q(0), q(1) (every kind), and the cubic's q'(0), q'(1)
+  /// (cubic and quartic kinds; empty otherwise).
+  Eigen::VectorXd q_init, q_catch, dq_start, dq_end;
   PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
   std::string torque_limit_rule = "peak";
   PathProblemOptions problem_options;
@@ -96,7 +100,9 @@ Scenario loadScenario(const std::string& yaml_path);
 /// The same from text; relative robot paths are resolved against base_dir.
 Scenario parseScenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
 
-/// The scenario's path (a CubicPath).
+/// The scenario's path (makePath of its path section, joint ranges checked
+/// against model); the one-argument form loads the scenario's robot.
+std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario, const Model& model);
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario);
 
 /// Applies the scenario's section for solver.name() through setOption.

@@ -28,6 +28,8 @@ class YamlReader {
 
   /// Full key path of this node, e.g. "solve.ipopt".
   const std::string& path() const { return path_; }
+  /// The file (or label) the text came from, as named in messages.
+  const std::string& source() const { return *source_; }
   bool isMap() const;
   bool isSequence() const;
   bool has(const std::string& key) const;
