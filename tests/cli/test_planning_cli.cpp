@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/urdf.hpp"
@@ -72,33 +75,54 @@ TEST(CatchPointCommand, BadInputsExitWithOneLine) {
 }
 
 TEST(PathCommand, WritesSamplesOfEveryKindThatStartAndEndWhereTheConfigSays) {
-  for (const char* kind : {"cubic", "quartic", "smooth"}) {
-    const std::string out = (kScratch / (std::string(kind) + ".csv")).string();
-    const CommandRun result = run("path --config " CATCHOPT_SOURCE_DIR "/experiments/path.yaml --kind " +
-                                  std::string(kind) + " --out " + out);
-    ASSERT_EQ(result.status, 0) << kind << ": " << result.err;
+  std::filesystem::create_directories(kScratch);
+  const auto smooth = kScratch / "smooth.yaml";
+  std::ofstream(smooth) << "robot: default\npath:\n  kind: smooth\n  q_init: [0, 0, 0, 0, 0, 0]\n"
+                           "  q_catch: [0.5, 0.6, -0.3, 0.3, -0.5, 0.2]\n  num_points: 20\n";
+  // Each file's q(1) (joint 2): path.yaml's moved catch point, the reference
+  // scenario's q_catch, the smoothed path's q_catch, the examples' last rows.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {CATCHOPT_SOURCE_DIR "/experiments/path.yaml", "1"},
+      {CATCHOPT_SOURCE_DIR "/experiments/reference.yaml", "0.6"},
+      {smooth.string(), "0.6"},
+      {CATCHOPT_SOURCE_DIR "/experiments/examples/irb120_waypoints.yaml", "1"},
+      {CATCHOPT_SOURCE_DIR "/experiments/examples/irb120_waypoints_csv.yaml", "1"},
+      {CATCHOPT_SOURCE_DIR "/experiments/examples/irb120_samples.yaml", "0.7"}};
+  for (const auto& [config, q2_end] : cases) {
+    const std::string out = (kScratch / "path.csv").string();
+    const CommandRun result = run("path --config " + config + " --samples 11 --out " + out);
+    ASSERT_EQ(result.status, 0) << config << ": " << result.err;
     std::ifstream csv(out);
     std::string header, first, line, last;
     std::getline(csv, header);
     std::getline(csv, first);
-    while (std::getline(csv, line)) last = line;
+    int rows = 1;
+    for (; std::getline(csv, line); ++rows) last = line;
+    EXPECT_EQ(rows, 11) << config;
     EXPECT_EQ(std::count(header.begin(), header.end(), ','), 18) << header;  // s + 3 x 6 joints
-    EXPECT_EQ(first.substr(0, 2), "0,") << kind;
-    EXPECT_EQ(last.substr(0, 2), "1,") << kind << ": " << last;
+    EXPECT_EQ(first.substr(0, 2), "0,") << config;
+    EXPECT_EQ(last.substr(0, 2), "1,") << config << ": " << last;
+    // q2 is the third field.
+    const auto second_comma = last.find(',', 2);
+    EXPECT_EQ(last.substr(second_comma + 1, last.find(',', second_comma + 1) - second_comma - 1), q2_end) << config;
   }
 }
 
 TEST(PathCommand, BadConfigsAreRefused) {
   const auto bad = kScratch / "bad.yaml";
+  const auto spiral = kScratch / "spiral.yaml";
   std::filesystem::create_directories(kScratch);
-  std::ofstream(bad) << "q_init: [0, 0, 0, 0, 0, 0]\nq_catch: [0, 1, 0, 0, 0, 0]\ncolour: blue\n";
-  const std::vector<std::string> cases = {"path --config " + bad.string() + " --kind cubic",
-                                         "path --config " CATCHOPT_SOURCE_DIR "/experiments/path.yaml --kind spiral",
-                                         "path --config /nonexistent.yaml --kind cubic"};
-  for (const std::string& arguments : cases) {
+  std::ofstream(bad) << "path:\n  q_init: [0, 0, 0, 0, 0, 0]\n  q_catch: [0, 1, 0, 0, 0, 0]\n  colour: blue\n";
+  std::ofstream(spiral) << "path:\n  kind: spiral\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"path --config " + bad.string(), "path.colour: unknown key"},
+      {"path --config " + spiral.string(), "path.kind: expected cubic"},
+      {"path --config /nonexistent.yaml", "/nonexistent.yaml"}};
+  for (const auto& [arguments, expected] : cases) {
     const CommandRun result = run(arguments);
     EXPECT_EQ(result.status, 2) << arguments;
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << arguments << ": " << result.err;
+    EXPECT_NE(result.err.find(expected), std::string::npos) << result.err;
   }
 }
 

@@ -5,3 +5,9 @@ catchopt_add_test(test_experiments_sweep
 
 # `catchopt reproduce` (experiments/reproduce).
 catchopt_add_subdirectories()
+
+# The path section of the configuration and the examples of
+# experiments/examples/ (solved with Ipopt through the registry).
+catchopt_add_test(test_experiments_paths
+  SOURCES test_path_config.cpp
+  LIBS catchopt::experiments catchopt::test_support)

@@ -10,7 +10,7 @@ namespace {
 
 Scenario parse(const std::string& ball, const std::string& problem_extra = "", const std::string& path_extra = "") {
   const std::string text = "robot: default\nball:\n" + ball +
-                           "path:\n  type: cubic\n  q_init: [0, 0, 0, 0, 0, 0]\n" + path_extra +
+                           "path:\n  kind: cubic\n  q_init: [0, 0, 0, 0, 0, 0]\n" + path_extra +
                            "problem:\n  N: 20\n  b_init: 1\n  objective: energy\n" + problem_extra;
   return parseScenario(text, "ball.yaml", CATCHOPT_SOURCE_DIR "/experiments");
 }

@@ -9,7 +9,7 @@ namespace {
 
 const std::string kBase = R"(robot: default
 path:
-  type: cubic
+  kind: cubic
   q_init: [0, 0, 0, 0, 0, 0]
   q_catch: [0.5, 0.6, -0.3, 0.3, -0.5, 0.2]
 problem:
