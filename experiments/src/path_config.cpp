@@ -53,20 +53,23 @@ std::optional<Eigen::VectorXd> optionalVector(const YamlReader& path, const std:
   return vectorOf(*values);
 }
 
-// A CSV number: the whole field, finite.
-bool parseNumber(std::string field, double& value) {
+// A field of a CSV line or a YAML scalar: the whole text a number
+// (nan and inf included, so that they are refused rather than taken for text).
+bool isNumber(std::string field, double& value) {
   const auto first = field.find_first_not_of(" \t\r");
   const auto last = field.find_last_not_of(" \t\r");
   if (first == std::string::npos) return false;
   field = field.substr(first, last - first + 1);
   char* end = nullptr;
   value = std::strtod(field.c_str(), &end);
-  return end == field.c_str() + field.size() && std::isfinite(value);
+  return end == field.c_str() + field.size();
 }
+
+bool parseNumber(const std::string& field, double& value) { return isNumber(field, value) && std::isfinite(value); }
 
 // Rows of numbers of a CSV file, each of columns values (the first row's
 // count when columns < 0). '#' lines and blank lines are skipped; a first
-// line that is not all numbers is a header (its field count must match).
+// line without any number is a header (its field count must match).
 Eigen::MatrixXd readCsv(const YamlReader& path, const std::string& file, Eigen::Index columns) {
   std::ifstream in(file);
   if (!in) path.fail("file", file + ": cannot read the file");
@@ -80,16 +83,19 @@ Eigen::MatrixXd readCsv(const YamlReader& path, const std::string& file, Eigen::
     for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
     if (!line.empty() && line.back() == ',') fields.emplace_back();
     std::vector<double> values(fields.size());
-    bool numeric = true;
-    for (std::size_t i = 0; i < fields.size(); ++i) numeric = numeric && parseNumber(fields[i], values[i]);
+    bool numeric = true, any_number = false;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      numeric = parseNumber(fields[i], values[i]) && numeric;
+      any_number = isNumber(fields[i], values[i]) || any_number;
+    }
     const std::string where = file + ":" + std::to_string(number) + ": ";
     if (columns < 0) columns = static_cast<Eigen::Index>(fields.size());
     if (static_cast<Eigen::Index>(fields.size()) != columns) {
       path.fail("file", where + "expected " + std::to_string(columns) + " columns, got " + std::to_string(fields.size()));
     }
-    if (!numeric && first_line) {
+    if (first_line && !any_number) {
       first_line = false;
-      continue;  // the header
+      continue;  // the header: no field is a number
     }
     first_line = false;
     if (!numeric) path.fail("file", where + "expected " + std::to_string(columns) + " finite numbers, got '" + line + "'");

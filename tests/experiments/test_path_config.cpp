@@ -148,6 +148,8 @@ TEST(PathConfig, SmoothKindSolvesTheSmoothingProblem) {
 TEST(PathConfig, BadSectionsAreRefusedWithOneLineNamingTheKey) {
   writeScratch("short.csv", "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0.4,0.2,0.1,0,-0.3\n");
   writeScratch("nan.csv", "0,0,0,0,0,0\n0.4,0.2,nan,0,-0.3,0\n");
+  writeScratch("nan_first.csv", "q1,q2,q3,q4,q5,q6\nnan,0,0,0,0,0\n0.4,0.2,0.1,0,-0.3,0\n");
+  writeScratch("text.csv", "0,0,0,0,0,0\n0.4,0.2,x,0,-0.3,0\n");
   writeScratch("unordered.csv", "0,0,0\n0.5,1,1\n0.4,2,2\n0.8,3,3\n1,4,4\n");
   writeScratch("repeated.csv", "0,0,0,0,0,0\n0,0,0,0,0,0\n1,0,0,0,0,0\n");
   const std::string cubic = "  q_init: [0, 0, 0, 0, 0, 0]\n  q_catch: [0, 1, 0, 0, 0, 0]\n";
@@ -159,6 +161,8 @@ TEST(PathConfig, BadSectionsAreRefusedWithOneLineNamingTheKey) {
   expectRefused([&] { read("  q_init: [0, 0, 0]\n  q_catch: [0, 1, 0, 0, 0, 0]\n"); }, "path.q_catch: expected 3 numbers");
   expectRefused([&] { read("  kind: waypoints\n  file: short.csv\n"); }, "path.file: " + (kScratch / "short.csv").string() + ":3: expected 6 columns, got 5");
   expectRefused([&] { read("  kind: waypoints\n  file: nan.csv\n"); }, "nan.csv:2: expected 6 finite numbers");
+  expectRefused([&] { read("  kind: waypoints\n  file: nan_first.csv\n"); }, "nan_first.csv:2: expected 6 finite numbers");
+  expectRefused([&] { read("  kind: waypoints\n  file: text.csv\n"); }, "text.csv:2: expected 6 finite numbers");
   expectRefused([&] { read("  kind: waypoints\n  file: missing.csv\n"); }, "path.file: " + (kScratch / "missing.csv").string() + ": cannot read");
   expectRefused([&] { read("  kind: waypoints\n  file: repeated.csv\n"); }, "path.file: waypoints: waypoint 2 repeats waypoint 1");
   expectRefused([&] { read("  kind: waypoints\n" + kWaypoints + "  s: [0, 0.6, 0.5]\n"); }, "path.s: spline: knots must increase strictly");

@@ -34,7 +34,7 @@
 // neither q_init nor q_catch.
 //
 // CSV files: '#' starts a comment line, blank lines are skipped, values are
-// separated by commas; a first line that is not all numbers is the header.
+// separated by commas; a first line without any number is the header.
 // Relative file names are resolved against the folder of the file naming
 // them (readPathConfig's base_dir).
 
