@@ -15,7 +15,7 @@
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/config.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "command.hpp"
@@ -49,7 +49,7 @@ CatchPlan planFromConfig(const CatchPointArguments& args, const Model& model, co
   if (!args.q_current.empty()) {
     q_current = parseVectorArgument(args.q_current, "--q-current", model.nq);
   } else if (document.has("path")) {
-    q_current = experiments::readPathSection(document.section("path"), document.baseDir()).q_init;
+    q_current = experiments::readPathConfig(document.section("path"), document.baseDir()).start();
   }
   return experiments::readBallSection(document.section("ball"), robot, q_current).plan;
 }

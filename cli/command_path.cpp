@@ -1,22 +1,17 @@
-// catchopt path --config FILE --kind cubic|quartic|smooth [--samples K] [--out FILE]
-// Builds one of the planning paths from the path section of any configuration
-// file (experiments/path.yaml, experiments/reference.yaml ...) and writes K samples of s, q, q', q'' as CSV.
+// catchopt path --config FILE [--samples K] [--out FILE]
+// Builds the path of a file's `path:` section (any kind, path_config.hpp;
+// experiments/path.yaml, a scenario file, experiments/examples/) and writes
+// K samples of s, q, q', q'' as CSV.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "catchopt/core/error.hpp"
-#include "catchopt/core/path/cubic_path.hpp"
-#include "catchopt/core/path/quartic_path.hpp"
-#include "catchopt/core/path/spline_path.hpp"
-#include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/config.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/scenario.hpp"
-#include "catchopt/problems/path_smoothing.hpp"
-#include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
 
@@ -25,7 +20,6 @@ namespace {
 
 struct PathArguments {
   std::string config;
-  std::string kind;
   int samples = 101;
   std::string out;
 };
@@ -49,58 +43,26 @@ void writeSamples(const GeometricPath& path, int samples, std::ostream& out) {
   }
 }
 
-// q_catch from the path section, or from the ball section's catch point.
-Eigen::VectorXd catchConfiguration(const experiments::ConfigDocument& document, const RobotDescription& robot,
-                                   const experiments::PathSection& path) {
-  if (path.q_catch) return *path.q_catch;
-  const auto ball = document.optionalSection("ball");
-  if (!ball) document.section("path").fail("q_catch", "missing required list of numbers (or give a ball section)");
-  return experiments::readBallSection(*ball, robot, path.q_init).plan.q_catch;
-}
-
-std::unique_ptr<GeometricPath> smoothPath(const Model& model, const Eigen::VectorXd& q_init,
-                                          const Eigen::VectorXd& q_catch, const experiments::SmoothSection& smooth) {
-  const PathSmoothingProblem problem(model, q_init, q_catch, smooth.settings);
-  auto solver = makeSolver(smooth.solver);
-  const SolveResult result = solver->solve(problem);
-  std::cerr << "path smoothing (" << solver->name() << ", N = " << smooth.settings.num_points
-            << "): " << toString(result.status) << ", cost " << result.objective_value << ", " << result.solve_ms
-            << " ms" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
-  if (!result.hasSolution()) throw std::runtime_error("path smoothing returned no solution");
-  return std::make_unique<SplinePath>(problem.toPath(result.x));
-}
-
-void runPath(const PathArguments& args) {
-  if (args.samples < 2) throw InputError("--samples must be >= 2");
-  if (args.kind != "cubic" && args.kind != "quartic" && args.kind != "smooth") {
-    throw InputError("--kind must be cubic, quartic or smooth, got '" + args.kind + "'");
-  }
-  const experiments::ConfigDocument document = experiments::loadConfig(args.config);
+// Any file with a path section; for the kinds that run to q_catch, a ball
+// section instead of path.q_catch gives it from the catch point.
+std::unique_ptr<GeometricPath> pathOf(const std::string& file) {
+  const experiments::ConfigDocument document = experiments::loadConfig(file);
   document.require({"path"}, "path");
   const RobotDescription robot = experiments::robotFromConfig(document);
   const Model model = robot.loadModel();
   const experiments::YamlReader node = document.section("path");
-  const experiments::PathSection section = experiments::readPathSection(node, document.baseDir());
-  if (section.q_init.size() != model.nq) {
-    node.fail("q_init", "expected " + std::to_string(model.nq) + " values, got " + std::to_string(section.q_init.size()));
+  experiments::PathConfig config = experiments::readPathConfig(node, document.baseDir());
+  if (config.needsCatch() && !config.q_catch) {
+    const auto ball = document.optionalSection("ball");
+    if (!ball) node.fail("q_catch", "missing required list of numbers (or give a ball section)");
+    config.q_catch = experiments::readBallSection(*ball, robot, *config.q_init).plan.q_catch;
   }
-  const Eigen::VectorXd q_catch = catchConfiguration(document, robot, section);
-  const auto [dq_start, dq_end] = section.tangents(q_catch);
-  const CubicPath cubic(section.q_init, q_catch, dq_start, dq_end);
+  return experiments::makePath(config, model);
+}
 
-  std::unique_ptr<GeometricPath> path;
-  if (args.kind == "cubic") {
-    path = std::make_unique<CubicPath>(cubic);
-  } else if (args.kind == "quartic") {
-    if (!section.quartic) node.fail("quartic", "missing section (needed by path --kind quartic)");
-    path = std::make_unique<QuarticPath>(QuarticPath::regenerate(cubic, section.quartic->s_now,
-                                                                 section.quartic->q_catch_new,
-                                                                 section.quartic->num_samples));
-  } else {
-    if (!section.smooth) node.fail("smooth", "missing section (needed by path --kind smooth)");
-    path = smoothPath(model, section.q_init, q_catch, *section.smooth);
-  }
-
+void runPath(const PathArguments& args) {
+  if (args.samples < 2) throw InputError("--samples must be >= 2");
+  const std::unique_ptr<GeometricPath> path = pathOf(args.config);
   if (args.out.empty()) {
     writeSamples(*path, args.samples, std::cout);
   } else {
@@ -111,10 +73,9 @@ void runPath(const PathArguments& args) {
 }
 
 void setupPath(CLI::App& app) {
-  auto [command, args] =
-      addCommand(app, "path", "Cubic, quartic (regenerated) or smoothed joint path as CSV samples", &runPath);
-  command->add_option("--config", args->config, "Configuration file with a path section (e.g. experiments/path.yaml)")->required();
-  command->add_option("--kind", args->kind, "cubic, quartic or smooth")->required();
+  auto [command, args] = addCommand(app, "path", "The joint path of a file's path section as CSV samples", &runPath);
+  command->add_option("--config", args->config, "File with a path section (YAML, see experiments/path.yaml)")
+      ->required();
   command->add_option("--samples", args->samples, "Number of samples of s in [0, 1]")->capture_default_str();
   command->add_option("--out", args->out, "CSV output file (default: stdout)");
 }

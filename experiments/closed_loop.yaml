@@ -5,7 +5,7 @@
 # defaults of docs/experiments.md's key reference.
 robot: irb120                                # robots/irb120/irb120.yaml
 path:
-  type: cubic
+  kind: cubic
   q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]     # start configuration [rad], at rest
   tangent_factors: [1, 1]                    # the loop's cubic: the chord q_catch - q_init at both ends
 problem:                                     # the problem every solve of the loop poses

@@ -5,7 +5,7 @@
 robot: ../../robots/planar3/planar3.yaml   # relative to this file
 
 path:
-  type: cubic
+  kind: cubic
   q_init: [0.3, -0.5, 0.2]     # rad
   q_catch: [-0.6, 0.8, 0.9]    # rad
   tangent_factors: [0.5, 1.5]  # q'(0) = 0.5 d, q'(1) = 1.5 d, d = q_catch - q_init

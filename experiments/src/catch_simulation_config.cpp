@@ -5,7 +5,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/ball_section.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
@@ -102,9 +102,10 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
 // q_init and the initial cubic's slopes; the ball's catch plan from q_init.
 void readPathAndBall(const ConfigDocument& document, const RobotDescription& robot, CatchSimulationConfig& c) {
   const YamlReader node = document.section("path");
-  const experiments::PathSection path = experiments::readPathSection(node, document.baseDir());
+  const experiments::PathConfig path = experiments::readPathConfig(node, document.baseDir());
+  if (path.kind != "cubic") node.fail("kind", "simulate: the loop's first path is a cubic, got '" + path.kind + "'");
   if (path.q_catch) node.fail("q_catch", "simulate: q_catch comes from the ball's catch point: leave it out");
-  c.q_init = path.q_init;
+  c.q_init = *path.q_init;
   const experiments::BallSection ball = experiments::readBallSection(document.section("ball"), robot, c.q_init);
   c.ball.t = 0.0;
   c.ball.position = ball.flight.position;
@@ -113,12 +114,15 @@ void readPathAndBall(const ConfigDocument& document, const RobotDescription& rob
   c.catch_point = ball.catch_point;
   c.loop.tool_offset = c.catch_point.tool_offset;
   // The loop's own default slope is the chord q_catch - q_init (factors [1, 1], dq left empty).
-  const bool chord = !path.explicit_tangents && path.tangent_factors == Eigen::Vector2d(1.0, 1.0);
+  const bool explicit_tangents = path.dq_start.has_value();
+  const bool chord = !explicit_tangents && path.tangent_factors == Eigen::Vector2d(1.0, 1.0);
   if (chord) return;
-  if (c.moving && !path.explicit_tangents) {
+  if (c.moving && !explicit_tangents) {
     node.fail("tangent_factors", "simulate: a moving catch point takes [1, 1] (the chord) or dq_start/dq_end");
   }
-  std::tie(c.dq_start, c.dq_end) = path.tangents(ball.plan.q_catch);
+  experiments::PathConfig with_catch = path;
+  with_catch.q_catch = ball.plan.q_catch;
+  std::tie(c.dq_start, c.dq_end) = with_catch.cubicTangents();
 }
 
 template <class E>

@@ -9,7 +9,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -153,7 +153,7 @@ std::vector<ConfigKey> topLevelConfigKeys() {
 
 std::vector<ConfigKey> allConfigKeys() {
   std::vector<ConfigKey> keys = topLevelConfigKeys();
-  for (const auto* section : {&pathSectionKeys(), &problemConfigKeys(), &ballConfigKeys(), &loopConfigKeys(),
+  for (const auto* section : {&pathConfigKeys(), &problemConfigKeys(), &ballConfigKeys(), &loopConfigKeys(),
                               &sweepConfigKeys()}) {
     keys.insert(keys.end(), section->begin(), section->end());
   }

@@ -6,7 +6,7 @@
 #include <tuple>
 
 #include "catchopt/core/error.hpp"
-#include "catchopt/core/path/cubic_path.hpp"
+#include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
@@ -22,22 +22,32 @@ Eigen::VectorXd vectorOf(const YamlReader& node, const std::string& key, int siz
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-// The path's ends: with a ball section q_catch comes from the catch point,
-// so the tangents (multiples of q_catch - q_init) are set after the ball.
+// The path (path_config.hpp). With a ball section q_catch comes from the
+// catch point, so it is set, and the cubic's tangents computed, after the
+// ball; Scenario::q_init / q_catch are the path's ends for every kind.
 void setPath(const ConfigDocument& document, Scenario& scenario) {
   const YamlReader node = document.section("path");
-  scenario.path = readPathSection(node, document.baseDir());
-  scenario.q_init = scenario.path.q_init;
-  if (const auto ball = document.optionalSection("ball")) {
-    if (scenario.path.q_catch) node.fail("q_catch", "comes from the ball section's catch point: leave it out");
+  scenario.path = readPathConfig(node, document.baseDir());
+  PathConfig& config = scenario.path;
+  const auto ball = document.optionalSection("ball");
+  if (!config.needsCatch()) {
+    if (ball) node.fail("kind", "'" + config.kind + "' fixes its own end; a ball section needs cubic, quartic or smooth");
+    scenario.q_init = config.start();
+    scenario.q_catch = config.end();
+    return;
+  }
+  scenario.q_init = *config.q_init;
+  if (ball) {
+    if (config.q_catch) node.fail("q_catch", "comes from the ball section's catch point: leave it out");
     const BallSection section = readBallSection(*ball, scenario.robot, scenario.q_init);
     scenario.ball = section.flight;
     scenario.q_catch = section.plan.q_catch;
+    config.q_catch = scenario.q_catch;
   } else {
-    if (!scenario.path.q_catch) node.fail("q_catch", "missing required list of numbers (or give a ball section)");
-    scenario.q_catch = *scenario.path.q_catch;
+    if (!config.q_catch) node.fail("q_catch", "missing required list of numbers (or give a ball section)");
+    scenario.q_catch = *config.q_catch;
   }
-  std::tie(scenario.dq_start, scenario.dq_end) = scenario.path.tangents(scenario.q_catch);
+  if (config.kind != "smooth") std::tie(scenario.dq_start, scenario.dq_end) = config.cubicTangents();
 }
 
 // torque_limits: a rule name (peak, holding) or a list of symmetric limits.
@@ -149,8 +159,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source, 
 
 Scenario loadScenario(const std::string& yaml_path) { return scenarioFromConfig(loadConfig(yaml_path)); }
 
+std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario, const Model& model) {
+  return makePath(scenario.path, model);
+}
+
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario) {
-  return std::make_unique<CubicPath>(scenario.q_init, scenario.q_catch, scenario.dq_start, scenario.dq_end);
+  return makeScenarioPath(scenario, scenario.robot.loadModel());
 }
 
 void applySolverOptions(const Scenario& scenario, Solver& solver) {

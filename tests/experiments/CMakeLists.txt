@@ -15,3 +15,9 @@ catchopt_add_subdirectories()
 catchopt_add_test(test_scenario_trajectory
   SOURCES test_scenario_trajectory.cpp
   LIBS catchopt::experiments)
+
+# The path section of the configuration and the examples of
+# experiments/examples/ (solved with Ipopt through the registry).
+catchopt_add_test(test_experiments_paths
+  SOURCES test_path_config.cpp
+  LIBS catchopt::experiments catchopt::test_support)

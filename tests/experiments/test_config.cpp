@@ -16,7 +16,7 @@
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/config.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
@@ -46,13 +46,13 @@ std::vector<std::string> acceptingReaders(const fs::path& file) {
   std::vector<std::string> readers;
   const RobotDescription robot = robotFromConfig(document);
   if (document.has("path")) {
-    const PathSection path = readPathSection(document.section("path"), document.baseDir());
-    if (!path.q_catch) {
+    const PathConfig path = readPathConfig(document.section("path"), document.baseDir());
+    if (path.needsCatch() && !path.q_catch) {
       EXPECT_TRUE(document.has("ball")) << file << ": a path without q_catch needs a ball";
     }
     readers.push_back("path");
     if (document.has("ball")) {
-      (void)readBallSection(document.section("ball"), robot, path.q_init);
+      (void)readBallSection(document.section("ball"), robot, path.start());
       readers.push_back("catch-point");
     }
   }

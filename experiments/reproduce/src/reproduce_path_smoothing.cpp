@@ -12,7 +12,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/config.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
@@ -28,7 +28,7 @@ const char* const kSettings[] = {"large_gravity", "large_smoothness"};
 constexpr double kVisibleBend = 0.01;
 
 // The weighting named setting: its cell of the file's sweep (kSettings order).
-experiments::PathSection smoothingSection(const fs::path& config_path, const std::string& setting,
+experiments::PathConfig smoothingSection(const fs::path& config_path, const std::string& setting,
                                           RobotDescription& robot) {
   const experiments::SweepSpec spec = experiments::loadSweepSpec(config_path.string());
   const std::vector<experiments::Cell> cells = spec.cells();
@@ -41,23 +41,23 @@ experiments::PathSection smoothingSection(const fs::path& config_path, const std
       experiments::parseConfig(text, config_path.string(), config_path.parent_path().string());
   robot = experiments::robotFromConfig(document);
   const experiments::YamlReader node = document.section("path");
-  experiments::PathSection section = experiments::readPathSection(node, document.baseDir());
+  experiments::PathConfig section = experiments::readPathConfig(node, document.baseDir());
+  if (section.kind != "smooth") node.fail("kind", "expected smooth, got '" + section.kind + "'");
   if (!section.q_catch) node.fail("q_catch", "missing required list of numbers");
-  if (!section.smooth) node.fail("smooth", "missing section");
   return section;
 }
 
 // Runs in a worker: solves one weighting, writes its points, returns its figures.
 std::string smoothOne(const fs::path& config_path, const std::string& setting, const fs::path& folder) {
   RobotDescription robot;
-  const experiments::PathSection section = smoothingSection(config_path, setting, robot);
+  const experiments::PathConfig section = smoothingSection(config_path, setting, robot);
   const Model model = robot.loadModel();
-  const Eigen::VectorXd& q_init = section.q_init;
+  const Eigen::VectorXd& q_init = *section.q_init;
   const Eigen::VectorXd& q_catch = *section.q_catch;
   if (q_init.size() != model.nq) throw InputError(config_path.string() + ": path.q_init: expected one value per joint");
-  const PathSmoothingSettings& settings = section.smooth->settings;
+  const PathSmoothingSettings& settings = section.smoothing;
   const PathSmoothingProblem problem(model, q_init, q_catch, settings);
-  const auto solver = makeSolver(section.smooth->solver);
+  const auto solver = makeSolver(section.smoothing_solver);
   const SolveResult result = solver->solve(problem);
   nlohmann::json out;
   out["status"] = std::string(toString(result.status));

@@ -5,7 +5,12 @@
 // is the reference; docs/experiments.md has every key):
 //
 //   robot: irb120                  # a name in robots/, a robot YAML or a URDF
-//   path: {...}                    # path_section.hpp
+//   path:                          # path_config.hpp, docs/paths.md
+//     kind: cubic                  # cubic | quartic | smooth | waypoints | samples
+//     q_init: [6 numbers]          # rad
+//     q_catch: [6 numbers]         # rad
+//     tangent_factors: [0.5, 1.5]  # q'(0) = f0 (q_catch - q_init), q'(1) = f1 (...)
+//     # or dq_start: [...] and dq_end: [...] given explicitly
 //   problem:
 //     N: 50
 //     s_begin: 0
@@ -39,7 +44,7 @@
 #include "catchopt/core/robot_description.hpp"
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/config.hpp"
-#include "catchopt/experiments/path_section.hpp"
+#include "catchopt/experiments/path_config.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -58,9 +63,11 @@ namespace catchopt::experiments {
 struct Scenario {
   std::string source;      ///< the YAML file
   RobotDescription robot;  ///< `robot:` (resolveRobot, robot_description.hpp)
-  PathSection path;        ///< `path:` as read
   std::string robot_path;  ///< URDF file, robot.urdf_path
-  Eigen::VectorXd q_init, q_catch, dq_start, dq_end;  ///< the cubic path's four conditions per joint
+  PathConfig path;         ///< `path:` (path_config.hpp); q_catch set from the ball section if any
+  /// The path's ends q(0), q(1) (every kind), and the cubic's q'(0), q'(1)
+  /// (cubic and quartic kinds; empty otherwise).
+  Eigen::VectorXd q_init, q_catch, dq_start, dq_end;
   PathParameterSettings settings;     ///< tau_min/tau_max filled per torque_limit_rule
   std::string torque_limit_rule = "peak";
   PathProblemOptions problem_options;
@@ -86,7 +93,9 @@ RobotDescription robotFromConfig(const ConfigDocument& document);
 /// The ConfigKey rows of `problem:`.
 const std::vector<ConfigKey>& problemConfigKeys();
 
-/// The scenario's path (a CubicPath).
+/// The scenario's path (makePath of its path section, joint ranges checked
+/// against model); the one-argument form loads the scenario's robot.
+std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario, const Model& model);
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario);
 
 /// Applies the scenario's section for solver.name() through setOption.
