@@ -305,6 +305,7 @@ std::unique_ptr<GeometricPath> makePath(const PathConfig& config, const Model& m
 
 const std::vector<ConfigKey>& pathConfigKeys() {
   static const std::vector<ConfigKey> keys = {
+      {"path", "map", "required", "", "the joint path q(s), s in [0, 1] (docs/paths.md)"},
       {"path.kind", "string", "cubic", "", "cubic | quartic | smooth | waypoints | samples (docs/paths.md)"},
       {"path.q_init", "list of numbers", "required", "rad", "cubic, quartic, smooth: q(0)"},
       {"path.q_catch", "list of numbers", "required", "rad",

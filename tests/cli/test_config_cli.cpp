@@ -17,9 +17,9 @@ const std::string kExperiments = CATCHOPT_SOURCE_DIR "/experiments/";
 TEST(ConfigCli, SubcommandsTakeEveryFileHoldingTheirSections) {
   // A scenario file serves path, a ball scenario catch-point, a closed-loop file solve.
   for (const std::string& arguments :
-       {"path --config " + kExperiments + "reference.yaml --kind cubic --samples 3",
-        "path --config " + kExperiments + "report_ball.yaml --kind cubic --samples 3",
-        "path --config " + kExperiments + "path.yaml --kind quartic --samples 3",
+       {"path --config " + kExperiments + "reference.yaml --samples 3",
+        "path --config " + kExperiments + "report_ball.yaml --samples 3",
+        "path --config " + kExperiments + "path.yaml --samples 3",
         "catch-point --config " + kExperiments + "report_ball.yaml --json",
         "solve --config " + kExperiments + "closed_loop.yaml --json",
         "feasibility --config " + kExperiments + "closed_loop_moving.yaml --json",
@@ -63,8 +63,9 @@ TEST(ConfigCli, BadFilesAreOneLineNamingTheKeyPathAndExitTwo) {
   expectRefused("solve", path + "problem: {}\nloop: {plant: {sed: 1}}\n", "bad.yaml: loop.plant.sed: unknown key");
   expectRefused("solve", path, "bad.yaml: problem: missing section (needed by solve");
   expectRefused("feasibility", path + "problem: {}\nrobot: irb121\n", "bad.yaml: robot: unknown robot 'irb121'");
-  expectRefused("path --kind cubic", "robot: irb120\n", "bad.yaml: path: missing section (needed by path");
-  expectRefused("path --kind smooth", path, "bad.yaml: path.smooth: missing section");
+  expectRefused("path", "robot: irb120\n", "bad.yaml: path: missing section (needed by path");
+  expectRefused("path", "path: {kind: smooth, q_init: [0, 0, 0, 0, 0, 0], q_catch: [0.5, 0.6, -0.3, 0.3, -0.5, 0.2], s_now: 0.3}\n",
+                "bad.yaml: path.s_now: unknown key");
   expectRefused("simulate", path + "problem: {}\n", "bad.yaml: ball: missing section (needed by simulate");
   expectRefused("catch-point", path, "bad.yaml: ball: missing section (needed by catch-point");
   const ProgramRun sweep = runOnText("sweep --progress none --out /nonexistent/x", "description: no sweep\n");

@@ -124,8 +124,8 @@ std::string scenarioError(const std::string& text) {
 TEST(Config, UnknownKeysAreRefusedAtEveryDepthWithTheirPath) {
   expectOneLine(scenarioError(kScenario + "problme: {}\n"), "bad.yaml: problme: unknown key");
   expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"problem.Nn", 3.0}})), "problem.Nn: unknown key");
-  expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"path.quartic.s_nw", 0.3}})),
-                "path.quartic.s_nw: unknown key");
+  expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"path.s_nw", 0.3}})),
+                "path.s_nw: unknown key");
   // A section solve does not use is still checked, down to its leaves.
   expectOneLine(scenarioError(overrideScenarioText(kScenario, {{"loop.plant.mass_scal", 1.0}})),
                 "loop.plant.mass_scal: unknown key");

@@ -210,7 +210,7 @@ TEST(PathConfig, KindsThatFixTheirEndRefuseABallSection) {
 TEST(PathConfig, EveryKeyHasOneDocumentedRow) {
   std::set<std::string> seen;
   for (const ConfigKey& key : pathConfigKeys()) {
-    EXPECT_EQ(key.path.rfind("path.", 0), 0u) << key.path;
+    EXPECT_TRUE(key.path == "path" || key.path.rfind("path.", 0) == 0u) << key.path;
     EXPECT_TRUE(seen.insert(key.path).second) << "twice: " << key.path;
     EXPECT_FALSE(key.type.empty() || key.default_value.empty() || key.meaning.empty()) << key.path;
   }
@@ -218,7 +218,7 @@ TEST(PathConfig, EveryKeyHasOneDocumentedRow) {
   // in a kind that does not take it is refused by name, and no key outside
   // the rows is accepted.
   const std::vector<std::string> names = keyNames(pathConfigKeys(), "path");
-  EXPECT_EQ(names.size(), pathConfigKeys().size());
+  EXPECT_EQ(names.size() + 1, pathConfigKeys().size());  // and the section's own row
   for (const char* key : {"kind", "q_init", "q_catch", "tangent_factors", "dq_start", "dq_end", "s_now",
                           "q_catch_previous", "num_samples", "num_points", "weight_gravity", "weight_velocity",
                           "weight_acceleration", "solver", "waypoints", "file", "s"}) {
@@ -233,7 +233,7 @@ TEST(Examples, EveryExampleSolvesTimeAndEnergyOptimally) {
     double time_optimum = 0.0;
     for (PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
       scenario.settings.objective = objective;
-      const ScenarioSolve solve = solveScenario(scenario, {.with_oracle = false, .solver_options = {}});
+      const ScenarioSolve solve = solveScenario(scenario, {.with_oracle = false, .solver_options = {}, .trajectory = std::nullopt});
       ASSERT_EQ(solve.result.status, SolveStatus::kOptimal) << name << " " << toString(objective) << ": "
                                                            << solve.result.message;
       EXPECT_TRUE(solve.verification.passed) << name;
