@@ -1,6 +1,6 @@
 // catchopt solve --config FILE [--objective time|energy|time-energy]
 //   [--solver NAME] [--N N] [--b-init B] [--t-catch T] [--gamma G]
-//   [--torque-limits peak|holding] [--solver-option key=value ...] [--json] [--out DIR]
+//   [--torque-limits peak|holding] [--discretization midpoint|safe] [--solver-option key=value ...] [--json] [--out DIR]
 //
 // Solves the scenario's path-parameter problem once and reports the verified
 // result. Exit status: 0 when the run completed, whatever the solver's status
@@ -28,7 +28,7 @@ namespace {
 
 struct SolveArguments {
   std::string config;
-  std::optional<std::string> objective, solver, torque_limits;
+  std::optional<std::string> objective, solver, torque_limits, discretization;
   std::optional<int> N;
   std::optional<double> b_init, t_catch, gamma;
   std::vector<std::string> solver_options;
@@ -63,6 +63,9 @@ void run(const SolveArguments& args) {
     }
     scenario.torque_limit_rule = *args.torque_limits;
   }
+  if (args.discretization) {
+    settings.discretization = parseEnumOrThrow<Discretization>(*args.discretization, "--discretization");
+  }
   if (args.solver) scenario.solver = *args.solver;
   if (std::string error; !settings.IsValid(&error)) throw InputError(error);
 
@@ -90,6 +93,9 @@ void setup(CLI::App& app) {
   command->add_option("--t-catch", args->t_catch, "T <= T_catch [s], > 0");
   command->add_option("--gamma", args->gamma, "weight of E in time-energy, >= 0");
   command->add_option("--torque-limits", args->torque_limits, "peak or holding (overrides the scenario)");
+  command->add_option("--discretization", args->discretization,
+                      "midpoint (torque limits at interval midpoints, the report's) or safe (on the whole "
+                      "interval); overrides the scenario");
   command->add_option("--solver-option", args->solver_options, "backend option key=value (repeatable)");
   addJsonFlag(command, args->json, "print one JSON object instead of the summary");
   command->add_flag("--oracle", args->oracle, "add the reachability oracle's exact verdict (oracle_* fields)");

@@ -23,6 +23,7 @@ plant:                                       # the simulated robot
   velocity_noise_std: 0.0                    # [rad/s]
   seed: 1
 controller:
+  discretization: midpoint                   # the report's midpoint collocation
   sample_time: 0.004                         # Ts [s], 250 Hz
   num_points: 15                             # N of the shrinking grid
   objective: energy                          # time | energy | time-energy

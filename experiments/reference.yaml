@@ -16,6 +16,7 @@ path:
   tangent_factors: [0.5, 1.5]
 
 problem:
+  discretization: midpoint  # the report's midpoint collocation
   N: 50                   # the report's online grid
   s_begin: 0
   b_init: 2.5             # s'(0)^2 [1/s^2]; the report's value

@@ -15,6 +15,7 @@ path:
   tangent_factors: [0.5, 1.5]   # as in reference.yaml
 
 problem:
+  discretization: midpoint  # the report's midpoint collocation
   N: 50
   b_init: 2.5
   b_end: 0

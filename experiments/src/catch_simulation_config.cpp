@@ -58,7 +58,7 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
   node.rejectUnknownKeys({"sample_time", "num_points", "objective", "gamma", "time_constraint", "first_b_init",
                           "termination_tolerance", "averaging", "resolve", "warm_start", "estimator",
                           "estimator_gamma", "search_half_width", "discrete_samples", "measured_slope",
-                          "sqrt_device", "time_after_catch", "catch_radius", "rest_speed"});
+                          "sqrt_device", "discretization", "time_after_catch", "catch_radius", "rest_speed"});
   auto& o = c.loop;
   o.sample_time = node.optionalDouble("sample_time").value_or(o.sample_time);
   o.num_points = node.optionalInt("num_points").value_or(o.num_points);
@@ -97,6 +97,11 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
     auto device = sqrtDeviceFromString(*name);
     if (!device) node.fail("sqrt_device", "expected speed_variables or floor, got '" + *name + "'");
     o.problem.device = *device;
+  }
+  if (auto name = node.optionalString("discretization")) {
+    auto scheme = discretizationFromString(*name);
+    if (!scheme) node.fail("discretization", "expected midpoint or safe, got '" + *name + "'");
+    o.discretization = *scheme;
   }
   o.time_after_catch = node.optionalDouble("time_after_catch").value_or(o.time_after_catch);
   o.catch_radius = node.optionalDouble("catch_radius").value_or(o.catch_radius);

@@ -32,6 +32,7 @@ nlohmann::json resultJson(const PathParameterProblem& problem, const SolveResult
   j["b_end"] = d.b_end ? nlohmann::json(*d.b_end) : nlohmann::json("free");
   j["t_catch"] = d.t_catch ? nlohmann::json(*d.t_catch) : nlohmann::json();
   j["gamma"] = problem.objectiveSpec().gamma;
+  j["discretization"] = std::string(toString(d.discretization));
   j["duration_s"] = number(verification.duration);
   j["energy"] = number(verification.energy);
   j["objective_value"] = number(verification.objective);
@@ -41,6 +42,7 @@ nlohmann::json resultJson(const PathParameterProblem& problem, const SolveResult
   j["build_data_ms"] = times.build_data_ms;
   j["build_problem_ms"] = times.build_problem_ms;
   j["max_torque_violation"] = number(verification.max_torque_violation);
+  j["max_torque_violation_dense"] = number(verification.max_torque_violation_dense);
   j["min_b"] = number(verification.min_b);
   nlohmann::json figures;
   for (const auto& [key, value] : verification.figures()) figures[key] = number(value);
@@ -66,6 +68,8 @@ void printSummary(std::ostream& out, const PathParameterProblem& problem, const 
   out << "  max torque violation " << verification.max_torque_violation << " Nm at midpoints ("
       << verification.max_grid_torque_violation << " Nm at grid points, diagnostic), min b = " << verification.min_b
       << "\n";
+  out << "  torque limits " << toString(d.discretization) << ": largest excess on a dense resampling "
+      << verification.max_torque_violation_dense << " (relative)\n";
   out << "  " << result.iterations << " iterations, solve " << result.solve_ms << " ms, setup " << result.setup_ms
       << " ms, path coefficients " << times.build_data_ms << " ms, problem " << times.build_problem_ms << " ms\n";
 }

@@ -83,7 +83,7 @@ const std::vector<std::string>& resultColumns() {
       "solver",      "objective",  "N",      "b_init",          "b_end",     "t_catch",  "solver_status",
       "objective_value", "duration_s", "energy", "iterations", "solve_ms", "setup_ms", "max_torque_violation",
       "max_relative_torque_violation", "min_b", "oracle_feasible", "oracle_min_duration_s",
-      "oracle_b_init_lower", "oracle_b_init_upper"};
+      "oracle_b_init_lower", "oracle_b_init_upper", "discretization", "max_torque_violation_dense"};
   return columns;
 }
 

@@ -57,7 +57,7 @@ void readPath(const YamlReader& path, Scenario& scenario, const std::optional<Ya
 void readProblem(const YamlReader& problem, Scenario& scenario) {
   problem.rejectUnknownKeys({"N", "s_begin", "b_init", "b_end", "t_catch", "objective", "gamma", "torque_limits",
                              "velocity_limits", "acceleration_limits", "sqrt_device", "floor_epsilon",
-                             "eliminate_acceleration"});
+                             "eliminate_acceleration", "discretization"});
   PathParameterSettings& s = scenario.settings;
   s.num_points = problem.optionalInt("N").value_or(s.num_points);
   s.s_begin = problem.optionalDouble("s_begin").value_or(s.s_begin);
@@ -85,6 +85,12 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
   if (problem.has("acceleration_limits")) {
     s.acceleration_limits = true;
     s.acceleration_limit = vectorOf(problem, "acceleration_limits", static_cast<int>(scenario.q_init.size()));
+  }
+  // discretization: midpoint (the report's collocation) | safe (the default).
+  if (const std::optional<std::string> scheme = problem.optionalString("discretization")) {
+    const auto parsed_scheme = discretizationFromString(*scheme);
+    if (!parsed_scheme) problem.fail("discretization", "expected midpoint or safe, got '" + *scheme + "'");
+    s.discretization = *parsed_scheme;
   }
   const std::string device = problem.optionalString("sqrt_device").value_or("speed_variables");
   const auto parsed_device = sqrtDeviceFromString(device);

@@ -12,9 +12,10 @@
 namespace catchopt::experiments {
 
 namespace {
-constexpr std::array<const char*, 12> kProblemKeys = {
+constexpr std::array<const char*, 13> kProblemKeys = {
     "N",           "b_init",          "b_end",       "t_catch",       "objective",     "gamma",
-    "s_begin",     "torque_limits",   "velocity_limits", "sqrt_device", "floor_epsilon", "eliminate_acceleration"};
+    "s_begin",     "torque_limits",   "velocity_limits", "sqrt_device", "floor_epsilon", "eliminate_acceleration",
+    "discretization"};
 
 std::vector<std::string> splitPath(const std::string& path) {
   std::vector<std::string> parts;

@@ -2,12 +2,14 @@
 // shrinking horizon and the path-dynamics coefficients on it.
 #include "catchopt/problems/path_parameter_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
+#include "torque_curvature.hpp"
 
 namespace catchopt {
 
@@ -40,6 +42,10 @@ bool PathParameterSettings::IsValid(std::string* error) const {
   if (acceleration_limits &&
       !(acceleration_limit.size() > 0 && acceleration_limit.allFinite() && (acceleration_limit.array() > 0.0).all())) {
     return fail("acceleration limits are on but acceleration_limit is not given (finite, > 0)");
+  }
+  if (dense_samples < 0) return fail("dense_samples must be >= 0");
+  if (discretization == Discretization::kSafe && dense_samples < 4) {
+    return fail("the safe discretization needs dense_samples >= 4 (its curvature bounds are sampled)");
   }
   return true;
 }
@@ -90,7 +96,9 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
     throw InputError("the path has " + std::to_string(path.dof()) + " joints, the robot " + std::to_string(nq));
   }
   const int N = settings.num_points;
-  const bool same_sizes = data_.num_points == N && data_.m_mid.rows() == nq;
+  const bool same_sizes = data_.num_points == N && data_.m_mid.rows() == nq &&
+                          data_.dense_samples == settings.dense_samples &&
+                          data_.discretization == settings.discretization;
   PathParameterData& out = data_;
   out.num_points = N;
   out.s_begin = settings.s_begin;
@@ -110,15 +118,45 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   copyCoefficients(mid_, out.m_mid, out.c_mid, out.g_mid, out.dq_mid, out.ddq_mid);
   computePathDynamics(model, data, path, s_grid_, grid_);
   copyCoefficients(grid_, out.m_grid, out.c_grid, out.g_grid, out.dq_grid, out.ddq_grid);
+  buildDense(model, data, path, settings);
   if (!same_sizes) {
     validatePathParameterData(out);
     return out;
   }
   for (const Eigen::MatrixXd* m : {&out.m_mid, &out.c_mid, &out.g_mid, &out.dq_mid, &out.ddq_mid, &out.m_grid,
-                                   &out.c_grid, &out.g_grid, &out.dq_grid, &out.ddq_grid}) {
+                                   &out.c_grid, &out.g_grid, &out.dq_grid, &out.ddq_grid, &out.m_dense, &out.c_dense,
+                                   &out.g_dense, &out.torque_curvature_a, &out.torque_curvature_b,
+                                   &out.torque_curvature_g}) {
     if (!m->allFinite()) validatePathParameterData(out);  // throws, naming the matrix
   }
   return out;
+}
+
+void PathParameterBuilder::buildDense(const Model& model, Data& data, const GeometricPath& path,
+                                      const PathParameterSettings& settings) {
+  PathParameterData& out = data_;
+  out.dense_samples = settings.dense_samples;
+  out.discretization = settings.discretization;
+  const int count = out.numDenseSamples();
+  if (count == 0) {
+    for (Eigen::MatrixXd* m : {&out.m_dense, &out.c_dense, &out.g_dense}) m->resize(0, 0);
+  } else {
+    s_dense_.resize(count);
+    const double step = out.ds / out.dense_samples;
+    for (int k = 0; k < count; ++k) s_dense_[k] = std::min(out.s_begin + k * step, 1.0);
+    computePathDynamics(model, data, path, s_dense_, dense_);
+    out.m_dense = dense_.m;
+    out.c_dense = dense_.c;
+    out.g_dense = dense_.g;
+  }
+  if (out.discretization == Discretization::kSafe) {
+    detail::fillTorqueCurvatureBounds(dense_, model.coulomb_friction, out);
+  } else {
+    for (Eigen::MatrixXd* m : {&out.torque_curvature_a, &out.torque_curvature_b, &out.torque_curvature_g,
+                               &out.torque_jump}) {
+      m->resize(0, 0);
+    }
+  }
 }
 
 }  // namespace catchopt

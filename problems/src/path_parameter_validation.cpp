@@ -55,6 +55,13 @@ void validatePathParameterData(const PathParameterData& data) {
   requireShape(data.g_grid, nq, K + 1, "g_grid");
   requireShape(data.dq_grid, nq, K + 1, "dq_grid");
   requireShape(data.ddq_grid, nq, K + 1, "ddq_grid");
+  if (data.dense_samples < 0) refuse("dense_samples must be >= 0");
+  if (data.dense_samples > 0) {
+    const int columns = data.numDenseSamples();
+    requireShape(data.m_dense, nq, columns, "m_dense");
+    requireShape(data.c_dense, nq, columns, "c_dense");
+    requireShape(data.g_dense, nq, columns, "g_dense");
+  }
   for (const auto& constraint : defaultPathConstraints()) {
     if (const std::string reason = constraint->invalidReason(data); !reason.empty()) refuse(reason);
   }

@@ -9,7 +9,7 @@
 namespace catchopt {
 
 bool VerificationTolerances::IsValid(std::string* error) const {
-  for (double value : {torque_relative, dynamics, negative_b, limit_relative}) {
+  for (double value : {torque_relative, dynamics, negative_b, limit_relative, torque_dense_relative}) {
     if (!(std::isfinite(value) && value >= 0.0)) {
       if (error != nullptr) *error = "verification tolerances must be finite and >= 0";
       return false;
@@ -24,6 +24,7 @@ std::map<std::string, double> PathVerification::figures() const {
       {"max_relative_torque_violation", max_relative_torque_violation},
       {"max_grid_torque_violation", max_grid_torque_violation},
       {"max_relative_grid_torque_violation", max_relative_grid_torque_violation},
+      {"max_torque_violation_dense", max_torque_violation_dense},
       {"min_b", min_b},
       {"max_dynamics_residual", max_dynamics_residual},
       {"boundary_residual", boundary_residual},
@@ -86,6 +87,32 @@ void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, cons
   if (data.b_end) v.boundary_residual = std::max(v.boundary_residual, std::abs(b[N - 1] - *data.b_end));
 }
 
+// The torque on the dense resampling: on interval i, at s = s_i + k ds / S,
+// b = b_i + (b_{i+1} - b_i) k / S (b linear in s) and a = a_i.
+void measureDenseTorque(const PathParameterData& data, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                        PathVerification& v) {
+  const int S = data.dense_samples;
+  if (S <= 0 || data.m_dense.cols() != data.numDenseSamples()) return;
+  v.max_torque_violation_dense = 0.0;
+  v.s_torque_violation_dense = data.s_begin;
+  for (int i = 0; i < data.numIntervals(); ++i) {
+    for (int k = 0; k <= S; ++k) {
+      const int p = i * S + k;
+      const double fraction = static_cast<double>(k) / S;
+      const double b_s = b[i] + (b[i + 1] - b[i]) * fraction;
+      for (int j = 0; j < data.numJoints(); ++j) {
+        const double tau = data.m_dense(j, p) * a[i] + data.c_dense(j, p) * b_s + data.g_dense(j, p);
+        const double scale = std::max(std::abs(data.tau_min[j]), std::abs(data.tau_max[j]));
+        const double excess = boundViolation(tau, data.tau_min[j], data.tau_max[j]) / scale;
+        if (excess > v.max_torque_violation_dense) {
+          v.max_torque_violation_dense = excess;
+          v.s_torque_violation_dense = data.gridPoint(i) + fraction * data.ds;
+        }
+      }
+    }
+  }
+}
+
 // The worst violation of one kind's interval rows and point bounds.
 ConstraintCheck checkKind(const PathConstraint& constraint, const PathParameterData& data, const Eigen::VectorXd& a,
                           const Eigen::VectorXd& b) {
@@ -137,6 +164,7 @@ void resetVerification(PathVerification& v) {
   v.max_relative_velocity_violation = v.max_relative_acceleration_violation = 0.0;
   v.min_b = v.duration = v.energy = v.objective = std::numeric_limits<double>::quiet_NaN();
   v.t_catch_violation = 0.0;
+  v.max_torque_violation_dense = v.s_torque_violation_dense = std::numeric_limits<double>::quiet_NaN();
   v.constraint_checks.clear();
   v.passed = false;
   v.failure.clear();
@@ -158,6 +186,7 @@ void verifyPathSolution(const PathConstraintSet& constraints, const PathParamete
     return;
   }
   measureMotion(data, a, b, v);
+  measureDenseTorque(data, a, b, v);
   v.objective = objective.value(v.duration, v.energy);
 
   // The first failed check, one line (a message is built only on failure).
@@ -173,6 +202,12 @@ void verifyPathSolution(const PathConstraintSet& constraints, const PathParamete
       fillNamedFigures(check, v);
       v.constraint_checks.push_back(check);
     }
+  }
+  if (data.discretization == Discretization::kSafe && !(v.max_torque_violation_dense <= tolerances.torque_dense_relative)) {
+    fail(std::isnan(v.max_torque_violation_dense)
+             ? std::string("the safe discretization's torque limits are unchecked: the data has no dense samples")
+             : "torque limit exceeded between grid points by " + std::to_string(v.max_torque_violation_dense) +
+                   " (relative, dense resampling at s = " + std::to_string(v.s_torque_violation_dense) + ")");
   }
   if (v.min_b < -tolerances.negative_b) fail("b < 0 (min b = " + std::to_string(v.min_b) + ")");
   if (v.max_dynamics_residual > tolerances.dynamics) {

@@ -5,3 +5,8 @@ catchopt_add_test(test_solver_registry SOURCES test_solver_registry.cpp LIBS cat
 
 # One folder per backend.
 catchopt_add_subdirectories()
+
+# The safe discretization against the midpoint collocation, on the reference
+# scenario and random paths, with several backends.
+catchopt_add_test(test_safe_discretization SOURCES test_safe_discretization.cpp
+  LIBS catchopt::experiments catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)

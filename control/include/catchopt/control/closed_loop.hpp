@@ -90,6 +90,10 @@ struct ClosedLoopOptions {
   PathEstimatorOptions estimator;
   InterpolationOptions interpolation;
   PathProblemOptions problem;
+  /// Where the torque limits of every solve hold (path_parameter_data.hpp):
+  /// kSafe (default) on the whole interval, kMidpoint at the midpoints only
+  /// (the report's collocation).
+  Discretization discretization = Discretization::kSafe;
   /// Simulated time after the (last) T_catch [s], >= 0.
   double time_after_catch = 0.2;
   /// A catch: the tool within catch_radius [m] of the ball at its arrival

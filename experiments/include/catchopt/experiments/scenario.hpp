@@ -25,6 +25,7 @@
 //     sqrt_device: speed_variables # or floor
 //     floor_epsilon: 1e-6
 //     eliminate_acceleration: false
+//     discretization: safe         # or midpoint (the report's collocation: torque limits at midpoints only)
 //   ball:                          # optional: q_catch and T_catch from a throw
 //     position: [2, 0, 0]          # m, at t = 0 (base frame)
 //     velocity: [-3.15, 0, 2.86]   # m/s

@@ -7,7 +7,7 @@
 // holding" means the same in both). Short names stand for their key under
 // problem: (N, b_init, b_end, t_catch, objective, gamma, s_begin,
 // torque_limits, velocity_limits, sqrt_device, floor_epsilon,
-// eliminate_acceleration); "solver" is the top-level key; any dotted name is
+// eliminate_acceleration, discretization); "solver" is the top-level key; any dotted name is
 // a full path ("ipopt.tol", "path.tangent_factors").
 
 #include <string>

@@ -1,7 +1,8 @@
 #pragma once
 // From a robot, a path and a few settings to PathParameterData: the grid of
-// the shrinking horizon, the path-dynamics coefficients at its midpoints and
-// grid points, and the limits.
+// the shrinking horizon, the path-dynamics coefficients at its midpoints,
+// grid points and dense samples, the safe scheme's curvature bounds, and
+// the limits.
 
 #include <Eigen/Core>
 #include <optional>
@@ -44,6 +45,16 @@ struct PathParameterSettings {
   /// midpoints; acceleration_limit [rad/s^2] must then be dim nq, > 0.
   bool acceleration_limits = false;
   Eigen::VectorXd acceleration_limit;
+  /// Where the torque limits hold (path_parameter_data.hpp, constraint/joint_torque.hpp):
+  /// kSafe (default) on the whole interval between grid points, kMidpoint
+  /// at the midpoints only (the report's collocation).
+  Discretization discretization = Discretization::kSafe;
+  /// Dense samples of the coefficients per interval (sub-intervals, >= 0):
+  /// the verifier's max_torque_violation_dense resamples the motion there,
+  /// and kSafe's curvature bounds are taken from them (kSafe needs >= 4).
+  /// 10 gives 11 samples per interval, its ends included; 0: none (the
+  /// dense figure is then not measured).
+  int dense_samples = 10;
 
   bool IsValid(std::string* error) const;
 };
@@ -72,9 +83,13 @@ class PathParameterBuilder {
   const PathParameterData& data() const { return data_; }
 
  private:
+  // The dense samples and, with kSafe, the curvature bounds into data_.
+  void buildDense(const Model& model, Data& data, const GeometricPath& path, const PathParameterSettings& settings);
+
   PathParameterData data_;
   Eigen::VectorXd s_mid_, s_grid_;
-  PathDynamicsCoefficients mid_, grid_;
+  PathDynamicsCoefficients mid_, grid_, dense_;
+  Eigen::VectorXd s_dense_;
 };
 
 }  // namespace catchopt

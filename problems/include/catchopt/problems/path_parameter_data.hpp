@@ -9,7 +9,14 @@
 // b_i at grid points:
 //   b_{i+1} - b_i = 2 a_i ds,       b_0 = b_init,   b_{N-1} = b_end,  b_i >= 0
 //   tau_i = m_{i+1/2} a_i + c_{i+1/2} (b_i + b_{i+1})/2 + g_{i+1/2}   (midpoint collocation)
-//   tau_min <= tau_i <= tau_max
+//   tau_min <= tau_i <= tau_max                                 (Discretization::kMidpoint)
+// The problem interpolates b linearly in s and a constant on each interval,
+// so on [s_i, s_{i+1}]
+//   tau(s) = m(s) a_i + c(s) b(s) + g(s),   b(s) = b_i + 2 a_i (s - s_i),
+// which the midpoint rows do not bound between the midpoints.
+// Discretization::kSafe bounds it on the whole interval by linear rows
+// (constraint/joint_torque.hpp); the dense samples below let the verifier
+// measure tau(s) between the grid points.
 //   dt_i = 2 ds / (sqrt(b_i) + sqrt(b_{i+1})),   T = sum_i dt_i <= T_catch
 //   E = sum_i sum_j (tau_ij / tau_max_j)^2 dt_i   (normalized thermal energy, s)
 //
@@ -22,9 +29,28 @@
 // discretization is defined once.
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
+#include <string_view>
+
+#include "catchopt/core/enum_text.hpp"
 
 namespace catchopt {
+
+/// Where the torque limits are imposed.
+enum class Discretization {
+  kMidpoint,  ///< at the interval midpoints only (the report's collocation)
+  kSafe,      ///< on the whole interval: grid-point torques plus a curvature margin
+};
+
+/// The names of Discretization in files and flags (enum_text.hpp).
+constexpr std::array<EnumName<Discretization>, 2> enumNames(Discretization) {
+  return {{{Discretization::kMidpoint, "midpoint"}, {Discretization::kSafe, "safe"}}};
+}
+/// Inverse of toString; nullopt for an unknown name.
+inline std::optional<Discretization> discretizationFromString(std::string_view name) {
+  return parseEnum<Discretization>(name);
+}
 
 struct PathParameterData {
   int num_points = 0;    ///< N >= 2
@@ -39,6 +65,25 @@ struct PathParameterData {
   // The same at the grid points s_i: dim nq x N (verification, velocity limits).
   Eigen::MatrixXd m_grid, c_grid, g_grid;
   Eigen::MatrixXd dq_grid, ddq_grid;
+
+  /// Dense samples of the coefficients: dense_samples sub-intervals per
+  /// interval, column k at s_begin + k ds / dense_samples, dim nq x
+  /// (dense_samples (N - 1) + 1); empty with dense_samples = 0 (then the
+  /// verifier cannot measure the torque between grid points).
+  int dense_samples = 0;
+  Eigen::MatrixXd m_dense, c_dense, g_dense;
+
+  /// How the torque limits are imposed. Hand-made data hold midpoint
+  /// coefficients only, hence kMidpoint here; buildPathParameterData sets
+  /// PathParameterSettings::discretization (kSafe by default).
+  Discretization discretization = Discretization::kMidpoint;
+  /// kSafe only, dim nq x (N - 1), column i for interval i: upper bounds over
+  /// [s_i, s_{i+1}] of the terms of |tau_j''| (b' = 2a, so
+  /// tau'' = (m'' + 4 c') a + c'' b + g''):
+  ///   torque_curvature_a >= |m_j''| + 4 |c_j'|,  torque_curvature_b >= |c_j''|,
+  ///   torque_curvature_g >= |g_j''| (g without its Coulomb step),
+  /// and torque_jump = 2 |Fs_j| where sgn(q'_j) changes on the interval, else 0.
+  Eigen::MatrixXd torque_curvature_a, torque_curvature_b, torque_curvature_g, torque_jump;
 
   Eigen::VectorXd tau_min, tau_max;  ///< dim nq; tau_min < tau_max
 
@@ -55,6 +100,8 @@ struct PathParameterData {
   int numIntervals() const { return num_points - 1; }
   /// s_i.
   double gridPoint(int i) const { return s_begin + i * ds; }
+  /// Columns of the dense samples (0 without them).
+  int numDenseSamples() const { return dense_samples > 0 ? dense_samples * numIntervals() + 1 : 0; }
 };
 
 }  // namespace catchopt

@@ -4,10 +4,16 @@
 // recomputes the torques, the dynamics residual, T and E with the exact
 // sqrt(b) (no device), and compares them with PathParameterData's limits.
 //
-// Collocation imposes the torque limits at the interval midpoints only; the
-// torque at the grid points is reported as a diagnostic (the report's
-// "positive feedback" mechanism: tau is nonlinear in s between midpoints)
-// and never fails a solution.
+// The midpoint collocation imposes the torque limits at the interval
+// midpoints only; the torque at the grid points is reported as a diagnostic
+// (the report's "positive feedback" mechanism: tau is nonlinear in s between
+// midpoints). max_torque_violation_dense resamples the motion as the problem
+// interpolates it (b linear in s, a_i constant on interval i) at the data's
+// dense samples (PathParameterData::dense_samples per interval) with the
+// coefficients m, c, g evaluated from the path there. With
+// Discretization::kSafe, whose rows claim the limits on the whole interval,
+// a dense violation above VerificationTolerances::torque_dense_relative fails
+// the solution; with kMidpoint it is a diagnostic.
 //
 // The limits are checked by looping over the problem's constraint objects
 // (constraint.hpp): each kind recomputes its violation from (a, b), so a new
@@ -41,6 +47,9 @@ struct VerificationTolerances {
   double negative_b = 1e-8;
   /// Relative violation of velocity, acceleration and T_catch limits.
   double limit_relative = 1e-6;
+  /// Largest torque excess on the dense resampling, relative to
+  /// max(|tau_min_j|, |tau_max_j|); checked with Discretization::kSafe only.
+  double torque_dense_relative = 1e-6;
 
   bool IsValid(std::string* error) const;
 };
@@ -65,6 +74,11 @@ struct PathVerification {
   double max_relative_torque_violation = 0.0;  ///< per joint / max(|tau_min_j|, |tau_max_j|)
   double max_grid_torque_violation = 0.0;      ///< Nm, grid points (diagnostic only)
   double max_relative_grid_torque_violation = 0.0;
+  /// The largest relative torque excess max_j (excess_j / max(|tau_min_j|,
+  /// |tau_max_j|)) over the dense resampling (the file comment); NaN where
+  /// the data has no dense samples.
+  double max_torque_violation_dense = std::numeric_limits<double>::quiet_NaN();
+  double s_torque_violation_dense = std::numeric_limits<double>::quiet_NaN();  ///< s of that worst sample
   double min_b = std::numeric_limits<double>::quiet_NaN();
   double max_dynamics_residual = 0.0;  ///< max |b_{i+1} - b_i - 2 a_i ds|
   double boundary_residual = 0.0;      ///< max(|b_0 - b_init|, |b_{N-1} - b_end|)
