@@ -3,7 +3,10 @@
 # the midpoint and the safe discretization against N on the reference
 # scenario (experiments/reference.yaml: velocity limits as written there),
 # time-optimal (reachability, exact for the discrete problem) and
-# energy-optimal (Ipopt), peak and holding torque limits.
+# energy-optimal (Ipopt) with the file's T_catch = 0.6 s and with a tight
+# T_catch (0.12 s peak, 0.24 s holding: about 1.08 times the time
+# optimum, so that the torque limits are active), peak and
+# holding torque limits.
 #   scripts/make_discretization_results.sh [path/to/catchopt]   (default: build/cli/catchopt)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,11 +20,16 @@ mkdir -p "$out"
 grid="5 10 15 20 30 50 100 200"
 for scheme in midpoint safe; do
   for limits in peak holding; do
-    for objective in time energy; do
-      solver=ipopt
-      [ "$objective" = time ] && solver=reachability
+    for objective in time energy energy_tight; do
+      args=(--objective energy --solver ipopt)
+      [ "$objective" = time ] && args=(--objective time --solver reachability)
+      if [ "$objective" = energy_tight ]; then
+        tight=0.12
+        [ "$limits" = holding ] && tight=0.24
+        args+=(--t-catch "$tight")
+      fi
       for N in $grid; do
-        "$catchopt" solve --config "$config" --objective "$objective" --solver "$solver" --torque-limits "$limits" \
+        "$catchopt" solve --config "$config" "${args[@]}" --torque-limits "$limits" \
           --discretization "$scheme" --N "$N" --json > "$tmp/$scheme-$limits-$objective-$N.json"
       done
     done
@@ -33,12 +41,13 @@ import json, os, sys
 tmp, out, grid = sys.argv[1], sys.argv[2], [int(n) for n in sys.argv[3].split()]
 rows = []
 for limits in ("peak", "holding"):
-    for objective in ("time", "energy"):
+    for objective in ("time", "energy", "energy_tight"):
         for N in grid:
             row = {"torque_limits": limits, "objective": objective, "N": N}
             for scheme in ("midpoint", "safe"):
                 with open(os.path.join(tmp, f"{scheme}-{limits}-{objective}-{N}.json")) as f:
                     r = json.load(f)
+                row["t_catch"] = r["t_catch"]
                 row[f"{scheme}_solver"] = r["solver"]
                 row[f"{scheme}_status"] = r["status"]
                 row[f"{scheme}_T"] = r["duration_s"]
@@ -46,7 +55,7 @@ for limits in ("peak", "holding"):
                 row[f"{scheme}_dense"] = r["max_torque_violation_dense"]
             rows.append(row)
 
-columns = ["torque_limits", "objective", "N"] + [f"{s}_{k}" for s in ("midpoint", "safe")
+columns = ["torque_limits", "objective", "t_catch", "N"] + [f"{s}_{k}" for s in ("midpoint", "safe")
                                                  for k in ("solver", "status", "T", "E", "dense")]
 def fmt(value, digits=6):
     if value is None:
@@ -70,19 +79,29 @@ lines = ["# Midpoint against safe discretization on the reference scenario", "",
          "T and E are the verifier's; *dense* is `max_torque_violation_dense`, the largest torque excess "
          "over the limit (relative) on 11 samples per interval of the returned motion (b linear in s, "
          "a constant per interval, m, c, g from the path).", ""]
+titles = {"time": "time-optimal", "energy": "energy-optimal, T_catch = 0.6 s",
+          "energy_tight": "energy-optimal, tight T_catch"}
 for limits in ("peak", "holding"):
-    for objective in ("time", "energy"):
-        lines += [f"## {objective}-optimal, {limits} torque limits", "",
+    for objective in ("time", "energy", "energy_tight"):
+        tc = next(r["t_catch"] for r in rows if r["torque_limits"] == limits and r["objective"] == objective)
+        title = titles[objective] + (f" = {tc} s" if objective == "energy_tight" else "")
+        lines += [f"## {title}, {limits} torque limits", "",
                   "| N | midpoint T [s] | midpoint E [s] | midpoint dense | safe T [s] | safe E [s] | safe dense | "
-                  "safe T vs midpoint | safe E vs midpoint | safe status |",
+                  "safe T vs midpoint | safe E vs midpoint | status (midpoint / safe) |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
         for row in rows:
             if row["torque_limits"] != limits or row["objective"] != objective:
                 continue
-            lines.append(f"| {row['N']} | {fmt(row['midpoint_T'], 5)} | {fmt(row['midpoint_E'], 5)} | "
-                         f"{pct(row['midpoint_dense'])} | {fmt(row['safe_T'], 5)} | {fmt(row['safe_E'], 5)} | "
-                         f"{pct(row['safe_dense'])} | {rel(row['safe_T'], row['midpoint_T'])} | "
-                         f"{rel(row['safe_E'], row['midpoint_E'])} | {row['safe_status']} |")
+            # Figures of a result that is not optimal (an infeasible T_catch) are left out.
+            shown = {}
+            for scheme in ("midpoint", "safe"):
+                ok = row[f"{scheme}_status"] == "optimal"
+                for key in ("T", "E", "dense"):
+                    shown[f"{scheme}_{key}"] = row[f"{scheme}_{key}"] if ok else None
+            lines.append(f"| {row['N']} | {fmt(shown['midpoint_T'], 5)} | {fmt(shown['midpoint_E'], 5)} | "
+                         f"{pct(shown['midpoint_dense'])} | {fmt(shown['safe_T'], 5)} | {fmt(shown['safe_E'], 5)} | "
+                         f"{pct(shown['safe_dense'])} | {rel(shown['safe_T'], shown['midpoint_T'])} | "
+                         f"{rel(shown['safe_E'], shown['midpoint_E'])} | {row['midpoint_status']} / {row['safe_status']} |")
         lines.append("")
 with open(os.path.join(out, "discretization.md"), "w") as f:
     f.write("\n".join(lines))
@@ -95,7 +114,7 @@ except ImportError:
     sys.exit(0)
 fig, axes = plt.subplots(1, 2, figsize=(10, 4))
 for limits, style in (("peak", "-"), ("holding", "--")):
-    for objective, ax in (("time", axes[0]), ("energy", axes[1])):
+    for objective, ax in (("time", axes[0]), ("energy_tight", axes[1])):
         sel = [r for r in rows if r["torque_limits"] == limits and r["objective"] == objective]
         ns = [r["N"] for r in sel]
         ax.semilogx(ns, [100 * max(r["midpoint_dense"] or 0, 1e-9) for r in sel], "o" + style,

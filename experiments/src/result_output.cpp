@@ -65,7 +65,9 @@ void printSummary(std::ostream& out, const PathParameterProblem& problem, const 
   if (!result.hasSolution()) return;
   out << "  duration T = " << verification.duration << " s, normalized energy E = " << verification.energy
       << " s, objective = " << verification.objective << "\n";
-  out << "  max torque violation " << verification.max_torque_violation << " Nm at midpoints ("
+  const bool safe = d.discretization == Discretization::kSafe;
+  out << "  max torque violation " << verification.max_torque_violation
+      << (safe ? " Nm on the safe rows (" : " Nm at midpoints (")
       << verification.max_grid_torque_violation << " Nm at grid points, diagnostic), min b = " << verification.min_b
       << "\n";
   out << "  torque limits " << toString(d.discretization) << ": largest excess on a dense resampling "
