@@ -203,6 +203,10 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.objective = options_.objective;
   settings_.gamma = options_.gamma;
   settings_.discretization = options_.discretization;
+  // The dense samples serve the safe rows' curvature bounds and the
+  // verifier's dense torque figure, which the loop does not record: in
+  // midpoint mode they would only double the per-sample cost.
+  settings_.dense_samples = options_.discretization == Discretization::kSafe ? PathParameterSettings{}.dense_samples : 0;
   const double remaining = target_.t_catch - t;
   settings_.t_catch.reset();
   if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;
