@@ -9,12 +9,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "catchopt/core/error.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path_dynamics.hpp"
@@ -322,6 +325,44 @@ TEST(SafeSettings, RefuseTooFewDenseSamplesAndKeepStructureOnUpdate) {
   const auto problem = makePathParameterProblem(safe, {PathObjective::kTime});
   EXPECT_FALSE(problem->update(midpoint));
   EXPECT_TRUE(problem->update(safe));
+}
+
+}  // namespace
+}  // namespace catchopt::testing
+
+namespace catchopt::testing {
+namespace {
+
+std::string referenceText() {
+  std::ifstream file(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+TEST(ScenarioDiscretization, ShippedFileSaysMidpointTheCodeDefaultsToSafeAndABadNameIsRefused) {
+  const std::string folder = CATCHOPT_SOURCE_DIR "/experiments";
+  const std::string text = referenceText();
+  EXPECT_EQ(experiments::parseScenario(text, "reference.yaml", folder).settings.discretization, Discretization::kMidpoint);
+
+  const std::string line = "  discretization: midpoint  # the report's midpoint collocation\n";
+  const std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos);
+  std::string without = text;
+  without.erase(at, line.size());
+  EXPECT_EQ(experiments::parseScenario(without, "reference.yaml", folder).settings.discretization, Discretization::kSafe);
+
+  std::string bad = text;
+  bad.replace(at, line.size(), "  discretization: trapezoid\n");
+  try {
+    (void)experiments::parseScenario(bad, "reference.yaml", folder);
+    ADD_FAILURE() << "an unknown discretization was accepted";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("discretization"), std::string::npos) << message;
+    EXPECT_NE(message.find("trapezoid"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 }
 
 }  // namespace
