@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <cmath>
 #include <memory>
@@ -301,6 +302,33 @@ TEST(SafeVerification, AResultThatViolatesTheLimitsDenselyIsNeverOptimal) {
   EXPECT_NEAR(solved.verification.max_torque_violation_dense, 0.2, 1e-9);  // |tau| = 10 + 2 against 10
   EXPECT_EQ(solved.result.status, SolveStatus::kVerificationFailed) << solved.result.message;
   EXPECT_NE(solved.result.message.find("between grid points"), std::string::npos) << solved.result.message;
+}
+
+TEST(SafeCost, ComesFromTheEndRowsNotFromTheMargin) {
+  // The safe time optimum against the same rows without their curvature
+  // margin (torque limits at both ends of every interval, with its a) and
+  // the midpoint optimum: the margin, O(ds^2), is a small part of the
+  // first-order price; a tighter margin could not win much back.
+  Reference& ref = reference();
+  for (const int N : {5, 15, 50, 200}) {
+    const PathParameterData safe = buildPathParameterData(
+        ref.model, ref.data, *ref.path, referenceSettings(N, PathObjective::kTime, Discretization::kSafe, false));
+    PathParameterData ends = safe;
+    for (Eigen::MatrixXd* bound : {&ends.torque_curvature_a, &ends.torque_curvature_b, &ends.torque_curvature_g,
+                                   &ends.torque_jump}) {
+      bound->setZero();
+    }
+    const PathParameterData midpoint = buildPathParameterData(
+        ref.model, ref.data, *ref.path, referenceSettings(N, PathObjective::kTime, Discretization::kMidpoint, false));
+    const double t_safe = solve(safe, PathObjective::kTime, "reachability").verification.duration;
+    const double t_ends = solve(ends, PathObjective::kTime, "reachability").verification.duration;
+    const double t_mid = solve(midpoint, PathObjective::kTime, "reachability").verification.duration;
+    std::cout << "N = " << N << ": T midpoint " << t_mid << ", ends only " << t_ends << ", safe " << t_safe
+              << " (margin share " << (t_safe - t_ends) / (t_safe - t_mid) << ")\n";
+    EXPECT_LT(t_mid, t_ends);
+    EXPECT_LE(t_ends, t_safe * (1.0 + 1e-12));
+    EXPECT_LT(t_safe - t_ends, 0.1 * (t_safe - t_mid)) << "N = " << N;
+  }
 }
 
 TEST(SafeSettings, RefuseTooFewDenseSamplesAndKeepStructureOnUpdate) {
