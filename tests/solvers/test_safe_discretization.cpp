@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -23,7 +24,9 @@
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/core/urdf.hpp"
+#include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/problems/constraint/joint_torque.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
@@ -391,6 +394,66 @@ TEST(ScenarioDiscretization, ShippedFileSaysMidpointTheCodeDefaultsToSafeAndABad
     EXPECT_NE(message.find("trapezoid"), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
+}
+
+}  // namespace
+}  // namespace catchopt::testing
+
+namespace catchopt::testing {
+namespace {
+
+TEST(SweepRecord, CarriesTheSchemeAndTheDenseViolationAsColumns) {
+  // A cell's result is the scenario run's summary; the store copies the two
+  // figures into columns of their own, and the CSV export has them.
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "catchopt_safe_record";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  experiments::ResultStore store((folder / "r.sqlite").string());
+  int index = 0;
+  for (const Discretization scheme : {Discretization::kMidpoint, Discretization::kSafe}) {
+    experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+    scenario.settings.num_points = 15;
+    scenario.settings.objective = PathObjective::kTime;
+    scenario.settings.discretization = scheme;
+    scenario.solver = "reachability";
+    experiments::ScenarioRunOptions options;
+    options.with_oracle = false;
+    const experiments::ScenarioSolve solved = experiments::solveScenario(scenario, options);
+    experiments::CellRecord record;
+    record.key = std::string(toString(scheme));
+    record.index = index++;
+    record.parameters_json = "{}";
+    record.status = solved.summary["status"].get<std::string>();
+    record.result_json = solved.summary.dump();
+    store.insert(record);
+  }
+  store.exportCsv((folder / "r.csv").string());
+  std::ifstream csv(folder / "r.csv");
+  std::string header, midpoint, safe;
+  std::getline(csv, header);
+  std::getline(csv, midpoint);
+  std::getline(csv, safe);
+  const auto column = [&header](const std::string& name) {
+    int position = 0;
+    std::stringstream fields(header);
+    for (std::string field; std::getline(fields, field, ','); ++position) {
+      if (field == name) return position;
+    }
+    return -1;
+  };
+  const auto field = [](const std::string& line, int position) {
+    std::stringstream fields(line);
+    std::string value;
+    for (int k = 0; k <= position; ++k) std::getline(fields, value, ',');
+    return value;
+  };
+  const int scheme_column = column("discretization"), dense_column = column("max_torque_violation_dense");
+  ASSERT_GE(scheme_column, 0) << header;
+  ASSERT_GE(dense_column, 0) << header;
+  EXPECT_EQ(field(midpoint, scheme_column), "midpoint");
+  EXPECT_EQ(field(safe, scheme_column), "safe");
+  EXPECT_GT(std::stod(field(midpoint, dense_column)), 0.15);
+  EXPECT_LE(std::stod(field(safe, dense_column)), 1e-6);
 }
 
 }  // namespace
