@@ -127,8 +127,9 @@ TEST_P(SafeReference, HoldsTorqueLimitsOnADenseResampling) {
   EXPECT_LE(safe.verification.max_torque_violation_dense, kDenseTolerance);
   EXPECT_LE(denseTorqueExcess(ref.model, ref.data, *ref.path, data, safe.a, safe.b), kDenseTolerance);
 
-  // The price: never better than the midpoint optimum (its rows imply the
-  // midpoint rows up to O(ds^2)), and within a few per cent of it on this path.
+  // The price: never better than the midpoint optimum (the torque at the
+  // midpoint is tau(s_{i+1/2}) of the interpolated motion, so the safe rows
+  // imply the midpoint rows), and within a few per cent of it from N = 15.
   const PathParameterData midpoint = buildPathParameterData(
       ref.model, ref.data, *ref.path, referenceSettings(c.N, c.objective, Discretization::kMidpoint, c.holding));
   const Solved collocated = solve(midpoint, c.objective, c.backend);
