@@ -306,6 +306,16 @@ TEST(SafeVerification, AResultThatViolatesTheLimitsDenselyIsNeverOptimal) {
   EXPECT_NEAR(solved.verification.max_torque_violation_dense, 0.2, 1e-9);  // |tau| = 10 + 2 against 10
   EXPECT_EQ(solved.result.status, SolveStatus::kVerificationFailed) << solved.result.message;
   EXPECT_NE(solved.result.message.find("between grid points"), std::string::npos) << solved.result.message;
+
+  // The same motion and samples in midpoint mode: reported, not failed.
+  PathParameterData diagnostic = bumped;
+  diagnostic.discretization = Discretization::kMidpoint;
+  const PathVerification reported = verifyPathSolution(diagnostic, {PathObjective::kTime}, solved.a, solved.b);
+  EXPECT_NEAR(reported.max_torque_violation_dense, 0.2, 1e-9);
+  // Without dense samples there is no figure (NaN, null in JSON) rather than a 0.
+  diagnostic.dense_samples = 0;
+  EXPECT_TRUE(std::isnan(verifyPathSolution(diagnostic, {PathObjective::kTime}, solved.a, solved.b)
+                             .max_torque_violation_dense));
 }
 
 TEST(SafeCost, ComesFromTheEndRowsNotFromTheMargin) {
