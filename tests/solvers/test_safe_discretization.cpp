@@ -22,6 +22,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
+#include "catchopt/core/path/spline_path.hpp"
 #include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/result_store.hpp"
@@ -226,9 +227,15 @@ TEST(SafeMargin, BoundsTheTorqueExcursionFromTheChordOnAVeryDenseGrid) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int paths = 0;
   double tightest = 0.0;  // the largest excursion / margin seen
-  for (int trial = 0; trial < 4; ++trial, ++paths) {
+  // Trials 0-3: the reference path and random cubics; 4-5: C2 splines
+  // through random points, whose knots (a jump of the third derivative, so
+  // tau has kinks) fall inside the grid's intervals.
+  for (int trial = 0; trial < 6; ++trial, ++paths) {
     const CubicPath random = randomPath(rng);
-    const GeometricPath& path = trial == 0 ? static_cast<const GeometricPath&>(*ref.path) : random;
+    const SplinePath spline(Eigen::MatrixXd::Random(5, 6) * 0.6);
+    const GeometricPath& path = trial == 0  ? static_cast<const GeometricPath&>(*ref.path)
+                                : trial < 4 ? static_cast<const GeometricPath&>(random)
+                                            : static_cast<const GeometricPath&>(spline);
     PathParameterSettings settings;
     settings.num_points = trial % 2 == 0 ? 6 : 20;
     const PathParameterData d = buildPathParameterData(ref.model, ref.data, path, settings);
@@ -258,7 +265,7 @@ TEST(SafeMargin, BoundsTheTorqueExcursionFromTheChordOnAVeryDenseGrid) {
       }
     }
   }
-  EXPECT_EQ(paths, 4);
+  EXPECT_EQ(paths, 6);
   // Not a vacuous bound: the margin is of the size of what it bounds.
   EXPECT_GT(tightest, 0.05);
   std::cout << "largest excursion / margin: " << tightest << "\n";
