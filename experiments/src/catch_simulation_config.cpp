@@ -97,6 +97,11 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   o.problem.device = *parsed_device;
   o.problem.floor_epsilon = node.optionalDouble("floor_epsilon").value_or(o.problem.floor_epsilon);
   o.problem.eliminate_acceleration = node.optionalBool("eliminate_acceleration").value_or(false);
+  if (auto name = node.optionalString("discretization")) {
+    auto scheme = discretizationFromString(*name);
+    if (!scheme) node.fail("discretization", "expected midpoint or safe, got '" + *name + "'");
+    o.discretization = *scheme;
+  }
 }
 
 // q_init and the initial cubic's slopes; the ball's catch plan from q_init.

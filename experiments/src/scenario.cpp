@@ -113,6 +113,12 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
     s.acceleration_limits = true;
     s.acceleration_limit = vectorOf(problem, "acceleration_limits", static_cast<int>(scenario.q_init.size()));
   }
+  // discretization: midpoint (the report's collocation) | safe (the default).
+  if (const std::optional<std::string> scheme = problem.optionalString("discretization")) {
+    const auto parsed_scheme = discretizationFromString(*scheme);
+    if (!parsed_scheme) problem.fail("discretization", "expected midpoint or safe, got '" + *scheme + "'");
+    s.discretization = *parsed_scheme;
+  }
   const std::string device = problem.optionalString("sqrt_device").value_or("speed_variables");
   const auto parsed_device = sqrtDeviceFromString(device);
   if (!parsed_device) problem.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
@@ -192,6 +198,8 @@ const std::vector<ConfigKey>& problemConfigKeys() {
       {"problem.sqrt_device", "string", "speed_variables", "", "how sqrt(b) enters: speed_variables or floor"},
       {"problem.floor_epsilon", "number", "1e-6", "1/s^2", "the floor of b under sqrt_device: floor"},
       {"problem.eliminate_acceleration", "boolean", "false", "", "substitute a = (b_{i+1} - b_i) / (2 ds)"},
+      {"problem.discretization", "string", "safe", "",
+       "safe: torque limits hold on the whole interval; midpoint: the report's collocation at interval midpoints"},
   };
   return keys;
 }

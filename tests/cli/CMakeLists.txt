@@ -24,3 +24,5 @@ add_test(NAME cli_docs_examples
 set_tests_properties(cli_docs_examples PROPERTIES TIMEOUT 600)
 catchopt_add_test(test_cli_robots SOURCES test_cli_robots.cpp)
 add_dependencies(test_cli_robots catchopt)
+catchopt_add_test(test_cli_discretization SOURCES test_cli_discretization.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_discretization catchopt)

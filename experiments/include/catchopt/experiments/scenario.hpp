@@ -25,6 +25,7 @@
 //     sqrt_device: speed_variables # or floor
 //     floor_epsilon: 1e-6
 //     eliminate_acceleration: false
+//     discretization: safe         # or midpoint (the report's collocation: torque limits at midpoints only)
 //   ball: {...}                    # optional: q_catch and T_catch from a throw (ball_section.hpp)
 //   solver: ipopt
 //   ipopt: {key: value, ...}       # one section per backend, applied through
