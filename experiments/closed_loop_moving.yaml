@@ -34,6 +34,7 @@ controller:
   num_points: 15                             # N of the shrinking grid
   objective: energy                          # time | energy | time-energy
   time_constraint: true                      # T <= T_catch - t
+  velocity_limits: false                     # the report's torque-only problem
   # Terminate when dt_0 < this * Ts. The report used 1; with sub-millisecond
   # solves the loop can keep re-solving until the first interval is a quarter
   # of a sample, which shortens the blind termination phase whose error grows

@@ -24,7 +24,7 @@ problem:
   objective: energy       # time | energy | time-energy
   gamma: 1
   torque_limits: peak     # peak (URDF effort) | holding (tight set) | [6 numbers]
-  velocity_limits: false
+  velocity_limits: false  # the report's torque-only problem
   sqrt_device: speed_variables
   eliminate_acceleration: false
 

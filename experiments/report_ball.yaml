@@ -21,6 +21,7 @@ problem:
   t_catch: ball
   objective: energy
   torque_limits: peak
+  velocity_limits: false  # the report's torque-only problem
 
 solver: ipopt
 ipopt:

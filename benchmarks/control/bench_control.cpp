@@ -62,6 +62,7 @@ PathParameterSettings settingsAt(int N, double s_now, double b_init, double rema
   settings.s_begin = s_now;
   settings.b_init = b_init;
   settings.objective = objective;
+  settings.velocity_limits = false;  // the report's torque-only problem
   if (objective != PathObjective::kTime) settings.t_catch = remaining;
   return settings;
 }

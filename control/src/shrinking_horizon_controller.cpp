@@ -202,6 +202,7 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.b_end = 0.0;
   settings_.objective = options_.objective;
   settings_.gamma = options_.gamma;
+  settings_.velocity_limits = options_.velocity_limits;
   const double remaining = target_.t_catch - t;
   settings_.t_catch.reset();
   if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;

@@ -81,7 +81,7 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
   if (!parsed) problem.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
   s.objective = *parsed;
   s.gamma = problem.optionalDouble("gamma").value_or(s.gamma);
-  s.velocity_limits = problem.optionalBool("velocity_limits").value_or(false);
+  s.velocity_limits = problem.optionalBool("velocity_limits").value_or(s.velocity_limits);  // default on
   if (problem.has("acceleration_limits")) {
     s.acceleration_limits = true;
     s.acceleration_limit = vectorOf(problem, "acceleration_limits", static_cast<int>(scenario.q_init.size()));

@@ -62,6 +62,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
   summary = resultJson(*out.problem, out.result, verification, times);
   summary["torque_limits"] = scenario.torque_limit_rule;
   summary["max_relative_torque_violation"] = verification.max_relative_torque_violation;
+  summary["max_velocity_violation_dense"] = verification.max_velocity_violation_dense;
   // Active means the optimum uses (almost) all the time it is given.
   if (problem_data.t_catch && std::isfinite(verification.duration)) {
     summary["t_catch_active"] = verification.duration >= *problem_data.t_catch * (1.0 - 1e-4);
@@ -93,6 +94,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
     summary["oracle_limiting_joint"] = report.limiting_joint;
     summary["oracle_min_duration_s"] = jsonNumber(profile.duration);
     summary["oracle_certified"] = profile.optimality_certified;
+    summary["oracle_message"] = report.message;  // the diagnosis: which stage, which limits
     if (!report.feasible) {
       summary["oracle_feasible"] = false;
     } else if (!problem_data.t_catch || !profile.exceeds_t_catch) {

@@ -10,6 +10,11 @@ namespace {
 }
 }  // namespace
 
+const std::string& NonlinearProgram::knownInfeasibility() const {
+  static const std::string kNone;
+  return kNone;
+}
+
 void NonlinearProgram::residuals(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const {
   noResidualForm(*this);
 }

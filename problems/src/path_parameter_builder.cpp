@@ -2,6 +2,7 @@
 // shrinking horizon and the path-dynamics coefficients on it.
 #include "catchopt/problems/path_parameter_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "catchopt/core/error.hpp"
@@ -65,7 +66,12 @@ void fillLimits(const Model& model, const PathParameterSettings& settings, PathP
     out.tau_min = -model.effort_limit;
     out.tau_max = model.effort_limit;
   }
-  if (!settings.velocity_limits) out.velocity_limit.resize(0);
+  if (!settings.velocity_limits) {
+    out.velocity_limit.resize(0);
+    out.dq_squared_max.resize(0, 0);
+    out.dq_dense.resize(0, 0);
+    out.speed_samples_per_interval = 0;
+  }
   if (settings.velocity_limits) {
     if (!(model.velocity_limit.size() == nq && (model.velocity_limit.array() > 0.0).all())) {
       throw InputError("velocity limits are on but the robot has no positive velocity limit for every joint");
@@ -110,15 +116,57 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   copyCoefficients(mid_, out.m_mid, out.c_mid, out.g_mid, out.dq_mid, out.ddq_mid);
   computePathDynamics(model, data, path, s_grid_, grid_);
   copyCoefficients(grid_, out.m_grid, out.c_grid, out.g_grid, out.dq_grid, out.ddq_grid);
+  if (settings.velocity_limits) speed_bound_.compute(path, out);
   if (!same_sizes) {
     validatePathParameterData(out);
     return out;
   }
   for (const Eigen::MatrixXd* m : {&out.m_mid, &out.c_mid, &out.g_mid, &out.dq_mid, &out.ddq_mid, &out.m_grid,
-                                   &out.c_grid, &out.g_grid, &out.dq_grid, &out.ddq_grid}) {
+                                   &out.c_grid, &out.g_grid, &out.dq_grid, &out.ddq_grid, &out.dq_squared_max,
+                                   &out.dq_dense}) {
     if (!m->allFinite()) validatePathParameterData(out);  // throws, naming the matrix
   }
   return out;
+}
+
+void JointSpeedBound::compute(const GeometricPath& path, PathParameterData& out) {
+  const int nq = path.dof();
+  const int K = out.numIntervals();
+  constexpr int kSub = kSpeedBoundSubintervals;
+  constexpr int kDense = kSpeedDenseSamplesPerInterval;
+  static_assert(kSub % kDense == 0, "the dense samples are a subset of the bound's samples");
+  q_.resize(nq);
+  dq_.resize(nq);
+  ddq_.resize(nq);
+  dq_samples_.resize(nq, kSub + 1);
+  ddq_samples_.resize(nq, kSub + 1);
+  out.dq_squared_max.resize(nq, K);
+  out.speed_samples_per_interval = kDense;
+  out.dq_dense.resize(nq, kDense * K + 1);
+  const double h = out.ds / kSub;
+  for (int i = 0; i < K; ++i) {
+    for (int k = 0; k <= kSub; ++k) {
+      // The interval's end is s_{i+1} itself (clamped at 1 against round-off).
+      const double s = std::min(k == kSub ? out.gridPoint(i + 1) : out.gridPoint(i) + k * h, 1.0);
+      path.evaluate(s, q_, dq_, ddq_);
+      dq_samples_.col(k) = dq_;
+      ddq_samples_.col(k) = ddq_;
+      if (k % (kSub / kDense) == 0) out.dq_dense.col(i * kDense + k / (kSub / kDense)) = dq_;
+    }
+    for (int j = 0; j < nq; ++j) {
+      const auto d = dq_samples_.row(j).array().abs();
+      const auto e = ddq_samples_.row(j);
+      // The largest step of q'' between neighbouring samples widens each
+      // piece's |q''| bound (header: why this bounds q'' between the samples).
+      const double step = (e.tail(kSub) - e.head(kSub)).cwiseAbs().maxCoeff();
+      double bound = d.maxCoeff();
+      for (int k = 0; k < kSub; ++k) {
+        const double L = std::max(std::abs(e[k]), std::abs(e[k + 1])) + step;
+        bound = std::max(bound, 0.5 * (d[k] + d[k + 1] + L * h));
+      }
+      out.dq_squared_max(j, i) = bound * bound;
+    }
+  }
 }
 
 }  // namespace catchopt

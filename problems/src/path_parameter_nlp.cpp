@@ -25,7 +25,7 @@ PathParameterNlp::PathParameterNlp(const PathParameterData& data, const PathObje
   const int N = data_.num_points;
   b_lower_.resize(std::max(N, 0));
   b_upper_.resize(std::max(N, 0));
-  checkAndBound(data_, b_lower_, b_upper_);
+  checkAndBound(data_, b_lower_, b_upper_, infeasibility_);
   b_lower_next_.resize(N);
   b_upper_next_.resize(N);
   structureOf(data_, structure_);
@@ -73,8 +73,8 @@ bool PathParameterNlp::sameStructure(const PathParameterData& data) const {
   return true;
 }
 
-void PathParameterNlp::checkAndBound(const PathParameterData& data, Eigen::VectorXd& lower,
-                                     Eigen::VectorXd& upper) const {
+void PathParameterNlp::checkAndBound(const PathParameterData& data, Eigen::VectorXd& lower, Eigen::VectorXd& upper,
+                                     std::string& infeasibility) const {
   validatePathParameterData(data);
   for (const auto& constraint : constraints_) {
     if (const std::string reason = constraint->invalidReason(data); !reason.empty()) {
@@ -82,27 +82,37 @@ void PathParameterNlp::checkAndBound(const PathParameterData& data, Eigen::Vecto
     }
   }
   const int N = data.num_points;
+  infeasibility.clear();
   for (int i = 0; i < N; ++i) {
     const PointBound bound = pointBound(constraints_, data, i);
     lower[i] = bound.lower;
     upper[i] = bound.upper;
-  }
-  if (data.b_init > upper[0] * (1.0 + 1e-12)) {
-    throw InputError("b_init = " + std::to_string(data.b_init) + " exceeds the joint velocity limit at s_begin (b <= " +
-                     std::to_string(upper[0]) + ")");
-  }
-  if (data.b_end && *data.b_end > upper[N - 1] * (1.0 + 1e-12)) {
-    throw InputError("b_end = " + std::to_string(*data.b_end) + " exceeds the joint velocity limit at s = 1 (b <= " +
-                     std::to_string(upper[N - 1]) + ")");
+    // A fixed boundary value above its point's bound (the speed limits): an
+    // infeasible problem, not bad input. Recorded here, once for every
+    // backend: the solve returns kInfeasible with the reason (the
+    // reachability oracle's verdict for the same data: stage 0 or N - 1,
+    // emptied by this limit).
+    const bool first = i == 0, last = i == N - 1 && data.b_end.has_value();
+    if (!infeasibility.empty() || !(first || last)) continue;
+    const double fixed = first ? data.b_init : *data.b_end;
+    if (fixed > bound.upper * (1.0 + 1e-12)) {
+      const LimitRef& source = bound.upper_source;
+      infeasibility = std::string("infeasible: ") + (first ? "b_init = " : "b_end = ") + std::to_string(fixed) +
+                      " exceeds the bound b_" + std::to_string(i) + " <= " + std::to_string(bound.upper) + " of the " +
+                      std::string(toString(source.kind)) + " limit" +
+                      (source.joint >= 0 ? " of joint " + std::to_string(source.joint + 1) : std::string()) +
+                      (first ? " at s_begin" : " at s = 1");
+    }
   }
 }
 
 bool PathParameterNlp::update(const PathParameterData& data) {
   if (!sameStructure(data)) return false;
-  checkAndBound(data, b_lower_next_, b_upper_next_);  // throws before anything changes
+  checkAndBound(data, b_lower_next_, b_upper_next_, infeasibility_next_);  // throws before anything changes
   data_ = data;  // same sizes: no allocation
   b_lower_.swap(b_lower_next_);
   b_upper_.swap(b_upper_next_);
+  infeasibility_.swap(infeasibility_next_);
   fillNumbers();
   return true;
 }

@@ -36,6 +36,7 @@ class PathParameterNlp final : public PathParameterProblem {
   int numConstraints() const override { return num_constraints_; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override;
   void constraintBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override;
+  const std::string& knownInfeasibility() const override { return infeasibility_; }
   void startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const override;
   double objective(const Eigen::Ref<const Eigen::VectorXd>& x) const override;
   void objectiveGradient(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> gradient) const override;
@@ -102,8 +103,11 @@ class PathParameterNlp final : public PathParameterProblem {
 
   void layOut();
   void buildStructure();
-  /// Checks data (InputError) and writes its b bounds into lower, upper.
-  void checkAndBound(const PathParameterData& data, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Checks data (InputError) and writes its b bounds into lower, upper, and
+  /// into infeasibility why b_init or b_end lies above its point's bound (the
+  /// speed limits), empty if neither does.
+  void checkAndBound(const PathParameterData& data, Eigen::VectorXd& lower, Eigen::VectorXd& upper,
+                     std::string& infeasibility) const;
   /// Every number that follows from data_: interval maps, path rows, Jacobian constants.
   void fillNumbers();
   void fillInterval(int i);
@@ -141,6 +145,7 @@ class PathParameterNlp final : public PathParameterProblem {
   std::vector<int> speed_rows_b_;  ///< grid index of each speed row (free b_i)
   Eigen::VectorXd b_lower_, b_upper_;  ///< the kinds' bounds on b_i (0 and kInfinity: none)
   Eigen::VectorXd b_lower_next_, b_upper_next_;  ///< update()'s scratch
+  std::string infeasibility_, infeasibility_next_;  ///< knownInfeasibility(), update()'s scratch
   double time_limit_ = kInfinity;
 
   std::vector<Interval> intervals_;

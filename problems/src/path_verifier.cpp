@@ -28,6 +28,7 @@ std::map<std::string, double> PathVerification::figures() const {
       {"max_dynamics_residual", max_dynamics_residual},
       {"boundary_residual", boundary_residual},
       {"max_relative_velocity_violation", max_relative_velocity_violation},
+      {"max_velocity_violation_dense", max_velocity_violation_dense},
       {"max_relative_acceleration_violation", max_relative_acceleration_violation},
       {"duration_s", duration},
       {"energy", energy},
@@ -86,6 +87,25 @@ void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, cons
   if (data.b_end) v.boundary_residual = std::max(v.boundary_residual, std::abs(b[N - 1] - *data.b_end));
 }
 
+// The joint speeds on the dense samples of data.dq_dense, b linear in s on
+// each interval (b' = 2a, a constant): relative to the limit.
+double denseSpeedViolation(const PathParameterData& data, const Eigen::VectorXd& b) {
+  const int M = data.speed_samples_per_interval;
+  if (data.velocity_limit.size() == 0 || M < 1) return 0.0;
+  double worst = 0.0;
+  for (int i = 0; i < data.numIntervals(); ++i) {
+    for (int k = 0; k <= M; ++k) {
+      const double fraction = static_cast<double>(k) / M;
+      const double speed = std::sqrt(std::max((1.0 - fraction) * b[i] + fraction * b[i + 1], 0.0));
+      for (int j = 0; j < data.numJoints(); ++j) {
+        const double qd = std::abs(data.dq_dense(j, i * M + k)) * speed;
+        worst = std::max(worst, (qd - data.velocity_limit[j]) / data.velocity_limit[j]);
+      }
+    }
+  }
+  return worst;
+}
+
 // The worst violation of one kind's interval rows and point bounds.
 ConstraintCheck checkKind(const PathConstraint& constraint, const PathParameterData& data, const Eigen::VectorXd& a,
                           const Eigen::VectorXd& b) {
@@ -135,6 +155,7 @@ void resetVerification(PathVerification& v) {
   v.max_grid_torque_violation = v.max_relative_grid_torque_violation = 0.0;
   v.max_dynamics_residual = v.boundary_residual = 0.0;
   v.max_relative_velocity_violation = v.max_relative_acceleration_violation = 0.0;
+  v.max_velocity_violation_dense = 0.0;
   v.min_b = v.duration = v.energy = v.objective = std::numeric_limits<double>::quiet_NaN();
   v.t_catch_violation = 0.0;
   v.constraint_checks.clear();
@@ -158,6 +179,7 @@ void verifyPathSolution(const PathConstraintSet& constraints, const PathParamete
     return;
   }
   measureMotion(data, a, b, v);
+  v.max_velocity_violation_dense = denseSpeedViolation(data, b);
   v.objective = objective.value(v.duration, v.energy);
 
   // The first failed check, one line (a message is built only on failure).
@@ -173,6 +195,10 @@ void verifyPathSolution(const PathConstraintSet& constraints, const PathParamete
       fillNamedFigures(check, v);
       v.constraint_checks.push_back(check);
     }
+  }
+  if (v.max_velocity_violation_dense > tolerances.limit_relative) {
+    fail("joint speed above its limit between the grid points by " + std::to_string(v.max_velocity_violation_dense) +
+         " (relative, dense resampling)");
   }
   if (v.min_b < -tolerances.negative_b) fail("b < 0 (min b = " + std::to_string(v.min_b) + ")");
   if (v.max_dynamics_residual > tolerances.dynamics) {

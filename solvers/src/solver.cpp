@@ -125,6 +125,14 @@ SolveResult Solver::solve(const NonlinearProgram& problem, const Eigen::VectorXd
     result.message = "start point is not finite";
     return result;
   }
+  // A program that knows it is infeasible (a fixed b_init above its speed
+  // bound) is answered here, for every backend, without calling it.
+  if (const std::string& reason = problem.knownInfeasibility(); !reason.empty()) {
+    result.status = SolveStatus::kInfeasible;
+    result.solver_status = "known_infeasible";
+    result.message = reason;
+    return result;
+  }
   // Inverted bounds make a problem invalid for every backend: checked once here.
   {
     const int m = problem.numConstraints();

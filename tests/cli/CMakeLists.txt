@@ -11,3 +11,5 @@ catchopt_add_test(test_planning_cli SOURCES test_planning_cli.cpp LIBS catchopt:
 add_dependencies(test_planning_cli catchopt)
 catchopt_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS catchopt::experiments)
 add_dependencies(test_sweep_cli catchopt)
+catchopt_add_test(test_speed_limits_cli SOURCES test_speed_limits_cli.cpp LIBS catchopt::experiments nlohmann_json::nlohmann_json)
+add_dependencies(test_speed_limits_cli catchopt)

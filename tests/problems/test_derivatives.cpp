@@ -31,7 +31,7 @@ class DerivativeTest : public ::testing::TestWithParam<Case> {
     data_.b_end = 0.0;
     if (t_catch) data_.t_catch = 1.5;
     if (limits) {
-      data_.velocity_limit = Eigen::Vector3d(3.0, 4.0, 5.0);
+      testing::setVelocityLimits(data_, Eigen::Vector3d(3.0, 4.0, 5.0));
       data_.acceleration_limit = Eigen::Vector3d(10.0, 12.0, 14.0);
     }
     PathProblemOptions options;
@@ -159,7 +159,7 @@ TEST(ConstraintObjects, NlpRowsAreTheCanonicalRowsOfEveryKind) {
   PathParameterData data = testing::randomData(3, 7, 12);
   data.b_init = 0.8;
   data.t_catch = 1.5;
-  data.velocity_limit = Eigen::Vector3d(3.0, 4.0, 5.0);
+  testing::setVelocityLimits(data, Eigen::Vector3d(3.0, 4.0, 5.0));
   data.acceleration_limit = Eigen::Vector3d(10.0, 12.0, 14.0);
   PathConstraintSet set = defaultPathConstraints();
   set.push_back(std::make_shared<SkewRowConstraint>());

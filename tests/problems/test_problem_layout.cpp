@@ -82,16 +82,32 @@ TEST(PathProblemLayout, PackUnpackRoundTripAndObjectiveMatchesVerifier) {
 
 TEST(PathProblemLayout, VelocityLimitsBecomeBoundsOnB) {
   PathParameterData d = testing::randomData(2, 5, 7);
-  d.velocity_limit = Eigen::Vector2d(1.0, 2.0);
+  testing::setVelocityLimits(d, Eigen::Vector2d(1.0, 2.0));
   auto p = makePathParameterProblem(d, {PathObjective::kTime});
+  EXPECT_TRUE(p->knownInfeasibility().empty());
   Eigen::VectorXd lo(p->numVariables()), hi(p->numVariables());
   p->variableBounds(lo, hi);
+  // b_i <= v_j^2 / Q over both intervals next to point i.
   for (int i = 1; i < 4; ++i) {
-    const double expected = std::min(std::pow(1.0 / d.dq_grid(0, i), 2), std::pow(2.0 / d.dq_grid(1, i), 2));
+    double expected = kInfinity;
+    for (int interval : {i - 1, i}) {
+      for (int j = 0; j < 2; ++j) {
+        expected = std::min(expected, std::pow(d.velocity_limit[j], 2) / d.dq_squared_max(j, interval));
+      }
+    }
     EXPECT_NEAR(hi[4 + i], expected, 1e-12);
+    EXPECT_LT(hi[4 + i], std::min(std::pow(1.0 / d.dq_grid(0, i), 2), std::pow(2.0 / d.dq_grid(1, i), 2)) + 1e-12);
   }
-  d.b_init = 100.0;  // faster than the joint velocity limit allows
-  EXPECT_THROW(makePathParameterProblem(d, {PathObjective::kTime}), InputError);
+  // Faster than the joint speed limit allows: an infeasible problem, not bad input.
+  d.b_init = 100.0;
+  std::unique_ptr<PathParameterProblem> fast;
+  ASSERT_NO_THROW(fast = makePathParameterProblem(d, {PathObjective::kTime}));
+  EXPECT_NE(fast->knownInfeasibility().find("b_init = 100"), std::string::npos) << fast->knownInfeasibility();
+  EXPECT_NE(fast->knownInfeasibility().find("velocity limit of joint"), std::string::npos);
+  d.b_init = 0.0;
+  d.b_end = 100.0;
+  EXPECT_NE(makePathParameterProblem(d, {PathObjective::kTime})->knownInfeasibility().find("b_end = 100"),
+            std::string::npos);
 }
 
 TEST(PathProblemLayout, MalformedDataIsRefused) {

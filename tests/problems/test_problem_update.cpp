@@ -56,7 +56,7 @@ PathParameterData limitedData(unsigned seed, double s_begin = 0.0) {
   d.b_init = 0.6;
   d.b_end = 0.0;
   d.t_catch = 2.0;
-  d.velocity_limit = Eigen::Vector3d(3.0, 4.0, 5.0);
+  testing::setVelocityLimits(d, Eigen::Vector3d(3.0, 4.0, 5.0));
   d.acceleration_limit = Eigen::Vector3d(10.0, 12.0, 14.0);
   return d;
 }
@@ -124,12 +124,17 @@ TEST_P(ProblemUpdate, ADifferentStructureIsRefusedAndChangesNothing) {
   other.velocity_limit.resize(0);
   EXPECT_FALSE(problem->update(other));
 
-  // b_init above the velocity limit: the constructor's InputError, nothing half-updated.
+  // b_init above the speed limit: no error, the problem knows it is
+  // infeasible until an update brings b_init back under the bound.
   other = limitedData(4);
   other.b_init = 100.0;
-  EXPECT_THROW(makePathParameterProblem(other, {PathObjective::kEnergy}, options()), InputError);
-  EXPECT_THROW(problem->update(other), InputError);
+  EXPECT_FALSE(makePathParameterProblem(other, {PathObjective::kEnergy}, options())->knownInfeasibility().empty());
+  auto flipped = makePathParameterProblem(data, {PathObjective::kEnergy}, options());
+  ASSERT_TRUE(flipped->update(other));
+  EXPECT_FALSE(flipped->knownInfeasibility().empty());
   other.b_init = 0.6;
+  ASSERT_TRUE(flipped->update(other));
+  EXPECT_TRUE(flipped->knownInfeasibility().empty());
   other.tau_min[0] = other.tau_max[0];  // malformed
   EXPECT_THROW(problem->update(other), InputError);
 

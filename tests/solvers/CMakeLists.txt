@@ -3,5 +3,8 @@ catchopt_add_test(test_small_problems SOURCES test_small_problems.cpp LIBS catch
 catchopt_add_test(test_cross_backend SOURCES test_cross_backend.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
 catchopt_add_test(test_solver_registry SOURCES test_solver_registry.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
 
+# Joint speed limits on the whole motion, through the backends.
+catchopt_add_test(test_speed_limits SOURCES test_speed_limits.cpp LIBS catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
+
 # One folder per backend.
 catchopt_add_subdirectories()

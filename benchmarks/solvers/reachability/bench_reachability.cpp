@@ -63,6 +63,7 @@ void BM_TimeOptimalWithCoefficients(benchmark::State& state) {
   catchopt::PathParameterSettings settings;
   settings.num_points = static_cast<int>(state.range(0));
   settings.b_init = kBInit;
+  settings.velocity_limits = false;  // the report's torque-only problem
   for (auto _ : state) {
     const catchopt::PathParameterData data =
         catchopt::buildPathParameterData(reference.model, reference.data, path, settings);

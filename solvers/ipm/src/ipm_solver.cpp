@@ -108,6 +108,9 @@ bool checkStartAndBounds(const NonlinearProgram& program, const Eigen::VectorXd&
                        " variables");
   }
   if (!x0.allFinite()) return invalid(result, SolveStatus::kInvalidProblem, "start point is not finite");
+  if (const std::string& reason = program.knownInfeasibility(); !reason.empty()) {
+    return invalid(result, SolveStatus::kInfeasible, reason);
+  }
   workspace.refresh(0);
   const SlackProblem& p = workspace.p;
   for (int i = 0; i < n; ++i) {

@@ -148,6 +148,13 @@ SolveResult IpoptSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   list->SetStringValue("hessian_approximation", options_.hessian_approximation);
   list->SetStringValue("fixed_variable_treatment", options_.fixed_variable_treatment);
   list->SetStringValue("nlp_scaling_method", options_.nlp_scaling_method);
+  // Ipopt solves with every bound relaxed by bound_relax_factor (1e-8
+  // relative) and, with honor_original_bounds (3.11's default), then clips x
+  // into the original bounds: a b_i that ends on an active speed bound
+  // (b ~ 25 1/s^2) moves by ~2e-7 and breaks b_{i+1} - b_i = 2 a_i ds by as
+  // much, above the verifier's 1e-7. Returned unclipped, the point is within
+  // 1e-8 relative of every bound, inside the verifier's tolerances.
+  list->SetStringValue("honor_original_bounds", "no");
   if (warm) {
     list->SetStringValue("warm_start_init_point", "yes");
     list->SetNumericValue("warm_start_bound_push", options_.warm_start_bound_push);

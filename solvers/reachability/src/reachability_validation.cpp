@@ -35,8 +35,8 @@ void validate(const PathConstraintSet& constraints, const PathParameterData& dat
   requireShape(data.m_mid, nq, n - 1, "m_mid");
   requireShape(data.c_mid, nq, n - 1, "c_mid");
   requireShape(data.g_mid, nq, n - 1, "g_mid");
-  // The path derivatives the velocity and acceleration rows read.
-  if (data.velocity_limit.size() > 0) requireShape(data.dq_grid, nq, n, "dq_grid");
+  // The path derivatives the acceleration rows read (the speed bounds'
+  // dq_squared_max is checked by its constraint's invalidReason below).
   if (data.acceleration_limit.size() > 0) {
     requireShape(data.dq_mid, nq, n - 1, "dq_mid");
     requireShape(data.ddq_mid, nq, n - 1, "ddq_mid");

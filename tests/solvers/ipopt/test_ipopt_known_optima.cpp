@@ -141,7 +141,7 @@ TEST(IpoptDevices, EveryDeviceAndLayoutFindsTheSameOptimum) {
     PathParameterData d = testing::randomData(2, 25, 31);
     d.b_init = 0.3;
     d.t_catch = 3.0;
-    d.velocity_limit = Eigen::Vector2d(1.5, 1.5);
+    testing::setVelocityLimits(d, Eigen::Vector2d(1.5, 1.5));
     d.acceleration_limit = Eigen::Vector2d(6.0, 6.0);
     const SolveResult reference = solveVerified(d, {objective, 0.5});
     ASSERT_EQ(reference.status, SolveStatus::kOptimal) << reference.message;

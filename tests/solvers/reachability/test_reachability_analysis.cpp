@@ -305,7 +305,7 @@ TEST(BadInput, MalformedDataIsRefused) {
 TEST(Limits, VelocityAndAccelerationLimitsBoundTheProfile) {
   const int n = 41;
   PathParameterData data = doubleIntegrator(n, 1.0, 100.0);  // torque hardly limits
-  data.velocity_limit = Eigen::VectorXd::Constant(1, 2.0);   // |q'| s' <= 2: b <= 4
+  testing::setVelocityLimits(data, Eigen::VectorXd::Constant(1, 2.0));  // |q'| s' <= 2: b <= 4
   data.acceleration_limit = Eigen::VectorXd::Constant(1, 10.0);  // |s''| <= 10
   const TimeOptimalProfile profile = computeTimeOptimalProfile(data);
   ASSERT_TRUE(profile.feasible) << profile.message;

@@ -75,6 +75,10 @@ struct ClosedLoopOptions {
   double gamma = 1.0;
   /// Impose T <= T_catch - t in every solve (dropped once T_catch has passed).
   bool time_constraint = true;
+  /// Impose the joint speed limits of the model on the whole motion in every
+  /// solve (PathParameterSettings::velocity_limits); false: the report's
+  /// torque-only problem.
+  bool velocity_limits = true;
   /// b_init of the very first solve [1/s^2], >= 0; nullopt: from the state
   /// (0 for an arm at rest). The report starts with 2.5 or 3.
   std::optional<double> first_b_init;

@@ -20,7 +20,7 @@
 //     objective: energy            # time | energy | time-energy
 //     gamma: 1
 //     torque_limits: peak          # peak | holding (the robot's set) | [6 numbers] (symmetric)
-//     velocity_limits: false
+//     velocity_limits: true        # default; false: the report's torque-only problem
 //     acceleration_limits: [...]   # optional, rad/s^2
 //     sqrt_device: speed_variables # or floor
 //     floor_epsilon: 1e-6

@@ -45,7 +45,7 @@ enum class LimitKind {
   kTorqueMin,        ///< tau_ij >= tau_min_j
   kAccelerationMax,  ///< qdd_ij <= acc_max_j
   kAccelerationMin,  ///< qdd_ij >= -acc_max_j
-  kVelocity,         ///< q'_j(s_i)^2 b_i <= qd_max_j^2
+  kVelocity,         ///< max over the intervals next to i of q'_j^2 times b_i <= qd_max_j^2
   kNonNegative,      ///< b_i >= 0
   kBoundary,         ///< b_0 = b_init or b_{N-1} = b_end
   kNeighbourSet,     ///< the reachable / controllable set carried from the neighbouring point

@@ -78,6 +78,11 @@ class NonlinearProgram {
   /// x_L, x_U: dim numVariables(). g_L, g_U: dim numConstraints().
   virtual void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const = 0;
   virtual void constraintBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const = 0;
+  /// Why no point can satisfy this program, known before any solve (e.g. a
+  /// fixed boundary value above the bound its limits put on that variable);
+  /// empty if none is known. Solver::solve() and every session return
+  /// SolveStatus::kInfeasible with this message without calling the backend.
+  virtual const std::string& knownInfeasibility() const;
 
   /// A starting point inside the variable bounds: dim numVariables().
   virtual void startingPoint(Eigen::Ref<Eigen::VectorXd> x0) const = 0;

@@ -38,14 +38,46 @@ struct PathParameterSettings {
   PathObjectiveSpec objectiveSpec() const { return {objective, gamma}; }
   /// Torque limits [Nm], dim nq each, tau_min < tau_max; empty: -/+ model.effort_limit.
   Eigen::VectorXd tau_min, tau_max;
-  /// Impose q'(s_i)^2 b_i <= model.velocity_limit^2 at the grid points.
-  bool velocity_limits = false;
+  /// Impose the joint speed limits model.velocity_limit on the whole motion,
+  /// between the grid points as well (constraint/joint_velocity.hpp). On by
+  /// default: the report's torque-only problem sets it false.
+  bool velocity_limits = true;
   /// Impose |q' a_i + q'' (b_i + b_{i+1})/2| <= acceleration_limit at the
   /// midpoints; acceleration_limit [rad/s^2] must then be dim nq, > 0.
   bool acceleration_limits = false;
   Eigen::VectorXd acceleration_limit;
 
   bool IsValid(std::string* error) const;
+};
+
+/// Sub-intervals per grid interval of the bound Q_ij of q'_j(s)^2
+/// (PathParameterData::dq_squared_max) and of the verifier's dense speed
+/// samples (dq_dense: every second one of them, 11 points per interval).
+inline constexpr int kSpeedBoundSubintervals = 20;
+inline constexpr int kSpeedDenseSamplesPerInterval = 10;
+
+/// Q_ij, the upper bound of q'_j(s)^2 on [s_i, s_{i+1}], by dense sampling
+/// plus a bound from |q''| between the samples: with the interval cut into
+/// kSpeedBoundSubintervals pieces [t_k, t_{k+1}] of width h, samples
+/// d_k = q'_j(t_k), e_k = q''_j(t_k), and L_k >= |q''_j| on the piece,
+///   |q'_j(s)| <= min(|d_k| + L_k (s - t_k), |d_{k+1}| + L_k (t_{k+1} - s))
+///             <= (|d_k| + |d_{k+1}| + L_k h) / 2        on [t_k, t_{k+1}],
+/// and Q_ij is the square of the largest of these (and of the samples).
+/// L_k = max(|e_k|, |e_{k+1}|) + max_m |e_{m+1} - e_m|: the piece's end
+/// values of |q''| widened by the largest step of q'' between neighbouring
+/// samples of the interval. This bounds |q''| on the piece whenever q'' is
+/// monotone there (exact for the cubic path, whose q'' is linear) or bulges
+/// beyond its ends by less than that step (for a C^4 path the bulge is
+/// O(h^2), the step O(h)). Checked against 4000-point sampling for cubic and
+/// quartic paths (tests/problems/test_speed_bound.cpp). Also fills dq_dense.
+/// Allocates nothing once out's matrices have their sizes.
+class JointSpeedBound {
+ public:
+  void compute(const GeometricPath& path, PathParameterData& out);
+
+ private:
+  Eigen::VectorXd q_, dq_, ddq_;
+  Eigen::MatrixXd dq_samples_, ddq_samples_;  ///< nq x (kSpeedBoundSubintervals + 1)
 };
 
 /// Evaluates the path dynamics (computePathDynamics) at the N - 1 midpoints
@@ -75,6 +107,7 @@ class PathParameterBuilder {
   PathParameterData data_;
   Eigen::VectorXd s_mid_, s_grid_;
   PathDynamicsCoefficients mid_, grid_;
+  JointSpeedBound speed_bound_;
 };
 
 }  // namespace catchopt

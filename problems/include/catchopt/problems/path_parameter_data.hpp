@@ -42,8 +42,21 @@ struct PathParameterData {
 
   Eigen::VectorXd tau_min, tau_max;  ///< dim nq; tau_min < tau_max
 
-  /// dim nq or empty (none): q'(s_i)^2 b_i <= velocity_limit^2 at grid points.
+  /// dim nq or empty (none): joint speed limits on the whole motion,
+  /// |q'_j(s)| sqrt(b(s)) <= velocity_limit_j for every s. b is linear in s
+  /// on an interval, so with Q_ij >= max over [s_i, s_{i+1}] of q'_j(s)^2
+  ///   b_i Q_ij <= velocity_limit_j^2  and  b_{i+1} Q_ij <= velocity_limit_j^2
+  /// hold it on the interval (constraint/joint_velocity.hpp).
   Eigen::VectorXd velocity_limit;
+  /// With velocity limits: Q_ij, nq x (N - 1), the upper bound of q'_j(s)^2
+  /// over interval i (path_parameter_builder.hpp says how it is computed).
+  Eigen::MatrixXd dq_squared_max;
+  /// With velocity limits: q'_j at speed_samples_per_interval + 1 equally
+  /// spaced points of every interval (ends included, shared by neighbours):
+  /// nq x (speed_samples_per_interval (N - 1) + 1), column i M + k at
+  /// s_i + k ds / M. The verifier's dense speed check reads it.
+  Eigen::MatrixXd dq_dense;
+  int speed_samples_per_interval = 0;
   /// dim nq or empty (none): |q' a_i + q'' (b_i + b_{i+1})/2| <= acceleration_limit at midpoints.
   Eigen::VectorXd acceleration_limit;
 

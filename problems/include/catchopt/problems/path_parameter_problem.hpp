@@ -37,8 +37,9 @@ class PathParameterProblem : public NonlinearProgram {
   /// leaves the problem unchanged, if data's structure differs: N, nq, which
   /// constraint kinds emit rows or bounds, whether b_end and t_catch are set.
   /// Throws InputError, leaving the problem unchanged, where the constructor
-  /// would (malformed data, b_init above the velocity limit). Allocates
-  /// nothing.
+  /// would (malformed data). A b_init or b_end above its point's speed bound
+  /// is no error: knownInfeasibility() says so and every solve returns
+  /// kInfeasible. Allocates nothing (but the message of an infeasible one).
   virtual bool update(const PathParameterData& data) = 0;
 
   /// x from a (dim N - 1) and b (dim N); auxiliary variables are set to

@@ -95,7 +95,9 @@ void validatePathParameterData(const PathParameterData& data);
 
 /// The problem min objective over data's grid, with the constraint kinds of
 /// defaultPathConstraints(). Validates data, objective and options
-/// (InputError). name(): "path_parameter/<objective>/<device>[/eliminated]",
+/// (InputError); a b_init or b_end above its speed bound makes a problem
+/// whose knownInfeasibility() says why (every solve: kInfeasible).
+/// name(): "path_parameter/<objective>/<device>[/eliminated]",
 /// e.g. "path_parameter/time/speed_variables", "path_parameter/energy/floor".
 std::unique_ptr<PathParameterProblem> makePathParameterProblem(const PathParameterData& data,
                                                                const PathObjectiveSpec& objective,

@@ -69,6 +69,12 @@ struct PathVerification {
   double max_dynamics_residual = 0.0;  ///< max |b_{i+1} - b_i - 2 a_i ds|
   double boundary_residual = 0.0;      ///< max(|b_0 - b_init|, |b_{N-1} - b_end|)
   double max_relative_velocity_violation = 0.0;      ///< 0 without limits
+  /// The largest relative joint speed excess max_j (|q'_j(s)| sqrt(b(s)) -
+  /// qd_max_j) / qd_max_j over a dense resampling of the motion (data.dq_dense,
+  /// >= 10 points per interval, b linear in s on each): the speed the motion
+  /// really has between the grid points. Above limit_relative it fails the
+  /// check. 0 without velocity limits.
+  double max_velocity_violation_dense = 0.0;
   double max_relative_acceleration_violation = 0.0;  ///< 0 without limits
   double duration = std::numeric_limits<double>::quiet_NaN();  ///< T [s] (inf if b_i = b_{i+1} = 0)
   double energy = std::numeric_limits<double>::quiet_NaN();    ///< E [s]

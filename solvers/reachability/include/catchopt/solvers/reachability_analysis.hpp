@@ -104,8 +104,9 @@ struct ReachabilityReport {
 /// Backward controllable and forward reachable sets of the stage
 /// constraints of every kind in constraints (the objective and the total-time
 /// limit are not used). data: validated sizes (m_mid, c_mid, g_mid: nq x
-/// (N-1); dq_mid, ddq_mid as well if acceleration limits; dq_grid: nq x N if
-/// velocity limits). Throws InputError on malformed data or options.
+/// (N-1); dq_mid, ddq_mid as well if acceleration limits; dq_squared_max and
+/// dq_dense if velocity limits: the speed bounds on each b_i hold on the
+/// whole intervals next to it, constraint/joint_velocity.hpp). Throws InputError on malformed data or options.
 ReachabilityReport analyzeReachability(const PathConstraintSet& constraints, const PathParameterData& data,
                                        const ReachabilityOptions& options = {});
 /// The same with defaultPathConstraints().

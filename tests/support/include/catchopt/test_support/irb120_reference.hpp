@@ -22,6 +22,7 @@ struct Irb120Reference {
     settings.b_init = b_init;
     settings.s_begin = s_begin;
     settings.objective = PathObjective::kTime;
+    settings.velocity_limits = false;  // the report's torque-only problem
     return buildPathParameterData(model, data, path(curvature), settings);
   }
 };

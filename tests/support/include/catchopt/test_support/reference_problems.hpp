@@ -30,9 +30,17 @@ inline CubicPath referencePath(double curvature = 0.0) {
   return CubicPath(Eigen::VectorXd::Zero(6), q_end, (1.0 - curvature) * q_end, (1.0 + curvature) * q_end);
 }
 
+/// The report's torque-only problem: the settings' defaults without the
+/// joint speed limits.
+inline PathParameterSettings torqueOnlySettings() {
+  PathParameterSettings settings;
+  settings.velocity_limits = false;
+  return settings;
+}
+
 /// settings.num_points and objective set here; the rest as given.
 inline PathParameterData referenceData(PathObjective objective, int num_points,
-                                       PathParameterSettings settings = {}) {
+                                       PathParameterSettings settings = torqueOnlySettings()) {
   const Model model = loadUrdf(defaultRobotPath());
   Data data(model);
   settings.num_points = num_points;

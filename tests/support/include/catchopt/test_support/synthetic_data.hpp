@@ -22,6 +22,26 @@ inline PathParameterData emptyDataOfJoints(int nq, int N, double s_begin = 0.0) 
   return d;
 }
 
+/// Joint speed limits on hand-made data, whose q' is taken linear in s
+/// between the grid points: Q_ij = max(q'_j(s_i)^2, q'_j(s_{i+1})^2) is then
+/// the exact maximum of q'_j^2 on the interval, and dq_dense the linear
+/// interpolation (10 samples per interval).
+inline void setVelocityLimits(PathParameterData& d, const Eigen::VectorXd& limit) {
+  constexpr int M = 10;
+  const int nq = d.numJoints(), K = d.numIntervals();
+  d.velocity_limit = limit;
+  d.dq_squared_max.resize(nq, K);
+  d.speed_samples_per_interval = M;
+  d.dq_dense.resize(nq, M * K + 1);
+  for (int i = 0; i < K; ++i) {
+    d.dq_squared_max.col(i) = d.dq_grid.col(i).cwiseAbs2().cwiseMax(d.dq_grid.col(i + 1).cwiseAbs2());
+    for (int k = 0; k <= M; ++k) {
+      const double f = static_cast<double>(k) / M;
+      d.dq_dense.col(i * M + k) = (1.0 - f) * d.dq_grid.col(i) + f * d.dq_grid.col(i + 1);
+    }
+  }
+}
+
 /// Smooth pseudo-random coefficients (seeded) of a plausible magnitude:
 /// m ~ 1-3, c ~ +-1, g ~ +-2, limits 6-10 Nm.
 inline PathParameterData randomData(int nq, int N, unsigned seed) {
