@@ -15,6 +15,7 @@ bool ClosedLoopOptions::IsValid(std::string* error) const {
   if (!nonNegative(gamma)) return fail("gamma must be >= 0");
   if (first_b_init && !nonNegative(*first_b_init)) return fail("first_b_init must be >= 0");
   if (!positive(termination_tolerance)) return fail("termination_tolerance must be > 0");
+  if (!nonNegative(b_init_speed_slack)) return fail("b_init_speed_slack must be >= 0");
   std::string inner;
   if (!estimator.IsValid(&inner)) return fail("estimator: " + inner);
   if (!problem.IsValid(&inner)) return fail("problem: " + inner);

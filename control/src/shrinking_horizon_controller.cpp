@@ -203,6 +203,7 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.objective = options_.objective;
   settings_.gamma = options_.gamma;
   settings_.velocity_limits = options_.velocity_limits;
+  settings_.b_init_speed_slack = options_.b_init_speed_slack;
   const double remaining = target_.t_catch - t;
   settings_.t_catch.reset();
   if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;
@@ -221,7 +222,7 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   warm_b_.resize(data.num_points);
 }
 
-void ShrinkingHorizonController::prepareWarmStart(double b_init) {
+void ShrinkingHorizonController::prepareWarmStart() {
   use_x0_ = false;
   if (!(options_.warm_start && stored_.valid)) {
     session_->clearWarmStart();
@@ -234,7 +235,7 @@ void ShrinkingHorizonController::prepareWarmStart(double b_init) {
   warm_b_.resize(N);
   warm_a_.resize(N - 1);
   for (int i = 0; i < N; ++i) warm_b_[i] = std::max(0.0, stored_.bAt(data.gridPoint(i)));
-  warm_b_[0] = b_init;
+  warm_b_[0] = data.b_init;  // b_init, or the speed bound it was lowered to
   warm_b_[N - 1] = 0.0;
   for (int i = 0; i + 1 < N; ++i) warm_a_[i] = (warm_b_[i + 1] - warm_b_[i]) / (2.0 * data.ds);
   x0_.resize(problem_->numVariables());
@@ -258,7 +259,7 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   SolveStatus status = SolveStatus::kInvalidProblem;
   try {
     updateProblem(s_now, b_init, t);
-    prepareWarmStart(b_init);
+    prepareWarmStart();
     static const Eigen::VectorXd kProblemsOwnStart;
     result = &session_->solve(use_x0_ ? x0_ : kProblemsOwnStart);
     status = result->status;

@@ -59,7 +59,7 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
                           "termination_tolerance", "averaging", "resolve", "warm_start", "estimator",
                           "estimator_gamma", "search_half_width", "discrete_samples", "measured_slope",
                           "sqrt_device", "time_after_catch", "catch_radius", "rest_speed",
-                          "velocity_limits"});
+                          "velocity_limits", "b_init_speed_slack"});
   auto& o = c.loop;
   o.sample_time = node.optionalDouble("sample_time").value_or(o.sample_time);
   o.num_points = node.optionalInt("num_points").value_or(o.num_points);
@@ -71,6 +71,7 @@ void readController(const YamlReader& node, CatchSimulationConfig& c) {
   o.gamma = node.optionalDouble("gamma").value_or(o.gamma);
   o.time_constraint = node.optionalBool("time_constraint").value_or(o.time_constraint);
   o.velocity_limits = node.optionalBool("velocity_limits").value_or(o.velocity_limits);
+  o.b_init_speed_slack = node.optionalDouble("b_init_speed_slack").value_or(o.b_init_speed_slack);
   if (auto b = node.optionalDouble("first_b_init")) o.first_b_init = *b;
   o.termination_tolerance = node.optionalDouble("termination_tolerance").value_or(o.termination_tolerance);
   if (auto name = node.optionalString("averaging")) {

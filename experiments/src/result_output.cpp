@@ -66,6 +66,10 @@ void printSummary(std::ostream& out, const PathParameterProblem& problem, const 
   out << "  max torque violation " << verification.max_torque_violation << " Nm at midpoints ("
       << verification.max_grid_torque_violation << " Nm at grid points, diagnostic), min b = " << verification.min_b
       << "\n";
+  if (d.velocity_limit.size() > 0) {
+    out << "  joint speed limits on the whole motion: largest excess " << verification.max_velocity_violation_dense
+        << " (relative, dense resampling)\n";
+  }
   out << "  " << result.iterations << " iterations, solve " << result.solve_ms << " ms, setup " << result.setup_ms
       << " ms, path coefficients " << times.build_data_ms << " ms, problem " << times.build_problem_ms << " ms\n";
 }

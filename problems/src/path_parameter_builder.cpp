@@ -33,6 +33,9 @@ bool PathParameterSettings::IsValid(std::string* error) const {
   if (b_end && !(std::isfinite(*b_end) && *b_end >= 0.0)) return fail("b_end must be a finite number >= 0");
   if (t_catch && !(std::isfinite(*t_catch) && *t_catch > 0.0)) return fail("t_catch must be a finite number > 0");
   if (!(std::isfinite(gamma) && gamma >= 0.0)) return fail("gamma must be a finite number >= 0");
+  if (!(std::isfinite(b_init_speed_slack) && b_init_speed_slack >= 0.0)) {
+    return fail("b_init_speed_slack must be a finite number >= 0");
+  }
   if (tau_min.size() != tau_max.size()) return fail("tau_min and tau_max must both be given, of one dimension");
   if (tau_max.size() > 0) {
     if (!tau_min.allFinite() || !tau_max.allFinite()) return fail("torque limits must be finite");
@@ -116,7 +119,13 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   copyCoefficients(mid_, out.m_mid, out.c_mid, out.g_mid, out.dq_mid, out.ddq_mid);
   computePathDynamics(model, data, path, s_grid_, grid_);
   copyCoefficients(grid_, out.m_grid, out.c_grid, out.g_grid, out.dq_grid, out.ddq_grid);
-  if (settings.velocity_limits) speed_bound_.compute(path, out);
+  if (settings.velocity_limits) {
+    speed_bound_.compute(path, out);
+    if (settings.b_init_speed_slack > 0.0) {
+      const double bound = pointBound(defaultPathConstraints(), out, 0).upper;
+      if (out.b_init > bound && out.b_init <= bound * (1.0 + settings.b_init_speed_slack)) out.b_init = bound;
+    }
+  }
   if (!same_sizes) {
     validatePathParameterData(out);
     return out;

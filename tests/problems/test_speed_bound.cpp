@@ -123,6 +123,26 @@ TEST(JointSpeedBound, GridPointBoundsLetTheSpeedExceedTheLimitBetweenThemTheInte
   EXPECT_GT(std::sqrt(dense(0, 1) * bound.upper), 0.995 * v);
 }
 
+TEST(JointSpeedBound, TheLoopsSlackLowersAMeasuredBInitJustAboveTheBoundOnly) {
+  testing::Irb120Reference robot;
+  const CubicPath path = robot.path(0.5);
+  PathParameterSettings settings = speedLimited(12);
+  const double bound = pointBound(defaultPathConstraints(),
+                                  buildPathParameterData(robot.model, robot.data, path, settings), 0).upper;
+  settings.b_init_speed_slack = 0.05;
+  settings.b_init = 1.03 * bound;
+  EXPECT_DOUBLE_EQ(buildPathParameterData(robot.model, robot.data, path, settings).b_init, bound);
+  settings.b_init = 1.10 * bound;  // beyond the slack: left as it is (an infeasible problem)
+  EXPECT_DOUBLE_EQ(buildPathParameterData(robot.model, robot.data, path, settings).b_init, 1.10 * bound);
+  settings.b_init = 0.5 * bound;
+  EXPECT_DOUBLE_EQ(buildPathParameterData(robot.model, robot.data, path, settings).b_init, 0.5 * bound);
+  settings.b_init_speed_slack = 0.0;  // offline: never lowered
+  settings.b_init = 1.03 * bound;
+  EXPECT_DOUBLE_EQ(buildPathParameterData(robot.model, robot.data, path, settings).b_init, 1.03 * bound);
+  settings.b_init_speed_slack = -1.0;
+  EXPECT_FALSE(settings.IsValid(nullptr));
+}
+
 TEST(JointSpeedBound, OffByChoiceLeavesNoSpeedData) {
   testing::Irb120Reference robot;
   const PathParameterData data = robot.build(10);  // the report's torque-only problem

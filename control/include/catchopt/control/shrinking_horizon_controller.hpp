@@ -101,7 +101,7 @@ class ShrinkingHorizonController {
   void track(double t, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm, ClosedLoopSample& sample);
   bool solve(double s_now, double b_init, double t, ClosedLoopSample& sample);
   void updateProblem(double s_now, double b_init, double t);
-  void prepareWarmStart(double b_init);
+  void prepareWarmStart();
   bool acceptSolution(const SolveResult& result, ClosedLoopSample& sample);
   void interpolate(double s_now, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm, bool solved_now,
                    ClosedLoopSample& sample);

@@ -42,6 +42,14 @@ struct PathParameterSettings {
   /// between the grid points as well (constraint/joint_velocity.hpp). On by
   /// default: the report's torque-only problem sets it false.
   bool velocity_limits = true;
+  /// A b_init above point 0's speed bound by at most this fraction (>= 0) is
+  /// lowered to the bound; above it, the problem is infeasible. The bound
+  /// covers the whole first interval, while a measured b_init is the speed
+  /// at one point of it: an arm riding its speed limit where |q'| grows
+  /// along the path measures a b_init just above the bound every sample.
+  /// 0 for offline problems (a b_init above the bound is infeasible); the
+  /// closed loop's ClosedLoopOptions::b_init_speed_slack.
+  double b_init_speed_slack = 0.0;
   /// Impose |q' a_i + q'' (b_i + b_{i+1})/2| <= acceleration_limit at the
   /// midpoints; acceleration_limit [rad/s^2] must then be dim nq, > 0.
   bool acceleration_limits = false;
