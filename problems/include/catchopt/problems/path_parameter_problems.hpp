@@ -25,8 +25,9 @@
 //   eliminate_acceleration:  [b_0..b_{N-1}, (e_0..e_{N-1})],
 //                            a_i = (b_{i+1} - b_i) / (2 ds) substituted.
 // (e only with kSpeedVariables.) b_0 = b_init and b_{N-1} = b_end are fixed
-// variable bounds (lower == upper), and joint velocity limits
-// q'(s_i)^2 b_i <= qd_max^2 are upper bounds on b_i, so with
+// variable bounds (lower == upper), and joint speed limits
+// Q_kj b_i <= qd_max_j^2 (k = i - 1, i; constraint/joint_velocity.hpp) are
+// upper bounds on b_i, so with
 // eliminate_acceleration every equality of the problem is a fixed-variable
 // bound and the constraints are inequalities only.
 //
@@ -42,7 +43,7 @@
 //     accel.   |q' a_i + q'' (b_i + b_{i+1})/2| <= acc_max   (N - 1) nq rows, if data has limits
 //   speed      e_i^2 - b_i <= 0 for every free b_i   (kSpeedVariables; fixed b_i give e_i <= sqrt(b_i))
 //   time       T(x) <= T_catch                       1 row, if a kind limits T (data.t_catch)
-// The kinds' point bounds (joint velocity: b_i <= (qd_max / |q'_j(s_i)|)^2)
+// The kinds' point bounds (joint speed: b_i <= qd_max_j^2 / Q_kj, k = i - 1, i)
 // are variable bounds on b_i (and e_i <= sqrt of the upper one).
 //
 // Every objective is a sum of squares, f = 2 * 1/2 sum_k r_k^2 with

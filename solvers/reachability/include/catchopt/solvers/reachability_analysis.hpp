@@ -10,8 +10,8 @@
 //   with the default kinds
 //     tau_min <= m_{i+1/2} a_i + c_{i+1/2} (x + y)/2 + g_{i+1/2} <= tau_max
 //     |q'_{i+1/2} a_i + q''_{i+1/2} (x + y)/2| <= acc_max       (if limits)
-//   point i: 0 <= b_i and the kinds' point bounds (q'(s_i)^2 b_i <= qd_max^2
-//            if limits), b_0 = b_init, b_{N-1} = b_end (if fixed).
+//   point i: 0 <= b_i and the kinds' point bounds (Q_kj b_i <= qd_max_j^2,
+//            k = i - 1, i, if limits: the speed on both intervals), b_0 = b_init, b_{N-1} = b_end (if fixed).
 //
 // Every stage constraint is a half-plane in (x, y), so the stage set S_i is a
 // convex polygon. Unlike TOPP-RA, which collocates the constraints at grid
