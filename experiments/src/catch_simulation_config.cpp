@@ -78,7 +78,6 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   if (node.has("torque_limits") && node.optionalString("torque_limits") != std::optional<std::string>("peak")) {
     unsupported("torque_limits", "the closed loop uses the URDF's effort limits (peak)");
   }
-  if (node.optionalBool("velocity_limits").value_or(false)) unsupported("velocity_limits", "not in the closed loop");
   if (node.has("acceleration_limits")) unsupported("acceleration_limits", "not in the closed loop");
   auto& o = c.loop;
   o.num_points = node.optionalInt("N").value_or(PathParameterSettings{}.num_points);
@@ -91,6 +90,7 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got '" + t_catch + "'");
   o.time_constraint = t_catch == "ball";
   if (auto b = node.optionalDouble("b_init")) o.first_b_init = *b;
+  o.velocity_limits = node.optionalBool("velocity_limits").value_or(true);
   const std::string device = node.optionalString("sqrt_device").value_or("speed_variables");
   const auto parsed_device = sqrtDeviceFromString(device);
   if (!parsed_device) node.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
@@ -147,6 +147,7 @@ void readLoop(const YamlReader& node, CatchSimulationConfig& c) {
   readEnum(node, "averaging", o.averaging);
   readEnum(node, "resolve", o.resolve);
   o.warm_start = node.optionalBool("warm_start").value_or(o.warm_start);
+  o.b_init_speed_slack = node.optionalDouble("b_init_speed_slack").value_or(o.b_init_speed_slack);
   if (auto name = node.optionalString("estimator")) {
     try {
       o.estimator.kind = parseEnumOrThrow<PathEstimatorKind>(*name, "path estimator");
@@ -216,6 +217,8 @@ const std::vector<ConfigKey>& loopConfigKeys() {
       {"loop.averaging", "string", "count", "", "termination averaging: count (the report's) or duration"},
       {"loop.resolve", "string", "every_sample", "", "when to re-solve: every_sample or per_interval (the report's)"},
       {"loop.warm_start", "boolean", "true", "", "warm-start each solve from the previous solution"},
+      {"loop.b_init_speed_slack", "number", "0.05", "",
+       "a measured b_init up to this fraction above the speed bound is planned from the bound, not refused"},
       {"loop.estimator", "string", "continuous", "", "path estimator of s_now: continuous or discrete"},
       {"loop.estimator_gamma", "number", "0.001", "", "weight of the slope residual of the path estimator"},
       {"loop.search_half_width", "number", "0.05", "", "half width of the estimator's search about the last s"},

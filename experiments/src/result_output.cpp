@@ -72,6 +72,10 @@ void printSummary(std::ostream& out, const PathParameterProblem& problem, const 
       << "\n";
   out << "  torque limits " << toString(d.discretization) << ": largest excess on a dense resampling "
       << verification.max_torque_violation_dense << " (relative)\n";
+  if (d.velocity_limit.size() > 0) {
+    out << "  joint speed limits on the whole motion: largest excess " << verification.max_velocity_violation_dense
+        << " (relative, dense resampling)\n";
+  }
   out << "  " << result.iterations << " iterations, solve " << result.solve_ms << " ms, setup " << result.setup_ms
       << " ms, path coefficients " << times.build_data_ms << " ms, problem " << times.build_problem_ms << " ms\n";
 }

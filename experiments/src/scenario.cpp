@@ -108,7 +108,7 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
   if (!parsed) problem.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
   s.objective = *parsed;
   s.gamma = problem.optionalDouble("gamma").value_or(s.gamma);
-  s.velocity_limits = problem.optionalBool("velocity_limits").value_or(false);
+  s.velocity_limits = problem.optionalBool("velocity_limits").value_or(s.velocity_limits);  // default on
   if (problem.has("acceleration_limits")) {
     s.acceleration_limits = true;
     s.acceleration_limit = vectorOf(problem, "acceleration_limits", static_cast<int>(scenario.q_init.size()));
@@ -193,7 +193,8 @@ const std::vector<ConfigKey>& problemConfigKeys() {
       {"problem.gamma", "number", "1", "", "weight of the energy in time-energy, >= 0"},
       {"problem.torque_limits", "peak, holding or list of numbers", "peak", "N m",
        "peak: the URDF's effort limits; holding: the robot's holding set; or symmetric limits per joint"},
-      {"problem.velocity_limits", "boolean", "false", "", "impose the URDF's joint speed limits at the grid points"},
+      {"problem.velocity_limits", "boolean", "true", "",
+       "the URDF's joint speed limits on the whole motion (between grid points too); false: the report's torque-only problem"},
       {"problem.acceleration_limits", "list of numbers", "none", "rad/s^2", "symmetric joint acceleration limits"},
       {"problem.sqrt_device", "string", "speed_variables", "", "how sqrt(b) enters: speed_variables or floor"},
       {"problem.floor_epsilon", "number", "1e-6", "1/s^2", "the floor of b under sqrt_device: floor"},
