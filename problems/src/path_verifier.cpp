@@ -112,6 +112,7 @@ void measureDenseTorque(const PathParameterData& data, const Eigen::VectorXd& a,
       }
     }
   }
+}
 
 // The joint speeds on the dense samples of data.dq_dense, b linear in s on
 // each interval (b' = 2a, a constant): relative to the limit.
