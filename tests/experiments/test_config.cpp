@@ -165,7 +165,7 @@ TEST(Config, MissingSectionsAreRefusedNamingWhoNeedsThem) {
 TEST(Config, TheClosedLoopRefusesProblemSettingsItCannotHonour) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, ParameterValue>>{
            {"problem.torque_limits", std::string("holding")},
-           {"problem.velocity_limits", std::string("true")},
+           {"problem.acceleration_limits", std::string("[1, 1, 1, 1, 1, 1]")},
            {"problem.b_end", std::string("free")},
            {"problem.t_catch", 0.5}}) {
     const std::string text = overrideScenarioText(kLoop, {{key, value}});
