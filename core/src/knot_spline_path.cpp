@@ -6,6 +6,7 @@
 #include <string>
 
 #include "catchopt/core/error.hpp"
+#include "spline_piece.hpp"
 
 namespace catchopt {
 
@@ -149,15 +150,7 @@ void KnotSplinePath::evaluateImpl(double s, Eigen::Ref<Eigen::VectorXd> q, Eigen
   const double h = knots_(k + 1) - knots_(k);
   const double left = s - knots_(k);    // s - s_k
   const double right = knots_(k + 1) - s;  // s_{k+1} - s
-  for (Eigen::Index j = 0; j < points_.cols(); ++j) {
-    const double m0 = second_derivatives_(k, j);
-    const double m1 = second_derivatives_(k + 1, j);
-    const double a = points_(k, j) / h - m0 * (h / 6.0);
-    const double b = points_(k + 1, j) / h - m1 * (h / 6.0);
-    q(j) = m0 * (right * right * right / (6.0 * h)) + m1 * (left * left * left / (6.0 * h)) + a * right + b * left;
-    dq(j) = -m0 * (right * right / (2.0 * h)) + m1 * (left * left / (2.0 * h)) - a + b;
-    ddq(j) = m0 * (right / h) + m1 * (left / h);
-  }
+  detail::evaluateSplinePiece(points_, second_derivatives_, k, h, left, right, q, dq, ddq);
 }
 
 }  // namespace catchopt

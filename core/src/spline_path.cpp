@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "catchopt/core/error.hpp"
+#include "spline_piece.hpp"
 
 namespace catchopt {
 
@@ -79,17 +80,7 @@ void SplinePath::evaluateImpl(double s, Eigen::Ref<Eigen::VectorXd> q, Eigen::Re
   const Eigen::Index k = std::clamp<Eigen::Index>(static_cast<Eigen::Index>(std::floor(s / h)), 0, last);
   const double left = s - static_cast<double>(k) * h;  // s - s_k
   const double right = h - left;                      // s_{k+1} - s
-  // Element-wise, so that evaluation does not allocate (path dynamics call
-  // it on every grid point).
-  for (Eigen::Index j = 0; j < points_.cols(); ++j) {
-    const double m0 = second_derivatives_(k, j);
-    const double m1 = second_derivatives_(k + 1, j);
-    const double a = points_(k, j) / h - m0 * (h / 6.0);
-    const double b = points_(k + 1, j) / h - m1 * (h / 6.0);
-    q(j) = m0 * (right * right * right / (6.0 * h)) + m1 * (left * left * left / (6.0 * h)) + a * right + b * left;
-    dq(j) = -m0 * (right * right / (2.0 * h)) + m1 * (left * left / (2.0 * h)) - a + b;
-    ddq(j) = m0 * (right / h) + m1 * (left / h);
-  }
+  detail::evaluateSplinePiece(points_, second_derivatives_, k, h, left, right, q, dq, ddq);
 }
 
 }  // namespace catchopt
