@@ -1,11 +1,69 @@
 // A configured ball-catching run (catch_simulation.hpp).
 #include "catchopt/control/catch_simulation.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "catchopt/core/ball/catch_plan.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt {
+
+namespace {
+
+// The catch at the path's end for a path that fixes its own end (see
+// simulateCatch): q(1), the tool point there, the time of the true flight's
+// nearest approach to it. A message when it passes beyond the catch radius.
+CatchTarget pathEndTarget(const Model& model, Data& data, const GeometricPath& path, const BallTrajectory& truth,
+                          const CatchSimulationConfig& config, std::string& message) {
+  const int n = model.nq;
+  CatchTarget target;
+  Eigen::VectorXd dq(n), ddq(n);
+  target.q_catch.resize(n);
+  path.evaluate(1.0, target.q_catch, dq, ddq);
+  Eigen::Vector3d velocity;
+  toolState(model, data, target.q_catch, Eigen::VectorXd::Zero(n), config.loop.tool_offset, target.position, velocity);
+  const NearestApproach nearest = nearestApproach(truth, target.position, config.catch_point);
+  // T_catch > 0 for the loop; a pass at t = 0 cannot be reached anyway.
+  target.t_catch = std::max(nearest.t, config.loop.sample_time);
+  if (nearest.distance > config.loop.catch_radius) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "not catchable on this path: the ball passes %.4g m from the tool point at the path's end "
+                  "(nearest at t = %.4g s), beyond catch_radius %.4g m",
+                  nearest.distance, nearest.t, config.loop.catch_radius);
+    message = text;
+  }
+  return target;
+}
+
+}  // namespace
+
+NearestApproach nearestApproach(const BallTrajectory& flight, const Eigen::Vector3d& point,
+                                const CatchPointOptions& options) {
+  const auto distance = [&](double t) { return (flight.position(t) - point).norm(); };
+  NearestApproach best{0.0, distance(0.0)};
+  const double step = options.search_step;
+  double t_last = 0.0;
+  for (double t = step; t <= options.horizon + 1e-12; t += step) {
+    if (flight.position(t).z() < options.ground_height) break;  // the flight ends on the floor
+    t_last = t;
+    const double d = distance(t);
+    if (d < best.distance) best = {t, d};
+  }
+  // Golden-section search about the best sample (the distance is unimodal
+  // over two steps of a smooth flight).
+  double lo = std::max(0.0, best.t - step), hi = std::min(t_last, best.t + step);
+  constexpr double kInvPhi = 0.6180339887498949;
+  while (hi - lo > 1e-9) {
+    const double a = hi - kInvPhi * (hi - lo), b = lo + kInvPhi * (hi - lo);
+    if (distance(a) < distance(b)) hi = b; else lo = a;
+  }
+  const double t = 0.5 * (lo + hi);
+  if (distance(t) < best.distance) best = {t, distance(t)};
+  return best;
+}
 
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
   const Model model = config.robot.urdf_path.empty() ? loadUrdf(defaultRobotPath()) : config.robot.loadModel();
@@ -30,6 +88,7 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
   setup.q_init = config.q_init;
   setup.dq_start = config.dq_start;
   setup.dq_end = config.dq_end;
+  setup.first_path = config.first_path;
   setup.ball = truth;
   Data data(model);
 
@@ -46,7 +105,9 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
 
   std::unique_ptr<BallObservationGenerator> camera;
   std::unique_ptr<BallTrajectoryEstimator> estimator;
-  if (!config.moving) {
+  if (!config.moving && config.first_path && config.path_fixes_end) {
+    setup.target = pathEndTarget(model, data, *config.first_path, truth, config, setup.message);
+  } else if (!config.moving) {
     const CatchPlan plan = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
     if (!plan.catchable) throw InputError("the ball cannot be caught: " + plan.reason);
     setup.target = toTarget(plan);

@@ -31,6 +31,13 @@ void percentiles(std::vector<double> values, double& median, double& p99, double
   p99 = values[std::min(values.size() - 1, rank - 1)];
 }
 
+// q(s) of path.
+Eigen::VectorXd pathPoint(const GeometricPath& path, double s) {
+  Eigen::VectorXd q(path.dof()), dq(path.dof()), ddq(path.dof());
+  path.evaluate(s, q, dq, ddq);
+  return q;
+}
+
 // The plant loop: time, camera frames, the controller's command applied to
 // the plant, the records of every sample, and the run's summary.
 class PlantLoop {
@@ -47,6 +54,7 @@ class PlantLoop {
 
  private:
   void onCameraFrame(double t, const Eigen::VectorXd& qm);
+  CatchTarget pathEndTarget(double t_catch) const;
   void record(ClosedLoopSample& sample, const PlantCommand& command);
   void summarize();
 
@@ -69,15 +77,35 @@ void PlantLoop::onCameraFrame(double t, const Eigen::VectorXd& qm) {
   const std::optional<CatchTarget> target = setup_.provider(t, qm);
   if (!target) return;
   const ControllerMode mode = controller_.mode();
-  if (mode == ControllerMode::kWait) {
+  const auto moved = [&] {
+    return (target->position - controller_.target().position).norm() > options_.regeneration_tolerance &&
+           target->t_catch - t > options_.regeneration_min_time;
+  };
+  if (mode == ControllerMode::kWait && !setup_.first_path) {
     controller_.startPath(*target, qm, setup_.dq_start, setup_.dq_end);
     t_motion_start_ = t;
-  } else if (mode == ControllerMode::kTrack &&
-             (target->position - controller_.target().position).norm() > options_.regeneration_tolerance &&
-             target->t_catch - t > options_.regeneration_min_time) {
+  } else if (mode == ControllerMode::kWait) {
+    // The given path towards its own end, timed by the estimate; an estimate
+    // elsewhere regenerates at once (closed_loop.hpp).
+    controller_.startPath(pathEndTarget(target->t_catch), setup_.first_path);
+    t_motion_start_ = t;
+    if (moved()) controller_.regenerate(*target);
+  } else if (mode == ControllerMode::kTrack && moved()) {
     controller_.regenerate(*target);
   }
   t_end_ = controller_.target().t_catch + options_.time_after_catch;
+}
+
+// The first path's end as a target: q(1), the tool there, at t_catch.
+CatchTarget PlantLoop::pathEndTarget(double t_catch) const {
+  CatchTarget target;
+  target.q_catch = pathPoint(*setup_.first_path, 1.0);
+  target.t_catch = t_catch;
+  Data data(*setup_.controller_model);
+  Eigen::Vector3d velocity;
+  toolState(*setup_.controller_model, data, target.q_catch, Eigen::VectorXd::Zero(n_), options_.tool_offset,
+            target.position, velocity);
+  return target;
 }
 
 // The command as sent, the drives' torque, and the true state's path
@@ -101,7 +129,11 @@ ClosedLoopResult PlantLoop::run() {
   plant_.reset(setup_.q_init, Eigen::VectorXd::Zero(n_), 0.0);
   controller_.hold(setup_.q_init);
   if (setup_.target) {
-    controller_.startPath(*setup_.target, setup_.q_init, setup_.dq_start, setup_.dq_end);
+    if (setup_.first_path) {
+      controller_.startPath(*setup_.target, setup_.first_path);
+    } else {
+      controller_.startPath(*setup_.target, setup_.q_init, setup_.dq_start, setup_.dq_end);
+    }
     t_motion_start_ = 0.0;
     t_end_ = setup_.target->t_catch + options_.time_after_catch;
   }
@@ -153,6 +185,20 @@ void PlantLoop::summarize() {
     percentiles(solve_cpu_times_, summary.median_solve_cpu_ms, summary.p99_solve_cpu_ms, summary.max_solve_cpu_ms);
   }
   result_.final_target = controller_.target();
+  summary.message = setup_.message;
+}
+
+// The plant starts at rest at q_init: the path must start there (and end at
+// a given target's q_catch), or the first solve would plan from elsewhere.
+void checkFirstPath(const ClosedLoopSetup& setup, int n) {
+  constexpr double kTolerance = 1e-6;  // rad
+  const GeometricPath& path = *setup.first_path;
+  if (path.dof() != n) throw InputError("closed loop: the first path has " + std::to_string(path.dof()) +
+                                        " joints, the model " + std::to_string(n));
+  if ((pathPoint(path, 0.0) - setup.q_init).lpNorm<Eigen::Infinity>() > kTolerance)
+    throw InputError("closed loop: the first path must start at q_init");
+  if (setup.target && (pathPoint(path, 1.0) - setup.target->q_catch).lpNorm<Eigen::Infinity>() > kTolerance)
+    throw InputError("closed loop: the first path must end at the target's q_catch");
 }
 
 }  // namespace
@@ -183,6 +229,7 @@ ClosedLoopResult runClosedLoop(const ClosedLoopSetup& setup, Solver& solver, con
   if (!setup.target && !setup.provider) throw InputError("closed loop: neither a target nor a target provider");
   if ((setup.dq_start.size() != 0 && setup.dq_start.size() != n) || (setup.dq_end.size() != 0 && setup.dq_end.size() != n))
     throw InputError("closed loop: dq_start and dq_end must be empty or dim " + std::to_string(n));
+  if (setup.first_path) checkFirstPath(setup, n);
   PlantLoop loop(setup, solver, options);
   return loop.run();
 }

@@ -42,6 +42,7 @@ std::string closedLoopSummaryJson(const ClosedLoopSummary& s, int indent) {
   j["t_catch"] = s.t_catch;
   j["final_joint_error_rad"] = s.final_joint_error;
   j["terminated"] = s.terminated;
+  if (!s.message.empty()) j["message"] = s.message;  // only when there is something to say
   return j.dump(indent);
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <utility>
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
@@ -57,11 +58,15 @@ ShrinkingHorizonController::ShrinkingHorizonController(const Model& model, Solve
 
 void ShrinkingHorizonController::startPath(const CatchTarget& target, const Eigen::VectorXd& q_from,
                                            const Eigen::VectorXd& dq_start, const Eigen::VectorXd& dq_end) {
-  target_ = target;
   const Eigen::VectorXd chord = target.q_catch - q_from;
   const Eigen::VectorXd dq0 = dq_start.size() ? dq_start : chord;
   const Eigen::VectorXd dq1 = dq_end.size() ? dq_end : chord;
-  path_ = std::make_shared<CubicPath>(q_from, target.q_catch, dq0, dq1);
+  startPath(target, std::make_shared<CubicPath>(q_from, target.q_catch, dq0, dq1));
+}
+
+void ShrinkingHorizonController::startPath(const CatchTarget& target, std::shared_ptr<const GeometricPath> path) {
+  target_ = target;
+  path_ = std::move(path);
   if (options_.estimator.kind == PathEstimatorKind::kDiscrete)
     discrete_ = samplePath(*path_, options_.estimator.discrete_samples);
   stored_.valid = false;
@@ -112,7 +117,7 @@ const PlantCommand& ShrinkingHorizonController::step(double t, const Eigen::Vect
   sample.status.clear();
   sample.mode.clear();
   sample.s_estimated = sample.b_inter = sample.first_interval_dt = 0.0;
-  sample.solve_ms = sample.solve_cpu_ms = 0.0;
+  sample.solve_ms = sample.solve_cpu_ms = sample.b_init = 0.0;
   sample.grid_points = 0;
   tau_nlp_set_ = false;
   if (mode_ == ControllerMode::kTrack) track(t, q_measured, qd_measured, sample);
@@ -156,6 +161,7 @@ void ShrinkingHorizonController::track(double t, const Eigen::VectorXd& qm, cons
     double b_init = speed * speed;
     if (first_solve_ && options_.first_b_init) b_init = *options_.first_b_init;
     first_solve_ = false;
+    sample.b_init = b_init;
     solved_now = solve(s_now, b_init, t, sample);
     if (solved_now) {
       samples_left_ = std::max(1, static_cast<int>(std::floor(stored_.dt[0] / ts)));

@@ -45,7 +45,8 @@ CatchPointOptions catchPointOptions(const YamlReader& ball, const RobotDescripti
 
 }  // namespace
 
-BallSection readBallSection(const YamlReader& ball, const RobotDescription& robot, const Eigen::VectorXd& q_init) {
+BallSection readBallSection(const YamlReader& ball, const RobotDescription& robot, const Eigen::VectorXd& q_init,
+                            bool require_catchable) {
   ball.rejectUnknownKeys(keyNames(ballConfigKeys(), "ball"));
   BallSection section;
   section.catch_point = catchPointOptions(ball, robot);
@@ -83,7 +84,7 @@ BallSection readBallSection(const YamlReader& ball, const RobotDescription& robo
     state.position = vector3(ball, "position");
     state.velocity = vector3(ball, "velocity");
     section.plan = plan(state);
-    if (!section.plan.catchable) ball.fail("", "the throw is not catchable: " + section.plan.reason);
+    if (require_catchable && !section.plan.catchable) ball.fail("", "the throw is not catchable: " + section.plan.reason);
   }
   result.position = state.position;
   result.velocity = state.velocity;

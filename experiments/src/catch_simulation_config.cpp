@@ -2,6 +2,7 @@
 #include "catchopt/experiments/catch_simulation_config.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/ball_section.hpp"
@@ -104,20 +105,39 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   }
 }
 
-// q_init and the initial cubic's slopes; the ball's catch plan from q_init.
+// The first path of any kind (catch_simulation.hpp): cubic, quartic and
+// smooth run to the ball's catch configuration, made here from the ball
+// section's plan (as setPath in scenario.cpp does) except the cubic, which
+// the loop makes itself from its slopes; waypoints and samples fix their own
+// end, and the heuristic's catch point is then needed only when it moves.
+void readFirstPath(const YamlReader& node, const experiments::PathConfig& path, const experiments::BallSection& ball,
+                   const RobotDescription& robot, CatchSimulationConfig& c) {
+  c.path_fixes_end = !path.needsCatch();
+  experiments::PathConfig with_catch = path;
+  if (path.needsCatch()) with_catch.q_catch = ball.plan.q_catch;
+  try {
+    c.first_path = experiments::makePath(with_catch, robot.loadModel());
+  } catch (const std::runtime_error& error) {
+    node.fail("kind", error.what());  // a failed smoothing solve: the file cannot be run
+  }
+}
+
+// q_init and the first path; the ball's catch plan from q_init.
 void readPathAndBall(const ConfigDocument& document, const RobotDescription& robot, CatchSimulationConfig& c) {
   const YamlReader node = document.section("path");
   const experiments::PathConfig path = experiments::readPathConfig(node, document.baseDir());
-  if (path.kind != "cubic") node.fail("kind", "simulate: the loop's first path is a cubic, got '" + path.kind + "'");
   if (path.q_catch) node.fail("q_catch", "simulate: q_catch comes from the ball's catch point: leave it out");
-  c.q_init = *path.q_init;
-  const experiments::BallSection ball = experiments::readBallSection(document.section("ball"), robot, c.q_init);
+  c.q_init = path.start();  // the plant starts at rest at q(0)
+  const bool heuristic_needed = path.needsCatch() || c.moving;
+  const experiments::BallSection ball =
+      experiments::readBallSection(document.section("ball"), robot, c.q_init, heuristic_needed);
   c.ball.t = 0.0;
   c.ball.position = ball.flight.position;
   c.ball.velocity = ball.flight.velocity;
   c.ball_parameters = ball.parameters;
   c.catch_point = ball.catch_point;
   c.loop.tool_offset = c.catch_point.tool_offset;
+  if (path.kind != "cubic") return readFirstPath(node, path, ball, robot, c);
   // The loop's own default slope is the chord q_catch - q_init (factors [1, 1], dq left empty).
   const bool explicit_tangents = path.dq_start.has_value();
   const bool chord = !explicit_tangents && path.tangent_factors == Eigen::Vector2d(1.0, 1.0);

@@ -41,12 +41,36 @@ struct CatchSimulationConfig {
   ClosedLoopOptions loop;
   std::string solver = "ipopt";
   std::map<std::string, std::string> solver_options;  ///< applied by Solver::setOption
-  Eigen::VectorXd dq_start, dq_end;  ///< path slopes (empty: straight line)
+  Eigen::VectorXd dq_start, dq_end;  ///< path slopes of the cubic (empty: straight line)
+  /// The first path, from q(0) = q_init; empty: the cubic from q_init to the
+  /// catch configuration with dq_start, dq_end (ClosedLoopSetup::first_path).
+  std::shared_ptr<const GeometricPath> first_path;
+  /// The first path fixes its own end (waypoints, samples): the catch
+  /// configuration is then q(1), the catch point the tool there, T_catch the
+  /// time the true flight passes nearest it (fixed catch point; see
+  /// simulateCatch). false: the path was made to end at the catch plan's
+  /// q_catch (cubic, quartic, smooth).
+  bool path_fixes_end = false;
 };
+
+/// When the flight passes nearest point within [0, horizon], before it
+/// reaches the ground: the time [s] and the distance [m]. Sampled every
+/// search_step, refined by golden-section search to 1e-9 s.
+struct NearestApproach {
+  double t = 0.0;
+  double distance = 0.0;
+};
+NearestApproach nearestApproach(const BallTrajectory& flight, const Eigen::Vector3d& point,
+                                const CatchPointOptions& options);
 
 /// Runs the configured simulation. solver: nullptr to build config.solver
 /// with config.solver_options; otherwise used as given. Throws InputError
-/// if the ball cannot be caught at all (no catch point or no IK solution).
+/// if the catch-point heuristic finds no catch (no catch point or no IK
+/// solution) where it plans the catch: always with a moving catch point,
+/// and for a fixed one unless path_fixes_end. A path that fixes its own end
+/// and that the ball never passes within loop.catch_radius is run all the
+/// same (T_catch at the nearest approach) and reported not caught, with the
+/// distance in the summary's message: an uncatchable plan is a result.
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver = nullptr);
 
 }  // namespace catchopt

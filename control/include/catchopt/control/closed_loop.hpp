@@ -30,6 +30,18 @@
 // b_new = b / (1 - s_now)^2, a_new = a / (1 - s_now)), and the loop goes on
 // towards the new q_end and T_catch.
 //
+// The first path: the report's cubic from q_init to the target's q_catch
+// (ClosedLoopSetup::first_path empty), or any GeometricPath the caller made
+// (a quartic, a smoothed path, a spline through waypoints, a sampled table)
+// from q_init to the target's q_catch. The plant starts at rest at q_init =
+// q(0), so the first solve's b_init is 0 unless first_b_init is given. With
+// a target provider the arm waits at q(0) for the first estimate and then
+// sets off along the first path towards its own end q(1) (the target's tool
+// point is the tool at q(1)); that first estimate, like every later one,
+// regenerates the report's quartic from the current point of whatever path
+// is followed (QuarticPath::regenerate works on any GeometricPath) when its
+// catch point lies farther than regeneration_tolerance from the target's.
+//
 // The pieces: ShrinkingHorizonController (shrinking_horizon_controller.hpp)
 // owns the path, the problem and the solver session and turns a measurement
 // into a command; CatchCheck (catch_check.hpp) advances the plant and judges
@@ -139,8 +151,14 @@ struct ClosedLoopSetup {
   /// The initial target; nullopt: wait (holding q_init) for the provider's first.
   std::optional<CatchTarget> target;
   /// Path slopes q'(0), q'(1) of the initial cubic; empty: q_catch - q_init
-  /// (the straight joint-space line).
+  /// (the straight joint-space line). Not used with a first_path.
   Eigen::VectorXd dq_start, dq_end;
+  /// The first path, dim nq, from q(0) = q_init (to 1e-6 rad) to q(1) =
+  /// target->q_catch when a target is given; empty: the cubic above.
+  std::shared_ptr<const GeometricPath> first_path;
+  /// Why the run cannot catch (e.g. the ball never passes the path's end),
+  /// copied to the summary's message; the run happens all the same.
+  std::string message;
   TargetProvider provider;               ///< may be empty (fixed target)
   std::optional<BallTrajectory> ball;    ///< true flight, for the catch check
 };
@@ -160,6 +178,7 @@ struct ClosedLoopSample {
   /// also counts the time other programs held the core.
   double solve_cpu_ms = 0.0;
   double step_ms = 0.0;      ///< the whole controller step
+  double b_init = 0.0;       ///< b_init this step's solve was posed with (0: no solve) [1/s^2]
   int grid_points = 0;       ///< N of this step's solve (0: none)
   std::string status;        ///< solve status, or "termination" / "hold" / "wait" / "fallback:<status>"
   std::string mode;          ///< "track", "terminate", "hold", "wait"
@@ -183,6 +202,7 @@ struct ClosedLoopSummary {
   double t_catch = 0.0;               ///< the final target's arrival time [s]
   double final_joint_error = 0.0;     ///< |q(t_catch) - q_catch| [rad]
   bool terminated = false;            ///< the termination operation ran
+  std::string message;                ///< why the run could not catch ("" : nothing to say)
 };
 
 struct ClosedLoopResult {

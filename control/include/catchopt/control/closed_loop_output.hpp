@@ -15,7 +15,8 @@ void writeClosedLoopCsv(const ClosedLoopResult& result, std::ostream& out);
 
 /// {"caught", "catch_position_error_m", "catch_velocity_error", "duration_s",
 ///  "energy", "max_solve_ms", "p99_solve_ms", "failed_solves",
-///  "regenerations", ...} on one line (indent < 0) or indented.
+///  "regenerations", ..., "message" (only when set)} on one line (indent < 0)
+///  or indented.
 std::string closedLoopSummaryJson(const ClosedLoopSummary& summary, int indent = 2);
 
 }  // namespace catchopt

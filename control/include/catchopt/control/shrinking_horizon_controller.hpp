@@ -48,6 +48,9 @@ class ShrinkingHorizonController {
   /// slopes dq_start, dq_end (empty: the chord); forgets the stored solution.
   void startPath(const CatchTarget& target, const Eigen::VectorXd& q_from, const Eigen::VectorXd& dq_start,
                  const Eigen::VectorXd& dq_end);
+  /// Tracks path (dim nq, not null) towards target (target.q_catch = q(1));
+  /// forgets the stored solution.
+  void startPath(const CatchTarget& target, std::shared_ptr<const GeometricPath> path);
   /// The path regenerated from the current s towards a moved target (the
   /// report's quartic), the stored solution mapped onto it.
   void regenerate(const CatchTarget& target);
@@ -112,7 +115,7 @@ class ShrinkingHorizonController {
   const ClosedLoopOptions& options_;
   const int n_;
 
-  std::shared_ptr<GeometricPath> path_;
+  std::shared_ptr<const GeometricPath> path_;
   DiscretePath discrete_;
   CatchTarget target_;
   StoredSolution stored_;

@@ -46,9 +46,12 @@ struct BallSection {
 };
 
 /// Reads `ball:` and plans the catch from q_init (dim of the robot's URDF).
-/// Throws InputError naming the key when the throw is malformed or not
-/// catchable, or when the robot defines no workspace sphere.
-BallSection readBallSection(const YamlReader& ball, const RobotDescription& robot, const Eigen::VectorXd& q_init);
+/// Throws InputError naming the key when the throw is malformed or, with
+/// require_catchable, not catchable by the heuristic (a path that fixes its
+/// own end is caught where it ends, not where the heuristic says), or when
+/// the robot defines no workspace sphere.
+BallSection readBallSection(const YamlReader& ball, const RobotDescription& robot, const Eigen::VectorXd& q_init,
+                            bool require_catchable = true);
 
 /// The ConfigKey rows of `ball:`.
 const std::vector<ConfigKey>& ballConfigKeys();
