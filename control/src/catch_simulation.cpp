@@ -12,30 +12,28 @@ namespace catchopt {
 
 namespace {
 
-// The catch at the path's end for a path that fixes its own end (see
-// simulateCatch): q(1), the tool point there, the time of the true flight's
-// nearest approach to it. A message when it passes beyond the catch radius.
-CatchTarget pathEndTarget(const Model& model, Data& data, const GeometricPath& path, const BallTrajectory& truth,
+// The path's end as the target of a fixed catch point (see simulateCatch),
+// with a message when the ball passes beyond the catch radius.
+CatchTarget pathEndTarget(const Model& model, const GeometricPath& path, const BallTrajectory& truth,
                           const CatchSimulationConfig& config, std::string& message) {
   const int n = model.nq;
-  CatchTarget target;
-  Eigen::VectorXd dq(n), ddq(n);
-  target.q_catch.resize(n);
-  path.evaluate(1.0, target.q_catch, dq, ddq);
-  Eigen::Vector3d velocity;
-  toolState(model, data, target.q_catch, Eigen::VectorXd::Zero(n), config.loop.tool_offset, target.position, velocity);
-  const NearestApproach nearest = nearestApproach(truth, target.position, config.catch_point);
+  Eigen::VectorXd q_end(n), dq(n), ddq(n);
+  path.evaluate(1.0, q_end, dq, ddq);
+  CatchPointOptions options = config.catch_point;
+  options.tool_offset = config.loop.tool_offset;
+  PathEndCatch end = pathEndCatch(model, q_end, truth, options);
+  const double t_nearest = end.target.t_catch;
   // T_catch > 0 for the loop; a pass at t = 0 cannot be reached anyway.
-  target.t_catch = std::max(nearest.t, config.loop.sample_time);
-  if (nearest.distance > config.loop.catch_radius) {
+  end.target.t_catch = std::max(t_nearest, config.loop.sample_time);
+  if (end.distance > config.loop.catch_radius) {
     char text[256];
     std::snprintf(text, sizeof text,
                   "not catchable on this path: the ball passes %.4g m from the tool point at the path's end "
                   "(nearest at t = %.4g s), beyond catch_radius %.4g m",
-                  nearest.distance, nearest.t, config.loop.catch_radius);
+                  end.distance, t_nearest, config.loop.catch_radius);
     message = text;
   }
-  return target;
+  return end.target;
 }
 
 }  // namespace
@@ -63,6 +61,21 @@ NearestApproach nearestApproach(const BallTrajectory& flight, const Eigen::Vecto
   const double t = 0.5 * (lo + hi);
   if (distance(t) < best.distance) best = {t, distance(t)};
   return best;
+}
+
+PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, const BallTrajectory& flight,
+                          const CatchPointOptions& options) {
+  if (q_end.size() != model.nq || !q_end.allFinite())
+    throw InputError("path end: expected " + std::to_string(model.nq) + " finite joint values");
+  PathEndCatch end;
+  end.target.q_catch = q_end;
+  Data data(model);
+  Eigen::Vector3d velocity;
+  toolState(model, data, q_end, Eigen::VectorXd::Zero(model.nq), options.tool_offset, end.target.position, velocity);
+  const NearestApproach nearest = nearestApproach(flight, end.target.position, options);
+  end.target.t_catch = nearest.t;
+  end.distance = nearest.distance;
+  return end;
 }
 
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
@@ -106,7 +119,7 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
   std::unique_ptr<BallObservationGenerator> camera;
   std::unique_ptr<BallTrajectoryEstimator> estimator;
   if (!config.moving && config.first_path && config.path_fixes_end) {
-    setup.target = pathEndTarget(model, data, *config.first_path, truth, config, setup.message);
+    setup.target = pathEndTarget(model, *config.first_path, truth, config, setup.message);
   } else if (!config.moving) {
     const CatchPlan plan = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
     if (!plan.catchable) throw InputError("the ball cannot be caught: " + plan.reason);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <tuple>
 
+#include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/robot_description.hpp"
@@ -22,6 +23,20 @@ Eigen::VectorXd vectorOf(const YamlReader& node, const std::string& key, int siz
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+// A ball section beside a path that fixes its own end (waypoints, samples):
+// the catch point is the tool at the path's end, T_catch the time the flight
+// passes nearest it (pathEndCatch, as the closed loop takes it).
+BallThrow pathEndThrow(const YamlReader& ball, const Scenario& scenario) {
+  const BallSection section = readBallSection(ball, scenario.robot, scenario.q_init, false);
+  BallThrow flight = section.flight;
+  const BallTrajectory trajectory(BallState{0.0, flight.position, flight.velocity}, section.parameters);
+  const PathEndCatch end = pathEndCatch(scenario.robot.loadModel(), scenario.q_catch, trajectory, section.catch_point);
+  flight.catch_point = end.target.position;
+  flight.t_catch = end.target.t_catch;
+  if (!(flight.t_catch > 0.0)) ball.fail("", "the ball passes nearest the path's end at t = 0: no time to get there");
+  return flight;
+}
+
 // The path (path_config.hpp). With a ball section q_catch comes from the
 // catch point, so it is set, and the cubic's tangents computed, after the
 // ball; Scenario::q_init / q_catch are the path's ends for every kind.
@@ -31,9 +46,9 @@ void setPath(const ConfigDocument& document, Scenario& scenario) {
   PathConfig& config = scenario.path;
   const auto ball = document.optionalSection("ball");
   if (!config.needsCatch()) {
-    if (ball) node.fail("kind", "'" + config.kind + "' fixes its own end; a ball section needs cubic, quartic or smooth");
     scenario.q_init = config.start();
     scenario.q_catch = config.end();
+    if (ball) scenario.ball = pathEndThrow(*ball, scenario);
     return;
   }
   scenario.q_init = *config.q_init;

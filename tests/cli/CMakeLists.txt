@@ -28,3 +28,5 @@ catchopt_add_test(test_cli_discretization SOURCES test_cli_discretization.cpp LI
 add_dependencies(test_cli_discretization catchopt)
 catchopt_add_test(test_speed_limits_cli SOURCES test_speed_limits_cli.cpp LIBS catchopt::experiments nlohmann_json::nlohmann_json)
 add_dependencies(test_speed_limits_cli catchopt)
+catchopt_add_test(test_cli_closed_loop_paths SOURCES test_cli_closed_loop_paths.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_closed_loop_paths catchopt)

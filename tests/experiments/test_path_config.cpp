@@ -200,11 +200,24 @@ TEST(PathConfig, APathLeavingAJointRangeIsRefusedNamingSAndJoint) {
   expectRefused([&] { makeScenarioPath(loadScenario(file)); }, "path.waypoints: the path leaves joint 3's range");
 }
 
-TEST(PathConfig, KindsThatFixTheirEndRefuseABallSection) {
+// A ball beside a path that fixes its own end: the catch point is the tool
+// at the last waypoint, T_catch the flight's nearest approach to it, and the
+// problem's T <= T_catch follows (t_catch: ball by default).
+TEST(PathConfig, KindsThatFixTheirEndTakeTheBallsPassAsTCatch) {
+  const Eigen::Vector3d x0(2.0, 0.5, 0.0), v0(-2.3873528076383193, -0.029970594493496136, 3.93198266866028);
   const std::string file = writeScratch(
-      "ball.yaml", "path:\n  kind: waypoints\n" + kWaypoints +
-                       "problem:\n  b_init: 0\nball:\n  position: [2, 0, 0]\n  velocity: [-3.15, 0, 2.86]\n");
-  expectRefused([&] { loadScenario(file); }, "path.kind: 'waypoints' fixes its own end");
+      "ball.yaml", "path:\n  kind: waypoints\n" + kWaypoints + "    - [1.0, 1.0, -0.4, 0.3, -1.0, 0.4]\n" +
+                       "problem:\n  b_init: 0\nball:\n  position: [2.0, 0.5, 0.0]\n"
+                       "  velocity: [-2.3873528076383193, -0.029970594493496136, 3.93198266866028]\n");
+  const Scenario scenario = loadScenario(file);
+  ASSERT_TRUE(scenario.ball);
+  // The throw passes the tool point at the last waypoint at t = 0.7 s.
+  EXPECT_NEAR(scenario.ball->t_catch, 0.7, 1e-6);
+  const Eigen::Vector3d at_pass = x0 + 0.7 * v0 + 0.5 * 0.49 * Eigen::Vector3d(0.0, 0.0, -9.81);
+  EXPECT_LT((scenario.ball->catch_point - at_pass).norm(), 1e-6);
+  ASSERT_TRUE(scenario.settings.t_catch);
+  EXPECT_DOUBLE_EQ(*scenario.settings.t_catch, scenario.ball->t_catch);
+  EXPECT_LT((scenario.q_catch - (Eigen::VectorXd(6) << 1.0, 1.0, -0.4, 0.3, -1.0, 0.4).finished()).norm(), 1e-12);
 }
 
 TEST(PathConfig, EveryKeyHasOneDocumentedRow) {

@@ -63,6 +63,17 @@ struct NearestApproach {
 NearestApproach nearestApproach(const BallTrajectory& flight, const Eigen::Vector3d& point,
                                 const CatchPointOptions& options);
 
+/// The catch at the end q_end (dim nq) of a path that fixes its own end:
+/// target.q_catch = q_end, target.position the tool point there (the flange
+/// plus options.tool_offset along tool0's z, as toolState), target.t_catch
+/// the flight's nearest approach to it; distance how near the ball passes.
+struct PathEndCatch {
+  CatchTarget target;
+  double distance = 0.0;  ///< [m]
+};
+PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, const BallTrajectory& flight,
+                          const CatchPointOptions& options);
+
 /// Runs the configured simulation. solver: nullptr to build config.solver
 /// with config.solver_options; otherwise used as given. Throws InputError
 /// if the catch-point heuristic finds no catch (no catch point or no IK
