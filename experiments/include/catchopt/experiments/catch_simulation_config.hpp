@@ -1,7 +1,10 @@
 #pragma once
 // The closed loop of `catchopt simulate` from a configuration document
 // (config.hpp; experiments/closed_loop.yaml shows every key): the robot, the
-// path's start and slopes, the problem each solve poses (problem.N,
+// first path of any kind (made by makePath, path_config.hpp: cubic, quartic
+// and smooth to the ball's catch configuration, the cubic left to the loop
+// with its slopes; waypoints and samples as they are, their end the catch
+// configuration, docs/closed_loop.md), the problem each solve poses (problem.N,
 // objective, gamma, t_catch: ball | none, b_init of the first solve,
 // sqrt_device ...), the ball and its catch point, the loop itself (sample
 // time, termination, path estimator, catch check, the mismatched plant,
