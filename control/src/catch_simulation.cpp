@@ -1,11 +1,82 @@
 // A configured ball-catching run (catch_simulation.hpp).
 #include "catchopt/control/catch_simulation.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "catchopt/core/ball/catch_plan.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt {
+
+namespace {
+
+// The path's end as the target of a fixed catch point (see simulateCatch),
+// with a message when the ball passes beyond the catch radius.
+CatchTarget pathEndTarget(const Model& model, const GeometricPath& path, const BallTrajectory& truth,
+                          const CatchSimulationConfig& config, std::string& message) {
+  const int n = model.nq;
+  Eigen::VectorXd q_end(n), dq(n), ddq(n);
+  path.evaluate(1.0, q_end, dq, ddq);
+  CatchPointOptions options = config.catch_point;
+  options.tool_offset = config.loop.tool_offset;
+  PathEndCatch end = pathEndCatch(model, q_end, truth, options);
+  const double t_nearest = end.target.t_catch;
+  // T_catch > 0 for the loop; a pass at t = 0 cannot be reached anyway.
+  end.target.t_catch = std::max(t_nearest, config.loop.sample_time);
+  if (end.distance > config.loop.catch_radius) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "not catchable on this path: the ball passes %.4g m from the tool point at the path's end "
+                  "(nearest at t = %.4g s), beyond catch_radius %.4g m",
+                  end.distance, t_nearest, config.loop.catch_radius);
+    message = text;
+  }
+  return end.target;
+}
+
+}  // namespace
+
+NearestApproach nearestApproach(const BallTrajectory& flight, const Eigen::Vector3d& point,
+                                const CatchPointOptions& options) {
+  const auto distance = [&](double t) { return (flight.position(t) - point).norm(); };
+  NearestApproach best{0.0, distance(0.0)};
+  const double step = options.search_step;
+  double t_last = 0.0;
+  for (double t = step; t <= options.horizon + 1e-12; t += step) {
+    if (flight.position(t).z() < options.ground_height) break;  // the flight ends on the floor
+    t_last = t;
+    const double d = distance(t);
+    if (d < best.distance) best = {t, d};
+  }
+  // Golden-section search about the best sample (the distance is unimodal
+  // over two steps of a smooth flight).
+  double lo = std::max(0.0, best.t - step), hi = std::min(t_last, best.t + step);
+  constexpr double kInvPhi = 0.6180339887498949;
+  while (hi - lo > 1e-9) {
+    const double a = hi - kInvPhi * (hi - lo), b = lo + kInvPhi * (hi - lo);
+    if (distance(a) < distance(b)) hi = b; else lo = a;
+  }
+  const double t = 0.5 * (lo + hi);
+  if (distance(t) < best.distance) best = {t, distance(t)};
+  return best;
+}
+
+PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, const BallTrajectory& flight,
+                          const CatchPointOptions& options) {
+  if (q_end.size() != model.nq || !q_end.allFinite())
+    throw InputError("path end: expected " + std::to_string(model.nq) + " finite joint values");
+  PathEndCatch end;
+  end.target.q_catch = q_end;
+  Data data(model);
+  Eigen::Vector3d velocity;
+  toolState(model, data, q_end, Eigen::VectorXd::Zero(model.nq), options.tool_offset, end.target.position, velocity);
+  const NearestApproach nearest = nearestApproach(flight, end.target.position, options);
+  end.target.t_catch = nearest.t;
+  end.distance = nearest.distance;
+  return end;
+}
 
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
   const Model model = config.robot.urdf_path.empty() ? loadUrdf(defaultRobotPath()) : config.robot.loadModel();
@@ -30,6 +101,7 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
   setup.q_init = config.q_init;
   setup.dq_start = config.dq_start;
   setup.dq_end = config.dq_end;
+  setup.first_path = config.first_path;
   setup.ball = truth;
   Data data(model);
 
@@ -46,7 +118,9 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
 
   std::unique_ptr<BallObservationGenerator> camera;
   std::unique_ptr<BallTrajectoryEstimator> estimator;
-  if (!config.moving) {
+  if (!config.moving && config.first_path && config.path_fixes_end) {
+    setup.target = pathEndTarget(model, *config.first_path, truth, config, setup.message);
+  } else if (!config.moving) {
     const CatchPlan plan = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
     if (!plan.catchable) throw InputError("the ball cannot be caught: " + plan.reason);
     setup.target = toTarget(plan);
