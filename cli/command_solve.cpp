@@ -1,6 +1,6 @@
 // catchopt solve --config FILE [--objective time|energy|time-energy]
 //   [--solver NAME] [--N N] [--b-init B] [--t-catch T] [--gamma G]
-//   [--torque-limits peak|holding] [--discretization midpoint|safe] [--solver-option key=value ...] [--json] [--out DIR]
+//   [--torque-limits peak|holding] [--discretization midpoint|safe] [--friction coulomb|coulomb_viscous] [--solver-option key=value ...] [--json] [--out DIR]
 //   [--trajectory-out FILE.csv] [--sample-rate HZ] [--json-trajectory]
 //
 // Solves the scenario's path-parameter problem once and reports the verified
@@ -38,7 +38,7 @@ namespace {
 
 struct SolveArguments {
   std::string config;
-  std::optional<std::string> objective, solver, torque_limits, discretization;
+  std::optional<std::string> objective, solver, torque_limits, discretization, friction;
   std::optional<int> N;
   std::optional<double> b_init, t_catch, gamma;
   std::vector<std::string> solver_options;
@@ -99,6 +99,7 @@ void run(const SolveArguments& args) {
   if (args.discretization) {
     settings.discretization = parseEnumOrThrow<Discretization>(*args.discretization, "--discretization");
   }
+  if (args.friction) settings.friction = parseEnumOrThrow<Friction>(*args.friction, "--friction");
   if (args.solver) scenario.solver = *args.solver;
   if (std::string error; !settings.IsValid(&error)) throw InputError(error);
 
@@ -144,6 +145,9 @@ void setup(CLI::App& app) {
   command->add_option("--discretization", args->discretization,
                       "midpoint (torque limits at interval midpoints, the report's) or safe (on the whole "
                       "interval); overrides the scenario");
+  command->add_option("--friction", args->friction,
+                      "coulomb (the report's) or coulomb_viscous (the URDF's viscous friction too, sequential "
+                      "convex steps); overrides the scenario");
   command->add_option("--solver-option", args->solver_options, "backend option key=value (repeatable)");
   addJsonFlag(command, args->json, "print one JSON object instead of the summary");
   command->add_flag("--oracle", args->oracle, "add the reachability oracle's exact verdict (oracle_* fields)");

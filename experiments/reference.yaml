@@ -17,6 +17,7 @@ path:
 
 problem:
   discretization: midpoint  # the report's midpoint collocation
+  friction: coulomb         # the report's model (no viscous friction in the optimizer)
   N: 50                   # the report's online grid
   s_begin: 0
   b_init: 2.5             # s'(0)^2 [1/s^2]; the report's value

@@ -16,6 +16,7 @@ path:
 
 problem:
   discretization: midpoint  # the report's midpoint collocation
+  friction: coulomb         # the report's model (no viscous friction in the optimizer)
   N: 50
   b_init: 2.5
   b_end: 0

@@ -2,7 +2,8 @@
 # backend is its own library (catchopt::solver_<name>) so that it links only
 # its own third-party solver; catchopt::solvers bundles them with a registry.
 # Depends on problems (and core); knows no robot and reads no files.
-add_library(catchopt_solver_base src/solver.cpp src/solver_registry.cpp src/option_text.cpp src/option_table.cpp)
+add_library(catchopt_solver_base src/solver.cpp src/solver_registry.cpp src/option_text.cpp src/option_table.cpp
+            src/sequential_convex.cpp)
 add_library(catchopt::solver_base ALIAS catchopt_solver_base)
 target_include_directories(catchopt_solver_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(catchopt_solver_base PUBLIC catchopt::problems)

@@ -203,6 +203,9 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.objective = options_.objective;
   settings_.gamma = options_.gamma;
   settings_.discretization = options_.discretization;
+  // The loop's optimizer leaves viscous friction out (the report's model):
+  // its per-sample linearization is not built yet (docs/formulation.md).
+  settings_.friction = Friction::kCoulomb;
   // The dense samples serve the safe rows' curvature bounds and the
   // verifier's dense torque figure, which the loop does not record: in
   // midpoint mode they would only double the per-sample cost.

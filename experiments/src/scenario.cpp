@@ -119,6 +119,12 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
     if (!parsed_scheme) problem.fail("discretization", "expected midpoint or safe, got '" + *scheme + "'");
     s.discretization = *parsed_scheme;
   }
+  // friction: coulomb_viscous (the plant's, default) | coulomb (the report's).
+  if (const std::optional<std::string> friction = problem.optionalString("friction")) {
+    const auto parsed_friction = frictionFromString(*friction);
+    if (!parsed_friction) problem.fail("friction", "expected coulomb or coulomb_viscous, got '" + *friction + "'");
+    s.friction = *parsed_friction;
+  }
   const std::string device = problem.optionalString("sqrt_device").value_or("speed_variables");
   const auto parsed_device = sqrtDeviceFromString(device);
   if (!parsed_device) problem.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
@@ -201,6 +207,8 @@ const std::vector<ConfigKey>& problemConfigKeys() {
       {"problem.eliminate_acceleration", "boolean", "false", "", "substitute a = (b_{i+1} - b_i) / (2 ds)"},
       {"problem.discretization", "string", "safe", "",
        "safe: torque limits hold on the whole interval; midpoint: the report's collocation at interval midpoints"},
+      {"problem.friction", "string", "coulomb_viscous", "",
+       "coulomb_viscous: the URDF's Coulomb and viscous friction (sequential convex steps); coulomb: the report's model"},
   };
   return keys;
 }

@@ -11,6 +11,7 @@
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
+#include "catchopt/solvers/sequential_convex.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "catchopt/experiments/result_output.hpp"
 
@@ -73,16 +74,30 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
   const PathParameterData problem_data = buildPathParameterData(model, data, *path, scenario.settings);
   times.build_data_ms = msSince(start);
   start = std::chrono::steady_clock::now();
-  out.problem = makePathParameterProblem(problem_data, scenario.settings.objectiveSpec(), scenario.problem_options);
+  // With viscous friction: sequential convex steps from the Coulomb-only
+  // optimum (sequential_convex.hpp); without, this is one solve.
+  SequentialConvexResult programme = solveSequentialConvex(problem_data, scenario.settings.objectiveSpec(),
+                                                           scenario.problem_options, *solver);
   times.build_problem_ms = msSince(start);
-
-  out.result = solver->solve(*out.problem);
+  out.problem = std::move(programme.problem);
+  out.result = std::move(programme.result);
   out.verification = verifyAndDowngrade(*out.problem, out.result);
   if (options.trajectory) sampleScenarioTrajectory(model, *path, *out.problem, *options.trajectory, out);
   const PathVerification& verification = out.verification;
   nlohmann::json& summary = out.summary;
   summary = resultJson(*out.problem, out.result, verification, times);
   summary["torque_limits"] = scenario.torque_limit_rule;
+  summary["friction"] = toString(problem_data.friction);
+  if (problem_data.hasViscousFriction()) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const SequentialConvexStep& step : programme.steps) {
+      steps.push_back({{"status", toString(step.status)}, {"objective", jsonNumber(step.objective)},
+                       {"max_b_change", step.max_b_change}, {"solver_iterations", step.solver_iterations}});
+    }
+    summary["scp_steps"] = steps;
+    summary["scp_iterations"] = static_cast<int>(programme.steps.size()) - 1;
+    summary["scp_converged"] = programme.converged;
+  }
   summary["max_relative_torque_violation"] = verification.max_relative_torque_violation;
   summary["max_velocity_violation_dense"] = verification.max_velocity_violation_dense;
   // Active means the optimum uses (almost) all the time it is given.

@@ -9,6 +9,7 @@
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/problems/viscous_friction.hpp"
 #include "torque_curvature.hpp"
 
 namespace catchopt {
@@ -104,8 +105,11 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
     throw InputError("the path has " + std::to_string(path.dof()) + " joints, the robot " + std::to_string(nq));
   }
   const int N = settings.num_points;
+  const bool viscous = settings.friction == Friction::kCoulombViscous && model.viscous_friction.size() == nq &&
+                       (model.viscous_friction.array() != 0.0).any();
   const bool same_sizes = data_.num_points == N && data_.m_mid.rows() == nq &&
                           data_.dense_samples == settings.dense_samples &&
+                          data_.hasViscousFriction() == viscous &&
                           data_.discretization == settings.discretization;
   PathParameterData& out = data_;
   out.num_points = N;
@@ -127,6 +131,7 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   computePathDynamics(model, data, path, s_grid_, grid_);
   copyCoefficients(grid_, out.m_grid, out.c_grid, out.g_grid, out.dq_grid, out.ddq_grid);
   buildDense(model, data, path, settings);
+  fillViscous(viscous);
   if (settings.velocity_limits) {
     speed_bound_.compute(path, out);
     if (settings.b_init_speed_slack > 0.0) {
@@ -142,7 +147,8 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
                                    &out.c_grid, &out.g_grid, &out.dq_grid, &out.ddq_grid, &out.m_dense, &out.c_dense,
                                    &out.g_dense, &out.torque_curvature_a, &out.torque_curvature_b,
                                    &out.torque_curvature_g,
-                                   &out.dq_squared_max, &out.dq_dense}) {
+                                   &out.dq_squared_max, &out.dq_dense, &out.fv_mid, &out.fv_grid, &out.fv_dense,
+                                   &out.fv_interval_max, &out.fv_interval_min}) {
     if (!m->allFinite()) validatePathParameterData(out);  // throws, naming the matrix
   }
   return out;
@@ -173,6 +179,51 @@ void PathParameterBuilder::buildDense(const Model& model, Data& data, const Geom
       m->resize(0, 0);
     }
   }
+}
+
+void PathParameterBuilder::fillViscous(bool viscous) {
+  PathParameterData& out = data_;
+  out.friction = viscous ? Friction::kCoulombViscous : Friction::kCoulomb;
+  if (!viscous) {
+    for (Eigen::MatrixXd* m : {&out.fv_mid, &out.fv_grid, &out.fv_dense, &out.fv_interval_max, &out.fv_interval_min}) {
+      m->resize(0, 0);
+    }
+    out.viscous_reference.resize(0);
+    out.viscous_trust_upper.resize(0);
+    return;
+  }
+  out.fv_mid = mid_.fv;
+  out.fv_grid = grid_.fv;
+  if (out.numDenseSamples() > 0) {
+    out.fv_dense = dense_.fv;
+  } else {
+    out.fv_dense.resize(0, 0);
+  }
+  if (out.discretization == Discretization::kSafe) {
+    // fv_j over interval i: the dense samples' extremes widened by their
+    // largest step (a Lipschitz bound between samples, with a factor 2 to spare).
+    const int nq = out.numJoints(), K = out.numIntervals(), S = out.dense_samples;
+    out.fv_interval_max.resize(nq, K);
+    out.fv_interval_min.resize(nq, K);
+    for (int i = 0; i < K; ++i) {
+      const auto block = dense_.fv.middleCols(i * S, S + 1);
+      for (int j = 0; j < nq; ++j) {
+        const auto row = block.row(j);
+        const double step = (row.tail(S) - row.head(S)).cwiseAbs().maxCoeff();
+        out.fv_interval_max(j, i) = row.maxCoeff() + step;
+        out.fv_interval_min(j, i) = row.minCoeff() - step;
+      }
+    }
+  } else {
+    out.fv_interval_max.resize(0, 0);
+    out.fv_interval_min.resize(0, 0);
+  }
+  // Keep a reference of this grid (the shrinking horizon sets its own after
+  // the build); otherwise b_ref = 0: valid but loose, until an SCP step.
+  if (out.viscous_reference.size() != out.num_points) {
+    out.viscous_reference = Eigen::VectorXd::Zero(out.num_points);
+  }
+  setViscousReference(out, out.viscous_reference);  // elementwise: aliasing is safe
 }
 
 void JointSpeedBound::compute(const GeometricPath& path, PathParameterData& out) {

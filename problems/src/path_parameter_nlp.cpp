@@ -3,6 +3,8 @@
 // the path rows come from the constraint objects (constraint.hpp).
 #include "path_parameter_nlp.hpp"
 
+#include "catchopt/problems/viscous_friction.hpp"
+
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -170,6 +172,7 @@ void PathParameterNlp::layOut() {
       in.num_local += 2;
     }
     in.tau_coef.resize(nq_, in.num_tau);
+    in.tau_offset.resize(nq_);
     in.weighted.resize(in.num_tau, nq_);
     in.hess_p.resize(in.num_tau, in.num_tau);
   }
@@ -187,6 +190,19 @@ void PathParameterNlp::fillInterval(int i) {
     // a_i = (b_{i+1} - b_i) / (2 ds) substituted.
     in.tau_coef.col(0) = -data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
     in.tau_coef.col(1) = data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
+  }
+  in.tau_offset = data_.g_mid.col(i);
+  if (data_.hasViscousFriction()) {
+    // The energy's torque carries fv_mid sqrt(b_mid) by its tangent at the
+    // midpoint reference (viscous_friction.hpp): exact there, so the
+    // sequential convex programme's converged E is the exact one.
+    const double x_ref = 0.5 * (data_.viscous_reference[i] + data_.viscous_reference[i + 1]);
+    const double x_hi = 0.5 * (data_.viscous_trust_upper[i] + data_.viscous_trust_upper[i + 1]);
+    const ViscousBound tangent = viscousBound(1.0, true, x_ref, x_hi);
+    const int b_col = eliminated_ ? 0 : 1;
+    in.tau_coef.col(b_col) += 0.5 * tangent.pieces[0].slope * data_.fv_mid.col(i);
+    in.tau_coef.col(b_col + 1) += 0.5 * tangent.pieces[0].slope * data_.fv_mid.col(i);
+    in.tau_offset += tangent.pieces[0].offset * data_.fv_mid.col(i);
   }
   // hess_p = 2 tau_coef^T diag(1 / tau_max^2) tau_coef, in two steps so that
   // no temporary is allocated.
@@ -341,7 +357,7 @@ void PathParameterNlp::evaluateInterval(int i, const Eigen::Ref<const Eigen::Vec
   const double w = speedSum(x[in.index[static_cast<std::size_t>(s0)]], x[in.index[static_cast<std::size_t>(s1)]], dw, d2w);
   const double two_ds = 2.0 * data_.ds;
   out.h = two_ds / w;
-  out.tau = data_.g_mid.col(i);
+  out.tau = in.tau_offset;
   for (int l = 0; l < in.num_tau; ++l) out.tau += in.tau_coef.col(l) * x[in.index[static_cast<std::size_t>(l)]];
   out.p = (out.tau.array() / data_.tau_max.array()).square().sum();
   if (order < 1) return;

@@ -76,6 +76,7 @@ class PathParameterNlp final : public PathParameterProblem {
     int num_tau = 0;                     ///< tau (and a) depend on local[0 .. num_tau)
     std::array<int, 2> speed{};          ///< local positions of the two speed variables
     Eigen::MatrixXd tau_coef;            ///< nq x num_tau: dtau/dlocal (the energy's torque)
+    Eigen::VectorXd tau_offset;          ///< nq: the energy's torque at zero local variables
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weighted;  ///< 2 tau_coef^T diag(1/tau_max^2)
     Eigen::MatrixXd hess_p;              ///< num_tau x num_tau: d2 P / dlocal2 (constant)
     std::array<int, kMaxLocal * kMaxLocal> hess_pos{};  ///< (l, m), l >= m -> Hessian entry

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "catchopt/problems/viscous_friction.hpp"
+
 namespace catchopt {
 
 bool VerificationTolerances::IsValid(std::string* error) const {
@@ -64,6 +66,8 @@ void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, cons
   for (int i = 0; i < K; ++i) {
     const double b_mid = 0.5 * (b[i] + b[i + 1]);
     v.tau_mid.col(i) = data.m_mid.col(i) * a[i] + data.c_mid.col(i) * b_mid + data.g_mid.col(i);
+    // The exact viscous torque, not the optimizer's linear bound.
+    if (data.hasViscousFriction()) v.tau_mid.col(i) += data.fv_mid.col(i) * std::sqrt(std::max(b_mid, 0.0));
     v.max_dynamics_residual = std::max(v.max_dynamics_residual, std::abs(b[i + 1] - b[i] - 2.0 * a[i] * data.ds));
     // With a constant on the interval, s' is linear in t and this is exact.
     const double speed_sum = std::sqrt(std::max(b[i], 0.0)) + std::sqrt(std::max(b[i + 1], 0.0));
@@ -76,7 +80,8 @@ void measureMotion(const PathParameterData& data, const Eigen::VectorXd& a, cons
     for (int side = 0; side < 2; ++side) {
       const int interval = side == 0 ? std::min(i, K - 1) : std::max(i - 1, 0);
       for (int j = 0; j < nq; ++j) {
-        const double tau = data.m_grid(j, i) * a[interval] + data.c_grid(j, i) * b[i] + data.g_grid(j, i);
+        double tau = data.m_grid(j, i) * a[interval] + data.c_grid(j, i) * b[i] + data.g_grid(j, i);
+        if (data.hasViscousFriction()) tau += viscousTerm(data.fv_grid(j, i), b[i]);
         if (side == 0) v.tau_grid(j, i) = tau;
         const double excess = boundViolation(tau, data.tau_min[j], data.tau_max[j]);
         v.max_grid_torque_violation = std::max(v.max_grid_torque_violation, excess);
@@ -102,7 +107,8 @@ void measureDenseTorque(const PathParameterData& data, const Eigen::VectorXd& a,
       const double fraction = static_cast<double>(k) / S;
       const double b_s = b[i] + (b[i + 1] - b[i]) * fraction;
       for (int j = 0; j < data.numJoints(); ++j) {
-        const double tau = data.m_dense(j, p) * a[i] + data.c_dense(j, p) * b_s + data.g_dense(j, p);
+        double tau = data.m_dense(j, p) * a[i] + data.c_dense(j, p) * b_s + data.g_dense(j, p);
+        if (data.hasViscousFriction()) tau += viscousTerm(data.fv_dense(j, p), b_s);
         const double scale = std::max(std::abs(data.tau_min[j]), std::abs(data.tau_max[j]));
         const double excess = boundViolation(tau, data.tau_min[j], data.tau_max[j]) / scale;
         if (excess > v.max_torque_violation_dense) {

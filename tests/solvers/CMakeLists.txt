@@ -13,3 +13,7 @@ catchopt_add_subdirectories()
 # scenario and random paths, with several backends.
 catchopt_add_test(test_safe_discretization SOURCES test_safe_discretization.cpp
   LIBS catchopt::experiments catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
+
+# Viscous friction: the linear bound, the sequential convex programme.
+catchopt_add_test(test_viscous_friction SOURCES test_viscous_friction.cpp
+  LIBS catchopt::experiments catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)

@@ -59,6 +59,12 @@ struct PathParameterSettings {
   /// kSafe (default) on the whole interval between grid points, kMidpoint
   /// at the midpoints only (the report's collocation).
   Discretization discretization = Discretization::kSafe;
+  /// The torque's friction (path_parameter_data.hpp): kCoulombViscous
+  /// (default, the plant's model) adds the URDF's viscous friction Fv q' s'
+  /// through a linear bound at a reference profile (viscous_friction.hpp);
+  /// kCoulomb leaves it out (the report's model). A robot with Fv = 0 gives
+  /// kCoulomb data either way.
+  Friction friction = Friction::kCoulombViscous;
   /// Dense samples of the coefficients per interval (sub-intervals, >= 0):
   /// the verifier's max_torque_violation_dense resamples the motion there,
   /// and kSafe's curvature bounds are taken from them (kSafe needs >= 4).
@@ -125,6 +131,9 @@ class PathParameterBuilder {
  private:
   // The dense samples and, with kSafe, the curvature bounds into data_.
   void buildDense(const Model& model, Data& data, const GeometricPath& path, const PathParameterSettings& settings);
+
+  // fv and the viscous bound's reference into data_ (viscous: kCoulombViscous).
+  void fillViscous(bool viscous);
 
   PathParameterData data_;
   Eigen::VectorXd s_mid_, s_grid_;

@@ -52,6 +52,19 @@ inline std::optional<Discretization> discretizationFromString(std::string_view n
   return parseEnum<Discretization>(name);
 }
 
+/// Which friction the torque rows carry (docs/formulation.md, viscous_friction.hpp).
+enum class Friction {
+  kCoulomb,         ///< Fs sgn(q') in g(s) only (the report's model)
+  kCoulombViscous,  ///< plus Fv q' sqrt(b): the plant's model, through a linear bound at a reference
+};
+
+/// The names of Friction in files and flags (enum_text.hpp).
+constexpr std::array<EnumName<Friction>, 2> enumNames(Friction) {
+  return {{{Friction::kCoulomb, "coulomb"}, {Friction::kCoulombViscous, "coulomb_viscous"}}};
+}
+/// Inverse of toString; nullopt for an unknown name.
+inline std::optional<Friction> frictionFromString(std::string_view name) { return parseEnum<Friction>(name); }
+
 struct PathParameterData {
   int num_points = 0;    ///< N >= 2
   double s_begin = 0.0;  ///< s_0 = s_now of the shrinking horizon, in [0, 1)
@@ -86,6 +99,27 @@ struct PathParameterData {
   Eigen::MatrixXd torque_curvature_a, torque_curvature_b, torque_curvature_g, torque_jump;
 
   Eigen::VectorXd tau_min, tau_max;  ///< dim nq; tau_min < tau_max
+
+  /// The torque's friction. kCoulombViscous adds fv(s) sqrt(b(s)),
+  /// fv = Fv q' (path_dynamics.hpp), which is not affine in b: the torque rows
+  /// replace sqrt(b) by a linear bound around viscous_reference, tangent
+  /// (above) or chords (below) on the side each limit needs
+  /// (viscous_friction.hpp), so every step stays a linear-row problem;
+  /// sequential convex programming moves the reference to the solution.
+  /// Hand-made data and robots with Fv = 0: kCoulomb.
+  Friction friction = Friction::kCoulomb;
+  /// kCoulombViscous only: fv at the midpoints (nq x (N - 1)), grid points
+  /// (nq x N) and dense samples (nq x numDenseSamples(), may be empty).
+  Eigen::MatrixXd fv_mid, fv_grid, fv_dense;
+  /// kCoulombViscous with kSafe: upper / lower bounds of fv_j(s) over
+  /// interval i (nq x (N - 1)), from the dense samples widened by their
+  /// largest step.
+  Eigen::MatrixXd fv_interval_max, fv_interval_min;
+  /// kCoulombViscous only, dim N: the reference profile b_ref of the linear
+  /// bound, and the trust region b_i <= viscous_trust_upper_i within which
+  /// the chords lie below sqrt (setViscousReference()).
+  Eigen::VectorXd viscous_reference, viscous_trust_upper;
+  bool hasViscousFriction() const { return friction == Friction::kCoulombViscous; }
 
   /// dim nq or empty (none): joint speed limits on the whole motion,
   /// |q'_j(s)| sqrt(b(s)) <= velocity_limit_j for every s. b is linear in s

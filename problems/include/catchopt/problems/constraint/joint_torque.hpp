@@ -25,6 +25,19 @@
 // safe scheme is 8 LINEAR one-sided rows per joint and interval in
 // (a_i, b_i, b_{i+1}): every NLP backend, the reachability oracle and the
 // verifier read it through intervalRows(). It is conservative by O(ds^2).
+//
+// Viscous friction (data.friction == kCoulombViscous, viscous_friction.hpp):
+// the torque gains fv(s) sqrt(b(s)). kMidpoint: the rows carry the linear
+// bound of fv_mid sqrt(b_mid) on the side of each limit (4 rows per joint:
+// two pieces per side, the tangent side's second without a finite side).
+// kSafe: the affine part is bounded as above and the viscous part by its
+// extreme over the interval, fv_hi sqrt(max(b_i, b_{i+1})) (fv_hi >= 0) or
+// fv_hi sqrt(min(b_i, b_{i+1})) (fv_hi < 0) on the upper side, likewise with
+// fv_lo below; max / min b = (b_i + b_{i+1})/2 +- ds |a| enter through the
+// same sigma rows (16 per joint). This keeps the O(ds) variation of the
+// viscous term inside the margin. The chords need b_i <= viscous_trust_upper_i:
+// tightenPointBound() imposes it. intervalViolation() evaluates the exact
+// sqrt, not the bound.
 #include "catchopt/problems/constraint.hpp"
 
 namespace catchopt {
@@ -38,6 +51,9 @@ class JointTorqueConstraint final : public PathConstraint {
   int rowsPerInterval(const PathParameterData& data) const override;
   std::string invalidReason(const PathParameterData& data) const override;
   void intervalRows(const PathParameterData& data, int i, std::span<IntervalRow> rows) const override;
+  /// With viscous friction: b_i <= data.viscous_trust_upper_i (the chords' range).
+  bool boundsPoints(const PathParameterData& data) const override { return data.hasViscousFriction(); }
+  void tightenPointBound(const PathParameterData& data, int i, PointBound& bound) const override;
   /// kMidpoint: tau from m a + c (b_i + b_{i+1})/2 + g; kSafe: the end
   /// torques widened by the margin; relative to max(|tau_min_j|, |tau_max_j|).
   ConstraintViolation intervalViolation(const PathParameterData& data, int i, double a, double b0,

@@ -1,0 +1,165 @@
+// Viscous friction in the optimizer (problems/viscous_friction.hpp,
+// solvers/sequential_convex.hpp): the linear bound on the side each limit
+// needs, the sequential convex programme on the reference scenario, and the
+// Fv = 0 case equal to the Coulomb-only optimum.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
+#include "catchopt/problems/viscous_friction.hpp"
+
+namespace catchopt::testing {
+namespace {
+
+TEST(ViscousBound, BoundsTheExactTermOnTheSideEachLimitNeedsAndIsExactAtTheReference) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double f = 6.0 * unit(random) - 3.0;
+    const double x_ref = 100.0 * unit(random) + 1e-3;
+    const double x_hi = x_ref * (1.0 + 5.0 * unit(random));
+    for (const bool upper : {true, false}) {
+      const ViscousBound bound = viscousBound(f, upper, x_ref, x_hi);
+      // The rows need every piece within the limit: the effective bound is
+      // the largest piece (upper) or the smallest (lower).
+      const auto effective = [&](double x) {
+        double value = bound.pieces[0](x);
+        for (int k = 1; k < bound.count; ++k) {
+          value = upper ? std::max(value, bound.pieces[static_cast<std::size_t>(k)](x))
+                        : std::min(value, bound.pieces[static_cast<std::size_t>(k)](x));
+        }
+        return value;
+      };
+      EXPECT_NEAR(effective(x_ref), f * std::sqrt(x_ref), 1e-10 * (1.0 + std::abs(f) * std::sqrt(x_ref)));
+      for (int k = 0; k <= 100; ++k) {
+        const double x = x_hi * k / 100.0;
+        const double exact = f * std::sqrt(x);
+        if (upper) {
+          EXPECT_GE(effective(x), exact - 1e-10) << "f " << f << " x " << x;
+        } else {
+          EXPECT_LE(effective(x), exact + 1e-10) << "f " << f << " x " << x;
+        }
+      }
+    }
+  }
+}
+
+experiments::Scenario viscousReference(PathObjective objective, Discretization scheme) {
+  experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+  scenario.settings.friction = Friction::kCoulombViscous;
+  scenario.settings.objective = objective;
+  scenario.settings.discretization = scheme;
+  scenario.solver = "ipopt";
+  return scenario;
+}
+
+void expectConvergedAndExact(PathObjective objective, Discretization scheme) {
+  const experiments::ScenarioSolve solve = experiments::solveScenario(viscousReference(objective, scheme));
+  ASSERT_TRUE(solve.result.isOptimal()) << solve.result.message;
+  EXPECT_TRUE(solve.summary.at("scp_converged").get<bool>());
+  EXPECT_GE(solve.summary.at("scp_iterations").get<int>(), 1);
+  // The verifier's torques carry the exact Fv q' sqrt(b).
+  EXPECT_TRUE(solve.verification.passed) << solve.verification.failure;
+  EXPECT_LE(solve.verification.max_relative_torque_violation, 1e-7);
+  if (scheme == Discretization::kSafe) {
+    EXPECT_LE(solve.verification.max_torque_violation_dense, 1e-6);
+  }
+  // The converged problem is exact at its solution: its objective is the verifier's.
+  EXPECT_NEAR(solve.result.objective_value, solve.verification.objective, 1e-7 * solve.verification.objective);
+  // Viscous friction costs time or energy against the Coulomb-only optimum.
+  experiments::Scenario coulomb = viscousReference(objective, scheme);
+  coulomb.settings.friction = Friction::kCoulomb;
+  const experiments::ScenarioSolve reference = experiments::solveScenario(coulomb);
+  ASSERT_TRUE(reference.result.isOptimal());
+  EXPECT_GT(solve.verification.objective, reference.verification.objective * (1.0 + 1e-4));
+}
+
+TEST(SequentialConvex, TimeOptimalSafeConvergesWithinTheExactTorqueLimits) {
+  expectConvergedAndExact(PathObjective::kTime, Discretization::kSafe);
+}
+
+TEST(SequentialConvex, EnergyOptimalMidpointConvergesWithinTheExactTorqueLimits) {
+  expectConvergedAndExact(PathObjective::kEnergy, Discretization::kMidpoint);
+}
+
+TEST(SequentialConvex, TimeOptimalMidpointRidesAnExactTorqueLimit) {
+  // Not merely feasible: the time optimum has a torque at its limit with
+  // the exact viscous term (the bound is exact at the converged reference).
+  const experiments::ScenarioSolve solve =
+      experiments::solveScenario(viscousReference(PathObjective::kTime, Discretization::kMidpoint));
+  ASSERT_TRUE(solve.result.isOptimal()) << solve.result.message;
+  const PathParameterData& data = solve.problem->data();
+  double largest = 0.0;
+  for (int i = 0; i < data.numIntervals(); ++i) {
+    for (int j = 0; j < data.numJoints(); ++j) {
+      const double tau = solve.verification.tau_mid(j, i);
+      largest = std::max(largest, tau > 0.0 ? tau / data.tau_max[j] : tau / data.tau_min[j]);
+    }
+  }
+  EXPECT_NEAR(largest, 1.0, 1e-6);
+}
+
+TEST(SequentialConvex, WithoutViscousFrictionTheResultIsTheCoulombOptimum) {
+  experiments::Scenario scenario = viscousReference(PathObjective::kEnergy, Discretization::kMidpoint);
+  experiments::Scenario coulomb = scenario;
+  coulomb.settings.friction = Friction::kCoulomb;
+  const experiments::ScenarioSolve a = experiments::solveScenario(coulomb);
+  // The planar arm with zero damping: scenario data built with Fv = 0 is
+  // Coulomb data, so the two friction settings give the same numbers.
+  const std::string dir = ::testing::TempDir();
+  const std::string urdf = dir + "/zero_damping.urdf";
+  {
+    std::ifstream in(scenario.robot_path);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream out(urdf);
+    std::size_t from = 0;
+    for (std::size_t at = text.find("damping=\""); at != std::string::npos; at = text.find("damping=\"", from)) {
+      out << text.substr(from, at + 9 - from) << "0";
+      from = text.find('"', at + 9);
+    }
+    out << text.substr(from);
+  }
+  scenario.robot_path = urdf;
+  scenario.robot.urdf_path = urdf;
+  coulomb.robot_path = urdf;
+  coulomb.robot.urdf_path = urdf;
+  const experiments::ScenarioSolve viscous = experiments::solveScenario(scenario);
+  const experiments::ScenarioSolve plain = experiments::solveScenario(coulomb);
+  ASSERT_TRUE(plain.result.isOptimal());
+  EXPECT_EQ(viscous.problem->data().friction, Friction::kCoulomb);
+  EXPECT_EQ(viscous.result.x, plain.result.x);
+  EXPECT_EQ(viscous.result.objective_value, plain.result.objective_value);
+  // And the URDF's Coulomb-only problem is the same problem as the zero-damping one.
+  EXPECT_EQ(a.result.objective_value, plain.result.objective_value);
+}
+
+TEST(SequentialConvex, ABadFrictionNameIsRefusedWithOneLine) {
+  const std::string path = ::testing::TempDir() + "/bad_friction.yaml";
+  std::ifstream in(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("friction: coulomb ");
+  ASSERT_NE(at, std::string::npos);
+  {
+    std::ofstream out(path);
+    out << text.substr(0, at) << "friction: dry     " << text.substr(at + 18);
+  }
+  try {
+    (void)experiments::loadScenario(path);  // robot: irb120, by name
+    FAIL() << "a bad friction name was accepted";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("friction"), std::string::npos) << message;
+    EXPECT_NE(message.find("dry"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace catchopt::testing
