@@ -10,6 +10,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path/quartic_path.hpp"
+#include "catchopt/solvers/sequential_convex.hpp"
 
 namespace catchopt {
 
@@ -203,9 +204,7 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.objective = options_.objective;
   settings_.gamma = options_.gamma;
   settings_.discretization = options_.discretization;
-  // The loop's optimizer leaves viscous friction out (the report's model):
-  // its per-sample linearization is not built yet (docs/formulation.md).
-  settings_.friction = Friction::kCoulomb;
+  settings_.friction = options_.friction;
   // The dense samples serve the safe rows' curvature bounds and the
   // verifier's dense torque figure, which the loop does not record: in
   // midpoint mode they would only double the per-sample cost.
@@ -215,7 +214,9 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   const double remaining = target_.t_catch - t;
   settings_.t_catch.reset();
   if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;
-  const PathParameterData& data = builder_.build(model_, data_, *path_, settings_);
+  const PathParameterData& built = builder_.build(model_, data_, *path_, settings_);
+  if (built.hasViscousFriction()) linearizeViscousFriction(built);
+  const PathParameterData& data = builder_.data();
   if (problem_ && problem_->update(data)) return;
   // First solve, or the structure changed (T_catch dropped): a new problem
   // and a session prepared for it.
@@ -228,6 +229,26 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   x0_.resize(problem_->numVariables());
   warm_a_.resize(data.num_points - 1);
   warm_b_.resize(data.num_points);
+}
+
+void ShrinkingHorizonController::linearizeViscousFriction(const PathParameterData& built) {
+  const int N = built.num_points;
+  viscous_reference_.resize(N);
+  if (stored_.valid) {
+    // One linearization per sample: around the previous solution, shifted
+    // onto the new grid as the warm start is.
+    for (int i = 0; i < N; ++i) viscous_reference_[i] = std::max(0.0, stored_.bAt(built.gridPoint(i)));
+  } else {
+    // No solution yet: the offline programme gives the first reference.
+    const SequentialConvexResult programme =
+        solveSequentialConvex(built, {options_.objective, options_.gamma}, options_.problem, solver_);
+    viscous_reference_.setZero();
+    if (programme.result.hasSolution()) {
+      Eigen::VectorXd a;
+      programme.problem->unpack(programme.result.x, a, viscous_reference_);
+    }
+  }
+  builder_.setViscousReference(viscous_reference_);
 }
 
 void ShrinkingHorizonController::prepareWarmStart() {

@@ -102,6 +102,11 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
     if (!scheme) node.fail("discretization", "expected midpoint or safe, got '" + *name + "'");
     o.discretization = *scheme;
   }
+  if (auto name = node.optionalString("friction")) {
+    auto friction = frictionFromString(*name);
+    if (!friction) node.fail("friction", "expected coulomb or coulomb_viscous, got '" + *name + "'");
+    o.friction = *friction;
+  }
 }
 
 // q_init and the initial cubic's slopes; the ball's catch plan from q_init.

@@ -223,7 +223,7 @@ void PathParameterBuilder::fillViscous(bool viscous) {
   if (out.viscous_reference.size() != out.num_points) {
     out.viscous_reference = Eigen::VectorXd::Zero(out.num_points);
   }
-  setViscousReference(out, out.viscous_reference);  // elementwise: aliasing is safe
+  catchopt::setViscousReference(out, out.viscous_reference);  // elementwise: aliasing is safe
 }
 
 void JointSpeedBound::compute(const GeometricPath& path, PathParameterData& out) {

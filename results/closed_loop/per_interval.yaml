@@ -15,6 +15,7 @@ problem:                                     # the problem every solve of the lo
   torque_limits: peak                        # the URDF's effort limits (the only set the loop takes)
   velocity_limits: false                     # the report's torque-only problem
   discretization: midpoint                   # the report's midpoint collocation
+  friction: coulomb                          # the report's model (no viscous friction in the optimizer)
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
   velocity: [-3.15, 0.0, 2.86]               # [m/s]

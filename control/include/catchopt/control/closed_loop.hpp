@@ -103,6 +103,12 @@ struct ClosedLoopOptions {
   /// kSafe (default) on the whole interval, kMidpoint at the midpoints only
   /// (the report's collocation).
   Discretization discretization = Discretization::kSafe;
+  /// The optimizer's friction (PathParameterSettings::friction). With
+  /// kCoulombViscous the first solve runs the sequential convex programme
+  /// (solvers/sequential_convex.hpp) for its reference, and every later
+  /// sample linearizes the viscous term once, around the previous solution
+  /// shifted onto the new grid: one solve per sample.
+  Friction friction = Friction::kCoulombViscous;
   /// Simulated time after the (last) T_catch [s], >= 0.
   double time_after_catch = 0.2;
   /// A catch: the tool within catch_radius [m] of the ball at its arrival

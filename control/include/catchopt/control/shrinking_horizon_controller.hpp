@@ -102,6 +102,9 @@ class ShrinkingHorizonController {
   bool solve(double s_now, double b_init, double t, ClosedLoopSample& sample);
   void updateProblem(double s_now, double b_init, double t);
   void prepareWarmStart();
+  /// With viscous friction: the bound's reference into the builder's data
+  /// (the previous solution shifted; the first time, the offline programme's).
+  void linearizeViscousFriction(const PathParameterData& built);
   bool acceptSolution(const SolveResult& result, ClosedLoopSample& sample);
   void interpolate(double s_now, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm, bool solved_now,
                    ClosedLoopSample& sample);
@@ -116,6 +119,7 @@ class ShrinkingHorizonController {
   DiscretePath discrete_;
   CatchTarget target_;
   StoredSolution stored_;
+  Eigen::VectorXd viscous_reference_;
   ControllerMode mode_ = ControllerMode::kWait;
   PlantCommand command_;
   std::vector<TerminationStep> termination_;

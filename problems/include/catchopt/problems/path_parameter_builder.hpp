@@ -12,6 +12,7 @@
 #include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/problems/path_objective.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
+#include "catchopt/problems/viscous_friction.hpp"
 
 namespace catchopt {
 
@@ -127,6 +128,11 @@ class PathParameterBuilder {
   const PathParameterData& build(const Model& model, Data& data, const GeometricPath& path,
                                  const PathParameterSettings& settings);
   const PathParameterData& data() const { return data_; }
+  /// The viscous bound's reference of the data built last
+  /// (catchopt::setViscousReference; no-op for kCoulomb data).
+  void setViscousReference(const Eigen::Ref<const Eigen::VectorXd>& b_ref) {
+    catchopt::setViscousReference(data_, b_ref);
+  }
 
  private:
   // The dense samples and, with kSafe, the curvature bounds into data_.
