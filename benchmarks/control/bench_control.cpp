@@ -64,6 +64,7 @@ PathParameterSettings settingsAt(int N, double s_now, double b_init, double rema
   settings.objective = objective;
   settings.discretization = Discretization::kMidpoint;  // the report's midpoint collocation
   settings.velocity_limits = false;  // the report's torque-only problem
+  settings.friction = Friction::kCoulomb;  // the report's model
   if (objective != PathObjective::kTime) settings.t_catch = remaining;
   return settings;
 }

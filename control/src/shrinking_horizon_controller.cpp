@@ -183,8 +183,11 @@ void ShrinkingHorizonController::interpolate(double s_now, const Eigen::VectorXd
                                              bool solved_now, ClosedLoopSample& sample) {
   const int j = stored_.intervalAt(s_now);
   const SolutionInterval interval{stored_.s[j], stored_.s[j + 1], stored_.a[j], stored_.b[j], stored_.b[j + 1]};
+  // The feedforward in the optimizer's friction model.
+  InterpolationOptions interpolation = options_.interpolation;
+  interpolation.viscous_friction = options_.friction == Friction::kCoulombViscous;
   interpolateTorque(model_, data_, *path_, interval, s_now, qm, qdm, options_.sample_time, interpolated_,
-                    options_.interpolation);
+                    interpolation);
   command_.tau_ff = interpolated_.tau;
   command_.q_ref = interpolated_.q_ref;
   command_.qd_ref = interpolated_.qd_ref;

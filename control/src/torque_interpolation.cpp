@@ -50,6 +50,7 @@ void interpolateTorque(const Model& model, Data& data, const GeometricPath& path
   out.tau = w.inertial + w.coriolis + data.g;
   for (int j = 0; j < n; ++j)
     if (dq_ds[j] != 0.0) out.tau[j] += model.coulomb_friction[j] * (dq_ds[j] > 0.0 ? 1.0 : -1.0);
+  if (options.viscous_friction) out.tau += model.viscous_friction.cwiseProduct(dq_ds) * std::sqrt(out.b_inter);
 
   out.delta_s = sample_time * std::sqrt(out.b_inter) + alpha * sample_time * sample_time / 4.0;
   out.s_ref = std::clamp(s + out.delta_s, 0.0, 1.0);

@@ -143,6 +143,8 @@ TimeTrajectory sampleTrajectory(const Model& model, const GeometricPath& path, c
     for (int j = 0; j < nq; ++j) {
       // Fs sgn(q'), sgn(0) = 0, as the path dynamics have it (path_dynamics.cpp).
       if (dq[j] != 0.0) out.tau(j, k) += model.coulomb_friction[j] * (dq[j] > 0.0 ? 1.0 : -1.0);
+      // Fv qd where the problem carries viscous friction (kCoulombViscous).
+      if (data.hasViscousFriction()) out.tau(j, k) += model.viscous_friction[j] * out.qd(j, k);
     }
   }
   return out;

@@ -17,14 +17,14 @@ namespace {
 // no noise), a coarse grid to keep the test short.
 const char* kPerfectConfig = R"(
 path: {q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0], tangent_factors: [1, 1]}
-problem: {N: 10, objective: energy}
+problem: {N: 10, objective: energy, friction: coulomb}
 ball: {position: [2.0, 0.0, 0.0], velocity: [-3.15, 0.0, 2.86]}
 loop: {time_after_catch: 0.05, plant: {viscous_friction_scale: 0.0}}
 solver: ipopt
 )";
 
-// The controller's model has no viscous friction either: the plant's is
-// removed so that the plant is the controller's model exactly.
+// The controller's model has no viscous friction (friction: coulomb), and the
+// plant's is removed, so that the plant is the controller's model exactly.
 CatchSimulationConfig perfect() {
   CatchSimulationConfig config = parseCatchSimulationConfig(kPerfectConfig, "perfect");
   return config;
@@ -150,6 +150,7 @@ TEST(ClosedLoop, RefusesBadConfigs) {
   expectRefused(base + loop + "problem: {N: 2}\n", "num_points");
   expectRefused(base + "problem: {}\nloop: {sample_time: -0.004}\n", "sample_time");
   expectRefused(base + loop + "problem: {objective: fastest}\n", "objective");
+  expectRefused(base + loop + "problem: {friction: dry}\n", "problem.friction");
   expectRefused(base + "problem: {}\nloop: {plant: {mass_scale: 0}}\n", "mass_scale");
   expectRefused(base + loop + "problem: {}\nsolver: simplex\n", "simplex");
   expectRefused(base + loop + "problem: {torque_limits: holding}\n", "problem.torque_limits: simulate");

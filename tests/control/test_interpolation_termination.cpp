@@ -39,12 +39,16 @@ TEST(Interpolation, ReproducesTheNlpTorqueAtGridPoints) {
   const PathVerification verification = verifyPathSolution(problem_data, settings.objectiveSpec(), a, b);
   Eigen::VectorXd q(6), dq(6), ddq(6);
   InterpolatedCommand out;
+  // The data carry the URDF's viscous friction (the default): so does the interpolation.
+  ASSERT_TRUE(problem_data.hasViscousFriction());
+  InterpolationOptions options;
+  options.viscous_friction = true;
   for (int k = 0; k + 1 < N; ++k) {
     const double s = problem_data.gridPoint(k);
     path.evaluate(s, q, dq, ddq);
     const Eigen::VectorXd qd = dq * std::sqrt(b[k]);  // the state on the path at s_k
     const SolutionInterval interval{s, problem_data.gridPoint(k + 1), a[k], b[k], b[k + 1]};
-    interpolateTorque(model, data, path, interval, s, q, qd, 4e-3, out);
+    interpolateTorque(model, data, path, interval, s, q, qd, 4e-3, out, options);
     EXPECT_LT((out.tau - verification.tau_grid.col(k)).norm(), 1e-8 * (1.0 + out.tau.norm())) << "k " << k;
     EXPECT_NEAR(out.b_inter, b[k], 1e-12);
   }

@@ -7,13 +7,18 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <random>
 #include <string>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
+#include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/problems/viscous_friction.hpp"
+#include "catchopt/solvers/solver_registry.hpp"
+#include "exact_viscous_nlp.hpp"
 
 namespace catchopt::testing {
 namespace {
@@ -104,6 +109,42 @@ TEST(SequentialConvex, TimeOptimalMidpointRidesAnExactTorqueLimit) {
     }
   }
   EXPECT_NEAR(largest, 1.0, 1e-6);
+}
+
+// The exact non-convex problem (speed variables with e = sqrt(b) and
+// w = sqrt(b_mid) as equalities), solved by Ipopt from a generic start,
+// against the programme's optimum: the programme's motion is feasible for
+// it, so the exact optimum is at most the programme's; the difference is
+// what the conservative chords give away at convergence.
+void expectCloseToTheExactOptimum(PathObjective objective, double tolerance) {
+  const experiments::ScenarioSolve solve =
+      experiments::solveScenario(viscousReference(objective, Discretization::kMidpoint));
+  ASSERT_TRUE(solve.result.isOptimal()) << solve.result.message;
+  const PathParameterData& data = solve.problem->data();
+  const ExactViscousNlp exact(data, objective == PathObjective::kEnergy);
+  std::unique_ptr<Solver> ipopt = makeSolver("ipopt");
+  ipopt->setOption("tol", "1e-10");
+  const SolveResult result = ipopt->solve(exact);
+  ASSERT_TRUE(result.isOptimal()) << result.message;
+  // The exact optimum, verified by the library's verifier with the exact torque.
+  const Eigen::VectorXd b = exact.profile(result.x);
+  Eigen::VectorXd a(data.numIntervals());
+  for (int i = 0; i < data.numIntervals(); ++i) a[i] = (b[i + 1] - b[i]) / (2.0 * data.ds);
+  const PathVerification check = verifyPathSolution(data, {objective}, a, b);
+  EXPECT_LE(check.max_relative_torque_violation, 1e-7);
+  const double programme = solve.verification.objective, optimum = check.objective;
+  std::cout << std::setprecision(10) << toString(objective) << ": programme " << programme << ", exact " << optimum << ", relative gap "
+            << (programme - optimum) / optimum << "\n";
+  EXPECT_LE(optimum, programme * (1.0 + 1e-7));
+  EXPECT_LE(programme - optimum, tolerance * optimum);
+}
+
+TEST(SequentialConvex, TimeOptimumAgreesWithTheExactNonConvexProblem) {
+  expectCloseToTheExactOptimum(PathObjective::kTime, 1e-5);
+}
+
+TEST(SequentialConvex, EnergyOptimumAgreesWithTheExactNonConvexProblem) {
+  expectCloseToTheExactOptimum(PathObjective::kEnergy, 1e-5);
 }
 
 TEST(SequentialConvex, WithoutViscousFrictionTheResultIsTheCoulombOptimum) {

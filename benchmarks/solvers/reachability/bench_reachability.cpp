@@ -65,6 +65,7 @@ void BM_TimeOptimalWithCoefficients(benchmark::State& state) {
   settings.b_init = kBInit;
   settings.discretization = catchopt::Discretization::kMidpoint;  // the report's midpoint collocation
   settings.velocity_limits = false;  // the report's torque-only problem
+  settings.friction = catchopt::Friction::kCoulomb;  // the report's model
   for (auto _ : state) {
     const catchopt::PathParameterData data =
         catchopt::buildPathParameterData(reference.model, reference.data, path, settings);

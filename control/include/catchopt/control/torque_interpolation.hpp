@@ -49,6 +49,9 @@ struct InterpolationOptions {
   /// Use the measured slope qd_now / sqrt(b_inter) (the report); false: the
   /// path's q'(s_now) always (a variant for the tests and the comparison).
   bool measured_slope = true;
+  /// Add the viscous friction Fv q' sqrt(b_inter) (the optimizer's model with
+  /// Friction::kCoulombViscous; the controller sets it from its friction).
+  bool viscous_friction = false;
 };
 
 struct InterpolatedCommand {

@@ -11,9 +11,9 @@
 //   g(s)  = G(q) + Fs sgn(q')
 //   fv(s) = Fv q'
 //
-// The viscous term fv s' is not affine in b = s'^2, so the convex
-// path-parameter problems leave it out, as the report does; it is kept here
-// as its own coefficient so that a plant simulation or a verifier can add it.
+// The viscous term fv s' is not affine in b = s'^2: the report leaves it out;
+// the path-parameter problems carry it through a linear bound at a reference
+// profile (problems/viscous_friction.hpp) with Friction::kCoulombViscous.
 
 #include <Eigen/Core>
 

@@ -20,9 +20,9 @@
 //
 // With q(s), q'(s), q''(s) of the path (GeometricPath):
 //   qd  = q'(s) s',    qdd = q'(s) s'' + q''(s) s'^2,
-//   tau = rnea(q, qd, qdd) + Fs sgn(q'(s))
+//   tau = rnea(q, qd, qdd) + Fs sgn(q'(s)) (+ Fv qd with Friction::kCoulombViscous)
 // the optimizer's model: tau = m a + c b + g with g = G + Fs sgn(q')
-// (path_dynamics.hpp); viscous friction is not in it and not here.
+// (path_dynamics.hpp), plus fv sqrt(b) = Fv qd where the data carry it.
 // At an interval boundary a sample takes the acceleration of the interval
 // that starts there (s'' jumps; the verifier's tau_grid does the same), the
 // last sample the last interval's.
