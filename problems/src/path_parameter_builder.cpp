@@ -219,11 +219,16 @@ void PathParameterBuilder::fillViscous(bool viscous) {
     out.fv_interval_min.resize(0, 0);
   }
   // Keep a reference of this grid (the shrinking horizon sets its own after
-  // the build); otherwise b_ref = 0: valid but loose, until an SCP step.
+  // the build); otherwise b_ref = 0 without a trust region: valid but loose
+  // (the tangent at the floor), until a sequential convex step sets one.
   if (out.viscous_reference.size() != out.num_points) {
     out.viscous_reference = Eigen::VectorXd::Zero(out.num_points);
+    out.viscous_trust_upper = Eigen::VectorXd::Constant(out.num_points, kInfinity);
+    out.viscous_reference[0] = out.b_init;
+    if (out.b_end) out.viscous_reference[out.num_points - 1] = *out.b_end;
+  } else {
+    catchopt::setViscousReference(out, out.viscous_reference);  // elementwise: aliasing is safe
   }
-  catchopt::setViscousReference(out, out.viscous_reference);  // elementwise: aliasing is safe
 }
 
 void JointSpeedBound::compute(const GeometricPath& path, PathParameterData& out) {

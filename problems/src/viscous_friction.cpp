@@ -4,11 +4,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "catchopt/problems/nonlinear_program.hpp"
+
 namespace catchopt {
 
 ViscousBound viscousBound(double f, bool upper, double x_ref, double x_hi) {
+  // x_hi >= kInfinity: no trust region, the second chord is flat
+  // (min(x / sqrt(x_r), sqrt(x_r)) <= sqrt(x) for every x >= 0).
+  const bool bounded = x_hi < kInfinity;
   x_hi = std::max(x_hi, x_ref);
-  const double x_r = std::max(x_ref, kViscousReferenceFloor * std::max(x_hi, 1.0));
+  const double x_r = std::max(x_ref, kViscousReferenceFloor * (bounded ? std::max(x_hi, 1.0) : 1.0));
   const double root = std::sqrt(x_r);
   ViscousBound bound;
   // Above sqrt for f >= 0 on the upper side, or f < 0 on the lower side: the tangent.
@@ -20,7 +25,7 @@ ViscousBound viscousBound(double f, bool upper, double x_ref, double x_hi) {
   }
   bound.count = 2;
   bound.pieces[0] = {.offset = 0.0, .slope = f / root};
-  const double slope = 1.0 / (std::sqrt(std::max(x_hi, x_r)) + root);
+  const double slope = bounded ? 1.0 / (std::sqrt(std::max(x_hi, x_r)) + root) : 0.0;
   bound.pieces[1] = {.offset = f * (root - slope * x_r), .slope = f * slope};
   return bound;
 }

@@ -197,6 +197,9 @@ TEST(SafeRandomPaths, HoldTorqueLimitsDenselyForTimeAndEnergyOptima) {
     PathParameterSettings settings;  // the code's defaults: safe, peak limits
     settings.num_points = N;
     settings.b_init = 0.0;
+    // One direct solve, checked against m a + c b + g: the Coulomb model
+    // (viscous friction in safe mode: test_viscous_friction.cpp).
+    settings.friction = Friction::kCoulomb;
     ASSERT_EQ(settings.discretization, Discretization::kSafe);
     const PathParameterData data = buildPathParameterData(ref.model, ref.data, path, settings);
     for (const auto& [objective, backend] : {std::pair{PathObjective::kTime, std::string("reachability")},

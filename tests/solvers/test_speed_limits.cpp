@@ -64,6 +64,9 @@ TEST(SpeedLimits, HoldOnADenseResamplingOfEveryTimeOptimalResult) {
       settings.num_points = N;
       settings.velocity_limits = true;
       settings.objective = PathObjective::kTime;
+      // One direct solve: the Coulomb model (viscous friction needs the
+      // sequential convex steps; test_viscous_friction.cpp).
+      settings.friction = Friction::kCoulomb;
       const PathParameterData data = buildPathParameterData(robot.model, robot.data, path, settings);
       const auto problem = makePathParameterProblem(data, settings.objectiveSpec());
       for (const std::string backend : {"reachability", "ipopt", "ipm"}) {

@@ -50,7 +50,9 @@ inline constexpr double kViscousReferenceFloor = 1e-6;
 inline constexpr double kViscousTrustFactor = 4.0;
 
 /// f sqrt(x) bounded on the side `upper` around x_ref, valid on [0, x_hi]
-/// (x_hi >= x_ref; the tangent is valid everywhere).
+/// (x_hi >= x_ref; the tangent is valid everywhere). x_hi >= kInfinity: the
+/// second chord is flat, sqrt(x_r), valid for every x >= 0 (the builder's
+/// data before any reference is set).
 ViscousBound viscousBound(double f, bool upper, double x_ref, double x_hi);
 
 /// Sets data.viscous_reference = b_ref (dim N, >= 0; b_0 and a fixed b_end

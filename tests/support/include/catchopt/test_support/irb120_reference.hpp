@@ -23,6 +23,7 @@ struct Irb120Reference {
     settings.s_begin = s_begin;
     settings.objective = PathObjective::kTime;
     settings.velocity_limits = false;  // the report's torque-only problem
+    settings.friction = Friction::kCoulomb;  // the report's model
     return buildPathParameterData(model, data, path(curvature), settings);
   }
 };

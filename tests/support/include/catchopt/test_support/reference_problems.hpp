@@ -31,10 +31,11 @@ inline CubicPath referencePath(double curvature = 0.0) {
 }
 
 /// The report's torque-only problem: the settings' defaults without the
-/// joint speed limits.
+/// joint speed limits and without viscous friction.
 inline PathParameterSettings torqueOnlySettings() {
   PathParameterSettings settings;
   settings.velocity_limits = false;
+  settings.friction = Friction::kCoulomb;
   return settings;
 }
 
