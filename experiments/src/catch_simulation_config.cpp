@@ -103,6 +103,11 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
     if (!scheme) node.fail("discretization", "expected midpoint or safe, got '" + *name + "'");
     o.discretization = *scheme;
   }
+  if (auto name = node.optionalString("friction")) {
+    auto friction = frictionFromString(*name);
+    if (!friction) node.fail("friction", "expected coulomb or coulomb_viscous, got '" + *name + "'");
+    o.friction = *friction;
+  }
 }
 
 // The first path of any kind (catch_simulation.hpp): cubic, quartic and
