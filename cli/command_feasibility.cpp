@@ -2,7 +2,10 @@
 // verdict of the reachability analysis (docs/reachability.md) for a
 // scenario's grid and b_init -- feasible or not, the interval of feasible
 // b_init, and where infeasible the first empty stage and the limiting joint
-// -- with the least time T_min against the scenario's T_catch.
+// -- with the least time T_min against the scenario's T_catch. With viscous
+// friction in the problem the verdict comes from re-linearized analyses
+// (computeRelinearizedTimeOptimalProfile): "feasible" is proven, an
+// infeasible verdict and the interval's ends are conservative.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -89,6 +92,8 @@ nlohmann::json feasibilityJson(const Model& model, const PathParameterData& prob
       {"t_catch", problem_data.t_catch ? nlohmann::json(*problem_data.t_catch) : nlohmann::json()},
       {"N", problem_data.num_points},
       {"s_begin", problem_data.s_begin},
+      {"friction", toString(problem_data.friction)},
+      {"viscous_linearizations", profile.viscous_linearizations},
       {"message", report.feasible ? profile.message : report.message}};
 }
 
@@ -131,7 +136,7 @@ void run(const FeasibilityArguments& args) {
   const PathParameterData problem_data = buildPathParameterData(model, data, *path, settings);
   const double coefficients_ms = msSince(start);
   start = std::chrono::steady_clock::now();
-  const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_data, options);
+  const TimeOptimalProfile profile = computeRelinearizedTimeOptimalProfile(problem_data, options);
   const double analysis_ms = msSince(start);
 
   nlohmann::json out = feasibilityJson(model, problem_data, profile);

@@ -24,6 +24,6 @@ ball:
 loop:
   termination_tolerance: 0.25              # as experiments/closed_loop.yaml
   catch_radius: 0.02                       # [m]
-  plant:                                   # the simulated arm: the controller's model
-    viscous_friction_scale: 0.0            # without the URDF's viscous friction, which the optimizer leaves out
+  # The plant is the controller's model, the URDF's viscous friction included
+  # (the optimizer models it: problem.friction defaults to coulomb_viscous).
 solver: ipm

@@ -118,7 +118,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
     // torque (and velocity/acceleration) limits; the greedy profile's T,
     // the least duration the grid allows when certified, decides T_catch.
     start = std::chrono::steady_clock::now();
-    const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_data);
+    const TimeOptimalProfile profile = computeRelinearizedTimeOptimalProfile(problem_data);
     summary["oracle_ms"] = msSince(start);
     const ReachabilityReport& report = profile.report;
     const BInterval& k0 = report.b_init_interval;
@@ -131,6 +131,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
     summary["oracle_limiting_joint"] = report.limiting_joint;
     summary["oracle_min_duration_s"] = jsonNumber(profile.duration);
     summary["oracle_certified"] = profile.optimality_certified;
+    summary["oracle_viscous_linearizations"] = profile.viscous_linearizations;
     summary["oracle_message"] = report.message;  // the diagnosis: which stage, which limits
     if (!report.feasible) {
       summary["oracle_feasible"] = false;

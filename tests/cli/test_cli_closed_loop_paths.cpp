@@ -28,7 +28,7 @@ std::string scratchFile(const std::string& name, const std::string& text) {
 std::string withBall(const std::string& ball) {
   return "robot: irb120\n"
          "path: {kind: waypoints, file: " CATCHOPT_SOURCE_DIR "/experiments/examples/irb120_waypoints.csv}\n"
-         "problem: {N: 15, objective: energy}\n" +
+         "problem: {N: 15, objective: energy, friction: coulomb}\n" +
          ball +
          "loop: {termination_tolerance: 0.25, plant: {viscous_friction_scale: 0.0}}\n"
          "solver: ipm\n";

@@ -23,9 +23,10 @@ namespace {
 
 const std::string kExamples = CATCHOPT_SOURCE_DIR "/experiments/examples";
 
-// A perfect plant (the controller's model, no noise), a coarse grid.
+// A perfect plant (the controller's model, no noise, no viscous friction
+// and none in the optimizer), a coarse grid.
 const char* kLoopAndProblem = R"(
-problem: {N: 15, objective: energy}
+problem: {N: 15, objective: energy, friction: coulomb}
 loop: {time_after_catch: 0.05, termination_tolerance: 0.25, plant: {viscous_friction_scale: 0.0}}
 solver: ipm
 )";
@@ -177,7 +178,7 @@ path:
     - [0.0, 0.35, -0.02, 0.0, 0.0, 0.0]
     - [0.0, 0.7, -0.05, 0.0, -0.7, 0.0]
     - [0.05, 1.0, -0.1, 0.0, -1.4, 0.0]
-problem: {N: 15, objective: energy, velocity_limits: false, discretization: midpoint}
+problem: {N: 15, objective: energy, velocity_limits: false, discretization: midpoint, friction: coulomb}
 ball: {position: [2.0, 0.0, 0.0], velocity: [-3.15, 0.0, 2.86]}
 loop:
   time_after_catch: 0.05

@@ -20,7 +20,11 @@ namespace {
 
 const std::string kExample = std::string(CATCHOPT_SOURCE_DIR) + "/experiments/examples/planar3_cubic.yaml";
 
-// Every accepting backend's verified optimum agrees with Ipopt's.
+// The structure-exploiting backends' verified optima agree with Ipopt's.
+// NLopt's SLSQP and Ceres take tens of seconds per solve here under the
+// sequential convex programme of the viscous friction; their agreement with
+// the others is checked on the registry's reference problems
+// (tests/solvers/test_cross_backend.cpp, test_small_problems.cpp).
 void solveAndCrossCheck(PathObjective objective) {
   Scenario scenario = loadScenario(kExample);
   ASSERT_EQ(scenario.robot.name, "planar3");
@@ -34,7 +38,7 @@ void solveAndCrossCheck(PathObjective objective) {
   ASSERT_TRUE(std::isfinite(optimum) && optimum > 0.0);
   int agreeing = 0;
   for (const std::string& backend : backendsAccepting(*reference.problem)) {
-    if (backend == "ipopt") continue;
+    if (backend != "ipm" && backend != "reachability") continue;
     Scenario other = scenario;
     other.solver = backend;
     const ScenarioSolve solve = solveScenario(other, options);

@@ -16,4 +16,4 @@ catchopt_add_test(test_safe_discretization SOURCES test_safe_discretization.cpp
 
 # Viscous friction: the linear bound, the sequential convex programme.
 catchopt_add_test(test_viscous_friction SOURCES test_viscous_friction.cpp
-  LIBS catchopt::experiments catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)
+  LIBS catchopt::experiments catchopt::solver_reachability catchopt::solvers catchopt::problems catchopt::core catchopt::test_support)

@@ -15,8 +15,11 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
+#include "catchopt/core/dynamics.hpp"
+#include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/problems/viscous_friction.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
 #include "catchopt/solvers/solver_registry.hpp"
 #include "exact_viscous_nlp.hpp"
 
@@ -179,6 +182,35 @@ TEST(SequentialConvex, WithoutViscousFrictionTheResultIsTheCoulombOptimum) {
   EXPECT_EQ(viscous.result.objective_value, plain.result.objective_value);
   // And the URDF's Coulomb-only problem is the same problem as the zero-damping one.
   EXPECT_EQ(a.result.objective_value, plain.result.objective_value);
+}
+
+// The oracle re-linearized at its own greedy profile proves the viscous
+// time optimum feasible and finds its duration (the programme's optimum).
+TEST(RelinearizedOracle, ProvesTheViscousTimeOptimumFeasibleAtItsDuration) {
+  for (const Discretization scheme : {Discretization::kMidpoint, Discretization::kSafe}) {
+    const experiments::ScenarioSolve solve = experiments::solveScenario(viscousReference(PathObjective::kTime, scheme));
+    ASSERT_TRUE(solve.result.isOptimal()) << solve.result.message;
+    EXPECT_TRUE(solve.summary.at("oracle_feasible").get<bool>()) << solve.summary.at("oracle_message");
+    EXPECT_GE(solve.summary.at("oracle_viscous_linearizations").get<int>(), 1);
+    const double duration = solve.verification.duration;
+    // The programme stops when b moves by 1e-7 relative, on Ipopt's tol 1e-8.
+    EXPECT_NEAR(solve.summary.at("oracle_min_duration_s").get<double>(), duration, 1e-5 * duration)
+        << toString(scheme);
+  }
+}
+
+TEST(RelinearizedOracle, CoulombDataIsThePlainAnalysis) {
+  experiments::Scenario scenario = viscousReference(PathObjective::kTime, Discretization::kSafe);
+  scenario.settings.friction = Friction::kCoulomb;
+  const Model model = scenario.robot.loadModel();
+  Data data(model);
+  const auto path = experiments::makeScenarioPath(scenario, model);
+  const PathParameterData problem_data = buildPathParameterData(model, data, *path, scenario.settings);
+  const TimeOptimalProfile plain = computeTimeOptimalProfile(problem_data);
+  const TimeOptimalProfile relinearized = computeRelinearizedTimeOptimalProfile(problem_data);
+  EXPECT_EQ(relinearized.viscous_linearizations, 0);
+  EXPECT_EQ(relinearized.b, plain.b);
+  EXPECT_EQ(relinearized.duration, plain.duration);
 }
 
 TEST(SequentialConvex, ABadFrictionNameIsRefusedWithOneLine) {

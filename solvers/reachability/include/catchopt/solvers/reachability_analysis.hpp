@@ -132,6 +132,11 @@ struct TimeOptimalProfile {
   /// T exceeds the total-time limit, data.t_catch (the profile is still returned: T is the least
   /// duration this grid allows, when certified).
   bool exceeds_t_catch = false;
+  /// Viscous friction (computeRelinearizedTimeOptimalProfile): the torque
+  /// rows' linearizations of Fv q' sqrt(b) until the profile stopped moving
+  /// (0 for Coulomb data), and whether it did.
+  int viscous_linearizations = 0;
+  bool viscous_converged = false;
   std::string message;  ///< one line
 };
 
@@ -141,6 +146,20 @@ TimeOptimalProfile computeTimeOptimalProfile(const PathConstraintSet& constraint
                                              const ReachabilityOptions& options = {});
 /// The same with defaultPathConstraints().
 TimeOptimalProfile computeTimeOptimalProfile(const PathParameterData& data, const ReachabilityOptions& options = {});
+
+/// The same for data with viscous friction (Friction::kCoulombViscous),
+/// whose torque rows bound Fv q' sqrt(b) linearly around a reference profile
+/// (problems/viscous_friction.hpp): the greedy profile without the viscous
+/// term is the first reference, then the analysis is repeated at its own
+/// greedy profile until b moves by at most b_tolerance max(1, max b), at most
+/// max_linearizations times. Each linearization bounds the exact torque on
+/// the side each limit needs, so a feasible verdict is proven for the exact
+/// problem; an infeasible one, and the b_init interval's ends, are
+/// conservative (the exact sets may be larger). Coulomb data: exactly
+/// computeTimeOptimalProfile(data, options).
+TimeOptimalProfile computeRelinearizedTimeOptimalProfile(const PathParameterData& data,
+                                                         const ReachabilityOptions& options = {},
+                                                         int max_linearizations = 30, double b_tolerance = 1e-9);
 
 /// T of a profile b (dim N) on data's grid: sum_i 2 ds / (sqrt(b_i) +
 /// sqrt(b_{i+1})), +inf where b_i = b_{i+1} = 0.
