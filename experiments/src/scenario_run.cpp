@@ -51,6 +51,64 @@ void sampleScenarioTrajectory(const Model& model, const GeometricPath& path, con
   out.trajectory = sampleTrajectory(model, path, problem.data(), b, sampling);
   out.trajectory_message = "sampled";
 }
+// The sequential convex programme's steps (viscous friction only).
+void addProgrammeSummary(const SequentialConvexResult& programme, nlohmann::json& summary) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const SequentialConvexStep& step : programme.steps) {
+    steps.push_back({{"status", toString(step.status)}, {"objective", jsonNumber(step.objective)},
+                     {"max_b_change", step.max_b_change}, {"solver_iterations", step.solver_iterations}});
+  }
+  summary["scp_steps"] = steps;
+  summary["scp_iterations"] = static_cast<int>(programme.steps.size()) - 1;
+  summary["scp_converged"] = programme.converged;
+}
+
+// The catch configuration and, for a ball scenario, the throw.
+void addCatchSummary(const Scenario& scenario, nlohmann::json& summary) {
+  auto list = [](const auto& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  summary["q_catch"] = list(scenario.q_catch);
+  if (scenario.ball) {
+    summary["ball_position"] = list(scenario.ball->position);
+    summary["ball_velocity"] = list(scenario.ball->velocity);
+    summary["catch_point"] = list(scenario.ball->catch_point);
+    summary["ball_t_catch"] = scenario.ball->t_catch;
+    if (scenario.ball->random_seed) summary["ball_random_seed"] = *scenario.ball->random_seed;
+  }
+}
+
+// The oracle's verdict on the same data (computeRelinearizedTimeOptimalProfile).
+void addOracleSummary(const PathParameterData& problem_data, nlohmann::json& summary) {
+  // The verdict for the same discrete problem (exact with Coulomb friction;
+  // with viscous friction a feasible verdict is proven, the rest
+  // conservative): K_0 decides the torque (and velocity/acceleration)
+  // limits; the greedy profile's T, the least duration the grid allows when
+  // certified, decides T_catch.
+  const auto start = std::chrono::steady_clock::now();
+  const TimeOptimalProfile profile = computeRelinearizedTimeOptimalProfile(problem_data);
+  summary["oracle_ms"] = msSince(start);
+  const ReachabilityReport& report = profile.report;
+  const BInterval& k0 = report.b_init_interval;
+  summary["oracle_feasible_torque"] = report.feasible;
+  summary["oracle_b_init_interval"] =
+      k0.empty() ? nlohmann::json::array({nullptr, nullptr}) : nlohmann::json::array({jsonNumber(k0.lower), jsonNumber(k0.upper)});
+  summary["oracle_b_init_lower"] = k0.empty() ? nlohmann::json() : jsonNumber(k0.lower);
+  summary["oracle_b_init_upper"] = k0.empty() ? nlohmann::json() : jsonNumber(k0.upper);
+  summary["oracle_first_empty_stage"] = report.first_empty_stage;
+  summary["oracle_limiting_joint"] = report.limiting_joint;
+  summary["oracle_min_duration_s"] = jsonNumber(profile.duration);
+  summary["oracle_certified"] = profile.optimality_certified;
+  summary["oracle_viscous_linearizations"] = profile.viscous_linearizations;
+  summary["oracle_message"] = report.message;  // the diagnosis: which stage, which limits
+  if (!report.feasible) {
+    summary["oracle_feasible"] = false;
+  } else if (!problem_data.t_catch || !profile.exceeds_t_catch) {
+    summary["oracle_feasible"] = true;
+  } else {
+    // T_min > T_catch proves infeasibility only if T_min is certified minimal.
+    summary["oracle_feasible"] = profile.optimality_certified ? nlohmann::json(false) : nlohmann::json();
+  }
+}
+
 }  // namespace
 
 ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& options) {
@@ -88,60 +146,15 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
   summary = resultJson(*out.problem, out.result, verification, times);
   summary["torque_limits"] = scenario.torque_limit_rule;
   summary["friction"] = toString(problem_data.friction);
-  if (problem_data.hasViscousFriction()) {
-    nlohmann::json steps = nlohmann::json::array();
-    for (const SequentialConvexStep& step : programme.steps) {
-      steps.push_back({{"status", toString(step.status)}, {"objective", jsonNumber(step.objective)},
-                       {"max_b_change", step.max_b_change}, {"solver_iterations", step.solver_iterations}});
-    }
-    summary["scp_steps"] = steps;
-    summary["scp_iterations"] = static_cast<int>(programme.steps.size()) - 1;
-    summary["scp_converged"] = programme.converged;
-  }
+  if (problem_data.hasViscousFriction()) addProgrammeSummary(programme, summary);
   summary["max_relative_torque_violation"] = verification.max_relative_torque_violation;
   summary["max_velocity_violation_dense"] = verification.max_velocity_violation_dense;
   // Active means the optimum uses (almost) all the time it is given.
   if (problem_data.t_catch && std::isfinite(verification.duration)) {
     summary["t_catch_active"] = verification.duration >= *problem_data.t_catch * (1.0 - 1e-4);
   }
-  auto list = [](const auto& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
-  summary["q_catch"] = list(scenario.q_catch);
-  if (scenario.ball) {
-    summary["ball_position"] = list(scenario.ball->position);
-    summary["ball_velocity"] = list(scenario.ball->velocity);
-    summary["catch_point"] = list(scenario.ball->catch_point);
-    summary["ball_t_catch"] = scenario.ball->t_catch;
-    if (scenario.ball->random_seed) summary["ball_random_seed"] = *scenario.ball->random_seed;
-  }
-  if (options.with_oracle) {
-    // The exact verdict for the same discrete problem: K_0 decides the
-    // torque (and velocity/acceleration) limits; the greedy profile's T,
-    // the least duration the grid allows when certified, decides T_catch.
-    start = std::chrono::steady_clock::now();
-    const TimeOptimalProfile profile = computeRelinearizedTimeOptimalProfile(problem_data);
-    summary["oracle_ms"] = msSince(start);
-    const ReachabilityReport& report = profile.report;
-    const BInterval& k0 = report.b_init_interval;
-    summary["oracle_feasible_torque"] = report.feasible;
-    summary["oracle_b_init_interval"] =
-        k0.empty() ? nlohmann::json::array({nullptr, nullptr}) : nlohmann::json::array({jsonNumber(k0.lower), jsonNumber(k0.upper)});
-    summary["oracle_b_init_lower"] = k0.empty() ? nlohmann::json() : jsonNumber(k0.lower);
-    summary["oracle_b_init_upper"] = k0.empty() ? nlohmann::json() : jsonNumber(k0.upper);
-    summary["oracle_first_empty_stage"] = report.first_empty_stage;
-    summary["oracle_limiting_joint"] = report.limiting_joint;
-    summary["oracle_min_duration_s"] = jsonNumber(profile.duration);
-    summary["oracle_certified"] = profile.optimality_certified;
-    summary["oracle_viscous_linearizations"] = profile.viscous_linearizations;
-    summary["oracle_message"] = report.message;  // the diagnosis: which stage, which limits
-    if (!report.feasible) {
-      summary["oracle_feasible"] = false;
-    } else if (!problem_data.t_catch || !profile.exceeds_t_catch) {
-      summary["oracle_feasible"] = true;
-    } else {
-      // T_min > T_catch proves infeasibility only if T_min is certified minimal.
-      summary["oracle_feasible"] = profile.optimality_certified ? nlohmann::json(false) : nlohmann::json();
-    }
-  }
+  addCatchSummary(scenario, summary);
+  if (options.with_oracle) addOracleSummary(problem_data, summary);
   return out;
 }
 
