@@ -82,32 +82,20 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   if (node.has("acceleration_limits")) unsupported("acceleration_limits", "not in the closed loop");
   auto& o = c.loop;
   o.num_points = node.optionalInt("N").value_or(PathParameterSettings{}.num_points);
-  const std::string objective = node.optionalString("objective").value_or("time");
-  const auto parsed = pathObjectiveFromString(objective);
-  if (!parsed) node.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
-  o.objective = *parsed;
-  o.gamma = node.optionalDouble("gamma").value_or(1.0);
+  experiments::ProblemModelKeys keys{PathObjective::kTime, 1.0, true, o.discretization, o.friction, o.problem};
+  keys.problem_options.device = SqrtDevice::kSpeedVariables;
+  keys.problem_options.eliminate_acceleration = false;
+  experiments::readProblemModelKeys(node, keys);
+  o.objective = keys.objective;
+  o.gamma = keys.gamma;
   const std::string t_catch = node.optionalString("t_catch").value_or("ball");
   if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got '" + t_catch + "'");
   o.time_constraint = t_catch == "ball";
   if (auto b = node.optionalDouble("b_init")) o.first_b_init = *b;
-  o.velocity_limits = node.optionalBool("velocity_limits").value_or(true);
-  const std::string device = node.optionalString("sqrt_device").value_or("speed_variables");
-  const auto parsed_device = sqrtDeviceFromString(device);
-  if (!parsed_device) node.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
-  o.problem.device = *parsed_device;
-  o.problem.floor_epsilon = node.optionalDouble("floor_epsilon").value_or(o.problem.floor_epsilon);
-  o.problem.eliminate_acceleration = node.optionalBool("eliminate_acceleration").value_or(false);
-  if (auto name = node.optionalString("discretization")) {
-    auto scheme = discretizationFromString(*name);
-    if (!scheme) node.fail("discretization", "expected midpoint or safe, got '" + *name + "'");
-    o.discretization = *scheme;
-  }
-  if (auto name = node.optionalString("friction")) {
-    auto friction = frictionFromString(*name);
-    if (!friction) node.fail("friction", "expected coulomb or coulomb_viscous, got '" + *name + "'");
-    o.friction = *friction;
-  }
+  o.velocity_limits = keys.velocity_limits;
+  o.discretization = keys.discretization;
+  o.friction = keys.friction;
+  o.problem = keys.problem_options;
 }
 
 // The first path of any kind (catch_simulation.hpp): cubic, quartic and

@@ -118,35 +118,21 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
   } else {
     s.t_catch = problem.getDouble("t_catch");
   }
-  const std::string objective = problem.optionalString("objective").value_or("time");
-  const auto parsed = pathObjectiveFromString(objective);
-  if (!parsed) problem.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
-  s.objective = *parsed;
-  s.gamma = problem.optionalDouble("gamma").value_or(s.gamma);
-  s.velocity_limits = problem.optionalBool("velocity_limits").value_or(s.velocity_limits);  // default on
+  ProblemModelKeys keys{PathObjective::kTime, s.gamma, s.velocity_limits, s.discretization, s.friction,
+                        scenario.problem_options};
+  keys.problem_options.device = SqrtDevice::kSpeedVariables;
+  keys.problem_options.eliminate_acceleration = false;
+  readProblemModelKeys(problem, keys);
+  s.objective = keys.objective;
+  s.gamma = keys.gamma;
+  s.velocity_limits = keys.velocity_limits;  // default on
+  s.discretization = keys.discretization;
+  s.friction = keys.friction;
+  scenario.problem_options = keys.problem_options;
   if (problem.has("acceleration_limits")) {
     s.acceleration_limits = true;
     s.acceleration_limit = vectorOf(problem, "acceleration_limits", static_cast<int>(scenario.q_init.size()));
   }
-  // discretization: midpoint (the report's collocation) | safe (the default).
-  if (const std::optional<std::string> scheme = problem.optionalString("discretization")) {
-    const auto parsed_scheme = discretizationFromString(*scheme);
-    if (!parsed_scheme) problem.fail("discretization", "expected midpoint or safe, got '" + *scheme + "'");
-    s.discretization = *parsed_scheme;
-  }
-  // friction: coulomb_viscous (the plant's, default) | coulomb (the report's).
-  if (const std::optional<std::string> friction = problem.optionalString("friction")) {
-    const auto parsed_friction = frictionFromString(*friction);
-    if (!parsed_friction) problem.fail("friction", "expected coulomb or coulomb_viscous, got '" + *friction + "'");
-    s.friction = *parsed_friction;
-  }
-  const std::string device = problem.optionalString("sqrt_device").value_or("speed_variables");
-  const auto parsed_device = sqrtDeviceFromString(device);
-  if (!parsed_device) problem.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
-  scenario.problem_options.device = *parsed_device;
-  scenario.problem_options.floor_epsilon =
-      problem.optionalDouble("floor_epsilon").value_or(scenario.problem_options.floor_epsilon);
-  scenario.problem_options.eliminate_acceleration = problem.optionalBool("eliminate_acceleration").value_or(false);
 
   readTorqueLimits(problem, scenario);
   if (std::string error; !s.IsValid(&error)) problem.fail("", error);
@@ -198,6 +184,35 @@ void applySolverOptions(const Scenario& scenario, Solver& solver) {
   const auto section = scenario.solver_options.find(solver.name());
   if (section == scenario.solver_options.end()) return;
   for (const auto& [key, value] : section->second) solver.setOption(key, value);
+}
+
+void readProblemModelKeys(const YamlReader& problem, ProblemModelKeys& keys) {
+  const std::string objective = problem.optionalString("objective").value_or(std::string(toString(keys.objective)));
+  const auto parsed = pathObjectiveFromString(objective);
+  if (!parsed) problem.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
+  keys.objective = *parsed;
+  keys.gamma = problem.optionalDouble("gamma").value_or(keys.gamma);
+  keys.velocity_limits = problem.optionalBool("velocity_limits").value_or(keys.velocity_limits);
+  // discretization: midpoint (the report's collocation) | safe (the default).
+  if (const std::optional<std::string> scheme = problem.optionalString("discretization")) {
+    const auto parsed_scheme = discretizationFromString(*scheme);
+    if (!parsed_scheme) problem.fail("discretization", "expected midpoint or safe, got '" + *scheme + "'");
+    keys.discretization = *parsed_scheme;
+  }
+  // friction: coulomb_viscous (the plant's, default) | coulomb (the report's).
+  if (const std::optional<std::string> friction = problem.optionalString("friction")) {
+    const auto parsed_friction = frictionFromString(*friction);
+    if (!parsed_friction) problem.fail("friction", "expected coulomb or coulomb_viscous, got '" + *friction + "'");
+    keys.friction = *parsed_friction;
+  }
+  PathProblemOptions& options = keys.problem_options;
+  const std::string device = problem.optionalString("sqrt_device").value_or(std::string(toString(options.device)));
+  const auto parsed_device = sqrtDeviceFromString(device);
+  if (!parsed_device) problem.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
+  options.device = *parsed_device;
+  options.floor_epsilon = problem.optionalDouble("floor_epsilon").value_or(options.floor_epsilon);
+  options.eliminate_acceleration =
+      problem.optionalBool("eliminate_acceleration").value_or(options.eliminate_acceleration);
 }
 
 const std::vector<ConfigKey>& problemConfigKeys() {

@@ -94,6 +94,20 @@ RobotDescription robotFromConfig(const ConfigDocument& document);
 /// The ConfigKey rows of `problem:`.
 const std::vector<ConfigKey>& problemConfigKeys();
 
+/// The keys of `problem:` that a solve and the closed loop read alike: the
+/// objective and its weight, the model of the limits and the friction, and
+/// how sqrt(b) enters. A key the section leaves out keeps the value given.
+struct ProblemModelKeys {
+  PathObjective objective = PathObjective::kTime;
+  double gamma = 1.0;
+  bool velocity_limits = true;
+  Discretization discretization = Discretization::kSafe;
+  Friction friction = Friction::kCoulombViscous;
+  PathProblemOptions problem_options;
+};
+/// Reads them from a `problem:` node; throws InputError naming the key.
+void readProblemModelKeys(const YamlReader& problem, ProblemModelKeys& keys);
+
 /// The scenario's path (makePath of its path section, joint ranges checked
 /// against model); the one-argument form loads the scenario's robot.
 std::unique_ptr<GeometricPath> makeScenarioPath(const Scenario& scenario, const Model& model);
