@@ -20,6 +20,7 @@
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
 #include "command_support.hpp"
@@ -33,6 +34,7 @@ struct FeasibilityArguments {
   std::string config;
   std::optional<int> N;
   std::optional<double> b_init;
+  std::vector<std::string> settings;  ///< --set KEY=VALUE
   bool json = false;
 };
 
@@ -121,7 +123,8 @@ void printFeasibility(const nlohmann::json& out, const ReachabilityReport& repor
 }
 
 void run(const FeasibilityArguments& args) {
-  experiments::Scenario scenario = experiments::loadScenario(args.config);
+  experiments::Scenario scenario = experiments::scenarioFromConfig(
+      experiments::loadConfigWithOverrides(args.config, experiments::parseKeySettings(args.settings)));
   PathParameterSettings& settings = scenario.settings;
   if (args.N) settings.num_points = *args.N;
   requireFinite(args.b_init, "--b-init");
@@ -153,6 +156,7 @@ void setup(CLI::App& app) {
   auto [command, args] = addCommand(
       app, "feasibility", "exact feasibility of a scenario's grid and b_init by reachability analysis", &run);
   command->add_option("--config", args->config, "scenario YAML file (e.g. experiments/reference.yaml)")->required();
+  addSetOption(command, args->settings);
   command->add_option("--N", args->N, "number of grid points, >= 2 (overrides the scenario)");
   command->add_option("--b-init", args->b_init, "b_0 = s'(s_begin)^2 [1/s^2], >= 0 (overrides the scenario)");
   addJsonFlag(command, args->json, "print one JSON object");

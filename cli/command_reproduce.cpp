@@ -52,6 +52,11 @@ void setupReproduce(CLI::App& app) {
   command->add_option("--jobs", args->options.jobs, "Worker processes (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--only", args->options.only, "Run only these findings (ids: see REPORT.md; repeatable)");
+  command->add_flag("--report-problem", args->options.report_problem,
+                    "Solve the report's torque-only midpoint problem (no speed limits, no viscous friction, no rotor "
+                    "inertia) instead of the defaults");
+  command->add_option("--beside", args->options.beside_dir,
+                      "A previous run's folder: its verdicts and figures are written beside this run's");
   command->add_option("--progress", args->progress, "lines (to stderr) or none")->capture_default_str();
 }
 

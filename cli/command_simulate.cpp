@@ -11,6 +11,7 @@
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/config.hpp"
+#include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/control/closed_loop_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/solver.hpp"
@@ -29,10 +30,12 @@ struct SimulateArguments {
   std::string solver;
   std::string objective;
   double first_b_init = -1.0;
+  std::vector<std::string> settings;  ///< --set KEY=VALUE
 };
 
 void runSimulate(const SimulateArguments& args) {
-  const experiments::ConfigDocument document = experiments::loadConfig(args.config);
+  const experiments::ConfigDocument document =
+      experiments::loadConfigWithOverrides(args.config, experiments::parseKeySettings(args.settings));
   CatchSimulationConfig config = catchSimulationFromConfig(document);
   if (args.num_points != 0) config.loop.num_points = args.num_points;
   if (args.sample_time != 0.0) config.loop.sample_time = args.sample_time;
@@ -68,6 +71,7 @@ void setupSimulate(CLI::App& app) {
   command->add_option("--config", args->config, "Configuration with path, problem, ball and loop sections (e.g. experiments/closed_loop.yaml)")
       ->required();
   command->add_option("--out", args->out, "Directory for closed_loop.csv and summary.json");
+  addSetOption(command, args->settings);
   addJsonFlag(command, args->json, "Print the summary as one JSON line");
   command->add_option("--N", args->num_points, "Points of the shrinking grid (overrides the file)");
   command->add_option("--ts", args->sample_time, "Controller sample time [s] (overrides the file)");

@@ -24,6 +24,7 @@
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/result_output.hpp"
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/experiments/trajectory_output.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
@@ -42,6 +43,7 @@ struct SolveArguments {
   std::optional<int> N;
   std::optional<double> b_init, t_catch, gamma;
   std::vector<std::string> solver_options;
+  std::vector<std::string> settings;  ///< --set KEY=VALUE
   bool json = false;
   bool oracle = false;
   std::string out;
@@ -70,7 +72,8 @@ nlohmann::json reportTrajectory(const SolveArguments& args, const experiments::S
 }
 
 void run(const SolveArguments& args) {
-  experiments::Scenario scenario = experiments::loadScenario(args.config);
+  experiments::Scenario scenario = experiments::scenarioFromConfig(
+      experiments::loadConfigWithOverrides(args.config, experiments::parseKeySettings(args.settings)));
   PathParameterSettings& settings = scenario.settings;
   requireFinite(args.b_init, "--b-init");
   requireFinite(args.t_catch, "--t-catch");
@@ -149,6 +152,7 @@ void setup(CLI::App& app) {
                       "coulomb (the report's) or coulomb_viscous (the URDF's viscous friction too, sequential "
                       "convex steps); overrides the scenario");
   command->add_option("--solver-option", args->solver_options, "backend option key=value (repeatable)");
+  addSetOption(command, args->settings);
   addJsonFlag(command, args->json, "print one JSON object instead of the summary");
   command->add_flag("--oracle", args->oracle, "add the reachability oracle's exact verdict (oracle_* fields)");
   command->add_option("--out", args->out, "directory for result.json, midpoints.csv and grid.csv");

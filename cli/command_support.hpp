@@ -32,6 +32,13 @@ std::pair<CLI::App*, std::shared_ptr<Arguments>> addCommand(CLI::App& app, const
   return {command, arguments};
 }
 
+/// --set KEY=VALUE (repeatable): any configuration key, named as in a sweep.
+inline void addSetOption(CLI::App* command, std::vector<std::string>& settings) {
+  command->add_option("--set", settings,
+                      "KEY=VALUE: set a configuration key before the file is read (repeatable; KEY as in a sweep: "
+                      "N, velocity_limits, armature, path.kind, ...; VALUE in YAML)");
+}
+
 inline void addJsonFlag(CLI::App* command, bool& json, const std::string& description = "Print one JSON object") {
   command->add_flag("--json", json, description);
 }

@@ -16,8 +16,6 @@ path:
   tangent_factors: [0.5, 1.5]
 
 problem:
-  discretization: midpoint  # the report's midpoint collocation
-  friction: coulomb         # the report's model (no viscous friction in the optimizer)
   N: 50                   # the report's online grid
   s_begin: 0
   b_init: 2.5             # s'(0)^2 [1/s^2]; the report's value
@@ -26,7 +24,6 @@ problem:
   objective: energy       # time | energy | time-energy
   gamma: 1
   torque_limits: peak     # peak (URDF effort) | holding (tight set) | [6 numbers]
-  velocity_limits: false  # the report's torque-only problem
   sqrt_device: speed_variables
   eliminate_acceleration: false
 

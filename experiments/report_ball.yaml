@@ -15,15 +15,12 @@ path:
   tangent_factors: [0.5, 1.5]   # as in reference.yaml
 
 problem:
-  discretization: midpoint  # the report's midpoint collocation
-  friction: coulomb         # the report's model (no viscous friction in the optimizer)
   N: 50
   b_init: 2.5
   b_end: 0
   t_catch: ball
   objective: energy
   torque_limits: peak
-  velocity_limits: false  # the report's torque-only problem
 
 solver: ipopt
 ipopt:

@@ -230,7 +230,7 @@ const std::vector<ConfigKey>& loopConfigKeys() {
       {"loop.averaging", "string", "count", "", "termination averaging: count (the report's) or duration"},
       {"loop.resolve", "string", "every_sample", "", "when to re-solve: every_sample or per_interval (the report's)"},
       {"loop.warm_start", "boolean", "true", "", "warm-start each solve from the previous solution"},
-      {"loop.b_init_speed_slack", "number", "0.05", "",
+      {"loop.b_init_speed_slack", "number", "0.15", "",
        "a measured b_init up to this fraction above the speed bound is planned from the bound, not refused"},
       {"loop.estimator", "string", "continuous", "", "path estimator of s_now: continuous or discrete"},
       {"loop.estimator_gamma", "number", "0.001", "", "weight of the slope residual of the path estimator"},

@@ -143,6 +143,8 @@ std::vector<ConfigKey> topLevelConfigKeys() {
       {"robot", "string", "irb120", "",
        "a robot name (robots/NAME/NAME.yaml), a robot YAML, or a URDF (with NAME.yaml beside it if there is one)"},
       {"solver", "string", "ipopt", "", "the backend: one of `catchopt solvers`"},
+      {"armature", "string", "robot", "",
+       "robot: the robot YAML's rotor inertia on diag(M) (docs/model.md); none: rigid links only, the report's model"},
   };
   for (const std::string& name : availableSolvers()) {
     keys.push_back({name, "map of option: value", "{}", "",

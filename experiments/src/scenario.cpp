@@ -142,11 +142,21 @@ void readProblem(const YamlReader& problem, Scenario& scenario) {
 }  // namespace
 
 RobotDescription robotFromConfig(const ConfigDocument& document) {
+  RobotDescription robot;
   try {
-    return resolveRobot(document.root().optionalString("robot").value_or("irb120"), document.baseDir());
+    robot = resolveRobot(document.root().optionalString("robot").value_or("irb120"), document.baseDir());
   } catch (const InputError& error) {
     document.root().fail("robot", error.what());
   }
+  // The report's model has rigid links only; `armature: none` keeps its
+  // figures reproducible on a robot whose YAML gives rotor inertias.
+  const std::string armature = document.root().optionalString("armature").value_or("robot");
+  if (armature == "none") {
+    robot.armature.reset();
+  } else if (armature != "robot") {
+    document.root().fail("armature", "expected robot or none, got '" + armature + "'");
+  }
+  return robot;
 }
 
 Scenario scenarioFromConfig(const ConfigDocument& document) {

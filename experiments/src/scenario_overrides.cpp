@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/config.hpp"
+#include "catchopt/core/text_file.hpp"
 
 namespace catchopt::experiments {
 
@@ -38,7 +40,10 @@ std::string valueText(const ParameterValue& value) {
 }  // namespace
 
 std::string scenarioKeyPath(const std::string& parameter_name) {
-  if (parameter_name.find('.') != std::string::npos || parameter_name == "solver") return parameter_name;
+  if (parameter_name.find('.') != std::string::npos) return parameter_name;
+  for (const ConfigKey& key : topLevelConfigKeys()) {
+    if (parameter_name == key.path) return parameter_name;
+  }
   for (const std::string& key : keyNames(problemConfigKeys(), "problem")) {
     if (parameter_name == key) return "problem." + key;
   }
@@ -73,6 +78,41 @@ Scenario cellScenario(const std::string& base_text, const SweepSpec& spec,
   const std::string text = overrideScenarioText(base_text, values);
   const std::string folder = std::filesystem::path(spec.scenario_path).parent_path().string();
   return parseScenario(text, spec.scenario_path, folder);
+}
+
+const std::vector<std::pair<std::string, ParameterValue>>& reportProblemOverrides() {
+  static const std::vector<std::pair<std::string, ParameterValue>> overrides = {
+      {"velocity_limits", std::string("false")},
+      {"discretization", std::string("midpoint")},
+      {"friction", std::string("coulomb")},
+      {"armature", std::string("none")},
+  };
+  return overrides;
+}
+
+std::vector<std::pair<std::string, ParameterValue>> parseKeySettings(const std::vector<std::string>& settings) {
+  std::vector<std::pair<std::string, ParameterValue>> overrides;
+  for (const std::string& setting : settings) {
+    const std::size_t equals = setting.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw InputError("--set: expected KEY=VALUE (e.g. --set velocity_limits=false), got '" + setting + "'");
+    }
+    overrides.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+  }
+  return overrides;
+}
+
+ConfigDocument loadConfigWithOverrides(const std::string& path,
+                                       const std::vector<std::pair<std::string, ParameterValue>>& overrides) {
+  if (overrides.empty()) return loadConfig(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  std::string text;
+  try {
+    text = overrideScenarioText(readTextFile(path), overrides);
+  } catch (const YAML::Exception& error) {
+    throw InputError(path + ": " + error.msg);
+  }
+  return parseConfig(text, path, folder.empty() ? "." : folder);
 }
 
 }  // namespace catchopt::experiments

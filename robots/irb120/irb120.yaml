@@ -22,6 +22,6 @@ workspace_sphere:
 
 # Reflected rotor inertia [kg m^2] at the joint side, J_rotor * N^2
 # (docs/model.md, "Rotor inertia": gear ratios N [DER] from the published top
-# speeds and an assumed 5000 rpm motor top speed, rotor inertias [ASM]). Off
-# until the committed results are re-run with it (they use armature 0):
-# armature: [0.432, 0.432, 0.216, 0.0442, 0.0442, 0.0252]
+# speeds and an assumed 5000 rpm motor top speed, rotor inertias [ASM]).
+# A configuration's `armature: none` leaves it out (the report's model).
+armature: [0.432, 0.432, 0.216, 0.0442, 0.0442, 0.0252]

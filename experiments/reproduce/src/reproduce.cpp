@@ -44,6 +44,9 @@ bool ReproduceOptions::IsValid(std::string* error) const {
   const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (out_dir.empty()) return fail("an output folder is needed");
   if (jobs < 0) return fail("jobs must be >= 0 (0: one per core)");
+  if (!beside_dir.empty() && !fs::is_regular_file(fs::path(beside_dir) / "findings.json")) {
+    return fail("--beside " + beside_dir + ": no findings.json there (a folder written by catchopt reproduce)");
+  }
   const std::vector<std::string> ids = findingIds();
   for (const std::string& id : only) {
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) return fail("unknown finding '" + id + "'");

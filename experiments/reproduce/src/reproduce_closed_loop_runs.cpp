@@ -35,7 +35,7 @@ constexpr int kJoint5 = 4;
 }  // namespace
 
 std::string runClosedLoopJob(const Context& context, const ClosedLoopRunSpec& spec, const fs::path& folder) {
-  CatchSimulationConfig config = loadCatchSimulationConfig(context.experiment(spec.config).string());
+  CatchSimulationConfig config = context.simulationConfig(spec.config);
   if (spec.num_points != 0) config.loop.num_points = spec.num_points;
   if (spec.sample_time != 0.0) config.loop.sample_time = spec.sample_time;
   if (!spec.solver.empty()) {

@@ -88,9 +88,21 @@ FindingSweep runFindingSweep(const Context& context, const std::string& id, cons
   return sweep;
 }
 
+const std::vector<std::pair<std::string, experiments::ParameterValue>>& Context::overrides() const {
+  static const std::vector<std::pair<std::string, experiments::ParameterValue>> none;
+  return options->report_problem ? experiments::reportProblemOverrides() : none;
+}
+
+CatchSimulationConfig Context::simulationConfig(const std::string& relative) const {
+  return catchSimulationFromConfig(experiments::loadConfigWithOverrides(experiment(relative).string(), overrides()));
+}
+
 SweepRun runScenarioSweep(const Context& context, const fs::path& spec_path, const fs::path& folder) {
   const experiments::SweepSpec spec = experiments::loadSweepSpec(spec_path.string());
-  const std::string base_text = readTextFile(spec.scenario_path);
+  // The run's settings first, so that a sweep's own parameters still win.
+  const std::string base_text = context.overrides().empty()
+                                    ? readTextFile(spec.scenario_path)
+                                    : experiments::overrideScenarioText(readTextFile(spec.scenario_path), context.overrides());
   experiments::ScenarioRunOptions run_options;
   run_options.with_oracle = true;
   const auto start = std::chrono::steady_clock::now();

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "catchopt/experiments/catch_simulation_config.hpp"
+#include "catchopt/experiments/sweep_spec.hpp"
 #include "catchopt/reproduce/reproduce.hpp"
 
 namespace catchopt::reproduce {
@@ -25,6 +27,11 @@ struct Context {
   bool gnuplot = false;  ///< gnuplot found on PATH
 
   bool quick() const { return options->quick; }
+  /// Key settings applied to every experiment file this run reads: the
+  /// report's problem with ReproduceOptions::report_problem, else none.
+  const std::vector<std::pair<std::string, experiments::ParameterValue>>& overrides() const;
+  /// The closed-loop configuration experiments/relative, with overrides().
+  CatchSimulationConfig simulationConfig(const std::string& relative) const;
   /// A line on the progress stream (if any), prefixed "reproduce: ".
   void progress(const std::string& line) const;
   /// source_dir/experiments/relative.

@@ -95,7 +95,7 @@ struct ClosedLoopOptions {
   /// this fraction (>= 0) is planned from the bound
   /// (PathParameterSettings::b_init_speed_slack): the arm riding its limit
   /// measures a speed just above the bound, which covers the whole interval.
-  double b_init_speed_slack = 0.05;
+  double b_init_speed_slack = 0.15;
   /// b_init of the very first solve [1/s^2], >= 0; nullopt: from the state
   /// (0 for an arm at rest). The report starts with 2.5 or 3.
   std::optional<double> first_b_init;

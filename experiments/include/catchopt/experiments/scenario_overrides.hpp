@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
 
@@ -32,5 +33,20 @@ std::string overrideScenarioText(const std::string& yaml_text,
 /// paths resolve against its folder). Throws InputError like parseScenario.
 Scenario cellScenario(const std::string& base_text, const SweepSpec& spec,
                       const std::vector<std::pair<std::string, ParameterValue>>& values);
+
+/// The report's problem as key settings: torque limits at interval midpoints
+/// only, no joint speed limits, no viscous friction in the optimizer and no
+/// rotor inertia (velocity_limits: false, discretization: midpoint, friction:
+/// coulomb, armature: none). The defaults are the physically faithful problem.
+const std::vector<std::pair<std::string, ParameterValue>>& reportProblemOverrides();
+
+/// "KEY=VALUE" command-line settings (`--set`) as overrides; KEY as a sweep
+/// parameter name (scenarioKeyPath), VALUE read as YAML. Throws InputError.
+std::vector<std::pair<std::string, ParameterValue>> parseKeySettings(const std::vector<std::string>& settings);
+
+/// The configuration file at path with the overrides set, read as that file
+/// (relative paths from its folder). Throws InputError like loadConfig.
+ConfigDocument loadConfigWithOverrides(const std::string& path,
+                                       const std::vector<std::pair<std::string, ParameterValue>>& overrides);
 
 }  // namespace catchopt::experiments

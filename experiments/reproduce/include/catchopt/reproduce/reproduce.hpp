@@ -33,6 +33,14 @@ struct ReproduceOptions {
   std::string source_dir;
   /// Run only these findings (by id, see findingIds()); empty = all.
   std::vector<std::string> only;
+  /// Solve the report's problem (experiments::reportProblemOverrides():
+  /// torque limits at midpoints only, no speed limits, no viscous friction
+  /// in the optimizer, no rotor inertia) instead of the physically faithful
+  /// defaults the experiment files leave in place. Default: the defaults.
+  bool report_problem = false;
+  /// A previous run's folder (its findings.json): each finding's verdict and
+  /// figures from that run are written beside this run's. Empty: none.
+  std::string beside_dir;
 
   bool IsValid(std::string* error) const;
 };
