@@ -1,5 +1,6 @@
 // `catchopt solve --discretization`: the flag end to end, on the reference
-// scenario (which writes out the report's midpoint collocation).
+// scenario under the report's problem (no speed limits, no viscous friction,
+// no armature), where the midpoint scheme's excess is largest.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -11,15 +12,18 @@ namespace catchopt {
 namespace {
 
 const std::string kReference = "--config " CATCHOPT_SOURCE_DIR "/experiments/reference.yaml";
+const std::string kReportModel = " --set velocity_limits=false --set friction=coulomb --set armature=none";
 
 nlohmann::json solveJson(const std::string& extra) {
-  const ProgramRun run = runCatchopt("solve " + kReference + " --objective time --solver reachability --N 15 --json " + extra);
+  const ProgramRun run =
+      runCatchopt("solve " + kReference + kReportModel + " --objective time --solver reachability --N 15 --json " + extra);
   EXPECT_EQ(run.status, 0) << run.out;
   return nlohmann::json::parse(run.out);
 }
 
-TEST(CliDiscretization, SafeHoldsTheTorqueLimitsDenselyTheFilesMidpointDoesNot) {
-  const nlohmann::json midpoint = solveJson("");
+TEST(CliDiscretization, SafeHoldsTheTorqueLimitsDenselyMidpointDoesNot) {
+  EXPECT_EQ(solveJson("")["discretization"], "safe");  // the default
+  const nlohmann::json midpoint = solveJson("--discretization midpoint");
   EXPECT_EQ(midpoint["discretization"], "midpoint");
   EXPECT_EQ(midpoint["status"], "optimal");
   EXPECT_GT(midpoint["max_torque_violation_dense"].get<double>(), 0.15);  // 16.9 % (issue 14)

@@ -24,19 +24,9 @@ std::filesystem::path scratch(const std::string& name) {
   return folder;
 }
 
-// experiments/reference.yaml with the joint speed limits on.
-std::filesystem::path speedLimitedReference(const std::filesystem::path& folder) {
-  std::ifstream in(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string off = "velocity_limits: false";
-  const auto at = yaml.find(off);
-  EXPECT_NE(at, std::string::npos);
-  yaml.replace(at, off.size(), "velocity_limits: true");
-  const auto path = folder / "reference_speed.yaml";
-  std::ofstream(path) << yaml;
-  return path;
+// experiments/reference.yaml: the joint speed limits are on (the default).
+std::filesystem::path speedLimitedReference(const std::filesystem::path&) {
+  return CATCHOPT_SOURCE_DIR "/experiments/reference.yaml";
 }
 
 TEST(SpeedLimitsCli, SolveWithBInitAboveTheSpeedLimitIsInfeasibleWithExitZero) {

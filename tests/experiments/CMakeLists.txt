@@ -14,7 +14,7 @@ catchopt_add_subdirectories()
 # The trajectory of a solved scenario against the torque limits (ipopt).
 catchopt_add_test(test_scenario_trajectory
   SOURCES test_scenario_trajectory.cpp
-  LIBS catchopt::experiments)
+  LIBS catchopt::experiments catchopt::test_support)
 
 # The path section of the configuration and the examples of
 # experiments/examples/ (solved with Ipopt through the registry).

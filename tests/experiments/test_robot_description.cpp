@@ -151,19 +151,33 @@ TEST(RobotDescription, ArmatureAndToolLinkReadStrictly) {
   std::filesystem::remove_all(folder);
 }
 
-// The shipped IRB 120 keeps armature 0 in this round (its figures are a
-// commented-out line of irb120.yaml, docs/model.md); the test fixture
-// carries them.
-TEST(RobotDescription, Irb120ArmatureFixtureLoads) {
+// The shipped IRB 120 carries the rotor inertia estimate of docs/model.md,
+// the same figures as the test fixture; `armature: none` in a configuration
+// takes it out again (the report's model).
+TEST(RobotDescription, Irb120ArmatureIsShippedAndAConfigurationCanLeaveItOut) {
   const RobotDescription shipped = loadRobotDescription(defaultRobotDescriptionPath());
-  EXPECT_FALSE(shipped.armature);
-  EXPECT_TRUE(shipped.loadModel().armature.isZero());
+  ASSERT_TRUE(shipped.armature);
   const RobotDescription fixture =
       loadRobotDescription(std::string(CATCHOPT_SOURCE_DIR) + "/tests/fixtures/irb120_armature.yaml");
   ASSERT_TRUE(fixture.armature);
-  const Model model = fixture.loadModel();
-  EXPECT_EQ(model.armature, *fixture.armature);
+  EXPECT_EQ(*shipped.armature, *fixture.armature);
+  const Model model = shipped.loadModel();
+  EXPECT_EQ(model.armature, *shipped.armature);
   EXPECT_TRUE((model.armature.array() > 0.0).all());
+
+  const std::string base = "robot: irb120\npath: {q_init: [0, 0, 0, 0, 0, 0], q_catch: [0.5, 0.6, -0.3, 0.3, -0.5, 0.2]}\n"
+                           "problem: {N: 10}\n";
+  const experiments::Scenario with = experiments::parseScenario(base, "with.yaml", ".");
+  ASSERT_TRUE(with.robot.armature);
+  const experiments::Scenario without = experiments::parseScenario(base + "armature: none\n", "without.yaml", ".");
+  EXPECT_FALSE(without.robot.armature);
+  EXPECT_TRUE(without.robot.loadModel().armature.isZero());
+  try {
+    (void)experiments::parseScenario(base + "armature: off\n", "bad.yaml", ".");
+    ADD_FAILURE() << "armature: off was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("armature"), std::string::npos) << error.what();
+  }
 }
 
 TEST(RobotDescription, CatchPointOptionsNeedAWorkspaceSphere) {

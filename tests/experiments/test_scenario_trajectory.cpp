@@ -12,6 +12,7 @@
 
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
+#include "catchopt/test_support/report_problem.hpp"
 
 namespace catchopt::experiments {
 namespace {
@@ -24,7 +25,7 @@ struct TorqueExcess {
 };
 
 TorqueExcess solveAndMeasure(PathObjective objective, int num_points) {
-  Scenario scenario = loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+  Scenario scenario = catchopt::testing::loadReportProblemScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
   scenario.settings.objective = objective;
   scenario.settings.num_points = num_points;
   ScenarioRunOptions options;

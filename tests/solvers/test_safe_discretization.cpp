@@ -27,6 +27,7 @@
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/test_support/report_problem.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/problems/constraint/joint_torque.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
@@ -44,8 +45,11 @@ constexpr double kDenseTolerance = 1e-6;
 /// Points per interval of the independent resampling.
 constexpr int kCheckSamples = 60;
 
+// The reference scenario under the report's problem: the torque limits alone
+// (no speed limits, Coulomb friction only, no armature), so that the two
+// schemes differ only in where the torque rows sit.
 struct Reference {
-  experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+  experiments::Scenario scenario = loadReportProblemScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
   Model model = loadUrdf(scenario.robot_path);
   Data data{model};
   std::unique_ptr<GeometricPath> path = experiments::makeScenarioPath(scenario);
@@ -392,20 +396,21 @@ std::string referenceText() {
   return text.str();
 }
 
-TEST(ScenarioDiscretization, ShippedFileSaysMidpointTheCodeDefaultsToSafeAndABadNameIsRefused) {
+TEST(ScenarioDiscretization, ShippedFileTakesTheSafeDefaultMidpointIsOneLineAwayAndABadNameIsRefused) {
   const std::string folder = CATCHOPT_SOURCE_DIR "/experiments";
   const std::string text = referenceText();
-  EXPECT_EQ(experiments::parseScenario(text, "reference.yaml", folder).settings.discretization, Discretization::kMidpoint);
+  EXPECT_EQ(experiments::parseScenario(text, "reference.yaml", folder).settings.discretization, Discretization::kSafe);
 
-  const std::string line = "  discretization: midpoint  # the report's midpoint collocation\n";
-  const std::size_t at = text.find(line);
+  const std::string anchor = "problem:\n";
+  const std::size_t at = text.find(anchor);
   ASSERT_NE(at, std::string::npos);
-  std::string without = text;
-  without.erase(at, line.size());
-  EXPECT_EQ(experiments::parseScenario(without, "reference.yaml", folder).settings.discretization, Discretization::kSafe);
+  std::string midpoint = text;
+  midpoint.insert(at + anchor.size(), "  discretization: midpoint\n");
+  EXPECT_EQ(experiments::parseScenario(midpoint, "reference.yaml", folder).settings.discretization,
+            Discretization::kMidpoint);
 
   std::string bad = text;
-  bad.replace(at, line.size(), "  discretization: trapezoid\n");
+  bad.insert(at + anchor.size(), "  discretization: trapezoid\n");
   try {
     (void)experiments::parseScenario(bad, "reference.yaml", folder);
     ADD_FAILURE() << "an unknown discretization was accepted";
@@ -432,7 +437,7 @@ TEST(SweepRecord, CarriesTheSchemeAndTheDenseViolationAsColumns) {
   experiments::ResultStore store((folder / "r.sqlite").string());
   int index = 0;
   for (const Discretization scheme : {Discretization::kMidpoint, Discretization::kSafe}) {
-    experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+    experiments::Scenario scenario = loadReportProblemScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
     scenario.settings.num_points = 15;
     scenario.settings.objective = PathObjective::kTime;
     scenario.settings.discretization = scheme;

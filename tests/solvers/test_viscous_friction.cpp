@@ -19,6 +19,7 @@
 #include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/problems/viscous_friction.hpp"
+#include "catchopt/test_support/report_problem.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
 #include "catchopt/solvers/solver_registry.hpp"
 #include "exact_viscous_nlp.hpp"
@@ -59,8 +60,11 @@ TEST(ViscousBound, BoundsTheExactTermOnTheSideEachLimitNeedsAndIsExactAtTheRefer
   }
 }
 
+// The reference scenario's report problem with viscous friction put back:
+// no speed limits and no armature, so that friction is the one difference
+// from the Coulomb-only optimum and from the exact non-convex NLP.
 experiments::Scenario viscousReference(PathObjective objective, Discretization scheme) {
-  experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
+  experiments::Scenario scenario = loadReportProblemScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
   scenario.settings.friction = Friction::kCoulombViscous;
   scenario.settings.objective = objective;
   scenario.settings.discretization = scheme;
@@ -217,11 +221,11 @@ TEST(SequentialConvex, ABadFrictionNameIsRefusedWithOneLine) {
   const std::string path = ::testing::TempDir() + "/bad_friction.yaml";
   std::ifstream in(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t at = text.find("friction: coulomb ");
+  const std::size_t at = text.find("problem:\n");
   ASSERT_NE(at, std::string::npos);
   {
     std::ofstream out(path);
-    out << text.substr(0, at) << "friction: dry     " << text.substr(at + 18);
+    out << text.substr(0, at) << "problem:\n  friction: dry\n" << text.substr(at + 9);
   }
   try {
     (void)experiments::loadScenario(path);  // robot: irb120, by name

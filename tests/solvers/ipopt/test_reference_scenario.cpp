@@ -18,6 +18,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/ipopt_solver.hpp"
 
@@ -70,7 +71,7 @@ TEST(ReferenceScenario, CoefficientsReproduceInverseDynamics) {
   // tau = m a + c b + g must equal rnea(q, q' s', q' a + q'' b) + Fs sgn(q')
   // at every midpoint, for any (a, b).
   const experiments::Scenario s = experiments::loadScenario(kReference);
-  const Model model = loadUrdf(s.robot_path);
+  const Model model = s.robot.loadModel();  // armature on diag(M): rnea has it too
   Data data(model);
   const auto path = experiments::makeScenarioPath(s);
   PathParameterSettings settings = s.settings;
@@ -93,21 +94,21 @@ TEST(ReferenceScenario, CoefficientsReproduceInverseDynamics) {
 }
 
 TEST(ReferenceScenario, EveryObjectiveSolvesToAVerifiedOptimum) {
-  const experiments::Scenario s = experiments::loadScenario(kReference);
-  const Model model = loadUrdf(s.robot_path);
-  Data data(model);
-  const auto path = experiments::makeScenarioPath(s);
+  // The shipped file's problem (speed limits, safe discretization, viscous
+  // friction by sequential convex steps, the robot's armature) through the
+  // same pipeline as `catchopt solve`.
+  experiments::Scenario s = experiments::loadScenario(kReference);
+  ASSERT_TRUE(s.robot.armature.has_value());
   double time_optimum = 0.0;
   for (PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
-    PathParameterSettings settings = s.settings;
-    settings.objective = objective;
-    const auto problem = makePathParameterProblem(buildPathParameterData(model, data, *path, settings), settings.objectiveSpec());
-    IpoptSolver solver;
-    experiments::applySolverOptions(s, solver);
-    SolveResult r = solver.solve(*problem);
-    const PathVerification v = verifyAndDowngrade(*problem, r);
-    ASSERT_EQ(r.status, SolveStatus::kOptimal) << toString(objective) << ": " << r.message;
-    EXPECT_LE(v.duration, *settings.t_catch + 1e-9);
+    s.settings.objective = objective;
+    const experiments::ScenarioSolve solve = experiments::solveScenario(s, experiments::ScenarioRunOptions{});
+    ASSERT_EQ(solve.result.status, SolveStatus::kOptimal) << toString(objective) << ": " << solve.result.message;
+    const PathVerification& v = solve.verification;
+    EXPECT_TRUE(v.passed) << toString(objective);
+    EXPECT_LE(v.duration, *s.settings.t_catch + 1e-9);
+    EXPECT_LE(v.max_torque_violation_dense, 1e-6) << toString(objective);
+    EXPECT_LE(v.max_velocity_violation_dense, 1e-6) << toString(objective);
     if (objective == PathObjective::kTime) time_optimum = v.duration;
     // Nothing is faster than the time optimum.
     EXPECT_GE(v.duration, time_optimum - 1e-7) << toString(objective);

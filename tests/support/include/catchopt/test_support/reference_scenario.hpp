@@ -5,7 +5,6 @@
 
 #include <memory>
 
-#include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
 
@@ -13,7 +12,7 @@ namespace catchopt::benchmarks {
 
 struct ReferenceScenario {
   experiments::Scenario scenario = experiments::loadScenario(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
-  Model model = loadUrdf(scenario.robot_path);
+  Model model = scenario.robot.loadModel();
   Data data{model};
   std::unique_ptr<GeometricPath> path = experiments::makeScenarioPath(scenario);
 
