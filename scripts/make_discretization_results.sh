@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates results/discretization/: T, E and the dense torque violation of
 # the midpoint and the safe discretization against N on the reference
-# scenario (experiments/reference.yaml: velocity limits as written there),
+# scenario (experiments/reference.yaml) under the report's torque-only problem
+# otherwise (no speed limits, Coulomb friction only, no rotor inertia), so that
+# the scheme is the one difference and the torque limits are active,
 # time-optimal (reachability, exact for the discrete problem) and
 # energy-optimal (Ipopt) with the file's T_catch = 0.6 s and with a tight
 # T_catch (0.12 s peak, 0.24 s holding: about 1.08 times the time
@@ -30,7 +32,8 @@ for scheme in midpoint safe; do
       fi
       for N in $grid; do
         "$catchopt" solve --config "$config" "${args[@]}" --torque-limits "$limits" \
-          --discretization "$scheme" --N "$N" --json > "$tmp/$scheme-$limits-$objective-$N.json"
+          --discretization "$scheme" --N "$N" --set velocity_limits=false --set friction=coulomb --set armature=none \
+          --json > "$tmp/$scheme-$limits-$objective-$N.json"
       done
     done
   done
