@@ -1,11 +1,13 @@
-// catchopt reproduce [--quick] [--out DIR] [--jobs K] [--only ID ...] [--progress lines|none]
+// catchopt reproduce [--quick] [--out DIR (default: a new reproduce-TIME folder)] [--jobs K] [--only ID ...] [--progress lines|none]
 // Re-creates every finding of the report the toolkit can and writes
 // DIR/REPORT.md (catchopt/reproduce/reproduce.hpp). Exits 1 if a finding
 // failed (the others are still in the report), 2 for bad input.
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/run_info.hpp"
 #include "catchopt/reproduce/reproduce.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
@@ -16,10 +18,23 @@ namespace {
 struct ReproduceArguments {
   reproduce::ReproduceOptions options;
   std::string progress = "lines";
+  bool out_given = false;
 };
+
+// Without --out the run goes to a new folder named by the time, so the
+// committed report (results/report) is only replaced when asked for by name.
+std::string freshReportFolder() {
+  const std::string stamp = experiments::utcTimestamp();
+  std::string base = "reproduce-";
+  for (const char c : stamp) base += (c == ':' ? '-' : c);
+  std::string folder = base;
+  for (int k = 2; std::filesystem::exists(folder); ++k) folder = base + "-" + std::to_string(k);
+  return folder;
+}
 
 void runReproduceCommand(const ReproduceArguments& args) {
   reproduce::ReproduceOptions options = args.options;
+  if (!args.out_given) options.out_dir = freshReportFolder();
   if (args.progress == "lines") {
     options.progress = &std::cerr;
   } else if (args.progress == "none") {
@@ -48,7 +63,10 @@ void setupReproduce(CLI::App& app) {
   auto [command, args] = addCommand(
       app, "reproduce", "Re-create the report's findings and write REPORT.md beside the report's own", &runReproduceCommand);
   command->add_flag("--quick", args->options.quick, "Fewer cells and runs (seconds on 2 cores; docs/reproduce.md)");
-  command->add_option("--out", args->options.out_dir, "Folder of REPORT.md and its files")->capture_default_str();
+  command->add_option("--out", args->options.out_dir,
+                      "Folder of REPORT.md and its files (default: a new folder reproduce-TIME; give results/report "
+                      "to replace the committed report)")
+      ->each([args = args](const std::string&) { args->out_given = true; });
   command->add_option("--jobs", args->options.jobs, "Worker processes (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--only", args->options.only, "Run only these findings (ids: see REPORT.md; repeatable)");

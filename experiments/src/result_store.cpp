@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "catchopt/core/error.hpp"
@@ -13,7 +15,13 @@ namespace catchopt::experiments {
 
 namespace {
 
-constexpr const char* kSchemaVersion = "1";
+constexpr const char* kSchemaVersion = "2";
+
+// A full disk is the user's to fix, and must read as such, not as a corrupt file.
+[[noreturn]] void throwDatabaseError(sqlite3* db, int rc) {
+  if ((rc & 0xff) == SQLITE_FULL) throw std::runtime_error("results database: disk full (" + std::string(sqlite3_db_filename(db, "main")) + ")");
+  throw InputError(std::string("results database: ") + sqlite3_errmsg(db));
+}
 
 // A prepared statement that finalizes itself.
 class Statement {
@@ -35,7 +43,7 @@ class Statement {
     const int rc = sqlite3_step(statement_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw InputError(std::string("results database: ") + sqlite3_errmsg(db_));
+    throwDatabaseError(db_, rc);
   }
   std::string text(int column) const {
     const auto* p = sqlite3_column_text(statement_, column);
@@ -43,6 +51,10 @@ class Statement {
   }
   long long integer(int column) const { return sqlite3_column_int64(statement_, column); }
   double real(int column) const { return sqlite3_column_double(statement_, column); }
+  void reset() {
+    sqlite3_reset(statement_);
+    sqlite3_clear_bindings(statement_);
+  }
   bool isNull(int column) const { return sqlite3_column_type(statement_, column) == SQLITE_NULL; }
 
  private:
@@ -52,10 +64,10 @@ class Statement {
 
 void execute(sqlite3* db, const std::string& sql) {
   char* error = nullptr;
-  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error ? error : "unknown error";
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
+  if (rc != SQLITE_OK) {
     sqlite3_free(error);
-    throw InputError("results database: " + message);
+    throwDatabaseError(db, rc);
   }
 }
 
@@ -67,7 +79,7 @@ const nlohmann::json* lookup(const nlohmann::json& result, const nlohmann::json&
 }
 
 std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
   for (const char c : text) {
     if (c == '"') out += '"';
@@ -93,39 +105,73 @@ struct ResultStore::Impl {
   ~Impl() { sqlite3_close(db); }
 };
 
-ResultStore::ResultStore(const std::string& path) : impl_(std::make_unique<Impl>()) {
+namespace {
+
+constexpr const char* kRecordColumns =
+    "cell_key, cell_index, label, parameters, status, failure, result, git_revision, build_type, host, worker_ms,"
+    " finished_at, in_spec";
+
+CellRecord readRecord(const Statement& query) {
+  CellRecord record;
+  record.key = query.text(0);
+  record.index = static_cast<int>(query.integer(1));
+  record.label = query.text(2);
+  record.parameters_json = query.text(3);
+  record.status = query.text(4);
+  record.failure = query.text(5);
+  record.result_json = query.text(6);
+  record.git_revision = query.text(7);
+  record.build_type = query.text(8);
+  record.host = query.text(9);
+  record.worker_ms = query.real(10);
+  record.finished_at = query.text(11);
+  record.in_spec = query.integer(12) != 0;
+  return record;
+}
+
+void createTables(sqlite3* db) {
+  // WAL keeps readers (a plot script) from blocking the sweep; synchronous
+  // NORMAL in WAL mode still survives a killed process (only a power loss
+  // can drop the last transactions).
+  execute(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  std::string sql = "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);"
+                    "CREATE TABLE IF NOT EXISTS cells(cell_key TEXT PRIMARY KEY, cell_index INTEGER NOT NULL,"
+                    " label TEXT NOT NULL, parameters TEXT NOT NULL, status TEXT NOT NULL, failure TEXT NOT NULL,"
+                    " result TEXT NOT NULL";
+  for (const auto& column : resultColumns()) sql += ", \"" + column + "\"";
+  sql += ", in_spec INTEGER NOT NULL DEFAULT 1, git_revision TEXT, build_type TEXT, host TEXT, worker_ms REAL,"
+         " finished_at TEXT);";
+  execute(db, sql);
+}
+
+}  // namespace
+
+ResultStore::ResultStore(const std::string& path, StoreMode mode) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
-  if (sqlite3_open(path.c_str(), &impl_->db) != SQLITE_OK) {
+  const bool read_only = mode == StoreMode::kReadOnly;
+  const int flags = read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  if (sqlite3_open_v2(path.c_str(), &impl_->db, flags, nullptr) != SQLITE_OK) {
     throw InputError(path + ": cannot open results database: " + sqlite3_errmsg(impl_->db));
   }
   sqlite3_busy_timeout(impl_->db, 10'000);
+  std::optional<std::string> version;
   try {
-    // WAL keeps readers (a plot script) from blocking the sweep; synchronous
-    // NORMAL in WAL mode still survives a killed process (only a power loss
-    // can drop the last transactions).
-    execute(impl_->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-    std::string sql = "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);"
-                      "CREATE TABLE IF NOT EXISTS cells(cell_key TEXT PRIMARY KEY, cell_index INTEGER NOT NULL,"
-                      " parameters TEXT NOT NULL, status TEXT NOT NULL, result TEXT NOT NULL";
-    for (const auto& column : resultColumns()) sql += ", \"" + column + "\"";
-    sql += ", git_revision TEXT, host TEXT, worker_ms REAL, finished_at TEXT);";
-    execute(impl_->db, sql);
-    // A database written before a figure got its column gains the column
-    // (empty for the old rows), so old sweeps still resume and merge.
-    std::set<std::string> present;
-    Statement columns(impl_->db, "PRAGMA table_info(cells)");
-    while (columns.step()) present.insert(columns.text(1));
-    for (const auto& column : resultColumns()) {
-      if (!present.count(column)) execute(impl_->db, "ALTER TABLE cells ADD COLUMN \"" + column + "\"");
+    if (!read_only) createTables(impl_->db);
+    version = meta("schema_version");
+    Statement probe(impl_->db, std::string("SELECT ") + kRecordColumns + " FROM cells LIMIT 1");
+    probe.step();
+  } catch (const std::exception& error) {
+    if (version && *version != kSchemaVersion) {
+      throw InputError(path + ": results database schema " + *version + ", this program reads " + kSchemaVersion +
+                       " (re-run the sweep into a new folder)");
     }
-  } catch (const InputError& error) {
     throw InputError(path + ": not a catchopt results database (" + error.what() + ")");
   }
-  const auto version = meta("schema_version");
-  if (!version) {
+  if (!version && !read_only) {
     setMeta("schema_version", kSchemaVersion);
-  } else if (*version != kSchemaVersion) {
-    throw InputError(path + ": results database schema " + *version + ", this program writes " + kSchemaVersion);
+  } else if (!version || *version != kSchemaVersion) {
+    throw InputError(path + ": results database schema " + version.value_or("none") + ", this program reads " +
+                     kSchemaVersion + " (re-run the sweep into a new folder)");
   }
 }
 
@@ -161,20 +207,28 @@ long long ResultStore::count() const {
 void ResultStore::insert(const CellRecord& record) {
   const nlohmann::json result = nlohmann::json::parse(record.result_json, nullptr, false);
   const nlohmann::json parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
-  std::string sql = "INSERT OR IGNORE INTO cells(cell_key, cell_index, parameters, status, result";
-  std::string placeholders = "?, ?, ?, ?, ?";
+  std::string sql = std::string("INSERT OR IGNORE INTO cells(") + kRecordColumns;
+  std::string placeholders = "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?";
   for (const auto& column : resultColumns()) {
     sql += ", \"" + column + "\"";
     placeholders += ", ?";
   }
-  sql += ", git_revision, host, worker_ms, finished_at) VALUES(" + placeholders + ", ?, ?, ?, ?)";
+  sql += ") VALUES(" + placeholders + ")";
   Statement insert(impl_->db, sql);
   int i = 1;
   insert.bind(i++, record.key);
   insert.bindInt(i++, record.index);
+  insert.bind(i++, record.label);
   insert.bind(i++, record.parameters_json);
   insert.bind(i++, record.status);
+  insert.bind(i++, record.failure);
   insert.bind(i++, record.result_json);
+  insert.bind(i++, record.git_revision);
+  insert.bind(i++, record.build_type);
+  insert.bind(i++, record.host);
+  insert.bind(i++, record.worker_ms);
+  insert.bind(i++, record.finished_at);
+  insert.bindInt(i++, record.in_spec ? 1 : 0);
   for (const auto& column : resultColumns()) {
     const nlohmann::json* value = lookup(result, parameters, column);
     if (value == nullptr || value->is_null()) {
@@ -189,61 +243,125 @@ void ResultStore::insert(const CellRecord& record) {
       insert.bind(i++, value->dump());
     }
   }
-  insert.bind(i++, record.git_revision);
-  insert.bind(i++, record.host);
-  insert.bind(i++, record.worker_ms);
-  insert.bind(i++, record.finished_at);
   execute(impl_->db, "BEGIN IMMEDIATE");
   try {
     insert.step();
     execute(impl_->db, "COMMIT");
   } catch (...) {
-    execute(impl_->db, "ROLLBACK");
+    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
 }
 
-std::vector<CellRecord> ResultStore::all() const {
+std::vector<CellRecord> ResultStore::all(bool include_stale) const {
   std::vector<CellRecord> records;
-  Statement query(impl_->db,
-                  "SELECT cell_key, cell_index, parameters, status, result, git_revision, host, worker_ms, finished_at"
-                  " FROM cells ORDER BY cell_index");
-  while (query.step()) {
-    CellRecord record;
-    record.key = query.text(0);
-    record.index = static_cast<int>(query.integer(1));
-    record.parameters_json = query.text(2);
-    record.status = query.text(3);
-    record.result_json = query.text(4);
-    record.git_revision = query.text(5);
-    record.host = query.text(6);
-    record.worker_ms = query.real(7);
-    record.finished_at = query.text(8);
-    records.push_back(std::move(record));
-  }
+  Statement query(impl_->db, std::string("SELECT ") + kRecordColumns + " FROM cells" +
+                                 (include_stale ? "" : " WHERE in_spec = 1") + " ORDER BY cell_index, cell_key");
+  while (query.step()) records.push_back(readRecord(query));
   return records;
 }
 
-void ResultStore::exportCsv(const std::string& path) const {
+std::vector<CellRecord> ResultStore::select(const std::vector<ParameterFilter>& filters) const {
+  std::string sql = std::string("SELECT ") + kRecordColumns + " FROM cells WHERE in_spec = 1";
+  // The name and the value are bound parameters compared with json_each's
+  // rows: nothing a user types becomes SQL or a JSON path.
+  for (std::size_t k = 0; k < filters.size(); ++k) {
+    sql += " AND EXISTS (SELECT 1 FROM json_each(cells.parameters) WHERE json_each.key = ? AND json_each.value = ?)";
+  }
+  sql += " ORDER BY cell_index, cell_key";
+  Statement query(impl_->db, sql);
+  int i = 1;
+  for (const auto& filter : filters) {
+    query.bind(i++, filter.name);
+    char* end = nullptr;
+    const double number = std::strtod(filter.value.c_str(), &end);
+    if (!filter.value.empty() && end != nullptr && *end == '\0' && std::isfinite(number)) {
+      query.bind(i++, number);
+    } else {
+      query.bind(i++, filter.value);
+    }
+  }
+  std::vector<CellRecord> records;
+  while (query.step()) records.push_back(readRecord(query));
+  return records;
+}
+
+void ResultStore::markCurrent(const std::vector<std::pair<std::string, int>>& current) {
+  execute(impl_->db, "BEGIN IMMEDIATE");
+  try {
+    execute(impl_->db, "UPDATE cells SET in_spec = 0");
+    Statement update(impl_->db, "UPDATE cells SET in_spec = 1, cell_index = ? WHERE cell_key = ?");
+    for (const auto& [key, index] : current) {
+      update.bindInt(1, index);
+      update.bind(2, key);
+      update.step();
+      update.reset();
+    }
+    execute(impl_->db, "COMMIT");
+  } catch (...) {
+    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::vector<std::string> ResultStore::staleKeys() const {
+  std::vector<std::string> keys;
+  Statement query(impl_->db, "SELECT cell_key FROM cells WHERE in_spec = 0 ORDER BY cell_index");
+  while (query.step()) keys.push_back(query.text(0));
+  return keys;
+}
+
+long long ResultStore::pruneStale() {
+  execute(impl_->db, "DELETE FROM cells WHERE in_spec = 0");
+  return sqlite3_changes(impl_->db);
+}
+
+long long ResultStore::removeRetryableFailures() {
+  execute(impl_->db, "DELETE FROM cells WHERE failure IN ('signal', 'timeout')");
+  return sqlite3_changes(impl_->db);
+}
+
+void ResultStore::checkpoint() { execute(impl_->db, "PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode=DELETE;"); }
+
+void ResultStore::exportCsv(const std::string& path, const std::vector<ParameterFilter>& filters) const {
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot write");
-  // Parameter names: the union over cells, in first-seen order.
-  std::vector<std::string> parameter_names;
-  const std::vector<CellRecord> records = all();
+  out << recordsCsv(select(filters));
+  if (!out.flush()) throw std::runtime_error(path + ": write failed (disk full?)");
+}
+
+namespace {
+
+// Parameter names: the union over cells, in first-seen order.
+std::vector<std::string> parameterNames(const std::vector<CellRecord>& records) {
+  std::vector<std::string> names;
   for (const auto& record : records) {
     const auto parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
     if (!parameters.is_object()) continue;
     for (const auto& item : parameters.items()) {
-      if (std::find(parameter_names.begin(), parameter_names.end(), item.key()) == parameter_names.end()) {
-        parameter_names.push_back(item.key());
-      }
+      if (std::find(names.begin(), names.end(), item.key()) == names.end()) names.push_back(item.key());
     }
   }
-  out << "cell_index,status";
-  for (const auto& name : parameter_names) out << ",param_" << name;
-  for (const auto& column : resultColumns()) out << ',' << column;
-  out << ",worker_ms,git_revision,host\n";
+  return names;
+}
+
+std::string numberText(const nlohmann::json& value) {
+  if (value.is_number_integer()) return value.dump();
+  std::ostringstream out;
   out.precision(12);
+  out << value.get<double>();
+  return out.str();
+}
+
+}  // namespace
+
+std::string recordsCsv(const std::vector<CellRecord>& records) {
+  const std::vector<std::string> parameter_names = parameterNames(records);
+  std::ostringstream out;
+  out << "cell_index,status";
+  for (const auto& name : parameter_names) out << ",param_" << csvField(name);
+  for (const auto& column : resultColumns()) out << ',' << column;
+  out << ",failure,worker_ms,git_revision,build_type,host,cell_key\n";
   for (const auto& record : records) {
     const auto parameters = nlohmann::json::parse(record.parameters_json, nullptr, false);
     const auto result = nlohmann::json::parse(record.result_json, nullptr, false);
@@ -253,8 +371,10 @@ void ResultStore::exportCsv(const std::string& path) const {
       if (value == nullptr || value->is_null()) return;
       if (value->is_string()) {
         out << csvField(value->get<std::string>());
+      } else if (value->is_boolean()) {
+        out << (value->get<bool>() ? 1 : 0);
       } else if (value->is_number()) {
-        out << value->get<double>();
+        out << numberText(*value);
       } else {
         out << csvField(value->dump());
       }
@@ -263,31 +383,29 @@ void ResultStore::exportCsv(const std::string& path) const {
       field(parameters.is_object() && parameters.contains(name) ? &parameters[name] : nullptr);
     }
     for (const auto& column : resultColumns()) field(lookup(result, parameters, column));
-    out << ',' << record.worker_ms << ',' << csvField(record.git_revision) << ',' << csvField(record.host) << '\n';
+    out << ',' << csvField(record.failure) << ',' << numberText(record.worker_ms) << ','
+        << csvField(record.git_revision) << ',' << csvField(record.build_type) << ',' << csvField(record.host) << ','
+        << record.key << '\n';
   }
+  return out.str();
 }
 
-long long ResultStore::mergeFrom(const std::string& other_path) {
-  ResultStore other(other_path);
-  const auto mine = meta("spec_hash");
-  const auto theirs = other.meta("spec_hash");
-  if (mine && theirs && *mine != *theirs) {
-    throw InputError(other_path + ": made from a different experiment file (spec hash " + *theirs + ", here " + *mine +
-                     ")");
+std::string recordsJson(const std::vector<CellRecord>& records) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& record : records) {
+    rows.push_back({{"cell_index", record.index},
+                    {"cell_key", record.key},
+                    {"status", record.status},
+                    {"failure", record.failure},
+                    {"parameters", nlohmann::json::parse(record.parameters_json, nullptr, false)},
+                    {"result", nlohmann::json::parse(record.result_json, nullptr, false)},
+                    {"git_revision", record.git_revision},
+                    {"build_type", record.build_type},
+                    {"host", record.host},
+                    {"worker_ms", record.worker_ms},
+                    {"finished_at", record.finished_at}});
   }
-  if (!mine && theirs) {
-    for (const char* key : {"spec_hash", "spec_path", "spec_text", "scenario_path"}) {
-      if (auto value = other.meta(key)) setMeta(key, *value);
-    }
-  }
-  const std::set<std::string> present = storedKeys();
-  long long added = 0;
-  for (const auto& record : other.all()) {
-    if (present.count(record.key)) continue;
-    insert(record);
-    ++added;
-  }
-  return added;
+  return rows.dump(1) + "\n";
 }
 
 }  // namespace catchopt::experiments

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
@@ -19,6 +20,8 @@
 #include <vector>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/cell_identity.hpp"
+#include "catchopt/experiments/folder_lock.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/run_info.hpp"
 
@@ -41,8 +44,9 @@ bool writeAll(int fd, const std::string& text) {
   return true;
 }
 
-std::string errorResult(const std::string& message) {
-  return nlohmann::json{{"status", "solver_error"}, {"message", message}}.dump();
+// failure: "signal", "timeout" or "exception" (CellRecord::failure).
+std::string errorResult(const std::string& message, const std::string& failure) {
+  return nlohmann::json{{"status", "solver_error"}, {"message", message}, {"failure", failure}}.dump();
 }
 
 // The worker's side: read cell indices, answer "index \t worker_ms \t json".
@@ -67,11 +71,11 @@ std::string errorResult(const std::string& message) {
       // One line per answer: a result must not contain raw newlines.
       const auto parsed = nlohmann::json::parse(result, nullptr, false);
       result = parsed.is_object() && parsed.contains("status") ? parsed.dump()
-                                                               : errorResult("cell runner returned no status");
+                                                               : errorResult("cell runner returned no status", "exception");
     } catch (const std::exception& error) {
-      result = errorResult(std::string("cell threw: ") + error.what());
+      result = errorResult(std::string("cell threw: ") + error.what(), "exception");
     } catch (...) {
-      result = errorResult("cell threw a non-standard exception");
+      result = errorResult("cell threw a non-standard exception", "exception");
     }
     char head[64];
     std::snprintf(head, sizeof head, "%d\t%.6f\t", index, secondsSince(start) * 1e3);
@@ -136,8 +140,8 @@ std::string deathReason(pid_t pid) {
 
 class ProgressReporter {
  public:
-  ProgressReporter(ProgressMode mode, double interval_s, long long total)
-      : mode_(mode), interval_s_(interval_s), total_(total), start_(Clock::now()), last_(start_) {
+  ProgressReporter(ProgressMode mode, double interval_s, long long total, long long already_done)
+      : mode_(mode), interval_s_(interval_s), total_(total), first_(already_done), start_(Clock::now()), last_(start_) {
     if (mode_ == ProgressMode::kAuto) mode_ = ::isatty(STDERR_FILENO) ? ProgressMode::kBar : ProgressMode::kLines;
   }
 
@@ -147,7 +151,8 @@ class ProgressReporter {
     const bool due = mode_ == ProgressMode::kBar ? secondsSince(last_) >= 0.1 : secondsSince(last_) >= interval_s_;
     if (!final && !due) return;
     last_ = Clock::now();
-    const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+    // The rate counts the cells run now, not those found stored.
+    const double rate = elapsed > 0.0 ? static_cast<double>(done - first_) / elapsed : 0.0;
     const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
     char line[200];
     if (mode_ == ProgressMode::kBar) {
@@ -171,23 +176,46 @@ class ProgressReporter {
   ProgressMode mode_;
   double interval_s_;
   long long total_;
+  long long first_;
   Clock::time_point start_, last_;
 };
 
-void prepareDatabase(ResultStore& store, const SweepSpec& spec, const SweepOptions& options) {
-  const auto stored_hash = store.meta("spec_hash");
+// The sweep's identity: its cells' keys in order. Shards of one sweep
+// share it, which is how merge knows they belong together.
+std::string sweepIdentity(const std::vector<std::string>& keys) {
+  std::string joined;
+  for (const auto& key : keys) joined += key + "\n";
+  return sha256Hex(joined);
+}
+
+std::string shardText(const Shard& shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
+
+void prepareDatabase(ResultStore& store, const SweepSpec& spec, const SweepOptions& options,
+                     const std::vector<Cell>& cells, const std::vector<std::string>& keys, SweepSummary& summary) {
   if (store.count() > 0 && !options.resume) {
     throw InputError(options.out_dir + " already holds " + std::to_string(store.count()) +
                      " results: pass --resume to continue that sweep, or choose another --out");
   }
-  if (stored_hash && *stored_hash != spec.specHash() && store.count() > 0) {
-    throw InputError(options.out_dir + " was made from a different version of " + spec.source_path +
-                     ": cannot resume (choose another --out)");
+  const auto stored_shard = store.meta("shard");
+  if (stored_shard && store.count() > 0 && *stored_shard != shardText(options.shard)) {
+    throw InputError(options.out_dir + " holds shard " + *stored_shard + ", not " + shardText(options.shard) +
+                     ": resume it with the same --shard, or choose another --out");
   }
-  store.setMeta("spec_hash", spec.specHash());
   store.setMeta("spec_path", spec.source_path);
   store.setMeta("spec_text", spec.source_text);
   store.setMeta("scenario_path", spec.scenario_path);
+  store.setMeta("sweep_identity", sweepIdentity(keys));
+  store.setMeta("shard", shardText(options.shard));
+  store.setMeta("cells_in_sweep", std::to_string(cells.size()));
+  // Every cell of the whole sweep counts as current, so a shard's database
+  // never calls another shard's cells stale after a merge.
+  std::vector<std::pair<std::string, int>> current;
+  for (const Cell& cell : cells) current.emplace_back(keys[static_cast<std::size_t>(cell.index)], cell.index);
+  store.markCurrent(current);
+  const auto stale = store.staleKeys();
+  summary.stale = static_cast<long long>(stale.size());
+  if (options.prune) summary.pruned = store.pruneStale();
+  if (options.retry_failed) summary.retried = store.removeRetryableFailures();
 }
 
 /// The parent's event loop: hands pending cells to idle workers, reads their
@@ -195,9 +223,11 @@ void prepareDatabase(ResultStore& store, const SweepSpec& spec, const SweepOptio
 /// solver_error with the reason) and stores every result as it arrives.
 class Scheduler {
  public:
-  Scheduler(const std::vector<Cell>& cells, const CellRunner& run_cell, const SweepOptions& options, ResultStore& store,
-            SweepSummary& summary, ProgressReporter& progress, std::deque<int> pending)
+  Scheduler(const std::vector<Cell>& cells, const std::vector<std::string>& keys, const CellRunner& run_cell,
+            const SweepOptions& options, ResultStore& store, SweepSummary& summary, ProgressReporter& progress,
+            std::deque<int> pending)
       : cells_(cells),
+        keys_(keys),
         run_cell_(run_cell),
         options_(options),
         store_(store),
@@ -256,8 +286,9 @@ class Scheduler {
       assign(worker);
       return;
     }
-    std::string reason;
+    std::string reason, failure;
     if (died) {
+      failure = "signal";
       ::close(worker.command_fd);
       ::close(worker.result_fd);
       reason = deathReason(worker.pid);
@@ -267,11 +298,12 @@ class Scheduler {
       char text[64];
       std::snprintf(text, sizeof text, "timeout after %.0f s", options_.cell_timeout_s);
       reason = text;
+      failure = "timeout";
     } else {
       return;
     }
     ++summary_.worker_deaths;
-    record(worker.cell, secondsSince(worker.started) * 1e3, errorResult(reason));
+    record(worker.cell, secondsSince(worker.started) * 1e3, errorResult(reason, failure));
     worker = spawnWorker(cells_, run_cell_, othersThan(worker));
     assign(worker);
   }
@@ -279,15 +311,20 @@ class Scheduler {
   void record(int index, double worker_ms, const std::string& result_json) {
     const Cell& cell = cells_[static_cast<std::size_t>(index)];
     CellRecord row;
-    row.key = cell.key();
+    row.key = keys_[static_cast<std::size_t>(index)];
     row.index = cell.index;
+    row.label = cell.key();
     row.parameters_json = cell.toJson();
     const auto parsed = nlohmann::json::parse(result_json, nullptr, false);
     row.status = parsed.is_object() && parsed.contains("status") && parsed["status"].is_string()
                      ? parsed["status"].get<std::string>()
                      : "solver_error";
+    if (parsed.is_object() && parsed.contains("failure") && parsed["failure"].is_string()) {
+      row.failure = parsed["failure"].get<std::string>();
+    }
     row.result_json = result_json;
     row.git_revision = info_.git_revision;
+    row.build_type = info_.build_type;
     row.host = info_.host;
     row.worker_ms = worker_ms;
     row.finished_at = utcTimestamp();
@@ -326,6 +363,7 @@ class Scheduler {
   }
 
   const std::vector<Cell>& cells_;
+  const std::vector<std::string>& keys_;
   const CellRunner& run_cell_;
   const SweepOptions& options_;
   ResultStore& store_;
@@ -350,34 +388,80 @@ bool SweepOptions::IsValid(std::string* error) const {
   return true;
 }
 
-SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const CellRunner& run_cell) {
+std::vector<std::string> cellKeys(const std::vector<Cell>& cells, const CellInputs& cell_inputs) {
+  std::vector<std::string> keys;
+  keys.reserve(cells.size());
+  std::set<std::string> seen;
+  for (const Cell& cell : cells) {
+    keys.push_back(cellKeyOf(cell_inputs ? cell_inputs(cell) : parameterCellInputs(cell)));
+    // Two cells with one set of inputs (a parameter the scenario ignores,
+    // or repeated values) would be one stored result under two indices.
+    if (!seen.insert(keys.back()).second) {
+      throw InputError("sweep cells " + cell.key() + " and an earlier one have identical inputs: drop the repeated value");
+    }
+  }
+  return keys;
+}
+
+SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const CellRunner& run_cell,
+                      const CellInputs& cell_inputs) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("sweep options: " + error);
-  std::filesystem::create_directories(options.out_dir);
+  const FolderLock lock(options.out_dir);
   SweepSummary summary;
   summary.database = (std::filesystem::path(options.out_dir) / "results.sqlite").string();
-  ResultStore store(summary.database);
-  prepareDatabase(store, spec, options);
-
   const std::vector<Cell> cells = spec.cells();
+  const std::vector<std::string> keys = cellKeys(cells, cell_inputs);
+  ResultStore store(summary.database);
+  prepareDatabase(store, spec, options, cells, keys, summary);
+
   const std::set<std::string> stored = store.storedKeys();
   std::deque<int> pending;
   for (const Cell& cell : cells) {
     if (!options.shard.contains(cell)) continue;
     ++summary.total;
-    if (stored.count(cell.key())) {
+    if (stored.count(keys[static_cast<std::size_t>(cell.index)])) {
       ++summary.skipped;
     } else {
       pending.push_back(cell.index);
     }
   }
   const auto start = Clock::now();
-  ProgressReporter progress(options.progress, options.progress_interval_s, summary.total);
-  progress.update(summary.skipped, 0, pending.empty());
-  if (pending.empty()) return summary;
-  Scheduler(cells, run_cell, options, store, summary, progress, std::move(pending)).run();
+  ProgressReporter progress(options.progress, options.progress_interval_s, summary.total, summary.skipped);
+  if (!pending.empty()) {
+    progress.update(summary.skipped, 0);
+    Scheduler(cells, keys, run_cell, options, store, summary, progress, std::move(pending)).run();
+  }
   summary.wall_s = secondsSince(start);
+  store.checkpoint();
   return summary;
+}
+
+SweepStatus sweepStatus(const SweepSpec& spec, const std::string& dir, const CellInputs& cell_inputs) {
+  const std::string path = (std::filesystem::path(dir) / "results.sqlite").string();
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no results database there");
+  const ResultStore store(path, StoreMode::kReadOnly);
+  SweepStatus status;
+  status.shard = store.meta("shard").value_or("1/1");
+  const Shard shard = parseShard(status.shard);
+  const std::vector<Cell> cells = spec.cells();
+  const std::vector<std::string> keys = cellKeys(cells, cell_inputs);
+  std::map<std::string, std::string> stored;  // key -> status
+  for (const auto& record : store.all(true)) stored[record.key] = record.status;
+  const std::set<std::string> current(keys.begin(), keys.end());
+  for (const Cell& cell : cells) {
+    if (!shard.contains(cell)) continue;
+    ++status.cells;
+    const auto found = stored.find(keys[static_cast<std::size_t>(cell.index)]);
+    if (found == stored.end()) {
+      ++status.missing;
+      continue;
+    }
+    ++status.done;
+    if (found->second == "solver_error") ++status.failed;
+  }
+  for (const auto& [key, cell_status] : stored) status.stale += current.count(key) == 0 ? 1 : 0;
+  return status;
 }
 
 }  // namespace catchopt::experiments

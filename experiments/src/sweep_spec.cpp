@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/text_file.hpp"
@@ -21,15 +22,6 @@ std::string formatNumber(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
-}
-
-std::string jsonEscape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
 }
 
 ParameterValue scalarValue(const YamlReader& node) {
@@ -99,14 +91,23 @@ std::string Cell::key() const {
 }
 
 std::string Cell::toJson() const {
-  std::string out = "{";
+  // nlohmann escapes every control character, so a swept string never makes
+  // the stored text invalid JSON; ordered_json keeps the file's order.
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (const auto& [name, value] : values) {
-    if (out.size() > 1) out += ',';
-    out += '"' + jsonEscape(name) + "\":";
-    out += std::holds_alternative<double>(value) ? formatNumber(std::get<double>(value))
-                                                 : '"' + jsonEscape(std::get<std::string>(value)) + '"';
+    if (std::holds_alternative<double>(value)) {
+      const double number = std::get<double>(value);
+      // Whole numbers as integers, as the YAML wrote them (N: 30, not 30.0).
+      if (number == std::floor(number) && std::fabs(number) < 1e15) {
+        out[name] = static_cast<long long>(number);
+      } else {
+        out[name] = number;
+      }
+    } else {
+      out[name] = std::get<std::string>(value);
+    }
   }
-  return out + "}";
+  return out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 const ParameterValue* Cell::find(const std::string& name) const {
@@ -151,17 +152,6 @@ std::vector<Cell> SweepSpec::cells() const {
     out.push_back(std::move(cell));
   }
   return out;
-}
-
-std::string SweepSpec::specHash() const {
-  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a 64
-  for (const unsigned char c : source_text) {
-    hash ^= c;
-    hash *= 1099511628211ULL;
-  }
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
-  return buffer;
 }
 
 SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source_path) {

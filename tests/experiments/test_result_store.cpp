@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/cell_identity.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/test_support/sweep_fixtures.hpp"
 
@@ -13,7 +14,8 @@ namespace {
 
 CellRecord makeRecord(const Cell& cell) {
   CellRecord record;
-  record.key = cell.key();
+  record.key = cellKeyOf(parameterCellInputs(cell));
+  record.label = cell.key();
   record.index = cell.index;
   record.parameters_json = cell.toJson();
   record.result_json = testing::syntheticResult(cell);
@@ -36,7 +38,8 @@ TEST(ResultStore, StoresCellsAndExtractsFigures) {
   ResultStore reopened((folder / "r.sqlite").string());
   const auto records = reopened.all();
   ASSERT_EQ(records.size(), 6u);
-  EXPECT_EQ(records[5].key, spec.cells()[5].key());
+  EXPECT_EQ(records[5].label, spec.cells()[5].key());
+  EXPECT_EQ(records[5].key.size(), 64u);  // SHA-256, hex
   reopened.exportCsv((folder / "r.csv").string());
   std::ifstream csv(folder / "r.csv");
   std::string header, first;
@@ -47,33 +50,11 @@ TEST(ResultStore, StoresCellsAndExtractsFigures) {
   EXPECT_NE(first.find("1001"), std::string::npos) << first;  // a = 1, b = 1
 }
 
-TEST(ResultStore, MergeJoinsDisjointDatabasesAndRefusesForeignSpecs) {
-  const auto folder = testing::scratchFolder("merge");
-  const SweepSpec spec = testing::syntheticSpec(4, 3);
-  const auto cells = spec.cells();
-  {
-    ResultStore a((folder / "a.sqlite").string()), b((folder / "b.sqlite").string());
-    a.setMeta("spec_hash", spec.specHash());
-    b.setMeta("spec_hash", spec.specHash());
-    for (const auto& cell : cells) (cell.index % 2 == 0 ? a : b).insert(makeRecord(cell));
-  }
-  ResultStore merged((folder / "m.sqlite").string());
-  EXPECT_EQ(merged.mergeFrom((folder / "a.sqlite").string()), 6);
-  EXPECT_EQ(merged.mergeFrom((folder / "b.sqlite").string()), 6);
-  EXPECT_EQ(merged.mergeFrom((folder / "b.sqlite").string()), 0);
-  EXPECT_EQ(merged.count(), static_cast<long long>(cells.size()));
-  {
-    ResultStore foreign((folder / "f.sqlite").string());
-    foreign.setMeta("spec_hash", "0000");
-  }
-  EXPECT_THROW(merged.mergeFrom((folder / "f.sqlite").string()), InputError);
-}
-
-TEST(ResultStore, ADatabaseFromBeforeAColumnExistedGainsItAndTakesNewCells) {
+TEST(ResultStore, ADatabaseOfTheOldSchemaIsRefusedInOneLine) {
   const auto folder = testing::scratchFolder("migrate");
   const std::string path = (folder / "r.sqlite").string();
   {
-    // The cells table as an older version wrote it: fewer figure columns.
+    // The cells table as schema 1 wrote it: keyed by parameter text.
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
     const char* sql =
@@ -86,15 +67,42 @@ TEST(ResultStore, ADatabaseFromBeforeAColumnExistedGainsItAndTakesNewCells) {
     ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_close(db);
   }
-  ResultStore store(path);
-  const SweepSpec spec = testing::syntheticSpec(2, 2);
-  store.insert(makeRecord(spec.cells()[1]));
-  EXPECT_EQ(store.count(), 2);
-  store.exportCsv((folder / "r.csv").string());
-  std::ifstream csv(folder / "r.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_NE(header.find("min_b"), std::string::npos);
+  for (const StoreMode mode : {StoreMode::kReadOnly, StoreMode::kReadWrite}) {
+    try {
+      ResultStore store(path, mode);
+      FAIL() << "schema 1 accepted";
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("schema 1"), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(ResultStore, ACorruptedDatabaseIsRefusedInOneLine) {
+  const auto folder = testing::scratchFolder("corrupt");
+  const std::string path = (folder / "r.sqlite").string();
+  {
+    ResultStore store(path);
+    for (const auto& cell : testing::syntheticSpec(20, 5).cells()) store.insert(makeRecord(cell));
+    store.checkpoint();
+  }
+  {
+    // Overwrite the middle of the file: the schema page survives, the data does not.
+    std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(100);
+    const std::string junk(8000, '\x5a');
+    file.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+  }
+  try {
+    ResultStore store(path, StoreMode::kReadOnly);
+    store.all();
+    FAIL() << "a corrupted database was read";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_NE(message.find("r.sqlite"), std::string::npos) << message;
+  }
 }
 
 TEST(ResultStore, RefusesAFileThatIsNotADatabase) {

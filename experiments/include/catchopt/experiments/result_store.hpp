@@ -6,11 +6,13 @@
 // were running. Schema (docs/database.md):
 //
 //   meta(key TEXT PRIMARY KEY, value TEXT)
-//     schema_version, spec_hash, spec_path, spec_text, scenario_path
-//   cells(cell_key TEXT PRIMARY KEY, cell_index INTEGER, parameters TEXT (JSON),
-//         status TEXT, result TEXT (JSON: the full result),
-//         <one column per figure in resultColumns()>, git_revision TEXT,
-//         host TEXT, worker_ms REAL, finished_at TEXT)
+//     schema_version, spec_path, spec_text, scenario_path, sweep_identity, shard
+//   cells(cell_key TEXT PRIMARY KEY (SHA-256 of the resolved inputs),
+//         cell_index INTEGER, label TEXT, parameters TEXT (JSON),
+//         status TEXT, failure TEXT, result TEXT (JSON: the full result),
+//         <one column per figure in resultColumns()>, in_spec INTEGER,
+//         git_revision TEXT, build_type TEXT, host TEXT, worker_ms REAL,
+//         finished_at TEXT)
 //
 // sqlite3 stays out of this header.
 
@@ -23,26 +25,42 @@
 namespace catchopt::experiments {
 
 struct CellRecord {
-  std::string key;              ///< Cell::key()
-  int index = 0;                ///< Cell::index
+  std::string key;              ///< the cell's identity: SHA-256 of its resolved inputs (cell_identity.hpp)
+  int index = 0;                ///< Cell::index in the sweep as last run
+  std::string label;            ///< Cell::key(): "name=value;..." for people
   std::string parameters_json;  ///< Cell::toJson()
   std::string status;           ///< normalized status, e.g. "optimal"
+  /// Why a cell has no solver result: "signal" (its worker was killed),
+  /// "timeout", "exception" (the cell threw); "" when the cell ran to an answer.
+  std::string failure;
   std::string result_json;      ///< the whole result object
-  std::string git_revision;
+  std::string git_revision;     ///< of the build that ran the cell
+  std::string build_type;
   std::string host;
   double worker_ms = 0.0;  ///< wall time of the cell in its worker
   std::string finished_at;  ///< ISO 8601 UTC
+  bool in_spec = true;      ///< false: its inputs are no longer in the sweep (stale)
+};
+
+/// An equality filter on a swept parameter (export --where N=50).
+struct ParameterFilter {
+  std::string name;
+  std::string value;  ///< compared as a number when it reads as one, else as text
 };
 
 /// Figures copied from a cell's result (or, failing that, its parameters)
 /// into columns of their own, for queries and CSV export.
 const std::vector<std::string>& resultColumns();
 
+enum class StoreMode { kReadWrite, kReadOnly };
+
 class ResultStore {
  public:
-  /// Opens (creating if needed) the database at path. Throws InputError if
-  /// it cannot be opened or is not a catchopt results database.
-  explicit ResultStore(const std::string& path);
+  /// Opens the database at path (read-write: created if needed). Throws
+  /// InputError, one line, if it cannot be opened, is corrupt or is not a
+  /// catchopt results database of this schema. A read-only store never
+  /// writes to the file (merge sources stay byte-identical).
+  explicit ResultStore(const std::string& path, StoreMode mode = StoreMode::kReadWrite);
   ~ResultStore();
   ResultStore(const ResultStore&) = delete;
   ResultStore& operator=(const ResultStore&) = delete;
@@ -50,23 +68,41 @@ class ResultStore {
   std::optional<std::string> meta(const std::string& key) const;
   void setMeta(const std::string& key, const std::string& value);
 
-  /// Keys of every stored cell.
+  /// Keys of every stored cell (stale ones too).
   std::set<std::string> storedKeys() const;
   long long count() const;
   /// Stores one cell in one transaction; an existing key is left as it is.
   void insert(const CellRecord& record);
-  /// Every cell, in cell_index order.
-  std::vector<CellRecord> all() const;
+  /// Cells in cell_index order: those of the sweep as last run, or every one.
+  std::vector<CellRecord> all(bool include_stale = false) const;
+  /// The current cells matching every filter, in cell_index order (values
+  /// bound as SQL parameters).
+  std::vector<CellRecord> select(const std::vector<ParameterFilter>& filters) const;
 
-  /// Writes every cell as CSV: key columns, parameters, figures.
-  void exportCsv(const std::string& path) const;
-  /// Copies every cell of another database that this one lacks; returns how
-  /// many. Refuses a database made from a different spec.
-  long long mergeFrom(const std::string& other_path);
+  /// Marks the cells of the sweep being run (key -> its cell index) as
+  /// current and every other stored cell stale, in one transaction.
+  void markCurrent(const std::vector<std::pair<std::string, int>>& current);
+  /// Keys of the stale cells.
+  std::vector<std::string> staleKeys() const;
+  /// Deletes the stale cells; returns how many.
+  long long pruneStale();
+  /// Deletes the cells whose worker was killed or timed out, so they run
+  /// again; returns how many.
+  long long removeRetryableFailures();
+  /// Makes the file self-contained (WAL checkpointed into it, journal mode
+  /// DELETE), so it can be copied or opened read-only on a read-only disk.
+  void checkpoint();
+
+  /// Writes the current cells as CSV: key columns, parameters, figures.
+  void exportCsv(const std::string& path, const std::vector<ParameterFilter>& filters = {}) const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// CSV and JSON text of records (typed: numbers bare, text quoted as needed).
+std::string recordsCsv(const std::vector<CellRecord>& records);
+std::string recordsJson(const std::vector<CellRecord>& records);
 
 }  // namespace catchopt::experiments

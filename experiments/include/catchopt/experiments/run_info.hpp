@@ -7,12 +7,17 @@
 namespace catchopt::experiments {
 
 struct RunInfo {
-  std::string git_revision;  ///< `git describe --always --dirty` of the source tree, or "unknown"
+  std::string git_revision;  ///< `git describe --always --dirty` of the tree at build time, or "unknown"
+  std::string build_type;    ///< CMAKE_BUILD_TYPE, e.g. "Release"
   std::string host;          ///< host name and core count, e.g. "node7 (2 cores)"
 };
 
-/// Computed once per process (runs git in the source tree the binary was built from).
+/// Computed once per process; the revision is the one recorded by the build.
 const RunInfo& currentRunInfo();
+
+/// Written by the build (cmake/BuildRevision.cmake).
+const char* buildRevision();
+const char* buildType();
 
 /// Now, as ISO 8601 UTC ("2026-12-14T23:59:59Z").
 std::string utcTimestamp();

@@ -12,6 +12,7 @@
 #include <array>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "catchopt/core/enum_text.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
@@ -35,9 +36,15 @@ struct SweepOptions {
   int jobs = 0;
   /// Folder of the results; the database is out_dir/results.sqlite.
   std::string out_dir;
-  /// Continue a sweep whose database exists: run only the missing cells.
-  /// Without it an existing, non-empty database is refused.
+  /// Continue a sweep whose database exists: run only the cells whose key
+  /// (SHA-256 of their resolved inputs) is not stored. Without it an
+  /// existing, non-empty database is refused.
   bool resume = false;
+  /// Delete the stored cells whose inputs are no longer in the sweep
+  /// (without it they are kept, marked stale and reported).
+  bool prune = false;
+  /// Run again the cells whose worker was killed or timed out.
+  bool retry_failed = false;
   /// Which slice of the cells this run does (1/1: all).
   Shard shard;
   /// A cell running longer than this is killed and recorded as solver_error.
@@ -53,9 +60,16 @@ struct SweepOptions {
 /// object text with at least "status"; may throw (recorded as solver_error).
 using CellRunner = std::function<std::string(const Cell& cell)>;
 
+/// The canonical inputs of a cell (cell_identity.hpp); its key is their
+/// SHA-256. Runs in the parent, once per cell.
+using CellInputs = std::function<std::string(const Cell& cell)>;
+
 struct SweepSummary {
   long long total = 0;    ///< cells in this shard
   long long skipped = 0;  ///< already stored (resume)
+  long long stale = 0;    ///< stored cells whose inputs left the sweep (kept unless pruned)
+  long long pruned = 0;
+  long long retried = 0;  ///< killed or timed-out cells run again
   long long ran = 0;      ///< run now
   long long failed = 0;   ///< run now with a status other than optimal
   long long worker_deaths = 0;
@@ -63,9 +77,27 @@ struct SweepSummary {
   std::string database;  ///< path of results.sqlite
 };
 
-/// Runs every cell of spec's shard that the database lacks. Throws
-/// InputError for invalid options, an existing database without resume, or
-/// a database made from another spec.
-SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const CellRunner& run_cell);
+/// Runs every cell of spec's shard whose key the database lacks, holding
+/// the folder's lock (folder_lock.hpp) throughout. Throws InputError for
+/// invalid options, an existing database without resume, or a folder in use.
+/// cell_inputs defaults to parameterCellInputs (cells that are only their
+/// parameters); scenario sweeps pass scenarioCellInputs.
+SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const CellRunner& run_cell,
+                      const CellInputs& cell_inputs = {});
+
+/// What a result folder holds against its sweep as it is now.
+struct SweepStatus {
+  long long cells = 0;    ///< in the sweep (this shard of it)
+  long long done = 0;     ///< stored with the current inputs
+  long long missing = 0;  ///< not stored
+  long long stale = 0;    ///< stored, inputs no longer in the sweep
+  long long failed = 0;   ///< done but solver_error (killed, timed out, threw)
+  std::string shard;      ///< "i/n" of the stored run
+};
+/// Reads dir/results.sqlite read-only; spec is the sweep as it is now.
+SweepStatus sweepStatus(const SweepSpec& spec, const std::string& dir, const CellInputs& cell_inputs = {});
+
+/// Every cell's key, in cell order (keys[k] is cells[k]'s).
+std::vector<std::string> cellKeys(const std::vector<Cell>& cells, const CellInputs& cell_inputs);
 
 }  // namespace catchopt::experiments

@@ -17,8 +17,9 @@
 //
 // Cells are the cartesian product of the value lists in file order (the last
 // parameter varies fastest), or, with combine: zip, the lists taken element
-// by element (all of one length). A cell is identified by its parameter
-// values (cellKey), so a resumed or merged sweep matches cells exactly.
+// by element (all of one length). A stored cell is identified by the
+// SHA-256 of its resolved inputs (cell_identity.hpp), not by the file's
+// bytes: comments change nothing, and a grown sweep runs only its new cells.
 
 #include <string>
 #include <variant>
@@ -41,7 +42,7 @@ struct Cell {
   int index = 0;  ///< position in the full (unsharded) sweep
   std::vector<std::pair<std::string, ParameterValue>> values;
 
-  /// Canonical identity "name=value;..." (names sorted, numbers as %.17g).
+  /// Canonical label "name=value;..." (names sorted, numbers as %.17g).
   std::string key() const;
   /// The parameters as a JSON object text.
   std::string toJson() const;
@@ -50,7 +51,7 @@ struct Cell {
 
 struct SweepSpec {
   std::string source_path;    ///< the experiment file
-  std::string source_text;    ///< its content (its hash guards --resume)
+  std::string source_text;    ///< its content, stored with the results
   std::string scenario_path;  ///< base scenario, resolved against the file's folder
   bool zip = false;
   std::vector<Parameter> parameters;
@@ -62,8 +63,6 @@ struct SweepSpec {
   std::vector<Cell> cells() const;
   /// Number of cells of the product or zip before exclusion.
   long long cellCount() const;
-  /// A stable hash of source_text (FNV-1a, hex).
-  std::string specHash() const;
 };
 
 /// Reads and checks an experiment file. Throws InputError naming the key
