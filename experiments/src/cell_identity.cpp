@@ -6,8 +6,6 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <mutex>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/text_file.hpp"
@@ -55,16 +53,9 @@ json yamlJson(const YAML::Node& node) {
   }
 }
 
-// Digest of a file's bytes, cached per process: a sweep's cells read the
-// same URDF thousands of times.
-std::string fileDigest(const std::string& path) {
-  static std::mutex mutex;
-  static std::map<std::string, std::string> cache;
-  const std::lock_guard<std::mutex> lock(mutex);
-  const auto found = cache.find(path);
-  if (found != cache.end()) return found->second;
-  return cache[path] = sha256Hex(readTextFile(path));
-}
+// Digest of a file's bytes, read afresh for every cell (no cache keyed by
+// name: an edited file under the same name must give new keys).
+std::string fileDigest(const std::string& path) { return sha256Hex(readTextFile(path)); }
 
 json robotJson(const RobotDescription& robot) {
   json out = {{"name", robot.name},

@@ -30,3 +30,9 @@ catchopt_add_test(test_speed_limits_cli SOURCES test_speed_limits_cli.cpp LIBS c
 add_dependencies(test_speed_limits_cli catchopt)
 catchopt_add_test(test_cli_closed_loop_paths SOURCES test_cli_closed_loop_paths.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_closed_loop_paths catchopt)
+
+# A sweep as a Slurm job array on a real one-node Slurm (scripts/slurm_local.sh):
+# the merged shards equal an unsharded run. Needs root; CATCHOPT_SKIP_SLURM=1 skips.
+add_test(NAME test_slurm_sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_sweep.sh $<TARGET_FILE:catchopt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
