@@ -131,6 +131,7 @@ void runSweepCommand(const SweepArguments& args) {
 
   experiments::ScenarioRunOptions run_options;
   run_options.with_oracle = !args.no_oracle;
+  options.meta = {{"with_oracle", run_options.with_oracle ? "1" : "0"}};
   const auto summary = experiments::runSweep(
       spec, options,
       [&](const experiments::Cell& cell) {
@@ -138,7 +139,6 @@ void runSweepCommand(const SweepArguments& args) {
             .summary.dump();
       },
       scenarioInputs(base_text, spec, run_options.with_oracle));
-  experiments::ResultStore(summary.database).setMeta("with_oracle", run_options.with_oracle ? "1" : "0");
 
   const experiments::ResultStore store(summary.database, experiments::StoreMode::kReadOnly);
   const std::string csv = (std::filesystem::path(options.out_dir) / "results.csv").string();

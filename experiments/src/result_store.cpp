@@ -321,7 +321,12 @@ long long ResultStore::removeRetryableFailures() {
   return sqlite3_changes(impl_->db);
 }
 
-void ResultStore::checkpoint() { execute(impl_->db, "PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode=DELETE;"); }
+void ResultStore::checkpoint() {
+  // Best effort: while another connection (a plot script) has the file
+  // open, the journal mode cannot change, and the WAL stays beside the file.
+  const int rc = sqlite3_exec(impl_->db, "PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode=DELETE;", nullptr, nullptr, nullptr);
+  if ((rc & 0xff) == SQLITE_FULL) throwDatabaseError(impl_->db, rc);
+}
 
 void ResultStore::exportCsv(const std::string& path, const std::vector<ParameterFilter>& filters) const {
   std::ofstream out(path);

@@ -207,6 +207,7 @@ void prepareDatabase(ResultStore& store, const SweepSpec& spec, const SweepOptio
   store.setMeta("sweep_identity", sweepIdentity(keys));
   store.setMeta("shard", shardText(options.shard));
   store.setMeta("cells_in_sweep", std::to_string(cells.size()));
+  for (const auto& [key, value] : options.meta) store.setMeta(key, value);
   // Every cell of the whole sweep counts as current, so a shard's database
   // never calls another shard's cells stale after a merge.
   std::vector<std::pair<std::string, int>> current;

@@ -50,6 +50,8 @@ struct SweepOptions {
   /// A cell running longer than this is killed and recorded as solver_error.
   double cell_timeout_s = 600.0;
   ProgressMode progress = ProgressMode::kAuto;
+  /// Extra meta rows stored with the run (e.g. with_oracle), key -> value.
+  std::vector<std::pair<std::string, std::string>> meta;
   /// Seconds between plain progress lines.
   double progress_interval_s = 10.0;
 
