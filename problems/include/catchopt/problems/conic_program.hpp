@@ -1,0 +1,135 @@
+#pragma once
+// The conic view of the path-parameter problems: time, energy and
+// time-energy, with every constraint kind of a PathConstraintSet, stated
+// once as a second-order cone program (SOCP), beside the NLP view
+// (path_parameter_problems.hpp) and its residual form.
+//
+//   min c^T x   s.t.   G x + s = h,   s in K = R^l_+ x Q^{q_1} x ... x Q^{q_p},
+//   Q^q = {(u_0, u_1) in R x R^{q-1} : u_0 >= ||u_1||}.
+//
+// Variables, stage by stage (stage i = grid point i and interval i):
+//   b_i  (free points only: b_0 = b_init and a set b_end are constants),
+//   e_i  (speed, e_i <= sqrt(b_i)),
+//   dt_i (interval time; with a time weight or a T_catch limit),
+//   w_i  (interval energy; with an energy weight),
+// and a_i = (b_{i+1} - b_i) / (2 ds) substituted, so the program has no
+// equality rows. The rotated cones 2 u v >= ||r||^2 are written as
+// ||(u - v, sqrt(2) r)|| <= u + v (Verscheure et al., IEEE TAC 2009, eq. 21-24):
+//   speed   e_i^2 <= b_i                      (b_i + 1, b_i - 1, 2 e_i) in Q^3
+//           (fixed b_i: the linear row e_i <= sqrt(b_i))
+//   time    dt_i (e_i + e_{i+1}) >= 2 ds      (dt_i + sig_i, dt_i - sig_i, 2 sqrt(2 ds)) in Q^3
+//   energy  w_i (e_i + e_{i+1}) >= 2 ds ||tau_i / tau_max||^2
+//                                             (w_i + sig_i, w_i - sig_i, 2 sqrt(2 ds) tau_i / tau_max) in Q^(nq+2)
+// (sig_i = e_i + e_{i+1}; tau_i the energy's torque of the NLP view: the
+// midpoint torque, with viscous data its tangent at the reference). The
+// objective is alpha sum dt_i + beta sum w_i. Every stage's rows touch
+// only the variables of stages i and i + 1 (the band), except the one
+// T_catch row sum dt_i <= T_catch, listed in coupling_rows: a backend
+// treats it as a rank-one term. At the optimum e_i = sqrt(b_i) and
+// dt_i, w_i equal the NLP view's interval time and energy, so both views
+// have one optimum (tests/problems/test_conic_view.cpp).
+//
+// The linear rows: each side of each canonical interval row (constraint.hpp)
+// in (b_i, b_{i+1}), scaled to unit coefficient norm, and the point bounds
+// lower <= b_i <= upper of the free points. Which rows exist depends on
+// which limits are finite, so update() compares that too.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <string>
+#include <vector>
+
+#include "catchopt/problems/constraint.hpp"
+#include "catchopt/problems/path_objective.hpp"
+#include "catchopt/problems/path_parameter_data.hpp"
+
+namespace catchopt {
+
+class PathParameterProblem;
+
+/// min c^T x s.t. G x + s = h, s in R^l_+ x Q^{cone_dims[0]} x ...;
+/// rows of G: the l linear rows first, then the cones in order.
+struct ConicProgram {
+  Eigen::VectorXd c, h;
+  /// Row-major, so that a backend can walk each row (each cone) in place.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> G;
+  int num_linear = 0;          ///< l
+  std::vector<int> cone_dims;  ///< q_1 .. q_p, each >= 2
+  /// Linear rows that couple every stage (the T_catch row): the rest of G
+  /// is banded in the variable order.
+  std::vector<int> coupling_rows;
+  /// Stage of every variable (non-decreasing).
+  std::vector<int> variable_stage;
+
+  int numVariables() const { return static_cast<int>(c.size()); }
+  int numRows() const { return static_cast<int>(h.size()); }
+  /// Cone degree: l plus the number of second-order cones.
+  int degree() const { return num_linear + static_cast<int>(cone_dims.size()); }
+  /// Why the program is malformed (sizes, non-finite numbers), empty if fine.
+  std::string invalidReason() const;
+};
+
+/// The conic view of one path-parameter problem: built once for a
+/// structure, its numbers replaced by update() without allocating.
+class PathConicView {
+ public:
+  /// Throws InputError for data that validatePathParameterData rejects.
+  PathConicView(const PathParameterData& data, const PathObjectiveSpec& objective,
+                PathConstraintSet constraints = defaultPathConstraints());
+  /// The view of problem's data, objective and constraint kinds.
+  explicit PathConicView(const PathParameterProblem& problem);
+
+  /// Replaces every number with data's. Returns false (the view unchanged)
+  /// if the structure differs: N, nq, which rows and bounds exist. Allocates
+  /// nothing.
+  bool update(const PathParameterData& data);
+
+  const ConicProgram& program() const { return program_; }
+  const PathParameterData& data() const { return data_; }
+  const PathObjectiveSpec& objectiveSpec() const { return objective_; }
+
+  /// b (dim N, constants included) and a (dim N - 1) from x.
+  void unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const;
+  /// x from b (dim N; its fixed entries are ignored): e = sqrt(b), dt and w
+  /// at their cone's boundary (the point the NLP view means by b).
+  void pack(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const;
+  /// The objective alpha T + beta E of the NLP view at b (dim N).
+  double objectiveAt(const Eigen::Ref<const Eigen::VectorXd>& b) const;
+
+  /// Variable indices (-1: absent; a fixed b_i).
+  int bIndex(int i) const { return b_index_[static_cast<std::size_t>(i)]; }
+  int eIndex(int i) const { return e_index_[static_cast<std::size_t>(i)]; }
+  int dtIndex(int i) const { return dt_index_[static_cast<std::size_t>(i)]; }
+  int wIndex(int i) const { return w_index_[static_cast<std::size_t>(i)]; }
+
+ private:
+  /// Which rows exist: the structure update() must find unchanged.
+  struct Layout {
+    int num_points = 0, num_joints = 0;
+    bool b_end_fixed = false, t_catch = false;
+    std::vector<char> row_lower, row_upper;      ///< per canonical interval row (interval-major): side finite
+    std::vector<char> point_lower, point_upper;  ///< per grid point: bound row present
+    bool operator==(const Layout&) const = default;
+  };
+  /// data's layout into out (capacity kept: no allocation once sized).
+  void layoutOf(const PathParameterData& data, Layout& out);
+  void placeVariables();
+  /// Writes every row: sizing (triplets collected) or refilling (values in
+  /// place). The one place the rows are stated.
+  void emitRows(bool sizing);
+  void energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const;
+
+  PathParameterData data_;
+  PathObjectiveSpec objective_;
+  PathConstraintSet constraints_;
+  Layout layout_, next_layout_;
+  ConicProgram program_;
+  std::vector<int> b_index_, e_index_, dt_index_, w_index_;
+  std::vector<IntervalRow> rows_;  ///< canonical rows of one interval, all kinds
+  std::vector<Eigen::Triplet<double>> triplets_;
+  std::vector<int> value_slot_;     ///< refill: k-th emitted entry -> G value index
+  Eigen::MatrixXd tau_coef_;        ///< nq x 2, the energy torque's coefficients of (b_i, b_{i+1})
+  Eigen::VectorXd tau_offset_;
+};
+
+}  // namespace catchopt

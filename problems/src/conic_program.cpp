@@ -1,0 +1,352 @@
+// The conic view of the path-parameter problems (conic_program.hpp).
+#include "catchopt/problems/conic_program.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/problems/path_parameter_problem.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/problems/viscous_friction.hpp"
+
+namespace catchopt {
+
+std::string ConicProgram::invalidReason() const {
+  const int n = numVariables(), m = numRows();
+  if (G.rows() != m || G.cols() != n) return "G is " + std::to_string(G.rows()) + " x " + std::to_string(G.cols());
+  int rows = num_linear;
+  for (const int q : cone_dims) {
+    if (q < 2) return "a second-order cone of dimension " + std::to_string(q);
+    rows += q;
+  }
+  if (num_linear < 0 || rows != m) return "cone dimensions do not add up to the rows of G";
+  if (!c.allFinite() || !h.allFinite()) return "c or h is not finite";
+  for (int e = 0; e < G.nonZeros(); ++e) {
+    if (!std::isfinite(G.valuePtr()[e])) return "G is not finite";
+  }
+  for (const int r : coupling_rows) {
+    if (r < 0 || r >= num_linear) return "a coupling row outside the linear rows";
+  }
+  if (static_cast<int>(variable_stage.size()) != n) return "variable_stage has the wrong size";
+  return "";
+}
+
+PathConicView::PathConicView(const PathParameterData& data, const PathObjectiveSpec& objective,
+                             PathConstraintSet constraints)
+    : data_(data), objective_(objective), constraints_(std::move(constraints)) {
+  if (std::string error; !objective_.IsValid(&error)) throw InputError("objective: " + error);
+  validatePathParameterData(data_);
+  layoutOf(data_, layout_);
+  placeVariables();
+  emitRows(true);
+}
+
+PathConicView::PathConicView(const PathParameterProblem& problem)
+    : PathConicView(problem.data(), problem.objectiveSpec(), problem.pathConstraints()) {}
+
+void PathConicView::layoutOf(const PathParameterData& data, Layout& layout) {
+  layout.row_lower.clear();
+  layout.row_upper.clear();
+  layout.point_lower.clear();
+  layout.point_upper.clear();
+  layout.num_points = data.num_points;
+  layout.num_joints = data.numJoints();
+  layout.b_end_fixed = data.b_end.has_value();
+  layout.t_catch = totalTimeLimit(constraints_, data).has_value();
+  rows_.resize(static_cast<std::size_t>(rowsPerInterval(constraints_, data)));
+  std::vector<IntervalRow>& rows = rows_;
+  for (int i = 0; i < data.numIntervals(); ++i) {
+    std::size_t k = 0;
+    for (const auto& constraint : constraints_) {
+      const int count = constraint->rowsPerInterval(data);
+      if (count == 0) continue;
+      const std::span<IntervalRow> span(rows.data() + k, static_cast<std::size_t>(count));
+      constraint->intervalRows(data, i, span);
+      k += static_cast<std::size_t>(count);
+    }
+    for (const IntervalRow& row : rows) {
+      layout.row_lower.push_back(row.lower > -kInfinity);
+      layout.row_upper.push_back(row.upper < kInfinity);
+    }
+  }
+  for (int i = 0; i < data.num_points; ++i) {
+    const PointBound bound = pointBound(constraints_, data, i);
+    layout.point_lower.push_back(bound.lower > 0.0);
+    layout.point_upper.push_back(bound.upper < kInfinity);
+  }
+}
+
+void PathConicView::placeVariables() {
+  const int N = data_.num_points;
+  const bool time = objective_.timeWeight() > 0.0 || layout_.t_catch;
+  const bool energy = objective_.energyWeight() > 0.0;
+  b_index_.assign(static_cast<std::size_t>(N), -1);
+  e_index_.assign(static_cast<std::size_t>(N), -1);
+  dt_index_.assign(static_cast<std::size_t>(N - 1), -1);
+  w_index_.assign(static_cast<std::size_t>(N - 1), -1);
+  program_.variable_stage.clear();
+  int n = 0;
+  const auto place = [&](std::vector<int>& index, int i) {
+    index[static_cast<std::size_t>(i)] = n++;
+    program_.variable_stage.push_back(i);
+  };
+  for (int i = 0; i < N; ++i) {
+    const bool fixed = i == 0 || (i == N - 1 && layout_.b_end_fixed);
+    if (!fixed) place(b_index_, i);
+    place(e_index_, i);
+    if (i == N - 1) break;
+    if (time) place(dt_index_, i);
+    if (energy) place(w_index_, i);
+  }
+  program_.c.setZero(n);
+  for (int i = 0; i < N - 1; ++i) {
+    if (dtIndex(i) >= 0) program_.c[dtIndex(i)] = objective_.timeWeight();
+    if (wIndex(i) >= 0) program_.c[wIndex(i)] = objective_.energyWeight();
+  }
+  const int nq = data_.numJoints();
+  tau_coef_.resize(nq, 2);
+  tau_offset_.resize(nq);
+}
+
+void PathConicView::energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const {
+  // tau = m a + c (b_i + b_{i+1}) / 2 + g, a = (b_{i+1} - b_i) / (2 ds): the
+  // NLP view's energy torque (path_parameter_nlp.cpp, fillInterval).
+  const double ds = data_.ds;
+  coef.col(0) = -data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
+  coef.col(1) = data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
+  offset = data_.g_mid.col(i);
+  if (data_.hasViscousFriction()) {
+    const double x_ref = 0.5 * (data_.viscous_reference[i] + data_.viscous_reference[i + 1]);
+    const double x_hi = 0.5 * (data_.viscous_trust_upper[i] + data_.viscous_trust_upper[i + 1]);
+    const ViscousBound tangent = viscousBound(1.0, true, x_ref, x_hi);
+    coef.col(0) += 0.5 * tangent.pieces[0].slope * data_.fv_mid.col(i);
+    coef.col(1) += 0.5 * tangent.pieces[0].slope * data_.fv_mid.col(i);
+    offset += tangent.pieces[0].offset * data_.fv_mid.col(i);
+  }
+}
+
+namespace {
+
+// Writes the rows of G and h: while sizing, collects triplets and h; while
+// refilling, writes the values into the slots found after sizing, in the
+// same order.
+class RowWriter {
+ public:
+  RowWriter(bool sizing, std::vector<Eigen::Triplet<double>>& triplets, const std::vector<int>& slots, double* values,
+            std::vector<double>& h_sized, Eigen::VectorXd& h)
+      : sizing_(sizing), triplets_(triplets), slots_(slots), values_(values), h_sized_(h_sized), h_(h) {}
+
+  void beginRow(double rhs) {
+    ++row_;
+    if (sizing_) {
+      h_sized_.push_back(rhs);
+    } else {
+      h_[row_] = rhs;
+    }
+  }
+  void entry(int col, double value) {
+    if (col < 0) return;
+    if (sizing_) {
+      triplets_.emplace_back(row_, col, value);
+    } else {
+      values_[slots_[static_cast<std::size_t>(entry_++)]] = value;
+    }
+  }
+  /// An entry of b_i, or its constant moved into h when b_i is fixed.
+  void bEntry(int col, double value, double fixed_b) {
+    if (col >= 0) {
+      entry(col, value);
+    } else {
+      rhs() -= value * fixed_b;
+    }
+  }
+  int row() const { return row_; }
+
+ private:
+  double& rhs() { return sizing_ ? h_sized_.back() : h_[row_]; }
+
+  bool sizing_;
+  std::vector<Eigen::Triplet<double>>& triplets_;
+  const std::vector<int>& slots_;
+  double* values_;
+  std::vector<double>& h_sized_;
+  Eigen::VectorXd& h_;
+  int row_ = -1, entry_ = 0;
+};
+
+}  // namespace
+
+void PathConicView::emitRows(bool sizing) {
+  const int N = data_.num_points, nq = data_.numJoints();
+  const double ds = data_.ds;
+  std::vector<double> h_sized;
+  if (sizing) triplets_.clear();
+  RowWriter w(sizing, triplets_, value_slot_, program_.G.valuePtr(), h_sized, program_.h);
+  const auto fixedB = [&](int i) { return i == 0 ? data_.b_init : (data_.b_end ? *data_.b_end : 0.0); };
+
+  // Linear rows, stage by stage: both sides of every interval row, the
+  // point bounds, e_i <= sqrt(b_i) of the fixed points.
+  std::size_t canonical = 0;
+  for (int i = 0; i < N; ++i) {
+    if (i < N - 1) {
+      std::size_t k = 0;
+      for (const auto& constraint : constraints_) {
+        const int count = constraint->rowsPerInterval(data_);
+        if (count == 0) continue;
+        constraint->intervalRows(data_, i, std::span<IntervalRow>(rows_.data() + k, static_cast<std::size_t>(count)));
+        k += static_cast<std::size_t>(count);
+      }
+      for (const IntervalRow& row : rows_) {
+        const double c0 = row.b0 - row.a / (2.0 * ds), c1 = row.b1 + row.a / (2.0 * ds);
+        const double norm = std::hypot(c0, c1), scale = norm > 0.0 ? 1.0 / norm : 1.0;
+        for (const int side : {1, -1}) {
+          const bool present = side > 0 ? layout_.row_upper[canonical] : layout_.row_lower[canonical];
+          if (!present) continue;
+          w.beginRow(scale * (side > 0 ? row.upper - row.offset : row.offset - row.lower));
+          w.bEntry(bIndex(i), side * scale * c0, fixedB(i));
+          w.bEntry(bIndex(i + 1), side * scale * c1, fixedB(i + 1));
+        }
+        ++canonical;
+      }
+    }
+    if (bIndex(i) >= 0) {
+      const PointBound bound = pointBound(constraints_, data_, i);
+      if (layout_.point_lower[static_cast<std::size_t>(i)]) {
+        w.beginRow(-bound.lower);
+        w.entry(bIndex(i), -1.0);
+      }
+      if (layout_.point_upper[static_cast<std::size_t>(i)]) {
+        w.beginRow(bound.upper);
+        w.entry(bIndex(i), 1.0);
+      }
+    } else {
+      w.beginRow(std::sqrt(std::max(fixedB(i), 0.0)));
+      w.entry(eIndex(i), 1.0);
+    }
+  }
+  program_.coupling_rows.clear();
+  if (layout_.t_catch) {
+    w.beginRow(*totalTimeLimit(constraints_, data_));
+    for (int i = 0; i < N - 1; ++i) w.entry(dtIndex(i), 1.0);
+    program_.coupling_rows.push_back(w.row());
+  }
+  program_.num_linear = w.row() + 1;
+  program_.cone_dims.clear();
+
+  // The cones, stage by stage (file comment of conic_program.hpp).
+  const double k = 2.0 * std::sqrt(2.0 * ds);
+  for (int i = 0; i < N; ++i) {
+    if (bIndex(i) >= 0) {  // (b + 1, b - 1, 2 e)
+      w.beginRow(1.0);
+      w.entry(bIndex(i), -1.0);
+      w.beginRow(-1.0);
+      w.entry(bIndex(i), -1.0);
+      w.beginRow(0.0);
+      w.entry(eIndex(i), -2.0);
+      program_.cone_dims.push_back(3);
+    }
+    if (i == N - 1) break;
+    // (u + sig, u - sig, ...) with sig = e_i + e_{i+1}, u = dt_i or w_i.
+    const auto coneHead = [&](int u) {
+      w.beginRow(0.0);
+      w.entry(u, -1.0);
+      w.entry(eIndex(i), -1.0);
+      w.entry(eIndex(i + 1), -1.0);
+      w.beginRow(0.0);
+      w.entry(u, -1.0);
+      w.entry(eIndex(i), 1.0);
+      w.entry(eIndex(i + 1), 1.0);
+    };
+    if (dtIndex(i) >= 0) {
+      coneHead(dtIndex(i));
+      w.beginRow(k);
+      program_.cone_dims.push_back(3);
+    }
+    if (wIndex(i) >= 0) {
+      coneHead(wIndex(i));
+      energyTorque(i, tau_coef_, tau_offset_);
+      for (int j = 0; j < nq; ++j) {
+        const double scale = k / data_.tau_max[j];
+        w.beginRow(scale * tau_offset_[j]);
+        w.bEntry(bIndex(i), -scale * tau_coef_(j, 0), fixedB(i));
+        w.bEntry(bIndex(i + 1), -scale * tau_coef_(j, 1), fixedB(i + 1));
+      }
+      program_.cone_dims.push_back(nq + 2);
+    }
+  }
+  if (!sizing) return;
+
+  const int m = w.row() + 1, n = static_cast<int>(program_.c.size());
+  program_.h = Eigen::Map<const Eigen::VectorXd>(h_sized.data(), m);
+  program_.G.resize(m, n);
+  program_.G.setFromTriplets(triplets_.begin(), triplets_.end());
+  // Every emitted entry's slot in the compressed matrix (no duplicates:
+  // each row names a variable once).
+  value_slot_.resize(triplets_.size());
+  for (std::size_t e = 0; e < triplets_.size(); ++e) {
+    const int row = triplets_[e].row(), col = triplets_[e].col();
+    const int* inner = program_.G.innerIndexPtr();
+    const int begin = program_.G.outerIndexPtr()[row], end = program_.G.outerIndexPtr()[row + 1];
+    value_slot_[e] = static_cast<int>(std::lower_bound(inner + begin, inner + end, col) - inner);
+  }
+}
+
+bool PathConicView::update(const PathParameterData& data) {
+  validatePathParameterData(data);
+  layoutOf(data, next_layout_);
+  if (next_layout_ != layout_) {
+    rows_.resize(static_cast<std::size_t>(rowsPerInterval(constraints_, data_)));
+    return false;
+  }
+  data_ = data;
+  emitRows(false);
+  return true;
+}
+
+void PathConicView::unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const {
+  const int N = data_.num_points;
+  b.resize(N);
+  a.resize(N - 1);
+  for (int i = 0; i < N; ++i) {
+    b[i] = bIndex(i) >= 0 ? x[bIndex(i)] : (i == 0 ? data_.b_init : *data_.b_end);
+  }
+  for (int i = 0; i < N - 1; ++i) a[i] = (b[i + 1] - b[i]) / (2.0 * data_.ds);
+}
+
+void PathConicView::pack(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const {
+  const int N = data_.num_points, nq = data_.numJoints();
+  const auto root = [&](int i) { return std::sqrt(std::max(b[i], 0.0)); };
+  Eigen::VectorXd tau(nq);
+  Eigen::MatrixXd coef(nq, 2);
+  for (int i = 0; i < N; ++i) {
+    if (bIndex(i) >= 0) x[bIndex(i)] = std::max(b[i], 0.0);
+    x[eIndex(i)] = root(i);
+  }
+  for (int i = 0; i < N - 1; ++i) {
+    const double sigma = std::max(root(i) + root(i + 1), 1e-12);
+    if (dtIndex(i) >= 0) x[dtIndex(i)] = 2.0 * data_.ds / sigma;
+    if (wIndex(i) >= 0) {
+      energyTorque(i, coef, tau);
+      tau += coef.col(0) * b[i] + coef.col(1) * b[i + 1];
+      x[wIndex(i)] = 2.0 * data_.ds * tau.cwiseQuotient(data_.tau_max).squaredNorm() / sigma;
+    }
+  }
+}
+
+double PathConicView::objectiveAt(const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  const int N = data_.num_points, nq = data_.numJoints();
+  Eigen::VectorXd tau(nq);
+  Eigen::MatrixXd coef(nq, 2);
+  double duration = 0.0, energy = 0.0;
+  for (int i = 0; i < N - 1; ++i) {
+    const double dt = 2.0 * data_.ds / (std::sqrt(std::max(b[i], 0.0)) + std::sqrt(std::max(b[i + 1], 0.0)));
+    energyTorque(i, coef, tau);
+    tau += coef.col(0) * b[i] + coef.col(1) * b[i + 1];
+    duration += dt;
+    energy += tau.cwiseQuotient(data_.tau_max).squaredNorm() * dt;
+  }
+  return objective_.timeWeight() * duration + objective_.energyWeight() * energy;
+}
+
+}  // namespace catchopt

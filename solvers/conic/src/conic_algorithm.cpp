@@ -1,0 +1,341 @@
+// The homogeneous self-dual interior-point iteration of the conic backend
+// (conic_solver.hpp). The embedding (CVXOPT sec. 6, ECOS sec. 3):
+//   [0]   [ 0    G^T  c] [x]        s, z in K, tau, kappa >= 0,
+//   [s] = [-G    0    h] [z]
+//   [k]   [-c^T -h^T  0] [tau]
+// with residuals R1 = G^T z + c tau, R3 = h tau - G x - s,
+// R4 = -c^T x - h^T z - kappa. A Newton step targets (1 - sigma) of them and
+// the centred complementarity lambda o (W dz + W^-T ds) = r_c,
+// kappa dtau + tau dkappa = r_k. Eliminating ds and dkappa leaves two
+// reduced KKT solves with one factorization, (x1, z1) for the residuals and
+// (x2, z2) for (-c, h), combined by
+//   dtau = (-(1 - sigma) R4 + r_k / tau + c^T x1 + h^T z1) / (kappa / tau + ||W z2||^2),
+// since -c^T x2 - h^T z2 = ||W z2||^2 > 0. The directions are carried in
+// the scaled space (W dz and W^-T ds), where lambda is well centred: the
+// step to the boundary and Mehrotra's correction read them there, and W is
+// applied only to move s and z.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/solvers/conic_solver.hpp"
+#include "conic_internal.hpp"
+
+namespace catchopt {
+
+using detail::conic::BandedKkt;
+using detail::conic::ConeScaling;
+using detail::conic::multiplyG;
+using detail::conic::multiplyGt;
+
+struct ConicInteriorPoint::Workspace {
+  ConeScaling cones;
+  BandedKkt kkt;
+  int n = 0, m = 0;
+  std::vector<int> outer, inner, cone_dims;  ///< the structure prepare() saw
+  int num_linear = 0;
+  Eigen::VectorXd x, s, z, lambda;
+  Eigen::VectorXd r1, r3, dx, dz, ds, x1, wz1, x2, wz2, rhs_n, rc, rz, tmp_m, tmp_m2;
+  Eigen::VectorXd wds, wdz;  ///< W^-T ds and W dz of the last direction
+  double tau = 1.0, kappa = 1.0;
+  ConicSolution solution;
+
+  /// [[0, G^T], [G, -W^T W]] (dx, dz) = (rx, rz), returning dx and W dz.
+  void solveKkt(const ConicProgram& program, const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement,
+                Eigen::VectorXd& out_x, Eigen::VectorXd& out_wz);
+};
+
+void ConicInteriorPoint::Workspace::solveKkt(const ConicProgram& program, const Eigen::VectorXd& rx,
+                                             const Eigen::VectorXd& rz, int refinement, Eigen::VectorXd& out_x,
+                                             Eigen::VectorXd& out_wz) {
+  // M dx = rx + G^T W^-1 W^-1 rz,  W dz = W^-1 (G dx - rz)  (W symmetric).
+  cones.applyWinv(rz, tmp_m2);
+  cones.applyWinv(tmp_m2, tmp_m);
+  multiplyGt(program, tmp_m, rhs_n);
+  rhs_n += rx;
+  kkt.solve(program, cones, rhs_n, refinement, out_x);
+  multiplyG(program, out_x, tmp_m);
+  tmp_m -= rz;
+  cones.applyWinv(tmp_m, out_wz);
+}
+
+ConicInteriorPoint::ConicInteriorPoint(const ConicOptions& options) : options_(options) {
+  if (std::string error; !options_.IsValid(&error)) throw InputError("conic options: " + error);
+}
+
+ConicInteriorPoint::~ConicInteriorPoint() = default;
+
+void ConicInteriorPoint::prepare(const ConicProgram& program) {
+  if (const std::string reason = program.invalidReason(); !reason.empty()) {
+    throw InputError("conic program: " + reason);
+  }
+  workspace_ = std::make_unique<Workspace>();
+  Workspace& w = *workspace_;
+  w.n = program.numVariables();
+  w.m = program.numRows();
+  w.outer.assign(program.G.outerIndexPtr(), program.G.outerIndexPtr() + w.m + 1);
+  w.inner.assign(program.G.innerIndexPtr(), program.G.innerIndexPtr() + program.G.nonZeros());
+  w.cone_dims = program.cone_dims;
+  w.num_linear = program.num_linear;
+  w.cones.setup(program);
+  w.kkt.setup(program, w.cones);
+  for (Eigen::VectorXd* v : {&w.x, &w.dx, &w.x1, &w.x2, &w.rhs_n, &w.r1, &w.solution.x}) v->setZero(w.n);
+  for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc, &w.rz, &w.tmp_m,
+                             &w.tmp_m2, &w.wds, &w.wdz, &w.solution.s, &w.solution.z}) {
+    v->setZero(w.m);
+  }
+}
+
+bool ConicInteriorPoint::prepared(const ConicProgram& program) const {
+  if (!workspace_) return false;
+  const Workspace& w = *workspace_;
+  return program.numVariables() == w.n && program.numRows() == w.m && program.num_linear == w.num_linear &&
+         program.cone_dims == w.cone_dims && program.G.isCompressed() &&
+         std::equal(w.outer.begin(), w.outer.end(), program.G.outerIndexPtr()) &&
+         program.G.nonZeros() == static_cast<Eigen::Index>(w.inner.size()) &&
+         std::equal(w.inner.begin(), w.inner.end(), program.G.innerIndexPtr());
+}
+
+namespace {
+
+// The iteration on a prepared workspace from its (x, s, z, tau, kappa).
+class Iteration {
+ public:
+  using Workspace = ConicInteriorPoint::Workspace;
+  Iteration(const ConicProgram& program, const ConicOptions& options, Workspace& w)
+      : p_(program), o_(options), w_(w) {}
+
+  void run();
+
+ private:
+  /// The direction for centring sigma and the complementarity target in
+  /// w_.rc and r_kappa: fills dx, wdz, wds and returns dtau, dkappa.
+  void direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa);
+  double stepLength(double dtau, double dkappa) const;
+  bool converged(ConicStatus& status);
+  /// kOptimalReducedAccuracy if the iterate meets reduced_tolerance, else kNumericalError.
+  ConicStatus stalled() const;
+  void finish(ConicStatus status, int iterations);
+
+  const ConicProgram& p_;
+  const ConicOptions& o_;
+  Workspace& w_;
+};
+
+void Iteration::direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa) {
+  Workspace& w = w_;
+  // rz = (1 - sigma) R3 - W (lambda \ rc), rx = -(1 - sigma) R1.
+  w.cones.divide(w.lambda, w.rc, w.tmp_m2);
+  w.cones.applyW(w.tmp_m2, w.rz);
+  w.rz = (1.0 - sigma) * w.r3 - w.rz;
+  w.dx = -(1.0 - sigma) * w.r1;
+  w.solveKkt(p_, w.dx, w.rz, o_.refinement_steps, w.x1, w.wz1);
+  // h^T z1 = x2^T rx - (W z2)^T (W z1), from h = G x2 - W^T W z2 and
+  // G^T z1 = rx: no W^-1, whose condition near the optimum would swamp it.
+  const double h_z1 = w.x2.dot(w.dx) - w.wz2.dot(w.wz1);
+  const double denominator = w.kappa / w.tau + w.wz2.squaredNorm();
+  dtau = (-(1.0 - sigma) * r4 + r_kappa / w.tau + p_.c.dot(w.x1) + h_z1) / denominator;
+  w.dx = w.x1 + dtau * w.x2;
+  w.wdz = w.wz1 + dtau * w.wz2;
+  // W^-T ds = lambda \ rc - W dz.
+  w.cones.divide(w.lambda, w.rc, w.wds);
+  w.wds -= w.wdz;
+  dkappa = (r_kappa - w.kappa * dtau) / w.tau;
+}
+
+double Iteration::stepLength(double dtau, double dkappa) const {
+  // In the scaled space: s + a ds in K iff lambda + a W^-T ds in K (W^-T is
+  // an automorphism of K), and likewise for z.
+  double alpha = std::min(w_.cones.maxStep(w_.lambda, w_.wds), w_.cones.maxStep(w_.lambda, w_.wdz));
+  if (dtau < 0.0) alpha = std::min(alpha, -w_.tau / dtau);
+  if (dkappa < 0.0) alpha = std::min(alpha, -w_.kappa / dkappa);
+  return alpha;
+}
+
+bool Iteration::converged(ConicStatus& status) {
+  Workspace& w = w_;
+  const double h_norm = std::max(1.0, p_.h.norm()), c_norm = std::max(1.0, p_.c.norm());
+  const double pcost = p_.c.dot(w.x) / w.tau, dcost = -p_.h.dot(w.z) / w.tau;
+  const double gap = w.s.dot(w.z) / (w.tau * w.tau);
+  const double pres = w.r3.norm() / w.tau / h_norm, dres = w.r1.norm() / w.tau / c_norm;
+  double relgap = std::numeric_limits<double>::infinity();
+  if (pcost < 0.0) relgap = gap / -pcost;
+  if (dcost > 0.0) relgap = gap / dcost;
+  ConicSolution& out = w.solution;
+  out.primal_residual = pres;
+  out.dual_residual = dres;
+  out.gap = gap;
+  out.primal_objective = pcost;
+  out.dual_objective = dcost;
+  if (pres < o_.feasibility_tolerance && dres < o_.feasibility_tolerance &&
+      (gap < o_.absolute_tolerance || relgap < o_.relative_tolerance)) {
+    status = ConicStatus::kOptimal;
+    return true;
+  }
+  // Farkas: z in K, G^T z = 0, h^T z < 0 (the embedding drives tau to 0).
+  const double hz = p_.h.dot(w.z);
+  if (hz < 0.0 && w.kappa > w.tau) {
+    multiplyGt(p_, w.z, w.rhs_n);
+    if (w.rhs_n.norm() / -hz < o_.feasibility_tolerance) {
+      status = ConicStatus::kPrimalInfeasible;
+      return true;
+    }
+  }
+  const double cx = p_.c.dot(w.x);
+  if (cx < 0.0 && w.kappa > w.tau) {
+    multiplyG(p_, w.x, w.tmp_m);
+    w.tmp_m += w.s;
+    if (w.tmp_m.norm() / -cx < o_.feasibility_tolerance) {
+      status = ConicStatus::kDualInfeasible;
+      return true;
+    }
+  }
+  return false;
+}
+
+ConicStatus Iteration::stalled() const {
+  const ConicSolution& out = w_.solution;
+  const double scale = std::max({std::abs(out.primal_objective), std::abs(out.dual_objective), 1e-300});
+  const bool close = out.primal_residual < o_.reduced_tolerance && out.dual_residual < o_.reduced_tolerance &&
+                     (out.gap < o_.absolute_tolerance || out.gap / scale < o_.reduced_tolerance);
+  return close ? ConicStatus::kOptimalReducedAccuracy : ConicStatus::kNumericalError;
+}
+
+void Iteration::finish(ConicStatus status, int iterations) {
+  Workspace& w = w_;
+  ConicSolution& out = w.solution;
+  out.status = status;
+  out.iterations = iterations;
+  out.certificate_residual = 0.0;
+  if (status == ConicStatus::kPrimalInfeasible) {
+    out.z = (-1.0 / p_.h.dot(w.z)) * w.z;
+    out.x.setZero();
+    out.s.setZero();
+    multiplyGt(p_, out.z, w.rhs_n);
+    out.certificate_residual = w.rhs_n.norm();
+  } else if (status == ConicStatus::kDualInfeasible) {
+    const double scale = -1.0 / p_.c.dot(w.x);
+    out.x = scale * w.x;
+    out.s = scale * w.s;
+    out.z.setZero();
+    multiplyG(p_, out.x, w.tmp_m);
+    w.tmp_m += out.s;
+    out.certificate_residual = w.tmp_m.norm();
+  } else {
+    out.x = w.x / w.tau;
+    out.s = w.s / w.tau;
+    out.z = w.z / w.tau;
+  }
+}
+
+void Iteration::run() {
+  Workspace& w = w_;
+  const int degree = w.cones.degree();
+  for (int iteration = 0;; ++iteration) {
+    multiplyGt(p_, w.z, w.r1);
+    w.r1 += w.tau * p_.c;
+    multiplyG(p_, w.x, w.tmp_m);
+    w.r3 = w.tau * p_.h - w.tmp_m - w.s;
+    const double r4 = -p_.c.dot(w.x) - p_.h.dot(w.z) - w.kappa;
+    ConicStatus status = ConicStatus::kNumericalError;
+    if (converged(status)) return finish(status, iteration);
+    if (iteration >= o_.max_iterations) return finish(ConicStatus::kIterationLimit, iteration);
+    if (!w.cones.compute(w.s, w.z, w.lambda) || !w.kkt.factorize(p_, w.cones, o_.regularization)) {
+      return finish(stalled(), iteration);
+    }
+    // (x2, W z2) for (-c, h): shared by the predictor and the corrector.
+    w.dx = -p_.c;
+    w.solveKkt(p_, w.dx, p_.h, o_.refinement_steps, w.x2, w.wz2);
+    // Predictor (affine scaling): rc = -lambda o lambda, r_k = -tau kappa.
+    w.cones.product(w.lambda, w.lambda, w.rc);
+    w.rc = -w.rc;
+    double dtau = 0.0, dkappa = 0.0;
+    direction(0.0, r4, -w.tau * w.kappa, dtau, dkappa);
+    const double alpha_affine = std::min(1.0, stepLength(dtau, dkappa));
+    const double sigma = std::clamp(std::pow(1.0 - alpha_affine, 3), 0.0, 1.0);
+    const double mu = (w.s.dot(w.z) + w.tau * w.kappa) / (degree + 1);
+    // Corrector: rc = -lambda o lambda - (W^-T ds_a) o (W dz_a) + sigma mu e.
+    w.cones.product(w.wds, w.wdz, w.tmp_m2);
+    w.cones.product(w.lambda, w.lambda, w.rc);
+    w.rc = -w.rc - w.tmp_m2;
+    w.cones.addIdentity(sigma * mu, w.rc);
+    const double r_kappa = -w.tau * w.kappa - dtau * dkappa + sigma * mu;
+    direction(sigma, r4, r_kappa, dtau, dkappa);
+    const double alpha = std::min(1.0, o_.step_fraction * stepLength(dtau, dkappa));
+    if (!(alpha > 1e-10) || !w.dx.allFinite() || !std::isfinite(dtau)) return finish(stalled(), iteration);
+    // Back from the scaled space: dz = W^-1 (W dz); ds from the linearized
+    // third row, -G dx + h dtau - ds = -(1 - sigma) R3, which keeps the
+    // primal residual shrinking by exactly (1 - alpha (1 - sigma)) instead
+    // of carrying W's rounding into it.
+    w.cones.applyWinv(w.wdz, w.dz);
+    // The same for the first row, G^T dz + c dtau = -(1 - sigma) R1: W^-1
+    // loses digits near the optimum, so dz gets the least correction in the
+    // H metric that restores the row, H^-1 G M^-1 (target - G^T dz).
+    multiplyGt(p_, w.dz, w.rhs_n);
+    w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
+    w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
+    multiplyG(p_, w.x1, w.tmp_m);
+    w.cones.applyWinv(w.tmp_m, w.tmp_m2);
+    w.cones.applyWinv(w.tmp_m2, w.tmp_m);
+    w.dz += w.tmp_m;
+    multiplyG(p_, w.dx, w.tmp_m);
+    w.ds = dtau * p_.h - w.tmp_m + (1.0 - sigma) * w.r3;
+    w.x += alpha * w.dx;
+    w.s += alpha * w.ds;
+    w.z += alpha * w.dz;
+    w.tau += alpha * dtau;
+    w.kappa += alpha * dkappa;
+  }
+}
+
+}  // namespace
+
+const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program) {
+  if (!prepared(program)) prepare(program);
+  Workspace& w = *workspace_;
+  w.kkt.refresh(program);
+  // The cold start of CVXOPT's conelp (sec. 6.1): with W = I,
+  //   x = argmin ||G x - h||, s = h - G x;   z = G x with G^T G x = -c;
+  // each shifted into its cone by (1 + t) e if not interior.
+  w.cones.setIdentity();
+  if (!w.kkt.factorize(program, w.cones, options_.regularization)) {
+    w.solution.status = ConicStatus::kNumericalError;
+    w.solution.iterations = 0;
+    return w.solution;
+  }
+  w.dx.setZero();
+  w.solveKkt(program, w.dx, program.h, options_.refinement_steps, w.x, w.wz1);
+  w.s = -w.wz1;  // W = I
+  w.dx = -program.c;
+  w.tmp_m2.setZero();
+  w.rz.setZero();
+  w.solveKkt(program, w.dx, w.rz, options_.refinement_steps, w.x1, w.z);
+  for (Eigen::VectorXd* u : {&w.s, &w.z}) {
+    const double shift = w.cones.boundaryShift(*u);
+    if (shift >= -1e-8) w.cones.addIdentity(1.0 + std::max(shift, 0.0), *u);
+  }
+  w.tau = w.kappa = 1.0;
+  Iteration(program, options_, w).run();
+  return w.solution;
+}
+
+const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program, const Eigen::VectorXd& x,
+                                               const Eigen::VectorXd& z) {
+  if (!prepared(program)) prepare(program);
+  Workspace& w = *workspace_;
+  if (x.size() != w.n || z.size() != w.m || !x.allFinite() || !z.allFinite()) return solve(program);
+  w.kkt.refresh(program);
+  w.x = x;
+  multiplyG(program, w.x, w.tmp_m);
+  w.s = program.h - w.tmp_m;
+  w.z = z;
+  w.cones.pushInside(options_.warm_start_push, w.s);
+  w.cones.pushInside(options_.warm_start_push, w.z);
+  w.tau = 1.0;
+  w.kappa = w.s.dot(w.z) / w.cones.degree();
+  Iteration(program, options_, w).run();
+  return w.solution;
+}
+
+}  // namespace catchopt

@@ -1,0 +1,124 @@
+#pragma once
+// The conic backend's internals: cone algebra with Nesterov-Todd scaling
+// (conic_cones.cpp) and the banded reduced KKT system (conic_kkt.cpp).
+// Notation of Vandenberghe, "The CVXOPT linear and quadratic cone program
+// solvers" (2010), sec. 4-5: J = diag(1, -I), u o v = (u^T v, u0 v1 + v0 u1),
+// e = (1, 0, ..., 0); for the orthant u o v = u .* v, e = 1.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "catchopt/problems/conic_program.hpp"
+
+namespace catchopt::detail::conic {
+
+/// The cone K = R^l_+ x Q^{q_1} x ... and its Nesterov-Todd scaling W at (s, z):
+/// W z = W^-T s = lambda. For the orthant W = diag(sqrt(s / z)); for a
+/// second-order cone W = eta Wbar with Wbar the arrow-like matrix of the
+/// scaling point wbar, wbar^T J wbar = 1 (CVXOPT sec. 4.2, eq. 4.7):
+///   Wbar = [[wbar0, wbar1^T], [wbar1, I + wbar1 wbar1^T / (1 + wbar0)]].
+class ConeScaling {
+ public:
+  void setup(const ConicProgram& program);
+  int rows() const { return m_; }
+  int degree() const { return l_ + static_cast<int>(dims_.size()); }
+
+  /// delta of the regularized (H + delta I)^-1 that the reduced KKT matrix
+  /// uses (the refinement solves against H itself), >= 0.
+  void setRegularization(double delta) { delta_ = delta; }
+  /// W = I (the cold start's systems).
+  void setIdentity();
+  /// NT scaling at (s, z) in the cone's interior; lambda = W z. False if a
+  /// point is not interior.
+  bool compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Eigen::VectorXd& lambda);
+  /// out = W u, out = W^-1 u (W symmetric). out must not alias u.
+  void applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
+  void applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
+  /// out = W^-1 u on one cone's q entries (u, out of dim q, may alias).
+  void applyConeWinv(int cone, const double* u, double* out) const;
+  /// W_ii of an orthant row.
+  double orthantW(int row) const { return w_linear_[row]; }
+  /// (H + delta I)^-1, H = W^T W: the orthant's diagonal and each cone's dense block.
+  double orthantHinv(int row) const { return hinv_linear_[row]; }
+  const double* coneHinv(int cone) const { return hinv_cone_.data() + hinv_offset_[static_cast<std::size_t>(cone)]; }
+
+  int numCones() const { return static_cast<int>(dims_.size()); }
+  int coneBegin(int cone) const { return begin_[static_cast<std::size_t>(cone)]; }
+  int coneDim(int cone) const { return dims_[static_cast<std::size_t>(cone)]; }
+  int numLinear() const { return l_; }
+
+  /// u o v.
+  void product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
+  /// out = lambda \ r: the solution of lambda o out = r.
+  void divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r, Eigen::VectorXd& out) const;
+  /// out += t e.
+  void addIdentity(double t, Eigen::VectorXd& out) const;
+  /// The largest alpha with u + alpha du in K (infinity if every alpha).
+  double maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du) const;
+  /// The least t with u + t e in K (negative: u interior).
+  double boundaryShift(const Eigen::VectorXd& u) const;
+  /// Pushes u to at least `margin` inside every cone (u0 >= ||u1|| + margin,
+  /// u_i >= margin): the warm start's repair.
+  void pushInside(double margin, Eigen::VectorXd& u) const;
+  /// True if u in K up to tolerance (relative to ||u||).
+  bool contains(const Eigen::VectorXd& u, double tolerance) const;
+
+ private:
+  void buildHinv(int cone);
+
+  int m_ = 0, l_ = 0;
+  double delta_ = 0.0;
+  std::vector<int> dims_, begin_, hinv_offset_;
+  Eigen::VectorXd w_linear_, hinv_linear_;  ///< orthant: W_ii, H^-1_ii
+  std::vector<double> eta_;                 ///< per cone
+  Eigen::VectorXd wbar_;                    ///< per cone, at the cone's rows
+  std::vector<double> hinv_cone_;           ///< dense q x q blocks, row-major
+  std::vector<double> scratch_;             ///< one q x q block
+};
+
+/// The reduced KKT matrix M = G^T H^-1 G + delta I in the variable order:
+/// a symmetric band of half-width p (the band rows of G) plus the coupling
+/// rows as a low-rank term U Omega U^T, solved by Sherman-Morrison-Woodbury.
+/// Laid out once (setup), refilled and factorized each iteration.
+class BandedKkt {
+ public:
+  void setup(const ConicProgram& program, const ConeScaling& cones);
+  int bandwidth() const { return p_; }
+  /// Re-reads the values of G into the blocks (after the program's update).
+  void refresh(const ConicProgram& program);
+  /// Assembles and factorizes M at the scaling's H^-1. False if not
+  /// positive definite (the caller stops with a numerical error).
+  bool factorize(const ConicProgram& program, const ConeScaling& cones, double regularization);
+  /// dx = M^-1 r (with refinement_steps of iterative refinement against
+  /// the unregularized M). dx must not alias r.
+  void solve(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& r, int refinement_steps,
+             Eigen::VectorXd& dx);
+
+ private:
+  /// A group of rows of G whose H^-1 block is dense (one orthant row or one
+  /// cone), its columns and its dense G block (rows x cols, row-major).
+  struct Block {
+    int first_row = 0, num_rows = 0, cone = -1;
+    std::vector<int> cols;
+    std::vector<double> g;
+  };
+  double& band(int i, int j) { return band_[static_cast<std::size_t>(i * (p_ + 1) + (i - j))]; }
+  double band(int i, int j) const { return band_[static_cast<std::size_t>(i * (p_ + 1) + (i - j))]; }
+  void bandSolve(Eigen::VectorXd& x) const;
+  void applyM(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& x, Eigen::VectorXd& out);
+
+  int n_ = 0, p_ = 0;
+  std::vector<Block> blocks_;
+  std::vector<double> band_, local_, diagonal_;
+  std::vector<int> coupling_;          ///< rows of G
+  Eigen::MatrixXd coupling_u_;         ///< n x k: G rows of the coupling rows, transposed
+  Eigen::MatrixXd coupling_v_;         ///< n x k: M_band^-1 U
+  Eigen::MatrixXd capacitance_;        ///< k x k: Omega^-1 + U^T M_band^-1 U, Cholesky factor
+  Eigen::VectorXd coupling_work_, gx_, scaled_, residual_, correction_;
+};
+
+/// y = G x and y = G^T z by walking the row-major G (no temporaries).
+void multiplyG(const ConicProgram& program, const Eigen::VectorXd& x, Eigen::VectorXd& y);
+void multiplyGt(const ConicProgram& program, const Eigen::VectorXd& z, Eigen::VectorXd& y);
+
+}  // namespace catchopt::detail::conic

@@ -1,0 +1,243 @@
+// The reduced KKT system of the conic backend (conic_internal.hpp): with
+// H = W^T W, the Newton system [[0, G^T], [G, -H]] (dx, dz) = (r_x, r_z)
+// reduces to M dx = r_x + G^T H^-1 r_z, M = G^T H^-1 G, dz = H^-1 (G dx - r_z)
+// (CVXOPT sec. 5, its 'chol' KKT solver). M is banded in the stage order but
+// for the coupling rows, which enter as U Omega U^T (Sherman-Morrison-Woodbury).
+#include <algorithm>
+#include <cmath>
+
+#include "conic_internal.hpp"
+
+namespace catchopt::detail::conic {
+
+namespace {
+/// Smallest pivot of the banded Cholesky, relative to the diagonal entry.
+constexpr double kPivotFloor = 1e-14;
+}  // namespace
+
+void multiplyG(const ConicProgram& program, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const auto& G = program.G;
+  const int* outer = G.outerIndexPtr();
+  const int* inner = G.innerIndexPtr();
+  const double* value = G.valuePtr();
+  for (int r = 0; r < G.rows(); ++r) {
+    double sum = 0.0;
+    for (int e = outer[r]; e < outer[r + 1]; ++e) sum += value[e] * x[inner[e]];
+    y[r] = sum;
+  }
+}
+
+void multiplyGt(const ConicProgram& program, const Eigen::VectorXd& z, Eigen::VectorXd& y) {
+  const auto& G = program.G;
+  const int* outer = G.outerIndexPtr();
+  const int* inner = G.innerIndexPtr();
+  const double* value = G.valuePtr();
+  y.setZero();
+  for (int r = 0; r < G.rows(); ++r) {
+    for (int e = outer[r]; e < outer[r + 1]; ++e) y[inner[e]] += value[e] * z[r];
+  }
+}
+
+void BandedKkt::setup(const ConicProgram& program, const ConeScaling& cones) {
+  n_ = program.numVariables();
+  const int m = program.numRows();
+  coupling_ = program.coupling_rows;
+  std::vector<char> is_coupling(static_cast<std::size_t>(m), 0);
+  for (const int r : coupling_) is_coupling[static_cast<std::size_t>(r)] = 1;
+  blocks_.clear();
+  for (int r = 0; r < cones.numLinear(); ++r) {
+    if (!is_coupling[static_cast<std::size_t>(r)]) blocks_.push_back({r, 1, -1, {}, {}});
+  }
+  for (int k = 0; k < cones.numCones(); ++k) blocks_.push_back({cones.coneBegin(k), cones.coneDim(k), k, {}, {}});
+  const auto& G = program.G;
+  p_ = 0;
+  std::size_t largest = 1;
+  for (Block& block : blocks_) {
+    for (int r = block.first_row; r < block.first_row + block.num_rows; ++r) {
+      for (int e = G.outerIndexPtr()[r]; e < G.outerIndexPtr()[r + 1]; ++e) block.cols.push_back(G.innerIndexPtr()[e]);
+    }
+    std::sort(block.cols.begin(), block.cols.end());
+    block.cols.erase(std::unique(block.cols.begin(), block.cols.end()), block.cols.end());
+    block.g.assign(static_cast<std::size_t>(block.num_rows) * block.cols.size(), 0.0);
+    if (!block.cols.empty()) p_ = std::max(p_, block.cols.back() - block.cols.front());
+    largest = std::max(largest, static_cast<std::size_t>(block.num_rows) * (block.cols.size() + 1));
+  }
+  band_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(p_ + 1), 0.0);
+  diagonal_.assign(static_cast<std::size_t>(n_), 0.0);
+  local_.assign(largest, 0.0);
+  const auto k = static_cast<Eigen::Index>(coupling_.size());
+  coupling_u_.setZero(n_, k);
+  coupling_v_.setZero(n_, k);
+  capacitance_.setZero(k, k);
+  coupling_work_.setZero(k);
+  gx_.setZero(m);
+  scaled_.setZero(m);
+  residual_.setZero(n_);
+  correction_.setZero(n_);
+  refresh(program);
+}
+
+void BandedKkt::refresh(const ConicProgram& program) {
+  const auto& G = program.G;
+  for (Block& block : blocks_) {
+    std::fill(block.g.begin(), block.g.end(), 0.0);
+    const std::size_t nc = block.cols.size();
+    for (int r = 0; r < block.num_rows; ++r) {
+      const int row = block.first_row + r;
+      for (int e = G.outerIndexPtr()[row]; e < G.outerIndexPtr()[row + 1]; ++e) {
+        const auto c = static_cast<std::size_t>(
+            std::lower_bound(block.cols.begin(), block.cols.end(), G.innerIndexPtr()[e]) - block.cols.begin());
+        block.g[static_cast<std::size_t>(r) * nc + c] = G.valuePtr()[e];
+      }
+    }
+  }
+  for (std::size_t j = 0; j < coupling_.size(); ++j) {
+    const int row = coupling_[j];
+    coupling_u_.col(static_cast<Eigen::Index>(j)).setZero();
+    for (int e = G.outerIndexPtr()[row]; e < G.outerIndexPtr()[row + 1]; ++e) {
+      coupling_u_(G.innerIndexPtr()[e], static_cast<Eigen::Index>(j)) = G.valuePtr()[e];
+    }
+  }
+}
+
+bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones, double regularization) {
+  (void)program;
+  // M = sum over blocks of (W^-1 G_b)^T (W^-1 G_b): the scaled block is
+  // formed first (CVXOPT sec. 5.1), so that W's condition is not squared.
+  std::fill(band_.begin(), band_.end(), 0.0);
+  for (const Block& block : blocks_) {
+    const int nc = static_cast<int>(block.cols.size()), q = block.num_rows;
+    if (nc == 0) continue;
+    const double* g = block.g.data();
+    if (block.cone < 0) {
+      const double w = cones.orthantW(block.first_row), omega = 1.0 / (w * w);
+      for (int a = 0; a < nc; ++a) {
+        for (int b = 0; b <= a; ++b) band(block.cols[static_cast<std::size_t>(a)], block.cols[static_cast<std::size_t>(b)]) += omega * g[a] * g[b];
+      }
+      continue;
+    }
+    // Column c of the scaled block, W^-1 G_b[:, c], into t (q x nc, column-major).
+    double* t = local_.data();
+    double* column = t + static_cast<std::ptrdiff_t>(q) * nc;
+    for (int c = 0; c < nc; ++c) {
+      for (int r = 0; r < q; ++r) column[r] = g[r * nc + c];
+      cones.applyConeWinv(block.cone, column, t + static_cast<std::ptrdiff_t>(c) * q);
+    }
+    for (int a = 0; a < nc; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        double sum = 0.0;
+        for (int r = 0; r < q; ++r) sum += t[a * q + r] * t[b * q + r];
+        band(block.cols[static_cast<std::size_t>(a)], block.cols[static_cast<std::size_t>(b)]) += sum;
+      }
+    }
+  }
+  // Each pivot raised by `regularization` of itself: a relative
+  // perturbation the refinement removes. (One delta for all, relative to
+  // the largest pivot, would swamp the small pivots near the optimum,
+  // where H^-1 spans many orders of magnitude.)
+  for (int i = 0; i < n_; ++i) {
+    diagonal_[static_cast<std::size_t>(i)] = band(i, i);
+    band(i, i) += regularization * std::max(band(i, i), 1e-12);
+  }
+  // Banded Cholesky M = L L^T in place (Golub and Van Loan, alg. 4.3.5).
+  for (int j = 0; j < n_; ++j) {
+    const int last = std::min(n_ - 1, j + p_);
+    for (int i = j; i <= last; ++i) {
+      double sum = band(i, j);
+      for (int k = std::max(0, i - p_); k < j; ++k) sum -= band(i, k) * band(j, k);
+      if (i == j) {
+        // Dynamic regularization (ECOS sec. 5.2): a pivot lost to
+        // cancellation is replaced by a small positive one; the refinement
+        // against the true system removes the perturbation.
+        if (!std::isfinite(sum)) return false;
+        const double floor = kPivotFloor * std::max(diagonal_[static_cast<std::size_t>(j)], 1e-12);
+        band(j, j) = std::sqrt(std::max(sum, floor));
+      } else {
+        band(i, j) = sum / band(j, j);
+      }
+    }
+  }
+  // The coupling rows: V = M_band^-1 U, C = Omega^-1 + U^T V (Cholesky, in place).
+  const auto k = static_cast<Eigen::Index>(coupling_.size());
+  for (Eigen::Index j = 0; j < k; ++j) {
+    Eigen::VectorXd& column = correction_;  // scratch of dim n
+    column = coupling_u_.col(j);
+    bandSolve(column);
+    coupling_v_.col(j) = column;
+  }
+  for (Eigen::Index a = 0; a < k; ++a) {
+    for (Eigen::Index b = 0; b <= a; ++b) {
+      double value = coupling_u_.col(a).dot(coupling_v_.col(b));
+      if (a == b) value += std::pow(cones.orthantW(coupling_[static_cast<std::size_t>(a)]), 2);
+      capacitance_(a, b) = value;
+    }
+  }
+  for (Eigen::Index j = 0; j < k; ++j) {
+    for (Eigen::Index i = j; i < k; ++i) {
+      double sum = capacitance_(i, j);
+      for (Eigen::Index l = 0; l < j; ++l) sum -= capacitance_(i, l) * capacitance_(j, l);
+      if (i == j) {
+        if (!(sum > 0.0)) return false;
+        capacitance_(j, j) = std::sqrt(sum);
+      } else {
+        capacitance_(i, j) = sum / capacitance_(j, j);
+      }
+    }
+  }
+  return true;
+}
+
+void BandedKkt::bandSolve(Eigen::VectorXd& x) const {
+  for (int i = 0; i < n_; ++i) {
+    double sum = x[i];
+    for (int k = std::max(0, i - p_); k < i; ++k) sum -= band(i, k) * x[k];
+    x[i] = sum / band(i, i);
+  }
+  for (int i = n_ - 1; i >= 0; --i) {
+    double sum = x[i];
+    const int last = std::min(n_ - 1, i + p_);
+    for (int k = i + 1; k <= last; ++k) sum -= band(k, i) * x[k];
+    x[i] = sum / band(i, i);
+  }
+}
+
+void BandedKkt::applyM(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& x,
+                       Eigen::VectorXd& out) {
+  multiplyG(program, x, gx_);
+  cones.applyWinv(gx_, scaled_);
+  cones.applyWinv(scaled_, gx_);
+  multiplyGt(program, gx_, out);
+}
+
+void BandedKkt::solve(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& r,
+                      int refinement_steps, Eigen::VectorXd& dx) {
+  const auto k = static_cast<Eigen::Index>(coupling_.size());
+  // x = M^-1 rhs by Sherman-Morrison-Woodbury on the band's factor.
+  const auto inverse = [&](Eigen::VectorXd& x) {
+    bandSolve(x);
+    if (k == 0) return;
+    for (Eigen::Index j = 0; j < k; ++j) coupling_work_[j] = coupling_u_.col(j).dot(x);
+    for (Eigen::Index i = 0; i < k; ++i) {  // C t = U^T x, C = L L^T
+      double sum = coupling_work_[i];
+      for (Eigen::Index l = 0; l < i; ++l) sum -= capacitance_(i, l) * coupling_work_[l];
+      coupling_work_[i] = sum / capacitance_(i, i);
+    }
+    for (Eigen::Index i = k - 1; i >= 0; --i) {
+      double sum = coupling_work_[i];
+      for (Eigen::Index l = i + 1; l < k; ++l) sum -= capacitance_(l, i) * coupling_work_[l];
+      coupling_work_[i] = sum / capacitance_(i, i);
+    }
+    for (Eigen::Index j = 0; j < k; ++j) x -= coupling_work_[j] * coupling_v_.col(j);
+  };
+  dx = r;
+  inverse(dx);
+  for (int step = 0; step < refinement_steps; ++step) {
+    applyM(program, cones, dx, residual_);
+    residual_ = r - residual_;
+    correction_ = residual_;
+    inverse(correction_);
+    dx += correction_;
+  }
+}
+
+}  // namespace catchopt::detail::conic

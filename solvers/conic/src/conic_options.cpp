@@ -1,0 +1,38 @@
+// ConicOptions: the option table and the backend's registration.
+#include "catchopt/solvers/conic_solver.hpp"
+#include "catchopt/solvers/solver_registry.hpp"
+
+namespace catchopt {
+
+const OptionTable<ConicOptions>& ConicOptions::table() {
+  using O = ConicOptions;
+  static const OptionTable<O> table(
+      "conic",
+      {
+          {"feastol", &O::feasibility_tolerance, positive(), "largest relative primal and dual residual of an optimum"},
+          {"abstol", &O::absolute_tolerance, positive(), "largest absolute duality gap s^T z of an optimum"},
+          {"reltol", &O::relative_tolerance, positive(), "largest relative duality gap of an optimum"},
+          {"reduced_tol", &O::reduced_tolerance, positive(),
+           "residuals and relative gap below which an iterate that cannot be improved is optimal (reduced accuracy)"},
+          {"max_iter", &O::max_iterations, atLeast(0), "iteration limit"},
+          {"step_fraction", &O::step_fraction, openInterval(0.0, 1.0), "fraction of the step to the cone boundary"},
+          {"refinement_steps", &O::refinement_steps, atLeast(0),
+           "iterative refinement steps of each reduced KKT solve"},
+          {"regularization", &O::regularization, positive(),
+           "static regularization of the reduced KKT matrix, relative to each diagonal entry"},
+          {"cone_regularization", &O::cone_regularization, positive(),
+           "delta of the regularized (H + delta I)^-1 in the reduced KKT matrix (removed by the refinement)"},
+          {"warm_start", &O::warm_start, anyValue(),
+           "start a session's solve from the previous optimum (or setWarmStart()), pushed inside the cones"},
+          {"warm_start_push", &O::warm_start_push, positive(), "how far inside its cones a warm start is pushed"},
+      });
+  return table;
+}
+
+void registerConicBackend(SolverRegistry& registry) {
+  registry.add<ConicSolver>(
+      "own second-order cone interior point on the conic view (self-dual embedding, NT scaling, Mehrotra), "
+      "O(N) banded KKT");
+}
+
+}  // namespace catchopt
