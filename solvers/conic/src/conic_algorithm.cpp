@@ -99,6 +99,9 @@ bool ConicInteriorPoint::prepared(const ConicProgram& program) const {
 
 namespace {
 
+/// Corrections of dz towards the first row per step (run()).
+constexpr int kDualCorrections = 3;
+
 // The iteration on a prepared workspace from its (x, s, z, tau, kappa).
 class Iteration {
  public:
@@ -272,13 +275,15 @@ void Iteration::run() {
     // The same for the first row, G^T dz + c dtau = -(1 - sigma) R1: W^-1
     // loses digits near the optimum, so dz gets the least correction in the
     // H metric that restores the row, H^-1 G M^-1 (target - G^T dz).
-    multiplyGt(p_, w.dz, w.rhs_n);
-    w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
-    w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
-    multiplyG(p_, w.x1, w.tmp_m);
-    w.cones.applyWinv(w.tmp_m, w.tmp_m2);
-    w.cones.applyWinv(w.tmp_m2, w.tmp_m);
-    w.dz += w.tmp_m;
+    for (int pass = 0; pass < kDualCorrections; ++pass) {
+      multiplyGt(p_, w.dz, w.rhs_n);
+      w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
+      w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
+      multiplyG(p_, w.x1, w.tmp_m);
+      w.cones.applyWinv(w.tmp_m, w.tmp_m2);
+      w.cones.applyWinv(w.tmp_m2, w.tmp_m);
+      w.dz += w.tmp_m;
+    }
     multiplyG(p_, w.dx, w.tmp_m);
     w.ds = dtau * p_.h - w.tmp_m + (1.0 - sigma) * w.r3;
     w.x += alpha * w.dx;

@@ -1,1 +1,248 @@
+// The conic backend on the path-parameter problems: known optima, agreement
+// with Ipopt, ipm and the reachability backend, the cone-program identities
+// at the returned point, Farkas certificates of infeasible instances, warm
+// start and viscous friction by sequential convex programming.
+#include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "catchopt/problems/conic_program.hpp"
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/problems/path_verifier.hpp"
+#include "catchopt/solvers/conic_solver.hpp"
+#include "catchopt/solvers/ipm_solver.hpp"
+#include "catchopt/solvers/ipopt_solver.hpp"
+#include "catchopt/solvers/sequential_convex.hpp"
+#include "catchopt/solvers/solver_session.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
+#include "catchopt/test_support/small_problems.hpp"
+#include "conic_internal.hpp"
+
+namespace catchopt {
+namespace {
+
+SolveResult solveVerified(Solver& solver, const PathParameterProblem& problem) {
+  SolveResult result = solver.solve(problem);
+  verifyAndDowngrade(problem, result);
+  return result;
+}
+
+// The reference problem's settings under test: torque only (the report's),
+// or with speed and acceleration limits; either discretization.
+PathParameterSettings settingsOf(bool limits, Discretization discretization) {
+  PathParameterSettings settings = testing::torqueOnlySettings();
+  settings.discretization = discretization;
+  if (limits) {
+    settings.velocity_limits = true;
+    settings.acceleration_limits = true;
+    settings.acceleration_limit = Eigen::VectorXd::Constant(6, 25.0);
+  }
+  return settings;
+}
+
+TEST(ConicSolver, DoubleIntegratorTimeOptimumIsTheBangBangTime) {
+  constexpr double kL = 0.8, kInertia = 0.5, kTauMax = 2.0;
+  const double optimum = 2.0 * std::sqrt(kL * kInertia / kTauMax);
+  auto problem = makePathParameterProblem(testing::doubleIntegratorData(21, kL, kInertia, kTauMax), {PathObjective::kTime});
+  ConicSolver conic;
+  const SolveResult result = solveVerified(conic, *problem);
+  ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
+  EXPECT_NEAR(result.objective_value, optimum, 1e-9 * optimum);
+}
+
+TEST(ConicSolver, ReferenceProblemsAgreeWithIpoptAndIpm) {
+  for (const bool limits : {false, true}) {
+    for (const Discretization discretization : {Discretization::kMidpoint, Discretization::kSafe}) {
+      for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
+        for (const bool t_catch : {false, true}) {
+          if (t_catch && objective == PathObjective::kTime) continue;
+          SCOPED_TRACE(std::string(toString(objective)) + (limits ? " limits " : " torque ") +
+                       std::string(toString(discretization)) + (t_catch ? " t_catch" : ""));
+          PathParameterSettings settings = settingsOf(limits, discretization);
+          // Active: 1.3 times the time optimum (0.11 s torque only, 0.31 s
+          // with the limits), below the energy optimum's duration.
+          if (t_catch) settings.t_catch = limits ? 0.4 : 0.15;
+          auto problem = makePathParameterProblem(testing::referenceData(objective, 30, settings), {objective});
+          ConicSolver conic;
+          const SolveResult ours = solveVerified(conic, *problem);
+          ASSERT_EQ(ours.status, SolveStatus::kOptimal) << ours.message;
+          EXPECT_LE(ours.iterations, 30);
+          IpoptSolver ipopt;
+          ipopt.setOption("tol", "1e-12");
+          ipopt.setOption("constr_viol_tol", "1e-12");  // an active T_catch overrun moves E by dE/dT times it
+          const SolveResult theirs = solveVerified(ipopt, *problem);
+          if (theirs.isOptimal()) {
+            // Ipopt relaxes every bound by bound_relax_factor = 1e-8
+            // (relative), T_catch included: an active T_catch is overrun by
+            // 1e-8 T_catch, which lowers E by |dE/dT| times that, ~1.6e-7
+            // relative here (E falls steeply with T at 1.3 T*).
+            const double tolerance = t_catch ? 3e-7 : 1e-7;
+            EXPECT_NEAR(ours.objective_value, theirs.objective_value, tolerance * theirs.objective_value)
+                << ours.solver_status << ", " << ours.iterations << " iterations";
+          }
+          InteriorPointSolver ipm;
+          const SolveResult third = solveVerified(ipm, *problem);
+          ASSERT_EQ(third.status, SolveStatus::kOptimal) << third.message;
+          EXPECT_NEAR(ours.objective_value, third.objective_value, 1e-6 * third.objective_value);
+        }
+      }
+    }
+  }
+}
+
+TEST(ConicSolver, TimeOptimumEqualsTheReachabilityBackends) {
+  for (const bool limits : {false, true}) {
+    for (const Discretization discretization : {Discretization::kMidpoint, Discretization::kSafe}) {
+      for (const double curvature : {0.0, 0.4, -0.3}) {
+        PathParameterSettings settings = settingsOf(limits, discretization);
+        settings.num_points = 40;
+        const Model model = loadUrdf(defaultRobotPath());
+        Data data(model);
+        auto problem = makePathParameterProblem(
+            buildPathParameterData(model, data, testing::referencePath(curvature), settings), {PathObjective::kTime});
+        ConicSolver conic;
+        const SolveResult ours = solveVerified(conic, *problem);
+        auto reachability = makeSolver("reachability");
+        const SolveResult exact = reachability->solve(*problem);
+        ASSERT_EQ(ours.status, SolveStatus::kOptimal) << ours.message;
+        ASSERT_EQ(exact.status, SolveStatus::kOptimal) << exact.message;
+        EXPECT_NEAR(ours.objective_value, exact.objective_value, 1e-8 * exact.objective_value)
+            << "curvature " << curvature;
+      }
+    }
+  }
+}
+
+// The returned primal-dual point, recomputed: s = h - G x in K, z in K,
+// G^T z + c = 0, and c^T x + h^T z = s^T z, small.
+TEST(ConicSolver, TheOptimumSatisfiesTheConeProgramIdentities) {
+  for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
+    PathParameterSettings settings = settingsOf(true, Discretization::kSafe);
+    if (objective != PathObjective::kTime) settings.t_catch = 0.4;
+    const PathConicView view(testing::referenceData(objective, 30, settings), {objective});
+    const ConicProgram& p = view.program();
+    ConicInteriorPoint method;
+    const ConicSolution& solution = method.solve(p);
+    ASSERT_EQ(solution.status, ConicStatus::kOptimal);
+    const Eigen::VectorXd s = p.h - p.G * solution.x;
+    detail::conic::ConeScaling cones;
+    cones.setup(p);
+    EXPECT_TRUE(cones.contains(s, 1e-9));
+    EXPECT_TRUE(cones.contains(solution.z, 1e-9));
+    const Eigen::VectorXd dual = p.G.transpose() * solution.z + p.c;
+    EXPECT_LT(dual.norm(), 1e-8 * std::max(1.0, p.c.norm()));
+    const double gap = p.c.dot(solution.x) + p.h.dot(solution.z);  // primal minus dual objective
+    EXPECT_NEAR(gap, s.dot(solution.z), 1e-8);
+    EXPECT_LT(std::abs(gap), 1e-8 * std::max(1.0, std::abs(p.c.dot(solution.x))));
+    // Complementarity cone by cone: s o z = 0.
+    Eigen::VectorXd product(p.numRows());
+    cones.product(s, solution.z, product);
+    EXPECT_LT(product.lpNorm<Eigen::Infinity>(), 1e-7);
+  }
+}
+
+// A T_catch below the time optimum: infeasible, with a Farkas certificate
+// checked here (z in K, G^T z = 0, h^T z < 0), never an optimum.
+TEST(ConicSolver, InfeasibleInstancesComeWithAFarkasCertificate) {
+  for (const PathObjective objective : {PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
+    for (const Discretization discretization : {Discretization::kMidpoint, Discretization::kSafe}) {
+      PathParameterSettings settings = settingsOf(false, discretization);
+      settings.t_catch = 0.08;  // the time optimum is 0.11 s
+      const PathParameterData data = testing::referenceData(objective, 30, settings);
+      auto problem = makePathParameterProblem(data, {objective});
+      auto reachability = makeSolver("reachability");
+      auto time_problem = makePathParameterProblem(data, {PathObjective::kTime});
+      EXPECT_EQ(reachability->solve(*time_problem).status, SolveStatus::kInfeasible);
+      ConicSolver conic;
+      const SolveResult result = conic.solve(*problem);
+      ASSERT_EQ(result.status, SolveStatus::kInfeasible) << result.message;
+
+      const PathConicView view(*problem);
+      const ConicProgram& p = view.program();
+      ConicInteriorPoint method;
+      const ConicSolution& certificate = method.solve(p);
+      ASSERT_EQ(certificate.status, ConicStatus::kPrimalInfeasible);
+      detail::conic::ConeScaling cones;
+      cones.setup(p);
+      EXPECT_TRUE(cones.contains(certificate.z, 1e-10));
+      EXPECT_NEAR(p.h.dot(certificate.z), -1.0, 1e-12);
+      EXPECT_LT((p.G.transpose() * certificate.z).norm(), 1e-8);
+    }
+  }
+}
+
+TEST(ConicSolver, WarmStartOnTheShiftedGridGivesTheSameOptimumInFewerIterations) {
+  for (const PathObjective objective : {PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
+    PathParameterSettings settings = testing::torqueOnlySettings();
+    settings.t_catch = 0.2;
+    auto problem = makePathParameterProblem(testing::referenceData(objective, 30, settings), {objective});
+    ConicSolver conic;
+    auto session = conic.prepare(*problem);
+    const SolveResult first = session->solve();
+    ASSERT_EQ(first.status, SolveStatus::kOptimal) << first.message;
+    Eigen::VectorXd a, b;
+    problem->unpack(first.x, a, b);
+    // The next sample: s_begin moved by one tenth of an interval, b_init
+    // from the previous profile.
+    PathParameterSettings next = settings;
+    next.s_begin = 0.1 / 29.0;
+    next.b_init = 0.9 * b[0] + 0.1 * b[1];
+    next.t_catch = 0.2 - 0.1 * (2.0 / 29.0) / (std::sqrt(b[0]) + std::sqrt(b[1]) + 1e-9);
+    const PathParameterData data = testing::referenceData(objective, 30, next);
+    ASSERT_TRUE(problem->update(data));
+    session->setWarmStart(first);
+    const SolveResult warm = session->solve();
+    ASSERT_EQ(warm.status, SolveStatus::kOptimal) << warm.message;
+    EXPECT_EQ(warm.diagnostics.at("conic.warm_start"), 1.0);
+    auto fresh = makePathParameterProblem(data, {objective});
+    const SolveResult cold = conic.solve(*fresh);
+    ASSERT_EQ(cold.status, SolveStatus::kOptimal);
+    EXPECT_NEAR(warm.objective_value, cold.objective_value, 1e-8 * cold.objective_value);
+    EXPECT_LT(warm.iterations, cold.iterations);
+  }
+}
+
+TEST(ConicSolver, ViscousFrictionBySequentialConvexProgrammingAgreesWithIpm) {
+  for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
+    PathParameterSettings settings;  // the defaults: speed limits, safe, coulomb_viscous
+    const PathParameterData data = testing::referenceData(objective, 30, settings);
+    ASSERT_TRUE(data.hasViscousFriction());
+    ConicSolver conic;
+    InteriorPointSolver ipm;
+    const SequentialConvexResult ours = solveSequentialConvex(data, {objective}, {}, conic);
+    const SequentialConvexResult theirs = solveSequentialConvex(data, {objective}, {}, ipm);
+    ASSERT_TRUE(ours.converged) << ours.result.message;
+    ASSERT_TRUE(theirs.converged);
+    EXPECT_NEAR(ours.result.objective_value, theirs.result.objective_value, 1e-6 * theirs.result.objective_value);
+  }
+}
+
+TEST(ConicSolver, GeneralProgramsAreRefusedByCapability) {
+  const testing::Hs071 problem;
+  ConicSolver conic;
+  const SolveResult result = conic.solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kUnsupported);
+  EXPECT_NE(result.message.find("path_parameter"), std::string::npos) << result.message;
+}
+
+TEST(ConicView, FixedEndpointsAreConstantsAndTheBandIsNarrow) {
+  const PathConicView view(testing::referenceData(PathObjective::kTimeEnergy, 20, settingsOf(true, Discretization::kSafe)),
+                           {PathObjective::kTimeEnergy});
+  const ConicProgram& p = view.program();
+  EXPECT_EQ(view.bIndex(0), -1);
+  EXPECT_EQ(view.bIndex(19), -1);
+  EXPECT_TRUE(p.invalidReason().empty()) << p.invalidReason();
+  EXPECT_TRUE(p.coupling_rows.empty());
+  // Every row but the coupling ones spans at most the variables of two stages.
+  for (int r = 0; r < p.numRows(); ++r) {
+    const int begin = p.G.outerIndexPtr()[r], end = p.G.outerIndexPtr()[r + 1];
+    if (end > begin) {
+      EXPECT_LE(p.variable_stage[static_cast<std::size_t>(p.G.innerIndexPtr()[end - 1])] -
+                    p.variable_stage[static_cast<std::size_t>(p.G.innerIndexPtr()[begin])],
+                1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace catchopt

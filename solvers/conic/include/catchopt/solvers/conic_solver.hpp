@@ -67,7 +67,7 @@ struct ConicOptions : TableOptions<ConicOptions> {
   bool warm_start = true;
   /// "warm_start_push": how far inside its cones a warm start is pushed
   /// (absolute, in the units of s and z), > 0.
-  double warm_start_push = 1e-3;
+  double warm_start_push = 1e-4;
 
   /// Key, field, range and doc of every option (conic_options.cpp).
   static const OptionTable<ConicOptions>& table();
