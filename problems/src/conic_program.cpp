@@ -107,6 +107,8 @@ void PathConicView::placeVariables() {
   const int nq = data_.numJoints();
   tau_coef_.resize(nq, 2);
   tau_offset_.resize(nq);
+  pack_coef_.resize(nq, 2);
+  pack_tau_.resize(nq);
 }
 
 void PathConicView::energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const {
@@ -315,10 +317,8 @@ void PathConicView::unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ve
 }
 
 void PathConicView::pack(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const {
-  const int N = data_.num_points, nq = data_.numJoints();
+  const int N = data_.num_points;
   const auto root = [&](int i) { return std::sqrt(std::max(b[i], 0.0)); };
-  Eigen::VectorXd tau(nq);
-  Eigen::MatrixXd coef(nq, 2);
   for (int i = 0; i < N; ++i) {
     if (bIndex(i) >= 0) x[bIndex(i)] = std::max(b[i], 0.0);
     x[eIndex(i)] = root(i);
@@ -326,25 +326,22 @@ void PathConicView::pack(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<
   for (int i = 0; i < N - 1; ++i) {
     const double sigma = std::max(root(i) + root(i + 1), 1e-12);
     if (dtIndex(i) >= 0) x[dtIndex(i)] = 2.0 * data_.ds / sigma;
-    if (wIndex(i) >= 0) {
-      energyTorque(i, coef, tau);
-      tau += coef.col(0) * b[i] + coef.col(1) * b[i + 1];
-      x[wIndex(i)] = 2.0 * data_.ds * tau.cwiseQuotient(data_.tau_max).squaredNorm() / sigma;
-    }
+    if (wIndex(i) >= 0) x[wIndex(i)] = 2.0 * data_.ds * normalizedTorqueSquared(i, b) / sigma;
   }
 }
 
+double PathConicView::normalizedTorqueSquared(int i, const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  energyTorque(i, pack_coef_, pack_tau_);
+  pack_tau_ += pack_coef_.col(0) * b[i] + pack_coef_.col(1) * b[i + 1];
+  return pack_tau_.cwiseQuotient(data_.tau_max).squaredNorm();
+}
+
 double PathConicView::objectiveAt(const Eigen::Ref<const Eigen::VectorXd>& b) const {
-  const int N = data_.num_points, nq = data_.numJoints();
-  Eigen::VectorXd tau(nq);
-  Eigen::MatrixXd coef(nq, 2);
   double duration = 0.0, energy = 0.0;
-  for (int i = 0; i < N - 1; ++i) {
+  for (int i = 0; i < data_.num_points - 1; ++i) {
     const double dt = 2.0 * data_.ds / (std::sqrt(std::max(b[i], 0.0)) + std::sqrt(std::max(b[i + 1], 0.0)));
-    energyTorque(i, coef, tau);
-    tau += coef.col(0) * b[i] + coef.col(1) * b[i + 1];
     duration += dt;
-    energy += tau.cwiseQuotient(data_.tau_max).squaredNorm() * dt;
+    energy += normalizedTorqueSquared(i, b) * dt;
   }
   return objective_.timeWeight() * duration + objective_.energyWeight() * energy;
 }

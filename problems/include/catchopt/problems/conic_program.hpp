@@ -92,6 +92,7 @@ class PathConicView {
   void unpack(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& a, Eigen::VectorXd& b) const;
   /// x from b (dim N; its fixed entries are ignored): e = sqrt(b), dt and w
   /// at their cone's boundary (the point the NLP view means by b).
+  /// Allocates nothing; one view serves one thread at a time.
   void pack(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const;
   /// The objective alpha T + beta E of the NLP view at b (dim N).
   double objectiveAt(const Eigen::Ref<const Eigen::VectorXd>& b) const;
@@ -118,6 +119,8 @@ class PathConicView {
   /// place). The one place the rows are stated.
   void emitRows(bool sizing);
   void energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const;
+  /// ||tau_i / tau_max||^2 of the energy's torque at b (pack's scratch).
+  double normalizedTorqueSquared(int i, const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
   PathParameterData data_;
   PathObjectiveSpec objective_;
@@ -130,6 +133,8 @@ class PathConicView {
   std::vector<int> value_slot_;     ///< refill: k-th emitted entry -> G value index
   Eigen::MatrixXd tau_coef_;        ///< nq x 2, the energy torque's coefficients of (b_i, b_{i+1})
   Eigen::VectorXd tau_offset_;
+  mutable Eigen::MatrixXd pack_coef_;  ///< pack() and objectiveAt(): no allocation
+  mutable Eigen::VectorXd pack_tau_;
 };
 
 }  // namespace catchopt
