@@ -1,0 +1,112 @@
+// conic, ipm and Ipopt on the same instances in one run: the energy-optimal
+// (and time-optimal) reference problem, cold and warm-started on the
+// shifted grid of the next sample, the solve alone (the path-dynamics
+// coefficients are built outside the timed region; the figure the CLI
+// reports as solve_ms), through each backend's session. Two problems: the
+// default one (speed limits, safe scheme; viscous friction's first convex
+// step) and the report's torque-only midpoint problem. The iteration counts
+// are counters; the N sweep (5 .. 1000) shows the cost per N.
+//   bench_conic --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <ctime>
+#include <string>
+
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/solvers/solver.hpp"
+#include "catchopt/solvers/solver_session.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
+
+namespace catchopt {
+namespace {
+
+enum class Kind { kDefault, kTorqueOnlyMidpoint };
+
+PathParameterSettings settingsOf(Kind kind, double s_begin, double b_init) {
+  PathParameterSettings settings;
+  if (kind == Kind::kTorqueOnlyMidpoint) {
+    settings = testing::torqueOnlySettings();
+    settings.discretization = Discretization::kMidpoint;
+  }
+  settings.s_begin = s_begin;
+  settings.b_init = b_init;
+  return settings;
+}
+
+// CPU time of this thread [s]: the machine is shared, so wall time of one
+// solve says more about the load than about the solver.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Times session->solve() alone (manual time: thread CPU time), cold or warm from the
+// previous sample's optimum on the grid shifted by a tenth of an interval.
+void solveBenchmark(benchmark::State& state, const char* backend, PathObjective objective, Kind kind, bool warm) {
+  const int N = static_cast<int>(state.range(0));
+  const PathParameterData first = testing::referenceData(objective, N, settingsOf(kind, 0.0, 0.0));
+  auto problem = makePathParameterProblem(first, {objective});
+  auto solver = makeSolver(backend);
+  auto session = solver->prepare(*problem);
+  const SolveResult start = session->solve();
+  if (!start.isOptimal()) {
+    state.SkipWithError(("not optimal: " + start.message).c_str());
+    return;
+  }
+  Eigen::VectorXd a, b;
+  problem->unpack(start.x, a, b);
+  const double shift = 0.1 / (N - 1);
+  const PathParameterData next =
+      testing::referenceData(objective, N, settingsOf(kind, shift, 0.9 * b[0] + 0.1 * b[1]));
+  int iterations = 0;
+  for (auto _ : state) {
+    problem->update(next);
+    if (warm) {
+      session->setWarmStart(start);
+    } else {
+      session->clearWarmStart();
+    }
+    const double begin = threadCpuSeconds();
+    const SolveResult& result = session->solve();
+    state.SetIterationTime(threadCpuSeconds() - begin);
+    iterations = result.iterations;
+    if (!result.isOptimal()) state.SkipWithError(("not optimal: " + result.message).c_str());
+    problem->update(first);
+  }
+  state.counters["iterations"] = iterations;
+}
+
+#define CATCHOPT_BACKEND_BENCHMARKS(Name, backend)                                                                   \
+  void BM_##Name##_EnergyCold(benchmark::State& s) { solveBenchmark(s, backend, PathObjective::kEnergy, Kind::kDefault, false); } \
+  void BM_##Name##_EnergyWarm(benchmark::State& s) { solveBenchmark(s, backend, PathObjective::kEnergy, Kind::kDefault, true); }  \
+  void BM_##Name##_EnergyTorqueOnlyMidpointCold(benchmark::State& s) {                                              \
+    solveBenchmark(s, backend, PathObjective::kEnergy, Kind::kTorqueOnlyMidpoint, false);                           \
+  }                                                                                                                  \
+  void BM_##Name##_EnergyTorqueOnlyMidpointWarm(benchmark::State& s) {                                              \
+    solveBenchmark(s, backend, PathObjective::kEnergy, Kind::kTorqueOnlyMidpoint, true);                            \
+  }                                                                                                                  \
+  void BM_##Name##_TimeCold(benchmark::State& s) { solveBenchmark(s, backend, PathObjective::kTime, Kind::kDefault, false); }
+
+CATCHOPT_BACKEND_BENCHMARKS(Conic, "conic")
+CATCHOPT_BACKEND_BENCHMARKS(Ipm, "ipm")
+CATCHOPT_BACKEND_BENCHMARKS(Ipopt, "ipopt")
+
+#define CATCHOPT_AT_50 ->Arg(50)->UseManualTime()->Unit(benchmark::kMillisecond)
+#define CATCHOPT_REGISTER(Name)                                      \
+  BENCHMARK(BM_##Name##_EnergyCold) CATCHOPT_AT_50;                  \
+  BENCHMARK(BM_##Name##_EnergyWarm) CATCHOPT_AT_50;                  \
+  BENCHMARK(BM_##Name##_EnergyTorqueOnlyMidpointCold) CATCHOPT_AT_50; \
+  BENCHMARK(BM_##Name##_EnergyTorqueOnlyMidpointWarm) CATCHOPT_AT_50; \
+  BENCHMARK(BM_##Name##_TimeCold) CATCHOPT_AT_50;
+CATCHOPT_REGISTER(Conic)
+CATCHOPT_REGISTER(Ipm)
+CATCHOPT_REGISTER(Ipopt)
+
+// Cost against N: the conic backend's cold energy solve, N = 5 .. 1000, ipm beside it.
+BENCHMARK(BM_Conic_EnergyTorqueOnlyMidpointCold)
+    ->Arg(5)->Arg(15)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ipm_EnergyTorqueOnlyMidpointCold)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace catchopt
