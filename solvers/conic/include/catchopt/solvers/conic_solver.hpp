@@ -54,7 +54,7 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// "step_fraction": fraction of the step to the cone boundary, in (0, 1).
   double step_fraction = 0.99;
   /// "refinement_steps": iterative refinement of each reduced KKT solve, >= 0.
-  int refinement_steps = 1;
+  int refinement_steps = 0;
   /// "regularization": static regularization of the reduced KKT matrix,
   /// relative to each diagonal entry, > 0.
   double regularization = 1e-13;
