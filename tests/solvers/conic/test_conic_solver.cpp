@@ -90,6 +90,28 @@ TEST(ConicSolver, ReferenceProblemsAgreeWithIpoptAndIpm) {
   }
 }
 
+// At most 30 iterations cold at every N, on the default problem (speed
+// limits, safe scheme, viscous friction's first convex step) and the
+// report's torque-only midpoint problem.
+TEST(ConicSolver, ColdIterationsStayBelowThirtyAtEveryN) {
+  for (const int N : {5, 15, 50, 200, 1000}) {
+    for (const bool report : {false, true}) {
+      for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
+        PathParameterSettings settings;
+        if (report) {
+          settings = testing::torqueOnlySettings();
+          settings.discretization = Discretization::kMidpoint;
+        }
+        auto problem = makePathParameterProblem(testing::referenceData(objective, N, settings), {objective});
+        ConicSolver conic;
+        const SolveResult result = solveVerified(conic, *problem);
+        ASSERT_EQ(result.status, SolveStatus::kOptimal) << "N " << N << ": " << result.message;
+        EXPECT_LE(result.iterations, 30) << "N " << N << (report ? " report " : " default ") << toString(objective);
+      }
+    }
+  }
+}
+
 TEST(ConicSolver, TimeOptimumEqualsTheReachabilityBackends) {
   for (const bool limits : {false, true}) {
     for (const Discretization discretization : {Discretization::kMidpoint, Discretization::kSafe}) {
