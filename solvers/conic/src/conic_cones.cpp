@@ -23,32 +23,23 @@ void ConeScaling::setup(const ConicProgram& program) {
   l_ = program.num_linear;
   dims_ = program.cone_dims;
   begin_.resize(dims_.size());
-  hinv_offset_.resize(dims_.size());
   eta_.assign(dims_.size(), 1.0);
-  int row = l_, offset = 0, largest = 0;
+  int row = l_;
   for (std::size_t k = 0; k < dims_.size(); ++k) {
     begin_[k] = row;
-    hinv_offset_[k] = offset;
     row += dims_[k];
-    offset += dims_[k] * dims_[k];
-    largest = std::max(largest, dims_[k]);
   }
-  hinv_cone_.assign(static_cast<std::size_t>(offset), 0.0);
-  scratch_.assign(static_cast<std::size_t>(2 * largest * largest), 0.0);
   w_linear_.setOnes(l_);
-  hinv_linear_.setOnes(l_);
   wbar_.setZero(m_);
   setIdentity();
 }
 
 void ConeScaling::setIdentity() {
   w_linear_.setOnes();
-  hinv_linear_.setConstant(1.0 / (1.0 + delta_));
   wbar_.setZero();
   for (int k = 0; k < numCones(); ++k) {
     eta_[static_cast<std::size_t>(k)] = 1.0;
     wbar_[coneBegin(k)] = 1.0;
-    buildHinv(k);
   }
 }
 
@@ -56,7 +47,6 @@ bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Ei
   for (int i = 0; i < l_; ++i) {
     if (!(s[i] > 0.0 && z[i] > 0.0)) return false;
     w_linear_[i] = std::sqrt(s[i] / z[i]);
-    hinv_linear_[i] = z[i] / (s[i] + delta_ * z[i]);
   }
   for (int k = 0; k < numCones(); ++k) {
     const int b = coneBegin(k), q = coneDim(k);
@@ -68,11 +58,10 @@ bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Ei
     wbar_[b] = (s[b] / s_norm + z[b] / z_norm) / (2.0 * gamma);
     wbar_.segment(b + 1, q - 1) = (s.segment(b + 1, q - 1) / s_norm - z.segment(b + 1, q - 1) / z_norm) / (2.0 * gamma);
     // wbar^T J wbar = 1 holds only to rounding after the division; wbar0
-    // from the tail makes it exact, so that W, W^-1 and (H + delta I)^-1
-    // (buildHinv's eigen-decomposition) describe one matrix.
+    // from the tail makes it exact, so that W and W^-1 = J Wbar J / eta
+    // describe one matrix.
     wbar_[b] = std::sqrt(1.0 + wbar_.segment(b + 1, q - 1).squaredNorm());
     eta_[static_cast<std::size_t>(k)] = std::sqrt(s_norm / z_norm);
-    buildHinv(k);
   }
   applyW(z, lambda);
   return lambda.allFinite();
@@ -111,33 +100,6 @@ void ConeScaling::applyConeWinv(int cone, const double* u, double* out) const {
   const double u0 = u[0], c = u0 - t / (1.0 + w0);
   out[0] = (w0 * u0 - t) / eta;
   for (int k = 1; k < q; ++k) out[k] = (u[k] - c * wbar_[b + k]) / eta;
-}
-
-void ConeScaling::buildHinv(int cone) {
-  // (H + delta I)^-1, H = eta^2 Wbar^2, from the eigen-decomposition of
-  // Wbar: eigenvalues wbar0 +- r (r = ||wbar1||; their product is 1, as
-  // wbar^T J wbar = 1) on u+- = (1, +-w) / sqrt(2), w = wbar1 / r, and 1 on
-  // the tail directions orthogonal to w. A dense inverse would lose the
-  // small eigenvalue to cancellation as soon as wbar0 grows near the
-  // optimum.
-  const int b = coneBegin(cone), q = coneDim(cone);
-  const double eta2 = eta_[static_cast<std::size_t>(cone)] * eta_[static_cast<std::size_t>(cone)];
-  const double w0 = wbar_[b], r = wbar_.segment(b + 1, q - 1).norm();
-  const double big = w0 + r, small = 1.0 / big;
-  const double inv_plus = 1.0 / (eta2 * big * big + delta_), inv_minus = 1.0 / (eta2 * small * small + delta_);
-  const double inv_tail = 1.0 / (eta2 + delta_);
-  double* out = hinv_cone_.data() + hinv_offset_[static_cast<std::size_t>(cone)];
-  // w = wbar1 / r (any unit vector when r = 0: then every eigenvalue is eta^2).
-  double* w = scratch_.data();
-  for (int k = 1; k < q; ++k) w[k] = r > 0.0 ? wbar_[b + k] / r : (k == 1 ? 1.0 : 0.0);
-  const double mean = 0.5 * (inv_plus + inv_minus), half_difference = 0.5 * (inv_plus - inv_minus);
-  out[0] = mean;
-  for (int k = 1; k < q; ++k) {
-    out[k] = out[k * q] = half_difference * w[k];
-    for (int l = 1; l < q; ++l) {
-      out[k * q + l] = (mean - inv_tail) * w[k] * w[l] + (k == l ? inv_tail : 0.0);
-    }
-  }
 }
 
 void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& out) const {

@@ -23,9 +23,6 @@ class ConeScaling {
   int rows() const { return m_; }
   int degree() const { return l_ + static_cast<int>(dims_.size()); }
 
-  /// delta of the regularized (H + delta I)^-1 that the reduced KKT matrix
-  /// uses (the refinement solves against H itself), >= 0.
-  void setRegularization(double delta) { delta_ = delta; }
   /// W = I (the cold start's systems).
   void setIdentity();
   /// NT scaling at (s, z) in the cone's interior; lambda = W z. False if a
@@ -38,9 +35,6 @@ class ConeScaling {
   void applyConeWinv(int cone, const double* u, double* out) const;
   /// W_ii of an orthant row.
   double orthantW(int row) const { return w_linear_[row]; }
-  /// (H + delta I)^-1, H = W^T W: the orthant's diagonal and each cone's dense block.
-  double orthantHinv(int row) const { return hinv_linear_[row]; }
-  const double* coneHinv(int cone) const { return hinv_cone_.data() + hinv_offset_[static_cast<std::size_t>(cone)]; }
 
   int numCones() const { return static_cast<int>(dims_.size()); }
   int coneBegin(int cone) const { return begin_[static_cast<std::size_t>(cone)]; }
@@ -64,19 +58,14 @@ class ConeScaling {
   bool contains(const Eigen::VectorXd& u, double tolerance) const;
 
  private:
-  void buildHinv(int cone);
-
   int m_ = 0, l_ = 0;
-  double delta_ = 0.0;
-  std::vector<int> dims_, begin_, hinv_offset_;
-  Eigen::VectorXd w_linear_, hinv_linear_;  ///< orthant: W_ii, H^-1_ii
+  std::vector<int> dims_, begin_;
+  Eigen::VectorXd w_linear_;                ///< orthant: W_ii
   std::vector<double> eta_;                 ///< per cone
   Eigen::VectorXd wbar_;                    ///< per cone, at the cone's rows
-  std::vector<double> hinv_cone_;           ///< dense q x q blocks, row-major
-  std::vector<double> scratch_;             ///< one q x q block
 };
 
-/// The reduced KKT matrix M = G^T H^-1 G + delta I in the variable order:
+/// The reduced KKT matrix M = (W^-1 G)^T (W^-1 G) + delta I in the variable order:
 /// a symmetric band of half-width p (the band rows of G) plus the coupling
 /// rows as a low-rank term U Omega U^T, solved by Sherman-Morrison-Woodbury.
 /// Laid out once (setup), refilled and factorized each iteration.

@@ -20,8 +20,6 @@ const OptionTable<ConicOptions>& ConicOptions::table() {
            "iterative refinement steps of each reduced KKT solve"},
           {"regularization", &O::regularization, positive(),
            "static regularization of the reduced KKT matrix, relative to each diagonal entry"},
-          {"cone_regularization", &O::cone_regularization, positive(),
-           "delta of the regularized (H + delta I)^-1 in the reduced KKT matrix (removed by the refinement)"},
           {"warm_start", &O::warm_start, anyValue(),
            "start a session's solve from the previous optimum (or setWarmStart()), pushed inside the cones"},
           {"warm_start_push", &O::warm_start_push, positive(), "how far inside its cones a warm start is pushed"},

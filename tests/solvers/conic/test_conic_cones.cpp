@@ -46,13 +46,15 @@ TEST(ConicCones, NesterovToddScalingMapsSAndZToOnePoint) {
     EXPECT_LT((lambda - winv_s).norm(), 1e-12 * lambda.norm());  // W z = W^-T s
     cones.applyW(winv_s, back);
     EXPECT_LT((back - s).norm(), 1e-12 * s.norm());
-    // H^-1 s = z: W^-1 W^-T s = W^-1 lambda = W^-1 W z.
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(cones.orthantHinv(i) * s[i], z[i], 1e-12);
+    // H^-1 s = z, H = W^T W: W^-1 W^-1 s = W^-1 lambda = z.
+    cones.applyWinv(winv_s, hinv_s);
+    EXPECT_LT((hinv_s - z).norm(), 1e-10 * z.norm());
+    // W^-1 on one cone's entries is the whole W^-1's block.
     for (int k = 0; k < cones.numCones(); ++k) {
       const int b = cones.coneBegin(k), q = cones.coneDim(k);
-      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> hinv(
-          cones.coneHinv(k), q, q);
-      EXPECT_LT((hinv * s.segment(b, q) - z.segment(b, q)).norm(), 1e-10 * z.segment(b, q).norm());
+      Eigen::VectorXd block(q);
+      cones.applyConeWinv(k, s.data() + b, block.data());
+      EXPECT_LT((block - winv_s.segment(b, q)).norm(), 1e-14 * block.norm());
     }
   }
 }

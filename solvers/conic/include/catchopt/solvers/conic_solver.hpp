@@ -58,10 +58,6 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// "regularization": static regularization of the reduced KKT matrix,
   /// relative to each diagonal entry, > 0.
   double regularization = 1e-13;
-  /// "cone_regularization": delta of the regularized (H + delta I)^-1 the
-  /// reduced KKT matrix is formed with (ECOS's static regularization of the
-  /// cone block), removed by the refinement against H itself, > 0.
-  double cone_regularization = 1e-15;
   /// "warm_start": start a session's solve from the previous optimum (or
   /// the point given with setWarmStart()), pushed inside the cones.
   bool warm_start = true;
