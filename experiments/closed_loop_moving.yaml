@@ -52,4 +52,4 @@ loop:
     position_noise_std: 0.0                  # [rad]
     velocity_noise_std: 0.0                  # [rad/s]
     seed: 1
-solver: ipm                                  # sparse interior point: < 4 ms per solve (docs/backends.md)
+solver: conic                                # second-order cone interior point, banded KKT (docs/backends.md)

@@ -21,6 +21,11 @@ run() {  # name, args...
 run n15_ts4 --config "$cfg" --N 15 --ts 0.004
 run n30_ts4 --config "$cfg" --N 30 --ts 0.004
 run n15_ts1 --config "$cfg" --N 15 --ts 0.001
+run n30_ts1 --config "$cfg" --N 30 --ts 0.001
+# The same throw on the report's problem (torque limits at midpoints only, no
+# speed limits, no viscous friction in the optimizer, no rotor inertia).
+run report_problem --config "$cfg" --N 15 --ts 0.004 --set velocity_limits=false --set discretization=midpoint \
+  --set friction=coulomb --set armature=none
 # The report's per-interval loop (re-solve after floor(dt_0 / Ts) samples).
 sed 's/resolve: every_sample/resolve: per_interval/' "$cfg" > "$out/per_interval.yaml"
 run n15_ts4_per_interval --config "$out/per_interval.yaml" --N 15 --ts 0.004
@@ -34,7 +39,7 @@ run moving --config "$moving"
 run time_optimal --config "$cfg" --objective time --solver reachability
 run energy_optimal --config "$cfg" --objective energy
 # Backends in the loop (the report's termination tolerance, 1, in a second set).
-for s in ipm ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
+for s in conic ipm ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
 sed 's/termination_tolerance: 0.25/termination_tolerance: 1.0/' "$cfg" > "$out/report_termination.yaml"
 run report_termination --config "$out/report_termination.yaml" --N 15 --ts 0.004
 

@@ -35,6 +35,7 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
   const auto& base = runOf(runs, "n15_ts4");
   const auto& fine = runOf(runs, "n30_ts4");
   const auto& fast = runOf(runs, short_ts);
+  const auto& both = runOf(runs, "n30_ts1");
   const double e_base = numberOr(base, "track_rms_qd_err5"), e_fine = numberOr(fine, "track_rms_qd_err5"),
                e_fast = numberOr(fast, "track_rms_qd_err5");
   // A change of less than 5 % of the RMS error is within what a different
@@ -47,7 +48,8 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
                                            : Verdict::kDiffer;
   const std::string ts_text = "Ts = 1 ms";
   f.ours = "RMS joint-5 velocity error while tracking: " + fixed(e_base, 3) + " rad/s (N = 15, Ts = 4 ms), " +
-           fixed(e_fine, 3) + " (N = 30), " + fixed(e_fast, 3) + " (" + ts_text + ")";
+           fixed(e_fine, 3) + " (N = 30), " + fixed(e_fast, 3) + " (" + ts_text + "), " +
+           fixed(numberOr(both, "track_rms_qd_err5"), 3) + " (N = 30, " + ts_text + ")";
   f.rule = "agree if both the finer grid and the shorter sample lower the RMS of |qd5(t + Ts) - qd_ref5| over the "
            "tracking samples (before the termination operation) by at least 5 %, partly if one does, differ if neither";
   auto change = [&](double e) { return fixed(100.0 * (e / e_base - 1.0), 1) + " %"; };
@@ -71,7 +73,7 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
                   " rad/s), the report's growing end part.";
   std::string table = "| run | N | Ts [ms] | RMS error, tracking [rad/s] | max error, tracking | max error, whole run | "
                       "termination from [s] | caught | position error at T_catch [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto* run : {&base, &fine, &fast}) {
+  for (const auto* run : {&base, &fine, &fast, &both}) {
     table += "| " + run->value("run", "") + " | " + std::to_string(run->value("N", 0)) + " | " +
              fixed(1e3 * numberOr(*run, "sample_time"), 0) + " | " + fixed(numberOr(*run, "track_rms_qd_err5"), 3) +
              " | " + fixed(numberOr(*run, "track_max_qd_err5"), 3) + " | " + fixed(numberOr(*run, "max_qd_err5"), 3) +
@@ -85,9 +87,10 @@ Finding trackingError(const Context& context, const Runs& runs, const fs::path& 
       "set title 'Tracking error of joint 5, qd5(t + Ts) - qd_ref5'\nset grid\n"
       "plot " + csvOf("n15_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 15, Ts = 4 ms', \\\n     " +
       csvOf("n30_ts4") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 30, Ts = 4 ms', \\\n     " + csvOf(short_ts) +
-      " using 't':'qd_err5' with lines lw 1.5 lc rgb 'black' title 'N = 15, " + ts_text + "'\n";
+      " using 't':'qd_err5' with lines lw 1.5 lc rgb 'black' title 'N = 15, " + ts_text + "', \\\n     " +
+      csvOf("n30_ts1") + " using 't':'qd_err5' with lines lw 1.5 title 'N = 30, " + ts_text + "'\n";
   f.outputs.push_back(drawPlot(context, folder, "tracking_error", script, folder / "n15_ts4" / "closed_loop.csv"));
-  for (const std::string& run : {std::string("n15_ts4"), std::string("n30_ts4"), short_ts}) {
+  for (const std::string& run : {std::string("n15_ts4"), std::string("n30_ts4"), short_ts, std::string("n30_ts1")}) {
     f.outputs.push_back(context.link(run + "/closed_loop.csv", folder / run / "closed_loop.csv"));
   }
   f.experiments = experiments;

@@ -15,6 +15,7 @@ std::vector<ClosedLoopRunSpec> closedLoopRunSpecs(bool quick) {
   runs.push_back({"n15_ts4", "closed_loop.yaml", 15, 0.004, -1.0, "", "", "N = 15, Ts = 4 ms (b_init from the state)"});
   runs.push_back({"n30_ts4", "closed_loop.yaml", 30, 0.004, -1.0, "", "", "N = 30, Ts = 4 ms: a finer grid"});
   runs.push_back({"n15_ts1", "closed_loop.yaml", 15, 0.001, -1.0, "", "", "N = 15, Ts = 1 ms: a shorter sample"});
+  runs.push_back({"n30_ts1", "closed_loop.yaml", 30, 0.001, -1.0, "", "", "N = 30, Ts = 1 ms: both (a 1 kHz loop)"});
   runs.push_back({"binit_2.5", "closed_loop.yaml", 15, 0.004, 2.5, "", "", "first solve with b_init = 2.5"});
   runs.push_back({"binit_3", "closed_loop.yaml", 15, 0.004, 3.0, "", "", "first solve with b_init = 3"});
   runs.push_back({"moving", "closed_loop_moving.yaml", 0, 0.0, -1.0, "", "", "catch point from the noisy ball estimate"});
@@ -22,6 +23,7 @@ std::vector<ClosedLoopRunSpec> closedLoopRunSpecs(bool quick) {
                   "time-optimal loop, exact reachability backend"});
   if (!quick) {
     // The other NLP backends in the same loop, for the solve-time table.
+    runs.push_back({"backend_ipm", "closed_loop.yaml", 0, 0.0, -1.0, "ipm", "", "energy-optimal loop, ipm"});
     runs.push_back({"backend_ipopt", "closed_loop.yaml", 0, 0.0, -1.0, "ipopt", "", "energy-optimal loop, Ipopt"});
     runs.push_back({"backend_ceres", "closed_loop.yaml", 0, 0.0, -1.0, "ceres", "", "energy-optimal loop, Ceres"});
     runs.push_back({"backend_nlopt", "closed_loop.yaml", 0, 0.0, -1.0, "nlopt", "", "energy-optimal loop, NLopt (SLSQP)"});
