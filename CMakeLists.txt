@@ -17,6 +17,16 @@ option(CATCHOPT_WERROR "Treat warnings in own code as errors" OFF)
 option(CATCHOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CATCHOPT_BUILD_TESTS "Build the test suite" ON)
 option(CATCHOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python module is off by default in the sanitizer build: an ASan-built
+# extension inside Debian's (uninstrumented) python3 needs libasan preloaded
+# and leak detection off, which would test little beyond the C++ tests that
+# build runs already (docs/python.md).
+if(CATCHOPT_SANITIZE)
+  set(CATCHOPT_PYTHON_DEFAULT OFF)
+else()
+  set(CATCHOPT_PYTHON_DEFAULT ON)
+endif()
+option(CATCHOPT_BUILD_PYTHON "Build the Python module catchopt (python/, docs/python.md)" ${CATCHOPT_PYTHON_DEFAULT})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CatchoptDependencies)
@@ -28,6 +38,10 @@ add_subdirectory(solvers)
 add_subdirectory(control)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+if(CATCHOPT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(CatchoptInstall)
 
 # Fixtures shared by the tests and the benchmarks (catchopt::test_support).
 if(CATCHOPT_BUILD_TESTS OR CATCHOPT_BUILD_BENCHMARKS)

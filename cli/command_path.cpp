@@ -8,10 +8,8 @@
 #include <memory>
 
 #include "catchopt/core/error.hpp"
-#include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/config.hpp"
-#include "catchopt/experiments/path_config.hpp"
-#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/document_path.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
 
@@ -43,26 +41,9 @@ void writeSamples(const GeometricPath& path, int samples, std::ostream& out) {
   }
 }
 
-// Any file with a path section; for the kinds that run to q_catch, a ball
-// section instead of path.q_catch gives it from the catch point.
-std::unique_ptr<GeometricPath> pathOf(const std::string& file) {
-  const experiments::ConfigDocument document = experiments::loadConfig(file);
-  document.require({"path"}, "path");
-  const RobotDescription robot = experiments::robotFromConfig(document);
-  const Model model = robot.loadModel();
-  const experiments::YamlReader node = document.section("path");
-  experiments::PathConfig config = experiments::readPathConfig(node, document.baseDir());
-  if (config.needsCatch() && !config.q_catch) {
-    const auto ball = document.optionalSection("ball");
-    if (!ball) node.fail("q_catch", "missing required list of numbers (or give a ball section)");
-    config.q_catch = experiments::readBallSection(*ball, robot, *config.q_init).plan.q_catch;
-  }
-  return experiments::makePath(config, model);
-}
-
 void runPath(const PathArguments& args) {
   if (args.samples < 2) throw InputError("--samples must be >= 2");
-  const std::unique_ptr<GeometricPath> path = pathOf(args.config);
+  const std::unique_ptr<GeometricPath> path = experiments::documentPath(experiments::loadConfig(args.config));
   if (args.out.empty()) {
     writeSamples(*path, args.samples, std::cout);
   } else {

@@ -7,7 +7,7 @@
 file(GLOB_RECURSE CATCHOPT_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(catchopt_experiments ${CATCHOPT_EXPERIMENTS_SOURCES})
 add_library(catchopt::experiments ALIAS catchopt_experiments)
-target_include_directories(catchopt_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(catchopt_experiments PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(catchopt_experiments PUBLIC catchopt::core catchopt::problems catchopt::solvers catchopt::control
                                                   nlohmann_json::nlohmann_json
                                            PRIVATE catchopt::solver_reachability yaml-cpp SQLite::SQLite3)

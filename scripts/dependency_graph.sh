@@ -15,7 +15,8 @@
 # Mermaid graph between the markers
 #   <!-- dependency-graph:begin --> ... <!-- dependency-graph:end -->
 # The layers, bottom up: core <- problems <- solvers (the solver base, every
-# backend and the bundle) <- control <- experiments (with reproduce) <- cli.
+# backend and the bundle) <- control <- experiments (with reproduce) <- cli,
+# and the Python module (python/) beside cli at the top.
 # An arrow from a library to one of a higher layer is an error, and so is a
 # catchopt target that belongs to no layer (add it to LAYERS below).
 set -euo pipefail
@@ -59,9 +60,11 @@ LAYERS = [
     ("control", lambda t: t == "catchopt_control"),
     ("experiments", lambda t: t in ("catchopt_experiments", "catchopt_reproduce")),
     ("cli", lambda t: t == "catchopt"),
+    ("python", lambda t: t == "catchopt_python"),
 ]
-# Build plumbing, not a library of the graph.
-IGNORED = {"catchopt_warnings"}
+# Build plumbing, not a library of the graph; catchopt_all is the installed
+# package's catchopt::catchopt, every library bundled (cmake/CatchoptInstall.cmake).
+IGNORED = {"catchopt_warnings", "catchopt_all"}
 # Third-party targets under the names a reader knows.
 THIRD_PARTY = {
     "Eigen3::Eigen": "Eigen", "PkgConfig::URDFDOM": "urdfdom", "PkgConfig::TINYXML": "TinyXML",

@@ -9,6 +9,7 @@ packages=(
   libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev
   gnuplot-nox python3
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
 )
 
 missing=()

@@ -5,7 +5,7 @@
 add_library(catchopt_solver_base src/solver.cpp src/solver_registry.cpp src/option_text.cpp src/option_table.cpp
             src/sequential_convex.cpp)
 add_library(catchopt::solver_base ALIAS catchopt_solver_base)
-target_include_directories(catchopt_solver_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(catchopt_solver_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(catchopt_solver_base PUBLIC catchopt::problems)
 catchopt_target_defaults(catchopt_solver_base)
 
@@ -29,7 +29,7 @@ function(catchopt_add_backend name)
   set(target catchopt_solver_${name})
   add_library(${target} ${BACKEND_SOURCES})
   add_library(catchopt::solver_${name} ALIAS ${target})
-  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
   target_link_libraries(${target} PUBLIC catchopt::solver_base PRIVATE ${BACKEND_LIBRARIES})
   catchopt_target_defaults(${target})
   catchopt_register_backend(${name} ${BACKEND_REGISTER})

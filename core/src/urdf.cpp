@@ -10,11 +10,9 @@
 #include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/robots_folder.hpp"
 #include "urdf_numbers.hpp"
 
-#ifndef CATCHOPT_ROBOTS_DIR
-#error "CATCHOPT_ROBOTS_DIR must be defined by core/CMakeLists.txt"
-#endif
 
 namespace catchopt {
 
@@ -276,8 +274,8 @@ Model loadUrdf(const std::string& path) {
   return parseUrdf(text.str(), path);
 }
 
-std::string defaultRobotPath() { return std::string(CATCHOPT_ROBOTS_DIR) + "/irb120/irb120.urdf"; }
+std::string defaultRobotPath() { return robotsFolderPath() + "/irb120/irb120.urdf"; }
 
-std::string defaultRobotDescriptionPath() { return std::string(CATCHOPT_ROBOTS_DIR) + "/irb120/irb120.yaml"; }
+std::string defaultRobotDescriptionPath() { return robotsFolderPath() + "/irb120/irb120.yaml"; }
 
 }  // namespace catchopt

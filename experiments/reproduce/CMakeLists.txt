@@ -4,7 +4,7 @@
 file(GLOB CATCHOPT_REPRODUCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(catchopt_reproduce ${CATCHOPT_REPRODUCE_SOURCES})
 add_library(catchopt::reproduce ALIAS catchopt_reproduce)
-target_include_directories(catchopt_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(catchopt_reproduce PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(catchopt_reproduce PUBLIC catchopt::core
                                          PRIVATE catchopt::experiments catchopt::control
                                                  catchopt::problems catchopt::solvers catchopt::solver_reachability

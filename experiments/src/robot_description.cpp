@@ -1,11 +1,14 @@
 // Robot description files (robot_description.hpp).
 #include "catchopt/experiments/robot_description.hpp"
 
+#include "catchopt/core/robots_folder.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/robots_folder.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
@@ -68,7 +71,7 @@ RobotDescription loadRobotDescription(const std::string& yaml_path) {
   return robot;
 }
 
-std::string robotsFolder() { return std::filesystem::path(defaultRobotDescriptionPath()).parent_path().parent_path().string(); }
+std::string robotsFolder() { return robotsFolderPath(); }
 
 std::vector<std::string> knownRobots() {
   std::vector<std::string> names;

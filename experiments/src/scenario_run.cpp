@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/model.hpp"
@@ -23,9 +24,13 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 
 // One Model per robot description (URDF, armature, tool link), read once: a
-// sweep solves many cells of one robot.
+// sweep solves many cells of one robot. Locked: solves may run on several
+// threads at once (a thread pool in Python, docs/python.md); a std::map's
+// elements stay where they are, so the reference outlives the lock.
 const Model& cachedModel(const RobotDescription& robot) {
+  static std::mutex mutex;
   static std::map<std::string, Model> models;
+  const std::lock_guard<std::mutex> lock(mutex);
   std::string key = robot.urdf_path + "\n" + robot.tool_link + "\n";
   if (robot.armature) {
     for (double inertia : *robot.armature) key += std::to_string(inertia) + " ";

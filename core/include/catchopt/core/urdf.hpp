@@ -23,7 +23,8 @@ Model loadUrdf(const std::string& path);
 /// Throws ModelError.
 Model parseUrdf(const std::string& xml, const std::string& source_name);
 
-/// Path of the shipped ABB IRB 120 URDF, robots/irb120/irb120.urdf.
+/// Path of the shipped ABB IRB 120 URDF, irb120/irb120.urdf in the robots
+/// folder found at run time (robotsFolderPath(), robots_folder.hpp).
 std::string defaultRobotPath();
 /// Path of its robot description file, robots/irb120/irb120.yaml (what the
 /// URDF cannot say; read by experiments' loadRobotDescription).

@@ -1,0 +1,30 @@
+// Solves a scenario file with each backend given on the command line through
+// the installed library and prints "backend T E" per line; the robot is
+// found at run time (robots_folder.hpp), relative to this program's prefix.
+#include <cstdio>
+#include <exception>
+
+#include "catchopt/core/error.hpp"
+#include "catchopt/experiments/scenario.hpp"
+#include "catchopt/experiments/scenario_run.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: consumer SCENARIO BACKEND...\n");
+    return 2;
+  }
+  try {
+    catchopt::experiments::Scenario scenario = catchopt::experiments::loadScenario(argv[1]);
+    for (int k = 2; k < argc; ++k) {
+      scenario.solver = argv[k];
+      catchopt::experiments::ScenarioRunOptions options;
+      options.with_oracle = false;
+      const auto solve = catchopt::experiments::solveScenario(scenario, options);
+      std::printf("%s %.17g %.17g\n", argv[k], solve.verification.duration, solve.verification.energy);
+    }
+  } catch (const catchopt::InputError& error) {
+    std::fprintf(stderr, "consumer: error: %s\n", error.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# install_test.sh BUILD SOURCE PYTHON_DIR: installs BUILD into a temporary
+# prefix, builds python/tests/consumer against it with find_package(catchopt),
+# and checks that the consumer, the installed catchopt program and the
+# installed Python module (imported by a python3 with a clean environment)
+# give the same T and E for the reference scenario with every backend.
+set -euo pipefail
+build="$1" source="$2" python_dir="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+prefix="$work/prefix"
+
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+# Nothing of the build or source tree may be needed at run time: the
+# reference scenario is copied out, and the source tree's robots are not
+# reachable from the prefix.
+cp "$source/experiments/reference.yaml" "$work/reference.yaml"
+test -f "$prefix/share/catchopt/robots/irb120/irb120.urdf"
+test -f "$prefix/lib/cmake/catchopt/catchoptConfig.cmake"
+
+cmake -S "$source/python/tests/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release > "$work/consumer-configure.log"
+cmake --build "$work/consumer" -j2 > "$work/consumer-build.log"
+
+clean_env=(env -i PATH=/usr/bin:/bin HOME="$work" LANG=C.UTF-8)
+backends=$("${clean_env[@]}" "$prefix/bin/catchopt" solvers --json |
+  python3 -c 'import json,sys; d=json.load(sys.stdin); print(" ".join(b["name"] for b in d["solvers"]))')
+echo "backends: $backends"
+
+# The consumer lives outside the prefix: it is told where the robots are.
+"${clean_env[@]}" CATCHOPT_ROBOTS="$prefix/share/catchopt/robots" "$work/consumer/consumer" "$work/reference.yaml" \
+  $backends > "$work/consumer.txt"
+for backend in $backends; do
+  "${clean_env[@]}" "$prefix/bin/catchopt" solve --config "$work/reference.yaml" --solver "$backend" --json \
+    > "$work/cli_$backend.json"
+done
+
+"${clean_env[@]}" PYTHONPATH="$prefix/$python_dir" python3 - "$work" "$prefix" <<'PY'
+import json, os, sys
+work, prefix = sys.argv[1], sys.argv[2]
+import catchopt
+assert catchopt.__file__.startswith(prefix), catchopt.__file__
+assert catchopt.robots_folder().startswith(prefix), catchopt.robots_folder()
+consumer = {line.split()[0]: (float(line.split()[1]), float(line.split()[2]))
+            for line in open(os.path.join(work, "consumer.txt"))}
+scenario = catchopt.Scenario.load(os.path.join(work, "reference.yaml"))
+for backend in catchopt.solvers():
+    cli = json.load(open(os.path.join(work, f"cli_{backend}.json")))
+    result = catchopt.solve(scenario, solver=backend)
+    for name, value, expected in (("T", result.T, cli["duration_s"]), ("E", result.E, cli["energy"]),
+                                  ("consumer T", consumer[backend][0], cli["duration_s"]),
+                                  ("consumer E", consumer[backend][1], cli["energy"])):
+        assert abs(value - expected) <= 1e-12 * max(1.0, abs(expected)), (backend, name, value, expected)
+    print(f"{backend}: {result.status} T = {result.T:.9f} s, E = {result.E:.9f} s (CLI, consumer and Python agree)")
+PY
+echo "install test passed"
