@@ -71,6 +71,7 @@ THIRD_PARTY = {
     "Ceres::ceres": "Ceres", "PkgConfig::IPOPT": "Ipopt", "PkgConfig::NLOPT": "NLopt",
     "yaml-cpp": "yaml-cpp", "nlohmann_json::nlohmann_json": "nlohmann_json", "SQLite::SQLite3": "SQLite",
     "CLI11::CLI11": "CLI11", "Threads::Threads": "Threads",
+    "pybind11::module": "pybind11", "pybind11::headers": "pybind11", "Python3::Module": "Python",
 }
 
 labels = {}

@@ -27,30 +27,42 @@ backends=$("${clean_env[@]}" "$prefix/bin/catchopt" solvers --json |
   python3 -c 'import json,sys; d=json.load(sys.stdin); print(" ".join(b["name"] for b in d["solvers"]))')
 echo "backends: $backends"
 
-# The consumer lives outside the prefix: it is told where the robots are.
-"${clean_env[@]}" CATCHOPT_ROBOTS="$prefix/share/catchopt/robots" "$work/consumer/consumer" "$work/reference.yaml" \
-  $backends > "$work/consumer.txt"
-for backend in $backends; do
-  "${clean_env[@]}" "$prefix/bin/catchopt" solve --config "$work/reference.yaml" --solver "$backend" --json \
-    > "$work/cli_$backend.json"
+# Energy-optimal (the reference) and time-optimal (which reachability solves too).
+for objective in energy time; do
+  # The consumer lives outside the prefix: it is told where the robots are.
+  "${clean_env[@]}" CATCHOPT_ROBOTS="$prefix/share/catchopt/robots" "$work/consumer/consumer" "$work/reference.yaml" \
+    "$objective" $backends > "$work/consumer_$objective.txt"
+  for backend in $backends; do
+    "${clean_env[@]}" "$prefix/bin/catchopt" solve --config "$work/reference.yaml" --solver "$backend" \
+      --objective "$objective" --json > "$work/cli_${backend}_$objective.json"
+  done
 done
 
 "${clean_env[@]}" PYTHONPATH="$prefix/$python_dir" python3 - "$work" "$prefix" <<'PY'
-import json, os, sys
+import json, math, os, sys
 work, prefix = sys.argv[1], sys.argv[2]
 import catchopt
 assert catchopt.__file__.startswith(prefix), catchopt.__file__
 assert catchopt.robots_folder().startswith(prefix), catchopt.robots_folder()
-consumer = {line.split()[0]: (float(line.split()[1]), float(line.split()[2]))
-            for line in open(os.path.join(work, "consumer.txt"))}
 scenario = catchopt.Scenario.load(os.path.join(work, "reference.yaml"))
-for backend in catchopt.solvers():
-    cli = json.load(open(os.path.join(work, f"cli_{backend}.json")))
-    result = catchopt.solve(scenario, solver=backend)
-    for name, value, expected in (("T", result.T, cli["duration_s"]), ("E", result.E, cli["energy"]),
-                                  ("consumer T", consumer[backend][0], cli["duration_s"]),
-                                  ("consumer E", consumer[backend][1], cli["energy"])):
-        assert abs(value - expected) <= 1e-12 * max(1.0, abs(expected)), (backend, name, value, expected)
-    print(f"{backend}: {result.status} T = {result.T:.9f} s, E = {result.E:.9f} s (CLI, consumer and Python agree)")
+def same(value, expected):
+    # The CLI writes NaN (no solution: reachability solves time-optimal problems only) as null.
+    expected = math.nan if expected is None else expected
+    if math.isnan(expected):
+        return math.isnan(value)
+    return abs(value - expected) <= 1e-12 * max(1.0, abs(expected))
+for objective in ("energy", "time"):
+    consumer = {line.split()[0]: (float(line.split()[1]), float(line.split()[2]))
+                for line in open(os.path.join(work, f"consumer_{objective}.txt"))}
+    for backend in catchopt.solvers():
+        cli = json.load(open(os.path.join(work, f"cli_{backend}_{objective}.json")))
+        result = catchopt.solve(scenario, solver=backend, objective=objective)
+        assert result.status == cli["status"], (backend, result.status, cli["status"])
+        for name, value, expected in (("T", result.T, cli["duration_s"]), ("E", result.E, cli["energy"]),
+                                      ("consumer T", consumer[backend][0], cli["duration_s"]),
+                                      ("consumer E", consumer[backend][1], cli["energy"])):
+            assert same(value, expected), (backend, objective, name, value, expected)
+        print(f"{objective:6s} {backend:12s}: {result.status} T = {result.T:.9f} s, E = {result.E:.9f} s "
+              "(CLI, consumer and Python agree)")
 PY
 echo "install test passed"

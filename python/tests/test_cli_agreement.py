@@ -74,7 +74,7 @@ def test_trajectory_matches_cli_samples(catchopt):
 
 
 def test_feasibility_matches_cli_json(catchopt):
-    for b_init in ("2.5", "50"):
+    for b_init in ("2.5", "3000"):  # feasible, and above the interval
         expected = cli_json("feasibility", "--config", REFERENCE, "--N", "30", "--b-init", b_init)
         verdict = catchopt.feasibility(catchopt.Scenario.load(REFERENCE), N=30, b_init=float(b_init))
         assert without_timings(verdict.to_dict()) == without_timings(expected)

@@ -1,21 +1,26 @@
-// Solves a scenario file with each backend given on the command line through
-// the installed library and prints "backend T E" per line; the robot is
+// consumer SCENARIO OBJECTIVE BACKEND...: solves the scenario file for
+// OBJECTIVE (time, energy, time-energy) with each backend through the
+// installed library and prints "backend T E" per line; the robot is
 // found at run time (robots_folder.hpp), relative to this program's prefix.
 #include <cstdio>
-#include <exception>
+#include <string>
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
+#include "catchopt/problems/path_objective.hpp"
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: consumer SCENARIO BACKEND...\n");
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: consumer SCENARIO OBJECTIVE BACKEND...\n");
     return 2;
   }
   try {
     catchopt::experiments::Scenario scenario = catchopt::experiments::loadScenario(argv[1]);
-    for (int k = 2; k < argc; ++k) {
+    const auto objective = catchopt::pathObjectiveFromString(argv[2]);
+    if (!objective) throw catchopt::InputError(std::string("unknown objective '") + argv[2] + "'");
+    scenario.settings.objective = *objective;
+    for (int k = 3; k < argc; ++k) {
       scenario.solver = argv[k];
       catchopt::experiments::ScenarioRunOptions options;
       options.with_oracle = false;
