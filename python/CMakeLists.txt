@@ -58,5 +58,5 @@ if(CATCHOPT_BUILD_TESTS)
   add_test(NAME python.install_and_consume
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CATCHOPT_PYTHON_INSTALL_DIR})
-  set_tests_properties(python.install_and_consume PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(python.install_and_consume PROPERTIES TIMEOUT 900)
 endif()

@@ -9,6 +9,8 @@ build="$1" source="$2" python_dir="$3"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
+# Out of the build tree: python3 puts the working directory first on sys.path.
+cd "$work"
 
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 # Nothing of the build or source tree may be needed at run time: the

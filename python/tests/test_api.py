@@ -133,3 +133,21 @@ def test_load_results_typed_and_ordered(catchopt):
     frame = catchopt.load_results(os.path.dirname(database))
     assert isinstance(frame, pandas.DataFrame) and len(frame) == count
     assert frame["oracle_feasible"].dtype == bool
+
+
+def test_robots_found_at_run_time_and_overridden_by_environment(catchopt):
+    import subprocess
+    import sys
+
+    # The build tree's module finds the copy beside it (BUILD/share/catchopt/robots).
+    folder = catchopt.robots_folder()
+    assert folder.endswith(os.path.join("share", "catchopt", "robots")) and os.path.isdir(folder)
+    assert "irb120" in catchopt.robots() and "planar3" in catchopt.robots()
+    script = "import catchopt; print(catchopt.robots_folder()); print(catchopt.Robot('planar3').dof)"
+    source_robots = os.path.join(SOURCE_DIR, "robots")
+    environment = dict(os.environ, CATCHOPT_ROBOTS=source_robots)
+    completed = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=environment)
+    assert completed.stdout.split() == [source_robots, "3"], completed.stderr
+    environment["CATCHOPT_ROBOTS"] = os.path.join(SOURCE_DIR, "no_such_folder")
+    completed = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=environment)
+    assert completed.returncode != 0 and "ValueError: unknown robot 'planar3'" in completed.stderr
