@@ -42,13 +42,14 @@ def scenario_for(backend, **overrides):
                                   **overrides)
 
 
-def overhead(backend, repeats, rounds=5):
+def overhead(backend, repeats, rounds=20):
     scenario = scenario_for(backend)
     catchopt.solve(scenario)  # warm: the robot model is loaded once per process
     python, cpp = [], []
+    per_round = max(1, repeats // rounds)
     for _ in range(rounds):
-        python += python_times(scenario, repeats // rounds)
-        cpp += catchopt._catchopt._time_cpp_solves(scenario, repeats // rounds)
+        python += python_times(scenario, per_round)
+        cpp += catchopt._catchopt._time_cpp_solves(scenario, per_round)
     p, c = statistics.median(python), statistics.median(cpp)
     print(f"{backend:13s} N=50: C++ median {c:8.3f} ms, Python median {p:8.3f} ms, "
           f"overhead {p - c:+7.3f} ms ({100 * (p / c - 1):+.2f} %), n = {len(python)} each")
