@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev
   gnuplot-nox python3
   slurm-wlm munge libssl-dev
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
 )
 
 missing=()
