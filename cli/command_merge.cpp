@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "command.hpp"
@@ -17,7 +18,7 @@ struct MergeArguments {
 };
 
 void runMerge(const MergeArguments& args) {
-  std::filesystem::create_directories(args.out);
+  makeOutputFolder(args.out);
   experiments::ResultStore merged((std::filesystem::path(args.out) / "results.sqlite").string());
   for (const auto& source : args.sources) {
     const auto path = std::filesystem::path(source) / "results.sqlite";

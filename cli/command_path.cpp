@@ -7,7 +7,9 @@
 #include <iostream>
 #include <memory>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/path_config.hpp"
@@ -62,13 +64,16 @@ std::unique_ptr<GeometricPath> pathOf(const std::string& file) {
 
 void runPath(const PathArguments& args) {
   if (args.samples < 2) throw InputError("--samples must be >= 2");
+  if (args.samples > caps::kMaxPathSamples) {
+    throw InputError("--samples must be <= " + std::to_string(caps::kMaxPathSamples) + " (the cap on path samples)");
+  }
   const std::unique_ptr<GeometricPath> path = pathOf(args.config);
   if (args.out.empty()) {
     writeSamples(*path, args.samples, std::cout);
   } else {
-    std::ofstream file(args.out);
-    if (!file) throw InputError(args.out + ": cannot write the file");
-    writeSamples(*path, args.samples, file);
+    CheckedOutputFile file(args.out);
+    writeSamples(*path, args.samples, file.stream());
+    file.commit();
   }
 }
 

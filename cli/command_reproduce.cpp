@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/reproduce/reproduce.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
@@ -25,7 +26,7 @@ void runReproduceCommand(const ReproduceArguments& args) {
   } else if (args.progress == "none") {
     options.progress = nullptr;
   } else {
-    throw InputError("--progress: expected lines or none, got '" + args.progress + "'");
+    throw InputError("--progress: expected lines or none, got " + quotedText(args.progress));
   }
   const reproduce::ReproduceSummary summary = reproduce::runReproduce(options);
   int agree = 0, partly = 0, differ = 0;

@@ -7,11 +7,13 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/control/closed_loop_output.hpp"
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/solver.hpp"
 #include "command.hpp"
@@ -24,36 +26,38 @@ struct SimulateArguments {
   std::string config;
   std::string out;
   bool json = false;
-  int num_points = 0;
-  double sample_time = 0.0;
+  std::optional<int> num_points;
+  std::optional<double> sample_time;
   std::string solver;
   std::string objective;
-  double first_b_init = -1.0;
+  std::optional<double> first_b_init;
 };
 
 void runSimulate(const SimulateArguments& args) {
   const experiments::ConfigDocument document = experiments::loadConfig(args.config);
   CatchSimulationConfig config = catchSimulationFromConfig(document);
-  if (args.num_points != 0) config.loop.num_points = args.num_points;
-  if (args.sample_time != 0.0) config.loop.sample_time = args.sample_time;
+  // Every given flag overrides the file and is checked by IsValid below
+  // (--ts 0 or --N 0 are refused, not taken for "not given").
+  if (args.num_points) config.loop.num_points = *args.num_points;
+  if (args.sample_time) config.loop.sample_time = *args.sample_time;
   if (!args.solver.empty()) {
     config.solver = args.solver;
     config.solver_options = experiments::solverOptionsFromConfig(document, args.solver);
   }
   if (!args.objective.empty()) config.loop.objective = objectiveOption(args.objective);
-  if (args.first_b_init >= 0.0) config.loop.first_b_init = args.first_b_init;
+  if (args.first_b_init) config.loop.first_b_init = *args.first_b_init;
   std::string error;
   if (!config.loop.IsValid(&error)) throw InputError("simulate: " + error);
 
   const ClosedLoopResult result = simulateCatch(config);
   if (!args.out.empty()) {
-    std::filesystem::create_directories(args.out);
-    const std::string csv = args.out + "/closed_loop.csv";
-    std::ofstream file(csv);
-    if (!file) throw InputError(csv + ": cannot write");
-    writeClosedLoopCsv(result, file);
-    std::ofstream summary(args.out + "/summary.json");
-    summary << closedLoopSummaryJson(result.summary) << "\n";
+    makeOutputFolder(args.out);
+    CheckedOutputFile csv(args.out + "/closed_loop.csv");
+    writeClosedLoopCsv(result, csv.stream());
+    csv.commit();
+    CheckedOutputFile summary(args.out + "/summary.json");
+    summary.stream() << closedLoopSummaryJson(result.summary) << "\n";
+    summary.commit();
   }
   if (args.json) {
     std::cout << closedLoopSummaryJson(result.summary, -1) << "\n";

@@ -1,9 +1,15 @@
 // catchopt: time- and energy-optimal motion along a path.
+#include <yaml-cpp/exceptions.h>
+
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "command.hpp"
 
 namespace catchopt::cli {
@@ -25,25 +31,53 @@ std::vector<CommandRegistration> registeredCommands() {
 
 }  // namespace catchopt::cli
 
-int main(int argc, char** argv) {
-  CLI::App app{"catchopt: time- and energy-optimal motion along a path (ball catching with an ABB IRB 120)"};
-  app.require_subcommand(1);
-  for (const auto& command : catchopt::cli::registeredCommands()) command.setup(app);
+namespace {
+
+// Exit statuses: 0 success (an infeasible problem or a failed solve is a
+// result with its status, not an error), 2 bad input or an environment that
+// refuses the work (a full disk, an unwritable folder, a cap exceeded),
+// 3 an internal error only (a bug: please report it).
+int inputError(const std::string& message) {
+  std::cerr << "catchopt: error: " << catchopt::oneLineMessage(message) << "\n";
+  return 2;
+}
+
+int runCommand(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
+    catchopt::flushStandardOutput();
   } catch (const CLI::CallForHelp& help) {
     return app.exit(help);
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help);
   } catch (const CLI::ParseError& error) {
-    std::cerr << "catchopt: error: " << error.what() << " (see --help)\n";
-    return 2;
+    return inputError(std::string(error.what()) + " (see --help)");
   } catch (const catchopt::InputError& error) {
-    std::cerr << "catchopt: error: " << error.what() << "\n";
-    return 2;
+    return inputError(error.what());
+  } catch (const std::filesystem::filesystem_error& error) {
+    return inputError(error.what());
+  } catch (const YAML::Exception& error) {
+    // The YAML readers turn yaml-cpp's errors into InputError; one that
+    // slips past is still about the input text.
+    return inputError("malformed YAML: " + error.msg);
+  } catch (const std::bad_alloc&) {
+    return inputError("out of memory (see the resource caps in docs/cli.md)");
   } catch (const std::exception& error) {
-    std::cerr << "catchopt: internal error: " << error.what() << "\n";
+    std::cerr << "catchopt: internal error: " << catchopt::oneLineMessage(error.what()) << "\n";
     return 3;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"catchopt: time- and energy-optimal motion along a path (ball catching with an ABB IRB 120)"};
+  app.require_subcommand(1);
+  app.fallthrough();  // --allow-symlinks before or after the subcommand
+  app.add_flag_callback(
+      "--allow-symlinks", [] { catchopt::setSymlinkOutputAllowed(true); },
+      "Allow output paths (files, folders) that are symbolic links (refused by default)");
+  for (const auto& command : catchopt::cli::registeredCommands()) command.setup(app);
+  return runCommand(app, argc, argv);
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 
 namespace catchopt::cli {
 
@@ -24,14 +25,14 @@ Eigen::VectorXd parseVectorArgument(const std::string& text, const std::string& 
   while (true) {
     const std::size_t comma = text.find(',', begin);
     const std::string token = trim(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
-    if (token.empty()) throw InputError(option + ": empty value in '" + text + "' (expected v1,v2,...)");
+    if (token.empty()) throw InputError(option + ": empty value in " + quotedText(text) + " (expected v1,v2,...)");
     errno = 0;
     char* end = nullptr;
     const double value = std::strtod(token.c_str(), &end);
     if (end == token.c_str() || *end != '\0' || errno == ERANGE) {
-      throw InputError(option + ": '" + token + "' is not a number");
+      throw InputError(option + ": " + quotedText(token) + " is not a number");
     }
-    if (!std::isfinite(value)) throw InputError(option + ": '" + token + "' is not finite");
+    if (!std::isfinite(value)) throw InputError(option + ": " + quotedText(token) + " is not finite");
     values.push_back(value);
     if (comma == std::string::npos) break;
     begin = comma + 1;

@@ -78,6 +78,17 @@ PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, cons
   return end;
 }
 
+namespace {
+// A ball out of reach is a result (caught: false, with the reason), not an
+// error: the input was well formed, the throw just cannot be caught.
+ClosedLoopResult uncatchable(const std::string& reason) {
+  ClosedLoopResult result;
+  result.summary.caught = false;
+  result.summary.message = "the ball cannot be caught: " + reason;
+  return result;
+}
+}  // namespace
+
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
   const Model model = config.robot.urdf_path.empty() ? loadUrdf(defaultRobotPath()) : config.robot.loadModel();
   if (config.q_init.size() != model.nq)
@@ -122,7 +133,7 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
     setup.target = pathEndTarget(model, *config.first_path, truth, config, setup.message);
   } else if (!config.moving) {
     const CatchPlan plan = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
-    if (!plan.catchable) throw InputError("the ball cannot be caught: " + plan.reason);
+    if (!plan.catchable) return uncatchable(plan.reason);
     setup.target = toTarget(plan);
   } else {
     BallEstimatorOptions estimator_options = config.ball_estimator;
@@ -132,7 +143,7 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
     // Catchability is checked once on the true flight, so that a config whose
     // ball never comes within reach is refused instead of idling.
     const CatchPlan check = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
-    if (!check.catchable) throw InputError("the ball cannot be caught: " + check.reason);
+    if (!check.catchable) return uncatchable(check.reason);
     setup.provider = [&](double t, const Eigen::VectorXd&) -> std::optional<CatchTarget> {
       for (const BallObservation& obs : camera->until(t)) estimator->addObservation(obs);
       if (estimator->numObservations() < config.min_observations) return std::nullopt;

@@ -4,6 +4,7 @@
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/kinematics/irb120_inverse_kinematics.hpp"
 #include "catchopt/core/model.hpp"
 
@@ -85,7 +86,7 @@ void addWithinLimits(const double (&raw)[6], const Model& robot, std::vector<Eig
 bool Irb120InverseKinematics::applies(const Model& model, std::string* reason) {
   const auto fail = [reason](std::string_view message) { return failValidation(reason, message); };
   if (model.nq != 6) return fail("the closed form needs 6 joints, the model has " + std::to_string(model.nq));
-  if (model.tool_body != 6) return fail("the tool frame (link '" + model.tool_link + "') is not fixed to link 6");
+  if (model.tool_body != 6) return fail("the tool frame (link " + quotedText(model.tool_link) + ") is not fixed to link 6");
   const Eigen::Vector3d expected_axes[6] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
                                             Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
                                             Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
@@ -113,7 +114,7 @@ bool Irb120InverseKinematics::applies(const Model& model, std::string* reason) {
 Irb120InverseKinematics::Irb120InverseKinematics(const Model& model) : InverseKinematics(model) {
   std::string reason;
   if (!applies(model, &reason)) {
-    throw InputError("robot '" + model.name + "' does not have the IRB 120's geometry that the closed-form inverse "
+    throw InputError("robot " + quotedText(model.name) + " does not have the IRB 120's geometry that the closed-form inverse "
                      "kinematics needs: " + reason);
   }
   const auto& p = model.joint_placements;

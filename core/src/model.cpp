@@ -1,6 +1,7 @@
 #include "catchopt/core/model.hpp"
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 
 namespace catchopt {
 
@@ -17,7 +18,7 @@ int Model::linkIndex(const std::string& link_name) const {
       if (merged == link_name) return static_cast<int>(i);
     }
   }
-  throw InputError("robot '" + name + "' has no link '" + link_name + "'");
+  throw InputError("robot " + quotedText(name) + " has no link " + quotedText(link_name));
 }
 
 void Model::setToolLink(const std::string& link_name) {
@@ -30,7 +31,7 @@ void Model::setToolLink(const std::string& link_name) {
   }
   std::string names;
   for (const LinkFrame& frame : link_frames) names += (names.empty() ? "" : ", ") + frame.name;
-  throw InputError("robot '" + name + "' has no link '" + link_name + "' on its chain (links: " + names + ")");
+  throw InputError("robot " + quotedText(name) + " has no link " + quotedText(link_name) + " on its chain (links: " + names + ")");
 }
 
 Data::Data(const Model& model)

@@ -8,6 +8,7 @@
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 #include "catchopt/core/plant/plant.hpp"
 
 namespace catchopt {
@@ -37,7 +38,9 @@ Model scaledModel(const Model& model, const ModelScaling& scaling) {
 
 bool PlantOptions::IsValid(std::string* error) const {
   const auto fail = [error](std::string_view message) { return failValidation(error, message); };
-  if (!isFinitePositive(integration_step)) return fail("integration_step must be > 0");
+  if (!(integration_step >= caps::kMinIntegrationStep && integration_step <= caps::kMaxIntegrationStep)) {
+    return fail("integration_step must be in [1e-6, 0.1] s (the caps on the plant's step)");
+  }
   if (kp.size() > 0 && !(kp.allFinite() && (kp.array() >= 0.0).all())) return fail("kp must be finite and >= 0");
   if (kd.size() > 0 && !(kd.allFinite() && (kd.array() >= 0.0).all())) return fail("kd must be finite and >= 0");
   if (!isFinitePositive(damping_ratio)) return fail("damping_ratio must be > 0");

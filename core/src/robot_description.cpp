@@ -4,13 +4,14 @@
 #include <string>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt {
 
 const Eigen::VectorXd& RobotDescription::holdingTorqueLimits() const {
   if (!holding_torque_limits) {
-    throw InputError("robot '" + name + "' defines no holding torque set (no holding_torque_limits in its robot YAML)");
+    throw InputError("robot " + quotedText(name) + " defines no holding torque set (no holding_torque_limits in its robot YAML)");
   }
   return *holding_torque_limits;
 }
@@ -18,7 +19,7 @@ const Eigen::VectorXd& RobotDescription::holdingTorqueLimits() const {
 const Eigen::VectorXd& RobotDescription::holdingTorqueLimits(Eigen::Index nq) const {
   const Eigen::VectorXd& limits = holdingTorqueLimits();
   if (limits.size() != nq) {
-    throw InputError("the holding torque set of robot '" + name + "' has " + std::to_string(limits.size()) +
+    throw InputError("the holding torque set of robot " + quotedText(name) + " has " + std::to_string(limits.size()) +
                      " entries, the problem " + std::to_string(nq) + " joints");
   }
   return limits;
@@ -43,7 +44,7 @@ Model RobotDescription::loadModel() const {
   Model model = loadUrdf(urdf_path);
   const auto per_joint = [&](const char* key, const Eigen::VectorXd& values) {
     if (values.size() != model.nq) {
-      throw InputError("robot '" + name + "': " + key + " has " + std::to_string(values.size()) + " entries, its URDF " +
+      throw InputError("robot " + quotedText(name) + ": " + key + " has " + std::to_string(values.size()) + " entries, its URDF " +
                        std::to_string(model.nq) + " joints");
     }
   };
@@ -52,7 +53,7 @@ Model RobotDescription::loadModel() const {
     per_joint("armature", *armature);
     for (Eigen::Index j = 0; j < armature->size(); ++j) {
       if (!(std::isfinite((*armature)[j]) && (*armature)[j] >= 0.0)) {
-        throw InputError("robot '" + name + "': armature must be finite and >= 0 [kg m^2]");
+        throw InputError("robot " + quotedText(name) + ": armature must be finite and >= 0 [kg m^2]");
       }
     }
     model.armature = *armature;

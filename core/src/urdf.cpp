@@ -5,12 +5,15 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "urdf_numbers.hpp"
+#include "urdf_structure.hpp"
 
 #ifndef CATCHOPT_ROBOTS_DIR
 #error "CATCHOPT_ROBOTS_DIR must be defined by core/CMakeLists.txt"
@@ -79,7 +82,7 @@ class ModelBuilder {
   /// Adds the link's <inertial> (checked) to the body whose frame is
   /// body_from_link away; a missing <inertial> is an error only if required.
   void addInertial(const urdf::Link& link, const Eigen::Isometry3d& body_from_link, bool required) {
-    const std::string element = "link '" + link.name + "'";
+    const std::string element = "link " + quotedText(link.name);
     if (!link.inertial) {
       if (required) fail(element, "has no <inertial> (a link moved by a joint needs mass and inertia)");
       return;
@@ -126,7 +129,7 @@ class ModelBuilder {
   }
 
   void addJoint(Model& model, const urdf::Joint& joint, const Eigen::Isometry3d& placement) const {
-    const std::string element = "joint '" + joint.name + "'";
+    const std::string element = "joint " + quotedText(joint.name);
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!axis.allFinite() || axis.norm() < 1e-9) fail(element, "<axis> must be a finite non-zero vector");
     if (!joint.limits) fail(element, "has no <limit>");
@@ -218,7 +221,7 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
   model.name = parsed->getName();
   model.source = source_name;
   urdf::LinkConstSharedPtr link = parsed->getRoot();
-  if (!link) builder.fail("robot '" + model.name + "'", "has no root link");
+  if (!link) builder.fail("robot " + quotedText(model.name), "has no root link");
   model.link_names.push_back(link->name);
   model.merged_links.emplace_back();
   model.link_frames.push_back({link->name, 0, Eigen::Isometry3d::Identity()});
@@ -229,14 +232,14 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
   Eigen::Isometry3d body_from_link = Eigen::Isometry3d::Identity();
   while (!link->child_joints.empty()) {
     if (link->child_joints.size() > 1) {
-      builder.fail("link '" + link->name + "'", "has " + std::to_string(link->child_joints.size()) +
+      builder.fail("link " + quotedText(link->name), "has " + std::to_string(link->child_joints.size()) +
                                                     " child joints (a branch); only serial chains are supported");
     }
     const urdf::Joint& joint = *link->child_joints.front();
-    const std::string element = "joint '" + joint.name + "'";
+    const std::string element = "joint " + quotedText(joint.name);
     const Eigen::Isometry3d link_from_joint = builder.pose(joint.parent_to_joint_origin_transform, element);
     urdf::LinkConstSharedPtr child = parsed->getLink(joint.child_link_name);
-    if (!child) builder.fail(element, "child link '" + joint.child_link_name + "' not found");
+    if (!child) builder.fail(element, "child link " + quotedText(joint.child_link_name) + " not found");
     if (joint.type == urdf::Joint::FIXED) {
       // A fixed joint only moves the frame: the child's inertia joins the
       // current body.
@@ -260,7 +263,7 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
   }
   model.inertias.push_back(builder.takeBody());
   model.nq = static_cast<int>(model.joint_names.size());
-  if (model.nq == 0) builder.fail("robot '" + model.name + "'", "has no revolute joint");
+  if (model.nq == 0) builder.fail("robot " + quotedText(model.name), "has no revolute joint");
   model.armature = Eigen::VectorXd::Zero(model.nq);
   // The tool frame is the chain's last link: fixed joints after the last
   // moving one (a flange, a tool) are kept as a fixed transform.
@@ -270,7 +273,13 @@ Model parseUrdf(const std::string& xml, const std::string& source_name) {
 
 Model loadUrdf(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw ModelError("cannot open URDF file '" + path + "'");
+  if (!file) throw ModelError("cannot open URDF file " + quotedText(path, 200));
+  std::error_code size_error;
+  const auto bytes = std::filesystem::file_size(path, size_error);
+  if (!size_error && bytes > detail::kMaxUrdfBytes) {
+    throw ModelError(path + ": " + std::to_string(bytes) + " bytes, more than the URDF size limit of " +
+                     std::to_string(detail::kMaxUrdfBytes) + " bytes");
+  }
   std::ostringstream text;
   text << file.rdbuf();
   return parseUrdf(text.str(), path);

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
+#include "urdf_structure.hpp"
 
 namespace catchopt::detail {
 
@@ -49,7 +51,7 @@ std::string owner(const TiXmlElement* element) {
     const std::string tag = e->ValueStr();
     if (tag == "link" || tag == "joint") {
       const char* name = e->Attribute("name");
-      return tag + " '" + (name != nullptr ? name : "?") + "' ";
+      return tag + " " + quotedText(name != nullptr ? name : "?") + " ";
     }
   }
   return "";
@@ -60,8 +62,8 @@ void checkElement(const TiXmlElement* element, const std::string& source_name) {
     if (element->ValueStr() != numeric.element) continue;
     const char* value = element->Attribute(numeric.attribute);
     if (value == nullptr || finiteNumbers(value, numeric.count)) continue;
-    throw ModelError(source_name + ": " + owner(element) + "<" + numeric.element + " " + numeric.attribute + "=\"" +
-                     value + "\">: expected " + (numeric.count == 1 ? "a finite number" : "3 finite numbers"));
+    throw ModelError(source_name + ": " + owner(element) + "<" + numeric.element + " " + numeric.attribute + "=" +
+                     quotedText(value) + ">: expected " + (numeric.count == 1 ? "a finite number" : "3 finite numbers"));
   }
   for (const TiXmlElement* child = element->FirstChildElement(); child != nullptr;
        child = child->NextSiblingElement()) {
@@ -69,9 +71,26 @@ void checkElement(const TiXmlElement* element, const std::string& source_name) {
   }
 }
 
+// The parent and child link names of the robot's joints.
+std::vector<JointLinks> jointLinks(const TiXmlElement& robot) {
+  auto linkOf = [](const TiXmlElement& joint, const char* tag) {
+    const TiXmlElement* element = joint.FirstChildElement(tag);
+    const char* link = element != nullptr ? element->Attribute("link") : nullptr;
+    return std::string(link != nullptr ? link : "");
+  };
+  std::vector<JointLinks> joints;
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* name = joint->Attribute("name");
+    joints.push_back({name != nullptr ? name : "", linkOf(*joint, "parent"), linkOf(*joint, "child")});
+  }
+  return joints;
+}
+
 }  // namespace
 
 void checkUrdfNumbers(const std::string& xml, const std::string& source_name) {
+  checkXmlDepth(xml, source_name);
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {
@@ -83,6 +102,7 @@ void checkUrdfNumbers(const std::string& xml, const std::string& source_name) {
     throw ModelError(source_name + ": not a valid URDF: the root element must be <robot>");
   }
   checkElement(robot, source_name);
+  checkKinematicTree(jointLinks(*robot), source_name);
 }
 
 }  // namespace catchopt::detail

@@ -5,6 +5,7 @@
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt::experiments {
@@ -34,7 +35,7 @@ Eigen::Vector3d vector3(const YamlReader& ball, const std::string& key) {
 }
 
 CatchPointOptions catchPointOptions(const YamlReader& ball, const RobotDescription& robot) {
-  if (!robot.workspace_sphere) ball.fail("", "robot '" + robot.name + "' defines no workspace sphere");
+  if (!robot.workspace_sphere) ball.fail("", "robot " + quotedText(robot.name) + " defines no workspace sphere");
   CatchPointOptions options = robot.catchPointOptions();
   options.workspace_radius = ball.optionalDouble("workspace_radius").value_or(options.workspace_radius);
   options.tool_offset = ball.optionalDouble("tool_offset").value_or(options.tool_offset);

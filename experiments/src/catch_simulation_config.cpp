@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/robot_description.hpp"
@@ -89,7 +90,7 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   o.objective = keys.objective;
   o.gamma = keys.gamma;
   const std::string t_catch = node.optionalString("t_catch").value_or("ball");
-  if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got '" + t_catch + "'");
+  if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got " + quotedText(t_catch));
   o.time_constraint = t_catch == "ball";
   if (auto b = node.optionalDouble("b_init")) o.first_b_init = *b;
   o.velocity_limits = keys.velocity_limits;

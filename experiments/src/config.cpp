@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/path_config.hpp"
@@ -60,7 +61,7 @@ void checkAlternatives(const YamlReader& parent, const std::string& key, const s
   }
   const std::string text = parent.getString(key);
   if (allows(text) || (allows("number") && isNumber(parent, key))) return;
-  parent.fail(key, "expected one of " + list + ", got '" + text + "'");
+  parent.fail(key, "expected one of " + list + ", got " + quotedText(text));
 }
 
 // Reading a key as its row's type throws the one-line error of a wrong type.

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path/path_joint_limits.hpp"
 #include "catchopt/core/path/quartic_path.hpp"
@@ -98,7 +100,7 @@ Eigen::MatrixXd readCsv(const YamlReader& path, const std::string& file, Eigen::
       continue;  // the header: no field is a number
     }
     first_line = false;
-    if (!numeric) path.fail("file", where + "expected " + std::to_string(columns) + " finite numbers, got '" + line + "'");
+    if (!numeric) path.fail("file", where + "expected " + std::to_string(columns) + " finite numbers, got " + quotedText(line));
     rows.push_back(values);
   }
   Eigen::MatrixXd table(static_cast<Eigen::Index>(rows.size()), std::max<Eigen::Index>(columns, 0));
@@ -197,6 +199,9 @@ void readEnds(const YamlReader& path, PathConfig& config) {
     config.q_catch_previous = optionalVector(path, "q_catch_previous", n);
     config.num_samples = path.optionalInt("num_samples").value_or(config.num_samples);
     if (config.num_samples < 3) path.fail("num_samples", "must be >= 3");
+    if (config.num_samples > caps::kMaxSmoothingPoints) {
+      path.fail("num_samples", "must be <= " + std::to_string(caps::kMaxSmoothingPoints) + " (the cap on fit points)");
+    }
   }
 }
 
@@ -229,7 +234,7 @@ PathConfig readPathConfig(const YamlReader& path, const std::string& base_dir) {
   if (path.has("type")) path.fail("type", "renamed to 'kind' (cubic, quartic, smooth, waypoints or samples)");
   config.kind = path.optionalString("kind").value_or("cubic");
   if (std::find(kKinds.begin(), kKinds.end(), config.kind) == kKinds.end()) {
-    path.fail("kind", "expected cubic, quartic, smooth, waypoints or samples, got '" + config.kind + "'");
+    path.fail("kind", "expected cubic, quartic, smooth, waypoints or samples, got " + quotedText(config.kind));
   }
   path.rejectUnknownKeys(keysOf(config.kind));
   if (config.kind == "waypoints") {
@@ -260,7 +265,8 @@ std::unique_ptr<GeometricPath> smoothPath(const PathConfig& config, const Model&
   const auto solver = makeSolver(config.smoothing_solver);
   const SolveResult result = solver->solve(problem);
   if (!result.hasSolution()) {
-    throw std::runtime_error(config.source + ": " + config.key_path + ": path smoothing (" + solver->name() +
+    // No path to go on with: the file asked for a smoothing its backend could not deliver.
+    throw InputError(config.source + ": " + config.key_path + ": path smoothing (" + solver->name() +
                              ") returned no solution: " + std::string(toString(result.status)) +
                              (result.message.empty() ? "" : " (" + result.message + ")"));
   }

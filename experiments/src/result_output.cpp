@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 
 namespace catchopt::experiments {
@@ -82,30 +83,26 @@ void printSummary(std::ostream& out, const PathParameterProblem& problem, const 
 
 void writeProfiles(const std::string& dir, const PathParameterProblem& problem, const SolveResult& result,
                    const PathVerification& verification, const nlohmann::json& summary) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError(dir + ": cannot create the output directory (" + error.message() + ")");
-  auto open = [&](const std::string& name) {
-    std::ofstream file(std::filesystem::path(dir) / name);
-    if (!file) throw InputError(dir + "/" + name + ": cannot write");
-    file << std::setprecision(12);
-    return file;
-  };
+  makeOutputFolder(dir);
+  const auto path = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
   {
-    std::ofstream json = open("result.json");
-    json << summary.dump(2) << "\n";
+    CheckedOutputFile json(path("result.json"));
+    json.stream() << summary.dump(2) << "\n";
+    json.commit();
   }
   if (!result.hasSolution()) return;
   const PathParameterData& d = problem.data();
   Eigen::VectorXd a, b;
   problem.unpack(result.x, a, b);
   const int nq = d.numJoints(), K = d.numIntervals();
-  auto header = [nq](std::ofstream& file) {
+  auto header = [nq](std::ostream& file) {
+    file << std::setprecision(12);
     file << "s,t,b,a";
     for (int j = 1; j <= nq; ++j) file << ",tau" << j;
     file << "\n";
   };
-  std::ofstream mid = open("midpoints.csv");
+  CheckedOutputFile mid_file(path("midpoints.csv"));
+  std::ostream& mid = mid_file.stream();
   header(mid);
   double t = 0.0;
   for (int i = 0; i < K; ++i) {
@@ -118,7 +115,9 @@ void writeProfiles(const std::string& dir, const PathParameterProblem& problem, 
     mid << "\n";
     t += verification.dt[i];
   }
-  std::ofstream grid = open("grid.csv");
+  mid_file.commit();
+  CheckedOutputFile grid_file(path("grid.csv"));
+  std::ostream& grid = grid_file.stream();
   header(grid);
   t = 0.0;
   for (int i = 0; i <= K; ++i) {
@@ -127,6 +126,7 @@ void writeProfiles(const std::string& dir, const PathParameterProblem& problem, 
     grid << "\n";
     if (i < K) t += verification.dt[i];
   }
+  grid_file.commit();
 }
 
 }  // namespace catchopt::experiments

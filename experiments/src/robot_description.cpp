@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
@@ -114,14 +115,14 @@ RobotDescription resolveRobot(const std::string& robot, const std::string& base_
     if (std::find(known.begin(), known.end(), robot) == known.end()) {
       std::string list;
       for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
-      throw InputError("unknown robot '" + robot + "' (known robots in " + robotsFolder() + ": " + list +
+      throw InputError("unknown robot " + quotedText(robot) + " (known robots in " + robotsFolder() + ": " + list +
                        "; or give a robot YAML or a URDF file)");
     }
     return loadRobotDescription((std::filesystem::path(robotsFolder()) / robot / (robot + ".yaml")).string());
   }
   const std::string path = pathFrom(base_dir, robot);
   if (extension == ".urdf") return urdfRobot(path);
-  if (extension != ".yaml") throw InputError("'" + robot + "': expected a robot name, a robot YAML (.yaml) or a URDF (.urdf)");
+  if (extension != ".yaml") throw InputError(quotedText(robot) + ": expected a robot name, a robot YAML (.yaml) or a URDF (.urdf)");
   return loadRobotDescription(path);
 }
 

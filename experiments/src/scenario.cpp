@@ -7,6 +7,7 @@
 
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
@@ -189,7 +190,7 @@ void applySolverOptions(const Scenario& scenario, Solver& solver) {
 void readProblemModelKeys(const YamlReader& problem, ProblemModelKeys& keys) {
   const std::string objective = problem.optionalString("objective").value_or(std::string(toString(keys.objective)));
   const auto parsed = pathObjectiveFromString(objective);
-  if (!parsed) problem.fail("objective", "expected time, energy or time-energy, got '" + objective + "'");
+  if (!parsed) problem.fail("objective", "expected time, energy or time-energy, got " + quotedText(objective));
   keys.objective = *parsed;
   keys.gamma = problem.optionalDouble("gamma").value_or(keys.gamma);
   keys.velocity_limits = problem.optionalBool("velocity_limits").value_or(keys.velocity_limits);
@@ -208,7 +209,7 @@ void readProblemModelKeys(const YamlReader& problem, ProblemModelKeys& keys) {
   PathProblemOptions& options = keys.problem_options;
   const std::string device = problem.optionalString("sqrt_device").value_or(std::string(toString(options.device)));
   const auto parsed_device = sqrtDeviceFromString(device);
-  if (!parsed_device) problem.fail("sqrt_device", "expected speed_variables or floor, got '" + device + "'");
+  if (!parsed_device) problem.fail("sqrt_device", "expected speed_variables or floor, got " + quotedText(device));
   options.device = *parsed_device;
   options.floor_epsilon = problem.optionalDouble("floor_epsilon").value_or(options.floor_epsilon);
   options.eliminate_acceleration =

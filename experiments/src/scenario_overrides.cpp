@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 
 namespace catchopt::experiments {
 
@@ -45,9 +46,28 @@ std::string scenarioKeyPath(const std::string& parameter_name) {
   return parameter_name;
 }
 
+namespace {
+// A swept value as YAML: a string that is not YAML (an unclosed bracket) is
+// the sweep file's error, reported with the parameter's name.
+YAML::Node parameterNode(const std::string& name, const ParameterValue& value) {
+  try {
+    return YAML::Load(valueText(value));
+  } catch (const YAML::Exception& error) {
+    throw InputError("sweep parameter " + escapedText(name) + ": the value " + quotedText(valueText(value)) +
+                     " is not YAML (" + escapedText(error.msg) + ")");
+  }
+}
+}  // namespace
+
 std::string overrideScenarioText(const std::string& yaml_text,
                                  const std::vector<std::pair<std::string, ParameterValue>>& overrides) {
-  YAML::Node root = YAML::Load(yaml_text);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw InputError("sweep scenario: malformed YAML: " + escapedText(error.msg, 200));
+  }
+  if (!root.IsMap()) throw InputError("sweep scenario: expected a map of keys at the top level");
   for (const auto& [name, value] : overrides) {
     const std::vector<std::string> parts = splitPath(scenarioKeyPath(name));
     // yaml-cpp nodes are handles: walking with operator[] on a copy edits the tree.
@@ -55,13 +75,12 @@ std::string overrideScenarioText(const std::string& yaml_text,
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
       YAML::Node next = chain.back()[parts[k]];
       if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-        throw InputError("sweep parameter " + name + ": " + parts[k] + " is not a section of the scenario");
+        throw InputError("sweep parameter " + escapedText(name) + ": " + escapedText(parts[k]) + " is not a section of the scenario");
       }
       if (!next.IsDefined() || next.IsNull()) chain.back()[parts[k]] = YAML::Node(YAML::NodeType::Map);
       chain.push_back(chain.back()[parts[k]]);
     }
-    YAML::Node leaf = YAML::Load(valueText(value));
-    chain.back()[parts.back()] = leaf;
+    chain.back()[parts.back()] = parameterNode(name, value);
   }
   YAML::Emitter out;
   out << root;

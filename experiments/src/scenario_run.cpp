@@ -5,6 +5,7 @@
 #include <map>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/problems/path_parameter_builder.hpp"
@@ -118,7 +119,7 @@ ScenarioSolve solveScenario(const Scenario& scenario, const ScenarioRunOptions& 
   for (const std::string& option : options.solver_options) {
     const auto equals = option.find('=');
     if (equals == std::string::npos || equals == 0) {
-      throw InputError("--solver-option: expected key=value, got '" + option + "'");
+      throw InputError("--solver-option: expected key=value, got " + quotedText(option));
     }
     solver->setOption(option.substr(0, equals), option.substr(equals + 1));
   }

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/run_info.hpp"
@@ -353,7 +354,7 @@ bool SweepOptions::IsValid(std::string* error) const {
 SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const CellRunner& run_cell) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("sweep options: " + error);
-  std::filesystem::create_directories(options.out_dir);
+  makeOutputFolder(options.out_dir);
   SweepSummary summary;
   summary.database = (std::filesystem::path(options.out_dir) / "results.sqlite").string();
   ResultStore store(summary.database);

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
@@ -36,18 +38,18 @@ ParameterValue scalarValue(const YamlReader& node) {
   const std::string text = node.asString();
   // YAML's own spellings of non-finite numbers, which std::stod does not read.
   for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "-.inf", "-.Inf", "-.INF", "+.inf"}) {
-    if (text == special) node.fail("", "expected a finite number, got '" + text + "'");
+    if (text == special) node.fail("", "expected a finite number, got " + quotedText(text));
   }
   std::size_t used = 0;
   try {
     const double value = std::stod(text, &used);
     if (used == text.size()) {
-      if (!std::isfinite(value)) node.fail("", "expected a finite number, got '" + text + "'");
+      if (!std::isfinite(value)) node.fail("", "expected a finite number, got " + quotedText(text));
       return value;
     }
   } catch (const std::invalid_argument&) {
   } catch (const std::out_of_range&) {
-    node.fail("", "number out of range: '" + text + "'");
+    node.fail("", "number out of range: " + quotedText(text));
   }
   return text;
 }
@@ -119,8 +121,13 @@ const ParameterValue* Cell::find(const std::string& name) const {
 long long SweepSpec::cellCount() const {
   if (parameters.empty()) return 0;
   if (zip) return static_cast<long long>(parameters.front().values.size());
+  // Saturates instead of wrapping: 2^64 cells must read as too many, not as 0.
   long long count = 1;
-  for (const auto& parameter : parameters) count *= static_cast<long long>(parameter.values.size());
+  for (const auto& parameter : parameters) {
+    if (__builtin_mul_overflow(count, static_cast<long long>(parameter.values.size()), &count)) {
+      return std::numeric_limits<long long>::max();
+    }
+  }
   return count;
 }
 
@@ -179,7 +186,7 @@ SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source
                                              : source_path;
 
   const std::string combine = sweep.optionalString("combine").value_or("product");
-  if (combine != "product" && combine != "zip") sweep.fail("combine", "expected product or zip, got '" + combine + "'");
+  if (combine != "product" && combine != "zip") sweep.fail("combine", "expected product or zip, got " + quotedText(combine));
   spec.zip = combine == "zip";
 
   const YamlReader parameters = sweep.child("parameters");
@@ -220,7 +227,8 @@ SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source
       spec.excludes.push_back(std::move(pairs));
     }
   }
-  if (spec.cellCount() > kMaxCells) sweep.fail("parameters", "more than " + std::to_string(kMaxCells) + " cells");
+  if (spec.cellCount() > kMaxCells) sweep.fail("parameters", "more than the limit of " + std::to_string(kMaxCells) +
+                                                                 " cells (split the sweep into several files)");
   return spec;
 }
 
@@ -236,10 +244,10 @@ Shard parseShard(const std::string& text) {
     shard.count = std::stoi(text.substr(slash + 1), &used_count);
     if (used_index != slash || used_count != text.size() - slash - 1) throw std::invalid_argument("trailing");
   } catch (const std::exception&) {
-    throw InputError("--shard: expected i/n (for example 2/8), got '" + text + "'");
+    throw InputError("--shard: expected i/n (for example 2/8), got " + quotedText(text));
   }
   if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) {
-    throw InputError("--shard: need 1 <= i <= n, got '" + text + "'");
+    throw InputError("--shard: need 1 <= i <= n, got " + quotedText(text));
   }
   return shard;
 }

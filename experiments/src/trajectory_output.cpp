@@ -4,6 +4,7 @@
 #include <charconv>
 #include <fstream>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 
 namespace catchopt::experiments {
@@ -47,11 +48,9 @@ void writeTrajectoryCsv(std::ostream& out, const TimeTrajectory& trajectory) {
 }
 
 void writeTrajectoryCsv(const std::string& file, const TimeTrajectory& trajectory) {
-  std::ofstream out(file);
-  if (!out) throw InputError(file + ": cannot write the trajectory");
-  writeTrajectoryCsv(out, trajectory);
-  out.flush();
-  if (!out) throw InputError(file + ": cannot write the trajectory");
+  CheckedOutputFile out(file);
+  writeTrajectoryCsv(out.stream(), trajectory);
+  out.commit();
 }
 
 nlohmann::json trajectoryJson(const TimeTrajectory& trajectory, bool with_samples) {

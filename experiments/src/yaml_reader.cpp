@@ -3,10 +3,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/text_file.hpp"
+#include "yaml_structure.hpp"
 
 namespace catchopt::experiments {
 
@@ -16,7 +20,7 @@ struct YamlReader::Node {
 
 namespace {
 std::string describe(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) return quotedText(node.Scalar());
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a map";
   return "nothing";
@@ -31,12 +35,13 @@ YamlReader::~YamlReader() = default;
 
 YamlReader YamlReader::fromString(const std::string& text, const std::string& source) {
   auto name = std::make_shared<const std::string>(source);
+  checkYamlStructure(text, source);
   try {
     auto node = std::make_shared<Node>(Node{YAML::Load(text)});
     if (!node->value.IsMap()) throw InputError(source + ": expected a map of keys at the top level");
     return YamlReader(node, "", name);
   } catch (const YAML::Exception& error) {
-    throw InputError(source + ":" + std::to_string(error.mark.line + 1) + ": malformed YAML: " + error.msg);
+    throw InputError(source + ":" + std::to_string(error.mark.line + 1) + ": malformed YAML: " + escapedText(error.msg, 200));
   }
 }
 
@@ -45,8 +50,9 @@ YamlReader YamlReader::fromFile(const std::string& path) { return fromString(rea
 std::string YamlReader::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 void YamlReader::fail(const std::string& key, const std::string& message) const {
-  throw InputError(*source_ + ": " + (key.empty() ? (path_.empty() ? std::string("<top>") : path_) : keyPath(key)) +
-                   ": " + message);
+  throw InputError(*source_ + ": " +
+                   escapedText(key.empty() ? (path_.empty() ? std::string("<top>") : path_) : keyPath(key), 200) + ": " +
+                   message);
 }
 
 bool YamlReader::isMap() const { return node_->value.IsMap(); }
@@ -83,7 +89,8 @@ std::vector<YamlReader> YamlReader::elements() const {
 std::vector<std::string> YamlReader::keys() const {
   std::vector<std::string> out;
   if (!isMap()) return out;
-  for (const auto& item : node_->value) out.push_back(item.first.as<std::string>());
+  // checkYamlStructure admitted plain-text keys only.
+  for (const auto& item : node_->value) out.push_back(item.first.Scalar());
   return out;
 }
 
@@ -92,14 +99,14 @@ double parseDouble(const YAML::Node& node, bool& ok) {
   ok = false;
   if (!node.IsScalar()) return 0.0;
   const std::string& text = node.Scalar();
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return 0.0;
-  }
-  ok = used == text.size() && std::isfinite(value);
+  if (text.empty()) return 0.0;
+  // strtod, not std::stod: stod throws on a subnormal such as 1e-320, which
+  // is a finite number (strtod's ERANGE on underflow is not an error here;
+  // an overflow gives infinity, refused below).
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  ok = end == text.c_str() + text.size() && std::isfinite(value);
   return value;
 }
 

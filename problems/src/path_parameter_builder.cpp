@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/path_dynamics.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
@@ -30,6 +31,10 @@ void copyCoefficients(const PathDynamicsCoefficients& from, Eigen::MatrixXd& m, 
 bool PathParameterSettings::IsValid(std::string* error) const {
   const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (num_points < 2) return fail("N = " + std::to_string(num_points) + " must be >= 2");
+  if (num_points > caps::kMaxGridPoints) {
+    return fail("N = " + std::to_string(num_points) + " is above the cap on grid points, " +
+                std::to_string(caps::kMaxGridPoints));
+  }
   if (!(std::isfinite(s_begin) && s_begin >= 0.0 && s_begin < 1.0)) return fail("s_begin must be in [0, 1)");
   if (!(std::isfinite(b_init) && b_init >= 0.0)) return fail("b_init must be a finite number >= 0");
   if (b_end && !(std::isfinite(*b_end) && *b_end >= 0.0)) return fail("b_end must be a finite number >= 0");
@@ -48,6 +53,10 @@ bool PathParameterSettings::IsValid(std::string* error) const {
     return fail("acceleration limits are on but acceleration_limit is not given (finite, > 0)");
   }
   if (dense_samples < 0) return fail("dense_samples must be >= 0");
+  if (dense_samples > caps::kMaxDenseSamplesPerInterval) {
+    return fail("dense_samples must be <= " + std::to_string(caps::kMaxDenseSamplesPerInterval) +
+                " (the cap on dense samples per interval)");
+  }
   if (discretization == Discretization::kSafe && dense_samples < 4) {
     return fail("the safe discretization needs dense_samples >= 4 (its curvature bounds are sampled)");
   }

@@ -4,6 +4,7 @@
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 #include "catchopt/core/geometric_path.hpp"
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/path/spline_path.hpp"
@@ -13,6 +14,9 @@ namespace catchopt {
 bool PathSmoothingSettings::IsValid(std::string* error) const {
   const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (num_points < 3) return fail("num_points must be >= 3");
+  if (num_points > caps::kMaxSmoothingPoints) {
+    return fail("num_points must be <= " + std::to_string(caps::kMaxSmoothingPoints) + " (the cap on smoothed path points)");
+  }
   for (double weight : {weight_gravity, weight_velocity, weight_acceleration}) {
     if (!(std::isfinite(weight) && weight >= 0.0)) return fail("weights must be finite and >= 0");
   }

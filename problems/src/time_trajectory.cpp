@@ -9,6 +9,7 @@
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 #include "catchopt/core/model.hpp"
 
 namespace catchopt {
@@ -24,6 +25,7 @@ bool TrajectorySamplingOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(std::isfinite(sample_rate) && sample_rate > 0.0)) return fail("sample rate must be a finite number > 0 Hz");
+  if (sample_rate > caps::kMaxSampleRateHz) return fail("sample rate must be <= 1e6 Hz (the cap on the sample rate)");
   if (max_samples < 2) return fail("max_samples must be >= 2");
   return true;
 }

@@ -1,0 +1,5 @@
+sweep:
+  scenario: ../../../../experiments/reference.yaml
+  parameters:
+    N: [10]
+  combine: cross

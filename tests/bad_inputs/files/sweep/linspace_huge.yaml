@@ -1,0 +1,4 @@
+sweep:
+  scenario: ../../../../experiments/reference.yaml
+  parameters:
+    b_init: {linspace: [0, 1, 1e12]}

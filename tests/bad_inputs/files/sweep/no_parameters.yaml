@@ -1,0 +1,3 @@
+sweep:
+  scenario: ../../../../experiments/reference.yaml
+  parameters: {}

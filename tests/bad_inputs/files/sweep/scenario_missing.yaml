@@ -1,0 +1,4 @@
+sweep:
+  scenario: nosuch.yaml
+  parameters:
+    N: [10]

@@ -1,0 +1,4 @@
+sweep:
+  scenario: not_yaml_scenario.txt
+  parameters:
+    N: [10]

@@ -1,0 +1,4 @@
+sweep:
+  scenario: ../../../../experiments/reference.yaml
+  parameters:
+    objective: ['[unclosed', time]

@@ -1,0 +1,3 @@
+robot: irb120
+problem:
+	N: 20
