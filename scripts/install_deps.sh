@@ -9,6 +9,7 @@ packages=(
   libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev
   gnuplot-nox python3
+  clang  # the libFuzzer targets (fuzz/, scripts/fuzz.sh)
 )
 
 missing=()

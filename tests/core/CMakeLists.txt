@@ -1,5 +1,5 @@
 catchopt_add_test(test_core_dynamics
-  SOURCES test_urdf.cpp test_dynamics.cpp test_kinematics.cpp test_path_dynamics.cpp test_enum_text.cpp test_armature.cpp
+  SOURCES test_urdf.cpp test_urdf_structure.cpp test_checked_output.cpp test_dynamics.cpp test_kinematics.cpp test_path_dynamics.cpp test_enum_text.cpp test_armature.cpp
   LIBS catchopt::core catchopt::test_support)
 # Own program: it replaces the global operator new to count allocations.
 catchopt_add_test(test_core_no_allocation

@@ -1,4 +1,4 @@
 <?xml version="1.0"?>
 <robot name="bad">
-<link name="base"></link><link name="a&#10;b&#10;c"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link><joint name="j1" type="revolute"><parent link="base"/><child link="a&#10;b&#10;c"/><axis xyz="0 0 0"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+<link name="base"></link><link name="a&#10;b&#10;c"><inertial><mass value="-1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link><joint name="j1" type="revolute"><parent link="base"/><child link="a&#10;b&#10;c"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
 </robot>
