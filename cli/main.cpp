@@ -1,6 +1,4 @@
 // catchopt: time- and energy-optimal motion along a path.
-#include <yaml-cpp/exceptions.h>
-
 #include <algorithm>
 #include <exception>
 #include <filesystem>
@@ -56,10 +54,6 @@ int runCommand(CLI::App& app, int argc, char** argv) {
     return inputError(error.what());
   } catch (const std::filesystem::filesystem_error& error) {
     return inputError(error.what());
-  } catch (const YAML::Exception& error) {
-    // The YAML readers turn yaml-cpp's errors into InputError; one that
-    // slips past is still about the input text.
-    return inputError("malformed YAML: " + error.msg);
   } catch (const std::bad_alloc&) {
     return inputError("out of memory (see the resource caps in docs/cli.md)");
   } catch (const std::exception& error) {

@@ -40,6 +40,9 @@ CatchPointOptions catchPointOptions(const YamlReader& ball, const RobotDescripti
   options.workspace_radius = ball.optionalDouble("workspace_radius").value_or(options.workspace_radius);
   options.tool_offset = ball.optionalDouble("tool_offset").value_or(options.tool_offset);
   options.ground_height = ball.optionalDouble("ground_height").value_or(options.ground_height);
+  // Each key's range under its own name (IsValid below names the option, not the key).
+  if (!(options.workspace_radius > 0.0)) ball.fail("workspace_radius", "must be > 0 [m]");
+  if (!(options.tool_offset >= 0.0)) ball.fail("tool_offset", "must be >= 0 [m]");
   if (std::string error; !options.IsValid(&error)) ball.fail("", error);
   return options;
 }

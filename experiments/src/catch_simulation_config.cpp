@@ -122,7 +122,10 @@ void readPathAndBall(const ConfigDocument& document, const RobotDescription& rob
   const experiments::PathConfig path = experiments::readPathConfig(node, document.baseDir());
   if (path.q_catch) node.fail("q_catch", "simulate: q_catch comes from the ball's catch point: leave it out");
   c.q_init = path.start();  // the plant starts at rest at q(0)
-  const bool heuristic_needed = path.needsCatch() || c.moving;
+  // The cubic loop plans its own catch (simulateCatch): a throw out of reach
+  // is then its result (caught: false, with the reason); the other kinds
+  // build their first path to the catch pose here and need one.
+  const bool heuristic_needed = (path.needsCatch() || c.moving) && path.kind != "cubic";
   const experiments::BallSection ball =
       experiments::readBallSection(document.section("ball"), robot, c.q_init, heuristic_needed);
   c.ball.t = 0.0;

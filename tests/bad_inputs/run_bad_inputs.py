@@ -3,7 +3,8 @@
 
 A line is   STATUS | WORDS | ARGUMENTS
   STATUS     the expected exit status (2 for bad input)
-  WORDS      comma-separated words the one-line message must contain (any case; may be empty)
+  WORDS      comma-separated words the one-line message must contain (any case; may be
+             empty); for STATUS 0 (a result, not an error) words of the standard output
   ARGUMENTS  the catchopt command line, split as a shell would; placeholders
              {files} (tests/bad_inputs/files), {tmp} (a scratch folder with the
              fixtures below), {source} (the source tree). A last argument
@@ -89,7 +90,7 @@ def run_case(program, line_number, line, places, memory_limit):
     stdout_path = None
     if arguments and arguments[-1].startswith(">"):
         stdout_path = arguments.pop()[1:]
-    stdout = open(stdout_path, "w") if stdout_path else subprocess.DEVNULL
+    stdout = open(stdout_path, "w") if stdout_path else subprocess.PIPE
     try:
         done = subprocess.run([program] + arguments, stdout=stdout, stderr=subprocess.PIPE, cwd=places["tmp"],
                               timeout=TIME_LIMIT_S, preexec_fn=limits(memory_limit))
@@ -99,6 +100,8 @@ def run_case(program, line_number, line, places, memory_limit):
         if stdout_path:
             stdout.close()
     stderr = done.stderr.decode("utf-8", "replace")
+    # Status 0: a result, not an error; its words are in the output.
+    searched = done.stdout.decode("utf-8", "replace") if expected == 0 and done.stdout else stderr
     problems = []
     if done.returncode < 0:
         problems.append(f"crashed with signal {-done.returncode}")
@@ -108,7 +111,7 @@ def run_case(program, line_number, line, places, memory_limit):
     if expected != 0 and (len(lines) != 2 or lines[1] != "" or not lines[0].strip()):
         problems.append(f"stderr is {len(lines) - 1} lines, expected exactly one")
     for word in words:
-        if word.lower() not in stderr.lower():
+        if word.lower() not in searched.lower():
             problems.append(f"message lacks '{word}'")
     if len(stderr) > 1000:
         problems.append(f"message is {len(stderr)} bytes long")

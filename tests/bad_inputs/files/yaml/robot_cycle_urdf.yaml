@@ -1,4 +1,4 @@
-robot: urdf/cycle.urdf
+robot: ../urdf/cycle.urdf
 path:
   kind: cubic
   q_init: [0, 0, 0, 0, 0, 0]

@@ -1,9 +1,10 @@
+# A throw out of reach: a result (caught: false, exit 0), not bad input.
 # Closed loop of `catchopt simulate --config experiments/closed_loop.yaml`.
 # The report's ball (position (2, 0, 0) m, velocity (-3.15, 0, 2.86) m/s at
 # t = 0), a fixed catch point from its true flight, a mismatched plant.
 # Every key is checked (unknown keys are errors); omitted keys take the
 # defaults of docs/experiments.md's key reference.
-robot: ../urdf/cycle.urdf                                # robots/irb120/irb120.yaml
+robot: irb120                                # robots/irb120/irb120.yaml
 path:
   kind: cubic
   q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]     # start configuration [rad], at rest
@@ -18,7 +19,7 @@ problem:                                     # the problem every solve of the lo
   friction: coulomb                          # the report's model (no viscous friction in the optimizer)
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
-  velocity: [-3.15, 0.0, 2.86]               # [m/s]
+  velocity: [3.15, 0.0, 2.86]                # [m/s]
   drag: false
   workspace_radius: 0.58                     # [m] about the shoulder (default: the robot's workspace_sphere)
   tool_offset: 0.0                           # tool tip along tool0 z [m]
