@@ -2,7 +2,10 @@
 // helpers (core/message_text.hpp): a failed write leaves the old file or
 // nothing, symbolic links are refused, echoed text is one short line.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
@@ -60,6 +63,28 @@ TEST_F(CheckedOutputTest, AFullDeviceIsAnInputErrorNamingIt) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("/dev/full: cannot write"), std::string::npos) << error.what();
   }
+}
+
+TEST_F(CheckedOutputTest, AWriteFailingHalfwayKeepsTheOldFileAndLeavesNoTemporary) {
+  writeFileAtomically(path("kept.csv"), "old contents\n");
+  // A file-size limit makes write() fail with EFBIG part-way, as a full disk does with ENOSPC.
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool threw = false;
+  try {
+    writeFileAtomically(path("kept.csv"), std::string(100000, 'x'));
+  } catch (const InputError& error) {
+    threw = std::string(error.what()).find("cannot write") != std::string::npos;
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous_handler);
+  EXPECT_TRUE(threw);
+  EXPECT_EQ(contents(path("kept.csv")), "old contents\n");
+  EXPECT_EQ(filesInFolder(), 1u) << "the temporary file is removed";
 }
 
 TEST_F(CheckedOutputTest, AMissingFolderLeavesNothing) {
