@@ -4,12 +4,14 @@
 #include <random>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 
 namespace catchopt {
 
 bool BallObservationOptions::IsValid(std::string* error) const {
   const auto fail = [error](std::string_view message) { return failValidation(error, message); };
   if (!(std::isfinite(rate) && rate > 0.0)) return fail("observation rate must be finite and > 0");
+  if (rate > caps::kMaxCameraRateHz) return fail("observation rate must be <= 1e4 Hz (the cap on the camera rate)");
   if (!(std::isfinite(noise_std) && noise_std >= 0.0)) return fail("observation noise_std must be finite and >= 0");
   if (!std::isfinite(start_time)) return fail("observation start_time must be finite");
   return true;

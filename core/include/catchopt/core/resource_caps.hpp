@@ -25,6 +25,8 @@ inline constexpr double kMaxSampleTime = 1.0;
 /// Plant integration step [s]: at least 1 us, at most 0.1 s.
 inline constexpr double kMinIntegrationStep = 1e-6;
 inline constexpr double kMaxIntegrationStep = 0.1;
+/// Camera observation rate [Hz].
+inline constexpr double kMaxCameraRateHz = 1e4;
 /// Simulated time after the catch [s] and camera period [s].
 inline constexpr double kMaxTimeAfterCatch = 60.0;
 inline constexpr double kMinCameraPeriod = 1e-4;
