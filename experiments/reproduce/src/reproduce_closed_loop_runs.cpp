@@ -6,6 +6,7 @@
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/control/closed_loop_output.hpp"
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 
 namespace catchopt::reproduce {
@@ -55,9 +56,9 @@ std::string runClosedLoopJob(const Context& context, const ClosedLoopRunSpec& sp
   const fs::path dir = folder / spec.name;
   fs::create_directories(dir);
   {
-    std::ofstream csv(dir / "closed_loop.csv");
-    writeClosedLoopCsv(result, csv);
-    if (!csv) throw InputError((dir / "closed_loop.csv").string() + ": cannot write the file");
+    CheckedOutputFile csv((dir / "closed_loop.csv").string());
+    writeClosedLoopCsv(result, csv.stream());
+    csv.commit();
   }
   writeText(dir / "summary.json", closedLoopSummaryJson(result.summary) + "\n");
 

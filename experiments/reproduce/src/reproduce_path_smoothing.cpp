@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <map>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/config.hpp"
@@ -68,7 +69,8 @@ std::string smoothOne(const fs::path& config_path, const std::string& setting, c
 
   const Eigen::MatrixXd points = problem.points(result.x);
   const int n = static_cast<int>(points.rows());
-  std::ofstream csv(folder / (setting + ".csv"));
+  CheckedOutputFile csv_file((folder / (setting + ".csv")).string());
+  std::ostream& csv = csv_file.stream();
   csv << "s";
   for (int j = 1; j <= model.nq; ++j) csv << ",q" << j;
   for (int j = 1; j <= model.nq; ++j) csv << ",line" << j;
@@ -92,6 +94,7 @@ std::string smoothOne(const fs::path& config_path, const std::string& setting, c
       }
     }
   }
+  csv_file.commit();
   const PathSmoothingCost cost = problem.cost(result.x);
   out["deviation"] = deviation;
   out["bending"] = bending;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/result_store.hpp"
@@ -167,11 +168,7 @@ double numberOr(const nlohmann::json& object, const std::string& key, double fal
   return found != object.end() && found->is_number() ? found->get<double>() : fallback;
 }
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw InputError(file.string() + ": cannot write the file");
-}
+void writeText(const fs::path& file, const std::string& text) { writeFileAtomically(file.string(), text); }
 
 double median(std::vector<double> values) { return percentile(std::move(values), 50.0); }
 
