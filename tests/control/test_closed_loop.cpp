@@ -158,8 +158,19 @@ TEST(ClosedLoop, RefusesBadConfigs) {
   expectRefused(base + "problem: {}\n", "loop: missing section (needed by simulate");
   expectRefused("path: {q_init: [0, 0, 0], tangent_factors: [1, 1]}\n" + ball + loop + "problem: {}\n", "q_init");
   expectRefused(path + "ball: {position: [2, 0], velocity: [-3.15, 0, 2.86]}\n" + loop + "problem: {}\n", "position");
-  // A ball thrown away from the robot is never within reach.
-  expectRefused(path + "ball: {position: [2, 0, 0], velocity: [3.15, 0, 2.86]}\n" + loop + "problem: {}\n", "catchable");
+}
+
+TEST(ClosedLoop, AThrowOutOfReachIsAResultNotAnError) {
+  // A ball thrown away from the robot is never within reach: well-formed
+  // input whose answer is "not caught", with the reason (docs/cli.md, exit 0).
+  const CatchSimulationConfig config = parseCatchSimulationConfig(
+      "path: {q_init: [0, 0, 0, 0, 0.5, 0], tangent_factors: [1, 1]}\n"
+      "ball: {position: [2, 0, 0], velocity: [3.15, 0, 2.86]}\nloop: {}\nproblem: {}\n",
+      "far.yaml");
+  const ClosedLoopResult result = simulateCatch(config);
+  EXPECT_FALSE(result.summary.caught);
+  EXPECT_EQ(result.summary.solves, 0);
+  EXPECT_NE(result.summary.message.find("the ball cannot be caught"), std::string::npos) << result.summary.message;
 }
 
 }  // namespace
