@@ -4,6 +4,7 @@
 // (sweep_merge.hpp).
 #include <iostream>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/sweep_merge.hpp"
 #include "command.hpp"

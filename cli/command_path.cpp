@@ -7,7 +7,9 @@
 #include <iostream>
 #include <memory>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/resource_caps.hpp"
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/document_path.hpp"
 #include "command.hpp"
@@ -43,13 +45,16 @@ void writeSamples(const GeometricPath& path, int samples, std::ostream& out) {
 
 void runPath(const PathArguments& args) {
   if (args.samples < 2) throw InputError("--samples must be >= 2");
+  if (args.samples > caps::kMaxPathSamples) {
+    throw InputError("--samples must be <= " + std::to_string(caps::kMaxPathSamples) + " (the cap on path samples)");
+  }
   const std::unique_ptr<GeometricPath> path = experiments::documentPath(experiments::loadConfig(args.config));
   if (args.out.empty()) {
     writeSamples(*path, args.samples, std::cout);
   } else {
-    std::ofstream file(args.out);
-    if (!file) throw InputError(args.out + ": cannot write the file");
-    writeSamples(*path, args.samples, file);
+    CheckedOutputFile file(args.out);
+    writeSamples(*path, args.samples, file.stream());
+    file.commit();
   }
 }
 

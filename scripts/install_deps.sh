@@ -11,6 +11,7 @@ packages=(
   gnuplot-nox python3
   slurm-wlm munge libssl-dev
   pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
+  clang  # the libFuzzer targets (fuzz/, scripts/fuzz.sh)
 )
 
 missing=()

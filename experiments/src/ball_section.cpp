@@ -5,6 +5,7 @@
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt::experiments {
@@ -34,11 +35,14 @@ Eigen::Vector3d vector3(const YamlReader& ball, const std::string& key) {
 }
 
 CatchPointOptions catchPointOptions(const YamlReader& ball, const RobotDescription& robot) {
-  if (!robot.workspace_sphere) ball.fail("", "robot '" + robot.name + "' defines no workspace sphere");
+  if (!robot.workspace_sphere) ball.fail("", "robot " + quotedText(robot.name) + " defines no workspace sphere");
   CatchPointOptions options = robot.catchPointOptions();
   options.workspace_radius = ball.optionalDouble("workspace_radius").value_or(options.workspace_radius);
   options.tool_offset = ball.optionalDouble("tool_offset").value_or(options.tool_offset);
   options.ground_height = ball.optionalDouble("ground_height").value_or(options.ground_height);
+  // Each key's range under its own name (IsValid below names the option, not the key).
+  if (!(options.workspace_radius > 0.0)) ball.fail("workspace_radius", "must be > 0 [m]");
+  if (!(options.tool_offset >= 0.0)) ball.fail("tool_offset", "must be >= 0 [m]");
   if (std::string error; !options.IsValid(&error)) ball.fail("", error);
   return options;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/experiments/ball_section.hpp"
 #include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/robot_description.hpp"
@@ -89,7 +90,7 @@ void readLoopProblem(const YamlReader& node, CatchSimulationConfig& c) {
   o.objective = keys.objective;
   o.gamma = keys.gamma;
   const std::string t_catch = node.optionalString("t_catch").value_or("ball");
-  if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got '" + t_catch + "'");
+  if (t_catch != "ball" && t_catch != "none") unsupported("t_catch", "expected ball or none, got " + quotedText(t_catch));
   o.time_constraint = t_catch == "ball";
   if (auto b = node.optionalDouble("b_init")) o.first_b_init = *b;
   o.velocity_limits = keys.velocity_limits;
@@ -121,7 +122,10 @@ void readPathAndBall(const ConfigDocument& document, const RobotDescription& rob
   const experiments::PathConfig path = experiments::readPathConfig(node, document.baseDir());
   if (path.q_catch) node.fail("q_catch", "simulate: q_catch comes from the ball's catch point: leave it out");
   c.q_init = path.start();  // the plant starts at rest at q(0)
-  const bool heuristic_needed = path.needsCatch() || c.moving;
+  // The cubic loop plans its own catch (simulateCatch): a throw out of reach
+  // is then its result (caught: false, with the reason); the other kinds
+  // build their first path to the catch pose here and need one.
+  const bool heuristic_needed = (path.needsCatch() || c.moving) && path.kind != "cubic";
   const experiments::BallSection ball =
       experiments::readBallSection(document.section("ball"), robot, c.q_init, heuristic_needed);
   c.ball.t = 0.0;

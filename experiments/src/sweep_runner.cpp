@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/cell_identity.hpp"
 #include "catchopt/experiments/folder_lock.hpp"
@@ -408,6 +409,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
                       const CellInputs& cell_inputs) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("sweep options: " + error);
+  makeOutputFolder(options.out_dir);
   const FolderLock lock(options.out_dir);
   SweepSummary summary;
   summary.database = (std::filesystem::path(options.out_dir) / "results.sqlite").string();
