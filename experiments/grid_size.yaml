@@ -6,6 +6,14 @@ description: >
 sweep:
   scenario: reference.yaml
   parameters:
+    # These four give the report's torque-only problem (torque limits at
+    # interval midpoints only, no joint speed limits, Coulomb friction only,
+    # no rotor inertia), on which results/grid_size was made; without them the
+    # sweep solves the defaults (docs/formulation.md).
+    velocity_limits: [false]
+    discretization: [midpoint]
+    friction: [coulomb]
+    armature: [none]
     torque_limits: [peak, holding]
     objective: [time, energy]
     solver: [ipopt, nlopt, ceres, reachability, ipm]

@@ -9,8 +9,13 @@ sweep:
   parameters:
     torque_limits: [peak, holding]
     objective: [time, energy]
-    solver: [ipopt, nlopt, ceres, reachability, ipm]
+    solver: [ipopt, nlopt, ceres, reachability, ipm, conic]
     N: [15, 30, 50]
     b_init: {logspace: [1e-4, 10, 6]}
   exclude:
     - {solver: reachability, objective: energy}
+    # NLopt's SLSQP is dense: with the safe discretization's rows (16 per
+    # joint and interval with viscous friction) and the sequential convex
+    # steps a cell takes about 5 s at N = 15 and over a minute at N = 30.
+    - {solver: nlopt, N: 30}
+    - {solver: nlopt, N: 50}
