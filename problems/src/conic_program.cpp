@@ -39,6 +39,9 @@ PathConicView::PathConicView(const PathParameterData& data, const PathObjectiveS
   validatePathParameterData(data_);
   layoutOf(data_, layout_);
   placeVariables();
+  selectRows(data_, true, planes_, selection_);
+  next_planes_.resize(planes_.size());
+  next_selection_.resize(selection_.size());
   emitRows(true);
 }
 
@@ -179,6 +182,132 @@ class RowWriter {
 
 }  // namespace
 
+namespace {
+/// The box edge standing in for an absent upper bound on b: a polygon that
+/// reaches it is unbounded there, and keeps every row.
+constexpr double kArtificialBound = 1e9;
+}  // namespace
+
+void PathConicView::appendHalfPlanes(const PathParameterData& data, int i, std::size_t& canonical,
+                                     std::vector<HalfPlane>& planes) {
+  std::size_t k = 0;
+  for (const auto& constraint : constraints_) {
+    const int count = constraint->rowsPerInterval(data);
+    if (count == 0) continue;
+    constraint->intervalRows(data, i, std::span<IntervalRow>(rows_.data() + k, static_cast<std::size_t>(count)));
+    k += static_cast<std::size_t>(count);
+  }
+  const double ds = data.ds;
+  for (const IntervalRow& row : rows_) {
+    // a = (b_{i+1} - b_i) / (2 ds) substituted; each side scaled to unit norm.
+    const double c0 = row.b0 - row.a / (2.0 * ds), c1 = row.b1 + row.a / (2.0 * ds);
+    const double norm = std::hypot(c0, c1), scale = norm > 0.0 ? 1.0 / norm : 1.0;
+    if (layout_.row_upper[canonical]) planes.push_back({scale * c0, scale * c1, scale * (row.upper - row.offset)});
+    if (layout_.row_lower[canonical]) planes.push_back({-scale * c0, -scale * c1, scale * (row.offset - row.lower)});
+    ++canonical;
+  }
+}
+
+void PathConicView::supportingRows(const PathParameterData& data, int i, const std::vector<HalfPlane>& planes,
+                                   int begin, int end) {
+  supporting_.clear();
+  const auto keepAll = [&] {
+    for (int r = begin; r < end; ++r) supporting_.push_back(r);
+  };
+  // The box of the point bounds (b >= 0 from the speed cone; a fixed b a point).
+  double lo[2], hi[2];
+  bool artificial[2];
+  for (int e = 0; e < 2; ++e) {
+    const int point = i + e;
+    artificial[e] = false;
+    if (bIndex(point) < 0) {
+      lo[e] = hi[e] = point == 0 ? data.b_init : *data.b_end;
+      continue;
+    }
+    const PointBound bound = pointBound(constraints_, data, point);
+    lo[e] = std::max(bound.lower, 0.0);
+    artificial[e] = !(bound.upper < kInfinity);
+    hi[e] = artificial[e] ? kArtificialBound : bound.upper;
+    if (!(lo[e] <= hi[e])) return keepAll();
+  }
+  // Sutherland-Hodgman: the box clipped by every half-plane in turn.
+  polygon_.clear();
+  for (const Vertex v : {Vertex{lo[0], lo[1]}, Vertex{hi[0], lo[1]}, Vertex{hi[0], hi[1]}, Vertex{lo[0], hi[1]}}) {
+    polygon_.push_back(v);
+  }
+  for (int r = begin; r < end; ++r) {
+    const HalfPlane& plane = planes[static_cast<std::size_t>(r)];
+    const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
+    clipped_.clear();
+    const std::size_t n = polygon_.size();
+    for (std::size_t v = 0; v < n; ++v) {
+      const Vertex& p = polygon_[v];
+      const Vertex& q = polygon_[(v + 1) % n];
+      const double dp = excess(p), dq = excess(q);
+      if (dp <= 0.0) clipped_.push_back(p);
+      if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
+        const double t = dp / (dp - dq);
+        clipped_.push_back({p.x0 + t * (q.x0 - p.x0), p.x1 + t * (q.x1 - p.x1)});
+      }
+    }
+    std::swap(polygon_, clipped_);
+    if (polygon_.empty()) return keepAll();  // infeasible here: every row, for the certificate
+  }
+  double extent = 1.0;
+  for (const Vertex& v : polygon_) {
+    if ((artificial[0] && v.x0 >= 0.5 * kArtificialBound) || (artificial[1] && v.x1 >= 0.5 * kArtificialBound)) {
+      return keepAll();
+    }
+    extent = std::max({extent, std::abs(v.x0), std::abs(v.x1)});
+  }
+  // A row is kept unless strictly slack at every vertex, with a margin far
+  // above the clipping's rounding.
+  for (int r = begin; r < end; ++r) {
+    const HalfPlane& plane = planes[static_cast<std::size_t>(r)];
+    const double margin = 1e-9 * (extent + std::abs(plane.rhs));
+    double worst = -kInfinity;
+    for (const Vertex& v : polygon_) worst = std::max(worst, plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs);
+    if (worst >= -margin) supporting_.push_back(r);
+  }
+}
+
+bool PathConicView::selectRows(const PathParameterData& data, bool sizing, std::vector<HalfPlane>& planes,
+                               std::vector<int>& selection) {
+  const int intervals = data.numIntervals();
+  std::size_t canonical = 0, slot = 0;
+  planes.clear();
+  if (sizing) {
+    slot_count_.assign(static_cast<std::size_t>(intervals), 0);
+    selection.clear();
+  }
+  for (int i = 0; i < intervals; ++i) {
+    const int begin = static_cast<int>(planes.size());
+    appendHalfPlanes(data, i, canonical, planes);
+    const int end = static_cast<int>(planes.size());
+    if (sizing) {
+      polygon_.reserve(2 * static_cast<std::size_t>(end - begin) + 8);
+      clipped_.reserve(2 * static_cast<std::size_t>(end - begin) + 8);
+      supporting_.reserve(static_cast<std::size_t>(end - begin));
+    }
+    supportingRows(data, i, planes, begin, end);
+    const int kept = static_cast<int>(supporting_.size());
+    if (sizing) slot_count_[static_cast<std::size_t>(i)] = std::min(end - begin, kept + kRowSlack);
+    const int slots = slot_count_[static_cast<std::size_t>(i)];
+    if (kept > slots) return false;
+    for (int s = 0; s < slots; ++s) {
+      // A spare slot repeats a kept row (any row if none is needed).
+      const int index = kept > 0 ? supporting_[static_cast<std::size_t>(s % kept)] : begin;
+      if (sizing) {
+        selection.push_back(index);
+      } else {
+        selection[slot] = index;
+      }
+      ++slot;
+    }
+  }
+  return true;
+}
+
 void PathConicView::emitRows(bool sizing) {
   const int N = data_.num_points, nq = data_.numJoints();
   const double ds = data_.ds;
@@ -187,29 +316,17 @@ void PathConicView::emitRows(bool sizing) {
   RowWriter w(sizing, triplets_, value_slot_, program_.G.valuePtr(), h_sized, program_.h);
   const auto fixedB = [&](int i) { return i == 0 ? data_.b_init : (data_.b_end ? *data_.b_end : 0.0); };
 
-  // Linear rows, stage by stage: both sides of every interval row, the
+  // Linear rows, stage by stage: the slots of every interval (its supporting
+  // row sides, the file comment of conic_program.hpp), the
   // point bounds, e_i <= sqrt(b_i) of the fixed points.
-  std::size_t canonical = 0;
+  std::size_t slot = 0;
   for (int i = 0; i < N; ++i) {
     if (i < N - 1) {
-      std::size_t k = 0;
-      for (const auto& constraint : constraints_) {
-        const int count = constraint->rowsPerInterval(data_);
-        if (count == 0) continue;
-        constraint->intervalRows(data_, i, std::span<IntervalRow>(rows_.data() + k, static_cast<std::size_t>(count)));
-        k += static_cast<std::size_t>(count);
-      }
-      for (const IntervalRow& row : rows_) {
-        const double c0 = row.b0 - row.a / (2.0 * ds), c1 = row.b1 + row.a / (2.0 * ds);
-        const double norm = std::hypot(c0, c1), scale = norm > 0.0 ? 1.0 / norm : 1.0;
-        for (const int side : {1, -1}) {
-          const bool present = side > 0 ? layout_.row_upper[canonical] : layout_.row_lower[canonical];
-          if (!present) continue;
-          w.beginRow(scale * (side > 0 ? row.upper - row.offset : row.offset - row.lower));
-          w.bEntry(bIndex(i), side * scale * c0, fixedB(i));
-          w.bEntry(bIndex(i + 1), side * scale * c1, fixedB(i + 1));
-        }
-        ++canonical;
+      for (int s = 0; s < slot_count_[static_cast<std::size_t>(i)]; ++s, ++slot) {
+        const HalfPlane& plane = planes_[static_cast<std::size_t>(selection_[slot])];
+        w.beginRow(plane.rhs);
+        w.bEntry(bIndex(i), plane.c0, fixedB(i));
+        w.bEntry(bIndex(i + 1), plane.c1, fixedB(i + 1));
       }
     }
     if (bIndex(i) >= 0) {
@@ -301,7 +418,10 @@ bool PathConicView::update(const PathParameterData& data) {
     rows_.resize(static_cast<std::size_t>(rowsPerInterval(constraints_, data_)));
     return false;
   }
+  if (!selectRows(data, false, next_planes_, next_selection_)) return false;
   data_ = data;
+  std::swap(planes_, next_planes_);
+  std::swap(selection_, next_selection_);
   emitRows(false);
   return true;
 }

@@ -156,10 +156,18 @@ TEST(ConicSolver, TheOptimumSatisfiesTheConeProgramIdentities) {
     const double gap = p.c.dot(solution.x) + p.h.dot(solution.z);  // primal minus dual objective
     EXPECT_NEAR(gap, s.dot(solution.z), 1e-8);
     EXPECT_LT(std::abs(gap), 1e-8 * std::max(1.0, std::abs(p.c.dot(solution.x))));
-    // Complementarity cone by cone: s o z = 0.
-    Eigen::VectorXd product(p.numRows());
-    cones.product(s, solution.z, product);
-    EXPECT_LT(product.lpNorm<Eigen::Infinity>(), 1e-7);
+    // Complementarity: s_i z_i <= gap on the orthant; on a cone (s^T z)_k
+    // <= gap and the tail s0 z1 + z0 s1, which vanishes only as the square
+    // root of the gap: ||tail||^2 <= 2 s0 z0 (s^T z)_k for s, z in the cone
+    // (expand ||tail||^2 with s1^T z1 = (s^T z)_k - s0 z0, |s1| <= s0, |z1| <= z0).
+    for (int i = 0; i < p.num_linear; ++i) EXPECT_LT(s[i] * solution.z[i], 1e-8);
+    for (int k = 0; k < cones.numCones(); ++k) {
+      const int b = cones.coneBegin(k), q = cones.coneDim(k);
+      const double pair = std::max(s.segment(b, q).dot(solution.z.segment(b, q)), 0.0);
+      EXPECT_LT(pair, 1e-8);
+      const Eigen::VectorXd tail = s[b] * solution.z.segment(b + 1, q - 1) + solution.z[b] * s.segment(b + 1, q - 1);
+      EXPECT_LT(tail.norm(), std::sqrt(2.0 * s[b] * solution.z[b] * pair) + 1e-9) << "cone " << k;
+    }
   }
 }
 

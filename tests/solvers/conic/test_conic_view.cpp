@@ -69,9 +69,16 @@ TEST(ConicView, UpdateKeepsTheStructureAndRefusesAnother) {
   const PathParameterData next = testing::referenceData(PathObjective::kEnergy, 20, settings);
   ASSERT_TRUE(view.update(next));
   EXPECT_EQ(view.program().G.nonZeros(), pattern.nonZeros());
+  // The updated view keeps its row slots (a fresh one may drop more
+  // redundant rows): the same program up to redundant rows, so the same optimum.
   const PathConicView fresh(next, {PathObjective::kEnergy});
-  EXPECT_LT((view.program().h - fresh.program().h).norm(), 1e-12 * fresh.program().h.norm());
-  EXPECT_LT((view.program().G - fresh.program().G).norm(), 1e-12 * fresh.program().G.norm());
+  ConicInteriorPoint updated_method, fresh_method;
+  const ConicSolution& updated = updated_method.solve(view.program());
+  const ConicSolution& reference = fresh_method.solve(fresh.program());
+  ASSERT_EQ(updated.status, ConicStatus::kOptimal);
+  ASSERT_EQ(reference.status, ConicStatus::kOptimal);
+  EXPECT_NEAR(updated.primal_objective, reference.primal_objective, 1e-9 * std::abs(reference.primal_objective));
+  EXPECT_EQ(view.program().c, fresh.program().c);
   EXPECT_FALSE(view.update(testing::referenceData(PathObjective::kEnergy, 21, settings)));
 }
 

@@ -33,6 +33,20 @@
 // in (b_i, b_{i+1}), scaled to unit coefficient norm, and the point bounds
 // lower <= b_i <= upper of the free points. Which rows exist depends on
 // which limits are finite, so update() compares that too.
+//
+// Redundant rows are dropped: on interval i every linear row lives in the
+// plane (b_i, b_{i+1}), so the rows of all kinds (16 per joint in the safe
+// scheme) cut one polygon P out of the box of the point bounds (b >= 0 is
+// implied by the speed cone). A row whose slack is strictly positive at
+// every vertex of P is slack on all of P, and dropping any set of such rows
+// leaves P unchanged (a point just outside P would violate a kept row, by
+// continuity and convexity): the program's feasible set and optimum are the
+// same. An empty P, or one that reaches the artificial box of an absent
+// upper bound, keeps every row. Each interval holds a fixed number of row
+// slots (the supporting rows at construction plus kRowSlack); a slot not
+// needed repeats a kept row (the same half-plane twice), so G's pattern
+// does not change with the numbers, and update() reports a new structure
+// only if an interval needs more slots than it has.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -103,7 +117,18 @@ class PathConicView {
   int dtIndex(int i) const { return dt_index_[static_cast<std::size_t>(i)]; }
   int wIndex(int i) const { return w_index_[static_cast<std::size_t>(i)]; }
 
+  /// Spare row slots per interval beyond the supporting rows found at
+  /// construction (the file comment).
+  static constexpr int kRowSlack = 4;
+
  private:
+  /// One present side of an interval row: c0 b_i + c1 b_{i+1} <= rhs, unit norm.
+  struct HalfPlane {
+    double c0 = 0.0, c1 = 0.0, rhs = 0.0;
+  };
+  struct Vertex {
+    double x0 = 0.0, x1 = 0.0;
+  };
   /// Which rows exist: the structure update() must find unchanged.
   struct Layout {
     int num_points = 0, num_joints = 0;
@@ -118,6 +143,16 @@ class PathConicView {
   /// Writes every row: sizing (triplets collected) or refilling (values in
   /// place). The one place the rows are stated.
   void emitRows(bool sizing);
+  /// The present sides of interval i's rows (data's numbers), appended to planes.
+  void appendHalfPlanes(const PathParameterData& data, int i, std::size_t& canonical, std::vector<HalfPlane>& planes);
+  /// Which of planes[begin, end) (interval i's) support its polygon, into
+  /// supporting_ (every one if the polygon is empty or unbounded).
+  void supportingRows(const PathParameterData& data, int i, const std::vector<HalfPlane>& planes, int begin, int end);
+  /// The half-planes of every interval into planes and the slots of each
+  /// (slot_count_ of them, padded) into selection; false if an interval
+  /// needs more slots than it has. sizing: sets slot_count_ (allocates).
+  bool selectRows(const PathParameterData& data, bool sizing, std::vector<HalfPlane>& planes,
+                  std::vector<int>& selection);
   void energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const;
   /// ||tau_i / tau_max||^2 of the energy's torque at b (pack's scratch).
   double normalizedTorqueSquared(int i, const Eigen::Ref<const Eigen::VectorXd>& b) const;
@@ -129,6 +164,11 @@ class PathConicView {
   ConicProgram program_;
   std::vector<int> b_index_, e_index_, dt_index_, w_index_;
   std::vector<IntervalRow> rows_;  ///< canonical rows of one interval, all kinds
+  std::vector<HalfPlane> planes_, next_planes_;  ///< every interval's, in order
+  std::vector<Vertex> polygon_, clipped_;
+  std::vector<int> supporting_;
+  std::vector<int> slot_count_;                  ///< row slots per interval
+  std::vector<int> selection_, next_selection_;  ///< every interval's slots: index into planes_
   std::vector<Eigen::Triplet<double>> triplets_;
   std::vector<int> value_slot_;     ///< refill: k-th emitted entry -> G value index
   Eigen::MatrixXd tau_coef_;        ///< nq x 2, the energy torque's coefficients of (b_i, b_{i+1})
