@@ -3,9 +3,9 @@
 // cell index, as typed CSV or JSON; --where keeps the cells whose swept
 // parameter KEY equals VALUE (bound as SQL parameters).
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "command.hpp"
@@ -40,10 +40,7 @@ void runExport(const ExportArguments& args) {
     std::cout << text;
     return;
   }
-  std::ofstream file(args.out, std::ios::binary);
-  if (!file) throw InputError(args.out + ": cannot write");
-  file << text;
-  if (!file.flush()) throw std::runtime_error(args.out + ": write failed (disk full?)");
+  writeFileAtomically(args.out, text);
   std::cerr << args.out << ": " << records.size() << " cells\n";
 }
 

@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <regex>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 
 namespace catchopt::cli {
@@ -56,9 +56,7 @@ std::string submit(const std::string& arguments) {
 }
 
 void writeScript(const fs::path& path, const std::string& text) {
-  std::ofstream file(path);
-  file << text;
-  if (!file.flush()) throw InputError(path.string() + ": cannot write");
+  writeFileAtomically(path.string(), text);
   fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
 }
 

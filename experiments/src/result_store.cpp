@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 
 namespace catchopt::experiments {
@@ -329,10 +329,7 @@ void ResultStore::checkpoint() {
 }
 
 void ResultStore::exportCsv(const std::string& path, const std::vector<ParameterFilter>& filters) const {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write");
-  out << recordsCsv(select(filters));
-  if (!out.flush()) throw std::runtime_error(path + ": write failed (disk full?)");
+  writeFileAtomically(path, recordsCsv(select(filters)));  // whole or not at all (core/checked_output.hpp)
 }
 
 namespace {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/solvers/solver.hpp"
 
@@ -137,8 +137,8 @@ std::vector<SolverComparisonRow> compareSolvers(const ResultStore& store) {
 }
 
 void writeSolverComparison(const ResultStore& store, const std::string& markdown_path) {
-  std::ofstream out(markdown_path);
-  if (!out) throw InputError(markdown_path + ": cannot write");
+  CheckedOutputFile file(markdown_path);  // written whole or not at all (core/checked_output.hpp)
+  std::ostream& out = file.stream();
   const auto rows = compareSolvers(store);
   out << "| objective | solver | cells | optimal | infeasible | other | success | SGM solve [ms] | median gap | "
          "max gap | max rel. violation | false infeasible | false feasible |\n"
@@ -168,11 +168,12 @@ void writeSolverComparison(const ResultStore& store, const std::string& markdown
          "tau_max, over optimal cells. false infeasible / false feasible: verdicts that the exact reachability oracle "
          "contradicts, out of the cells where it gives one. T, E: medians over the optimal cells. T_catch active: optimal "
          "cells whose duration reaches T_catch (within 1e-4 relative), out of those with a T_catch.\n";
+  file.commit();
 }
 
 void writeCellTable(const ResultStore& store, const std::string& markdown_path, int max_rows) {
-  std::ofstream out(markdown_path);
-  if (!out) throw InputError(markdown_path + ": cannot write");
+  CheckedOutputFile file(markdown_path);  // written whole or not at all (core/checked_output.hpp)
+  std::ostream& out = file.stream();
   const std::vector<CellRecord> records = store.all();
   std::vector<std::string> names;
   for (const auto& record : records) {
@@ -214,6 +215,7 @@ void writeCellTable(const ResultStore& store, const std::string& markdown_path, 
         << cell(result, "objective_value") << " | " << cell(result, "iterations") << " | " << cell(result, "solve_ms")
         << " | " << cell(result, "oracle_feasible") << " |\n";
   }
+  file.commit();
 }
 
 }  // namespace catchopt::experiments
