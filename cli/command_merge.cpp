@@ -20,6 +20,7 @@ struct MergeArguments {
 };
 
 void runMerge(const MergeArguments& args) {
+  makeOutputFolder(args.out);  // an --out that cannot be a folder is refused before any source is read
   const auto summary = experiments::mergeShards(args.sources, args.out, args.allow_missing);
   for (std::size_t k = 0; k < args.sources.size(); ++k) {
     std::cout << args.sources[k] << ": " << summary.added[k] << " cells\n";

@@ -70,9 +70,9 @@ def test_scenario_from_dict_equals_file(catchopt):
         "robot": "irb120",
         "path": {"kind": "cubic", "q_init": [0, 0, 0, 0, 0, 0], "q_catch": [0.5, 0.6, -0.3, 0.3, -0.5, 0.2],
                  "tangent_factors": [0.5, 1.5]},
-        "problem": {"discretization": "midpoint", "friction": "coulomb", "N": 50, "s_begin": 0, "b_init": 2.5,
+        "problem": {"N": 50, "s_begin": 0, "b_init": 2.5,
                     "b_end": 0, "t_catch": 0.6, "objective": "energy", "gamma": 1, "torque_limits": "peak",
-                    "velocity_limits": False},
+                    },
         "solver": "ipm",
     }
     scenario = catchopt.Scenario.from_dict(document, N=40)

@@ -17,6 +17,10 @@ bool SequentialConvexOptions::IsValid(std::string* error) const {
   };
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(std::isfinite(b_tolerance) && b_tolerance > 0.0)) return fail("b_tolerance must be a finite number > 0");
+  if (!(std::isfinite(objective_tolerance) && objective_tolerance > 0.0)) {
+    return fail("objective_tolerance must be a finite number > 0");
+  }
+  if (stationary_after_steps < 1) return fail("stationary_after_steps must be >= 1");
   return true;
 }
 
@@ -57,13 +61,17 @@ SequentialConvexResult solveSequentialConvex(const PathParameterData& data, cons
     }
     out.problem->unpack(result.x, a, b);
     const double change = (b - step.viscous_reference).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+    const double previous_objective = out.steps.empty() ? result.objective_value : out.steps.back().objective;
+    const bool stationary = k + 1 >= options.stationary_after_steps &&
+                            std::abs(result.objective_value - previous_objective) <=
+                                options.objective_tolerance * std::max(1.0, std::abs(result.objective_value));
     out.steps.push_back(stepOf(result, change));
     x0 = result.x;
     out.result = std::move(result);
     // Linearize at the solution: it stays feasible (tangent and chords exact there).
     setViscousReference(step, b);
     out.problem->update(step);
-    if (change <= options.b_tolerance) {
+    if (change <= options.b_tolerance || stationary) {
       out.converged = true;
       out.result.objective_value = out.problem->objective(out.result.x);
       return out;

@@ -23,6 +23,14 @@ struct SequentialConvexOptions {
   int max_iterations = 30;
   /// Stop when max_i |b_i - b_ref_i| <= b_tolerance max(1, max_i b_i), > 0.
   double b_tolerance = 1e-7;
+  /// From step stationary_after_steps on, also stop when the objective moved
+  /// by at most objective_tolerance max(1, |f|) over the last step: a backend
+  /// whose own precision is coarser than b_tolerance (ipm's b wanders by
+  /// ~5e-7 relative around the optimum) would otherwise cycle to
+  /// max_iterations at an objective that no longer changes (near the
+  /// optimum the objective is quadratic in the b error). > 0, >= 1.
+  double objective_tolerance = 1e-10;
+  int stationary_after_steps = 10;
 
   bool IsValid(std::string* error) const;
 };
