@@ -1,7 +1,9 @@
-// catchopt export DIR [--format csv|json] [--out FILE] [--where KEY=VALUE ...]
+// catchopt export DIR [--format csv|json] [--out FILE] [--where KEY=VALUE ...] [--profiles]
 // The current cells of DIR/results.sqlite (opened read-only), ordered by
 // cell index, as typed CSV or JSON; --where keeps the cells whose swept
-// parameter KEY equals VALUE (bound as SQL parameters).
+// parameter KEY equals VALUE (bound as SQL parameters). --profiles writes
+// the cells' stored arrays (store: profiles / trajectory) instead of their
+// figures, numbers with 17 significant digits (exact).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,6 +21,7 @@ struct ExportArguments {
   std::string format = "csv";
   std::string out;
   std::vector<std::string> where;
+  bool profiles = false;
 };
 
 void runExport(const ExportArguments& args) {
@@ -35,7 +38,12 @@ void runExport(const ExportArguments& args) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": no results database there");
   const experiments::ResultStore store(path, experiments::StoreMode::kReadOnly);
   const auto records = store.select(filters);
-  const std::string text = args.format == "csv" ? experiments::recordsCsv(records) : experiments::recordsJson(records);
+  std::string text;
+  if (args.profiles) {
+    text = args.format == "csv" ? experiments::profilesCsv(store, records) : experiments::profilesJson(store, records);
+  } else {
+    text = args.format == "csv" ? experiments::recordsCsv(records) : experiments::recordsJson(records);
+  }
   if (args.out.empty()) {
     std::cout << text;
     return;
@@ -53,6 +61,8 @@ void setupExport(CLI::App& app) {
   command->add_option("--format", args->format, "csv or json")->capture_default_str();
   command->add_option("--out", args->out, "File to write (default: standard output)");
   command->add_option("--where", args->where, "Keep cells with parameter KEY equal to VALUE (KEY=VALUE, repeatable)");
+  command->add_flag("--profiles", args->profiles,
+                    "Write the stored arrays (s, b, a, tau, trajectory.*; sweep store: profiles) instead of the figures");
 }
 
 const CommandRegistrar registrar(85, &setupExport);

@@ -16,6 +16,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/cell_identity.hpp"
+#include "catchopt/experiments/cell_profiles.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/scenario_run.hpp"
@@ -67,13 +68,35 @@ void checkEveryValue(const std::string& base_text, const experiments::SweepSpec&
 }
 
 // A cell's inputs: its resolved scenario and the run options that change
-// its result (with or without the oracle's verdict).
+// what it stores (with or without the oracle's verdict, its profiles). The
+// store level enters only when it is not the default, so the keys of sweeps
+// that store figures only are those they always had.
 experiments::CellInputs scenarioInputs(const std::string& base_text, const experiments::SweepSpec& spec,
                                        bool with_oracle) {
   return [&base_text, &spec, with_oracle](const experiments::Cell& cell) {
-    return nlohmann::json{{"scenario", experiments::scenarioCellInputs(base_text, spec, cell)}, {"oracle", with_oracle}}
-        .dump();
+    nlohmann::json inputs{{"scenario", experiments::scenarioCellInputs(base_text, spec, cell)}, {"oracle", with_oracle}};
+    if (spec.store == experiments::StoreLevel::kProfiles) inputs["store"] = "profiles";
+    if (spec.store == experiments::StoreLevel::kTrajectory) {
+      inputs["store"] = "trajectory";
+      inputs["sample_rate"] = spec.sample_rate;
+    }
+    return inputs.dump();
   };
+}
+
+// One cell in its worker: the summary, and the arrays when the sweep stores them.
+std::string runScenarioCell(const std::string& base_text, const experiments::SweepSpec& spec,
+                            experiments::ScenarioRunOptions run_options, const experiments::Cell& cell) {
+  if (spec.store == experiments::StoreLevel::kTrajectory) {
+    TrajectorySamplingOptions sampling;
+    sampling.sample_rate = spec.sample_rate;
+    run_options.trajectory = sampling;
+  }
+  const auto solve = experiments::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options);
+  if (spec.store == experiments::StoreLevel::kSummary) return solve.summary.dump();
+  nlohmann::json answer = solve.summary;
+  answer["profiles"] = experiments::profilesToJson(experiments::cellProfiles(solve));
+  return answer.dump();
 }
 
 // --status DIR: the sweep the folder was made from, as its file is now.
@@ -134,10 +157,7 @@ void runSweepCommand(const SweepArguments& args) {
   options.meta = {{"with_oracle", run_options.with_oracle ? "1" : "0"}};
   const auto summary = experiments::runSweep(
       spec, options,
-      [&](const experiments::Cell& cell) {
-        return experiments::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options)
-            .summary.dump();
-      },
+      [&](const experiments::Cell& cell) { return runScenarioCell(base_text, spec, run_options, cell); },
       scenarioInputs(base_text, spec, run_options.with_oracle));
 
   const experiments::ResultStore store(summary.database, experiments::StoreMode::kReadOnly);

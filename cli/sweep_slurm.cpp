@@ -87,28 +87,39 @@ void submitSlurmSweep(const std::string& spec_path, const std::string& out_dir, 
   array += "exec " + program + " sweep " + spec + " --out " + quoted(out.string()) +
            "/shard-${SLURM_ARRAY_TASK_ID} --shard ${SLURM_ARRAY_TASK_ID}/" + k + " --resume --jobs ${SLURM_CPUS_PER_TASK:-1} --progress lines" +
            options.extra_sweep_flags + "\n";
-  std::string merge = header(name + "-merge", options, slurm / "merge.log");
-  merge += "#SBATCH --cpus-per-task=1\n\nexec " + program + " merge";
+  // afterany: the merge runs once every task has ended, succeeded or not.
+  // It merges the shards that stored cells and names the others (no
+  // database, or fewer cells than their shard has), exiting 1 so the job
+  // reads as failed; re-running those tasks resumes them.
   const std::string out_quoted = quoted(out.string());
-  for (int i = 1; i <= options.array; ++i) {
-    merge += ' ';
-    merge += out_quoted;
-    merge += "/shard-";
-    merge += std::to_string(i);
-  }
-  merge += " --out " + quoted(out.string()) + "\n";
+  std::string merge = header(name + "-merge", options, slurm / "merge.log");
+  merge += "#SBATCH --cpus-per-task=1\n\n";
+  merge += "out=" + out_quoted + "\nsources=()\nfailed=()\nfor i in $(seq 1 " + k + "); do\n"
+           "  if [ -f \"$out/shard-$i/results.sqlite\" ]; then sources+=(\"$out/shard-$i\"); else failed+=(\"$i\"); fi\n"
+           "done\n"
+           "if [ ${#failed[@]} -gt 0 ]; then\n"
+           "  echo \"merge: shards without a database (task failed before storing a cell): ${failed[*]}\" >&2\n"
+           "fi\n"
+           "if [ ${#sources[@]} -eq 0 ]; then\n"
+           "  echo \"merge: no shard stored any cell; see $out/slurm/shard-*.log\" >&2\n  exit 1\nfi\n";
+  merge += program + " merge \"${sources[@]}\" --out \"$out\" --allow-missing --fail-if-incomplete\n"
+           "status=$?\n"
+           "if [ $status -ne 0 ]; then\n"
+           "  echo \"merge: re-run the failed or incomplete tasks (sbatch --array=I,J " +
+           quoted((slurm / "array.sbatch").string()) + "), then sbatch " + quoted((slurm / "merge.sbatch").string()) +
+           "\" >&2\nfi\nexit $status\n";
   writeScript(slurm / "array.sbatch", array);
   writeScript(slurm / "merge.sbatch", merge);
 
   if (options.dry_run) {
     std::cout << "# " << (slurm / "array.sbatch").string() << "\n" << array << "\n# " << (slurm / "merge.sbatch").string()
-              << " (submitted with --dependency=afterok:ARRAY_JOB_ID)\n" << merge;
+              << " (submitted with --dependency=afterany:ARRAY_JOB_ID)\n" << merge;
     return;
   }
   const std::string array_id = submit(quoted((slurm / "array.sbatch").string()));
-  const std::string merge_id = submit("--dependency=afterok:" + array_id + " " + quoted((slurm / "merge.sbatch").string()));
+  const std::string merge_id = submit("--dependency=afterany:" + array_id + " " + quoted((slurm / "merge.sbatch").string()));
   std::cout << "submitted array job " << array_id << " (" << k << " tasks) and merge job " << merge_id
-            << " (after all succeed)\n"
+            << " (after every task ends; it names failed or incomplete shards)\n"
             << "  watch:  squeue -j " << array_id << "," << merge_id << "   (or sacct -j " << array_id << "," << merge_id
             << ")\n"
             << "  re-run a failed task i:  sbatch --array=i " << (slurm / "array.sbatch").string()

@@ -1,8 +1,9 @@
 #pragma once
 // A sweep as a Slurm job array (docs/cluster.md): K array tasks, task i
 // running `catchopt sweep SPEC --shard auto --resume` into DIR/shard-i with
-// --jobs = its CPUs, and a merge job that runs after every task succeeded
-// (afterok) and joins DIR/shard-1..K into DIR. A failed or pre-empted task
+// --jobs = its CPUs, and a merge job that runs after every task ended
+// (afterany) and joins the shards of DIR/shard-1..K that stored cells into
+// DIR, naming the failed or incomplete ones (and then exiting 1). A failed or pre-empted task
 // is re-run by resubmitting its index (`sbatch --array=i DIR/slurm/array.sbatch`),
 // which resumes its shard.
 

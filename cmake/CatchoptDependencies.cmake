@@ -8,6 +8,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of sweep cells
+find_package(ZLIB REQUIRED)  # compressed profiles in sweep databases
 find_package(Threads REQUIRED)
 
 find_package(PkgConfig REQUIRED)

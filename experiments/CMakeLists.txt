@@ -10,7 +10,7 @@ add_library(catchopt::experiments ALIAS catchopt_experiments)
 target_include_directories(catchopt_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(catchopt_experiments PUBLIC catchopt::core catchopt::problems catchopt::solvers catchopt::control
                                                   nlohmann_json::nlohmann_json
-                                           PRIVATE catchopt::solver_reachability yaml-cpp SQLite::SQLite3 OpenSSL::Crypto)
+                                           PRIVATE catchopt::solver_reachability yaml-cpp SQLite::SQLite3 OpenSSL::Crypto ZLIB::ZLIB)
 catchopt_target_defaults(catchopt_experiments)
 target_compile_definitions(catchopt_experiments PRIVATE CATCHOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

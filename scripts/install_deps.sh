@@ -9,7 +9,7 @@ packages=(
   libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev
   gnuplot-nox python3
-  slurm-wlm munge libssl-dev
+  slurm-wlm munge libssl-dev zlib1g-dev
 )
 
 missing=()

@@ -1,9 +1,12 @@
 #include "catchopt/experiments/result_store.hpp"
 
 #include <sqlite3.h>
+#include <zlib.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -39,6 +42,13 @@ class Statement {
   void bind(int i, double value) { sqlite3_bind_double(statement_, i, value); }
   void bindInt(int i, long long value) { sqlite3_bind_int64(statement_, i, value); }
   void bindNull(int i) { sqlite3_bind_null(statement_, i); }
+  void bindBlob(int i, const std::string& bytes) {
+    sqlite3_bind_blob(statement_, i, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+  }
+  std::string blob(int column) const {
+    const auto* p = static_cast<const char*>(sqlite3_column_blob(statement_, column));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(statement_, column))) : std::string();
+  }
   bool step() {
     const int rc = sqlite3_step(statement_);
     if (rc == SQLITE_ROW) return true;
@@ -141,7 +151,33 @@ void createTables(sqlite3* db) {
   for (const auto& column : resultColumns()) sql += ", \"" + column + "\"";
   sql += ", in_spec INTEGER NOT NULL DEFAULT 1, git_revision TEXT, build_type TEXT, host TEXT, worker_ms REAL,"
          " finished_at TEXT);";
+  // Profiles (store: profiles / trajectory) live beside the cells, so a
+  // query on the figures never reads them.
+  sql += "CREATE TABLE IF NOT EXISTS profiles(cell_key TEXT NOT NULL, name TEXT NOT NULL, rows INTEGER NOT NULL,"
+         " cols INTEGER NOT NULL, encoding TEXT NOT NULL, data BLOB NOT NULL, PRIMARY KEY(cell_key, name));";
   execute(db, sql);
+}
+
+bool hasProfilesTable(sqlite3* db) {
+  Statement query(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'profiles'");
+  return query.step();
+}
+
+void insertProfiles(sqlite3* db, const CellRecord& record) {
+  if (record.profiles.empty()) return;
+  Statement insert(db, "INSERT OR IGNORE INTO profiles(cell_key, name, rows, cols, encoding, data) VALUES(?, ?, ?, ?, ?, ?)");
+  for (const ProfileArray& array : record.profiles) {
+    std::string encoding;
+    const std::string bytes = encodeProfile(array, &encoding);
+    insert.bind(1, record.key);
+    insert.bind(2, array.name);
+    insert.bindInt(3, array.rows);
+    insert.bindInt(4, array.cols);
+    insert.bind(5, encoding);
+    insert.bindBlob(6, bytes);
+    insert.step();
+    insert.reset();
+  }
 }
 
 }  // namespace
@@ -246,6 +282,8 @@ void ResultStore::insert(const CellRecord& record) {
   execute(impl_->db, "BEGIN IMMEDIATE");
   try {
     insert.step();
+    // A cell stored before (INSERT OR IGNORE kept it) keeps its own profiles.
+    if (sqlite3_changes(impl_->db) > 0) insertProfiles(impl_->db, record);
     execute(impl_->db, "COMMIT");
   } catch (...) {
     sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
@@ -311,14 +349,59 @@ std::vector<std::string> ResultStore::staleKeys() const {
   return keys;
 }
 
+std::vector<ProfileArray> ResultStore::profiles(const std::string& cell_key) const {
+  std::vector<ProfileArray> arrays;
+  if (!hasProfilesTable(impl_->db)) return arrays;  // a database from before profiles existed
+  Statement query(impl_->db, "SELECT name, rows, cols, encoding, data FROM profiles WHERE cell_key = ? ORDER BY name");
+  query.bind(1, cell_key);
+  while (query.step()) {
+    ProfileArray array;
+    array.name = query.text(0);
+    array.rows = static_cast<int>(query.integer(1));
+    array.cols = static_cast<int>(query.integer(2));
+    array.values = decodeProfile(query.blob(4), query.text(3), static_cast<long long>(array.rows) * array.cols);
+    arrays.push_back(std::move(array));
+  }
+  return arrays;
+}
+
+long long ResultStore::profileBytes() const {
+  if (!hasProfilesTable(impl_->db)) return 0;
+  Statement query(impl_->db, "SELECT COALESCE(SUM(LENGTH(data)), 0) FROM profiles");
+  query.step();
+  return query.integer(0);
+}
+
+// Profiles go with their cell (one transaction: never a cell without its
+// arrays or arrays without their cell).
 long long ResultStore::pruneStale() {
-  execute(impl_->db, "DELETE FROM cells WHERE in_spec = 0");
-  return sqlite3_changes(impl_->db);
+  execute(impl_->db, "BEGIN IMMEDIATE");
+  try {
+    execute(impl_->db, "DELETE FROM profiles WHERE cell_key IN (SELECT cell_key FROM cells WHERE in_spec = 0)");
+    execute(impl_->db, "DELETE FROM cells WHERE in_spec = 0");
+    const long long deleted = sqlite3_changes(impl_->db);
+    execute(impl_->db, "COMMIT");
+    return deleted;
+  } catch (...) {
+    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 long long ResultStore::removeRetryableFailures() {
-  execute(impl_->db, "DELETE FROM cells WHERE failure IN ('signal', 'timeout')");
-  return sqlite3_changes(impl_->db);
+  // A failed cell has no profiles; the first DELETE is for safety only.
+  execute(impl_->db, "BEGIN IMMEDIATE");
+  try {
+    execute(impl_->db,
+            "DELETE FROM profiles WHERE cell_key IN (SELECT cell_key FROM cells WHERE failure IN ('signal', 'timeout'))");
+    execute(impl_->db, "DELETE FROM cells WHERE failure IN ('signal', 'timeout')");
+    const long long deleted = sqlite3_changes(impl_->db);
+    execute(impl_->db, "COMMIT");
+    return deleted;
+  } catch (...) {
+    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 void ResultStore::checkpoint() {
@@ -393,6 +476,95 @@ std::string recordsCsv(const std::vector<CellRecord>& records) {
         << record.key << '\n';
   }
   return out.str();
+}
+
+namespace {
+
+// Below this the zlib header and the lost alignment cost more than they save.
+constexpr std::size_t kCompressAbove = 512;
+
+std::string rawBytes(const std::vector<double>& values) {
+  static_assert(std::endian::native == std::endian::little, "profiles are stored as little-endian float64");
+  std::string bytes(values.size() * sizeof(double), '\0');
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
+  return bytes;
+}
+
+std::string formatExact(double value) {
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+}  // namespace
+
+std::string encodeProfile(const ProfileArray& array, std::string* encoding) {
+  if (array.rows < 0 || array.cols < 0 ||
+      array.values.size() != static_cast<std::size_t>(array.rows) * static_cast<std::size_t>(array.cols)) {
+    throw std::invalid_argument("profile " + array.name + ": values do not match rows x cols");
+  }
+  std::string raw = rawBytes(array.values);
+  *encoding = "f64le";
+  if (raw.size() <= kCompressAbove) return raw;
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  std::string packed(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
+                static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION) != Z_OK || size >= raw.size()) {
+    return raw;
+  }
+  packed.resize(size);
+  *encoding = "zlib-f64le";
+  return packed;
+}
+
+std::vector<double> decodeProfile(const std::string& blob, const std::string& encoding, long long count) {
+  if (count < 0 || count > (1LL << 32)) throw InputError("results database: a profile with " + std::to_string(count) + " values");
+  std::vector<double> values(static_cast<std::size_t>(count));
+  const std::size_t bytes = values.size() * sizeof(double);
+  if (encoding == "f64le") {
+    if (blob.size() != bytes) throw InputError("results database: a profile of " + std::to_string(blob.size()) + " bytes, expected " + std::to_string(bytes));
+    if (bytes > 0) std::memcpy(values.data(), blob.data(), bytes);
+    return values;
+  }
+  if (encoding != "zlib-f64le") throw InputError("results database: unknown profile encoding '" + encoding + "'");
+  uLongf size = static_cast<uLongf>(bytes);
+  if (uncompress(reinterpret_cast<Bytef*>(values.data()), &size, reinterpret_cast<const Bytef*>(blob.data()),
+                 static_cast<uLong>(blob.size())) != Z_OK || size != bytes) {
+    throw InputError("results database: a compressed profile does not decode to " + std::to_string(count) + " values");
+  }
+  return values;
+}
+
+std::string profilesJson(const ResultStore& store, const std::vector<CellRecord>& records) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& record : records) {
+    nlohmann::json arrays = nlohmann::json::object();
+    for (const ProfileArray& array : store.profiles(record.key)) {
+      // nlohmann prints the shortest text that reads back to the same double.
+      nlohmann::json values = nlohmann::json::array();
+      for (double v : array.values) values.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
+      arrays[array.name] = {{"rows", array.rows}, {"cols", array.cols}, {"values", values}};
+    }
+    rows.push_back({{"cell_index", record.index},
+                    {"cell_key", record.key},
+                    {"parameters", nlohmann::json::parse(record.parameters_json, nullptr, false)},
+                    {"profiles", arrays}});
+  }
+  return rows.dump(-1) + "\n";
+}
+
+std::string profilesCsv(const ResultStore& store, const std::vector<CellRecord>& records) {
+  std::string out = "cell_index,cell_key,name,rows,cols,values...\n";
+  for (const auto& record : records) {
+    for (const ProfileArray& array : store.profiles(record.key)) {
+      out += std::to_string(record.index) + ',' + record.key + ',' + csvField(array.name) + ',' +
+             std::to_string(array.rows) + ',' + std::to_string(array.cols);
+      for (double v : array.values) out += ',' + formatExact(v);
+      out += '\n';
+    }
+  }
+  return out;
 }
 
 std::string recordsJson(const std::vector<CellRecord>& records) {

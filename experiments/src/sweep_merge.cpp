@@ -66,6 +66,12 @@ std::vector<std::string> checkSources(const std::vector<Source>& sources) {
   return missing;
 }
 
+// Cells of shard i/n in a sweep of `cells` cells (round robin, Shard::contains).
+long long cellsInShard(long long cells, const Shard& shard) {
+  const long long first = shard.index - 1;
+  return cells > first ? (cells - first + shard.count - 1) / shard.count : 0;
+}
+
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
@@ -104,12 +110,23 @@ MergeSummary mergeShards(const std::vector<std::string>& source_dirs, const std:
     std::set<std::string> present;
     for (const auto& source : sources) {
       long long added = 0;
-      for (const auto& record : source.store->all()) {
+      for (auto& record : source.store->all()) {
         if (!present.insert(record.key).second) continue;  // one key: the same inputs, one result
+        record.profiles = source.store->profiles(record.key);
         merged.insert(record);
         ++added;
       }
       summary.added.push_back(added);
+      const auto in_sweep = source.store->meta("cells_in_sweep");
+      if (in_sweep) {
+        const long long expected = cellsInShard(std::stoll(*in_sweep), source.shard);
+        const long long stored = static_cast<long long>(source.store->all().size());
+        if (stored < expected) {
+          summary.incomplete.push_back(std::to_string(source.shard.index) + "/" + std::to_string(source.shard.count) +
+                                       " (" + std::to_string(stored) + " of " + std::to_string(expected) + " cells, " +
+                                       source.dir + ")");
+        }
+      }
     }
     summary.cells = merged.count();
     merged.checkpoint();

@@ -21,6 +21,7 @@
 
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/cell_identity.hpp"
+#include "catchopt/experiments/cell_profiles.hpp"
 #include "catchopt/experiments/folder_lock.hpp"
 #include "catchopt/experiments/result_store.hpp"
 #include "catchopt/experiments/run_info.hpp"
@@ -316,14 +317,24 @@ class Scheduler {
     row.index = cell.index;
     row.label = cell.key();
     row.parameters_json = cell.toJson();
-    const auto parsed = nlohmann::json::parse(result_json, nullptr, false);
+    auto parsed = nlohmann::json::parse(result_json, nullptr, false);
+    // A worker's "profiles" (store: profiles / trajectory) go to their own
+    // table, not into the result text every query reads.
+    if (parsed.is_object() && parsed.contains("profiles")) {
+      try {
+        row.profiles = profilesFromJson(parsed["profiles"]);
+      } catch (const InputError&) {
+        row.profiles.clear();  // a malformed answer keeps its figures, loses only its arrays
+      }
+      parsed.erase("profiles");
+    }
     row.status = parsed.is_object() && parsed.contains("status") && parsed["status"].is_string()
                      ? parsed["status"].get<std::string>()
                      : "solver_error";
     if (parsed.is_object() && parsed.contains("failure") && parsed["failure"].is_string()) {
       row.failure = parsed["failure"].get<std::string>();
     }
-    row.result_json = result_json;
+    row.result_json = parsed.is_discarded() ? result_json : parsed.dump();
     row.git_revision = info_.git_revision;
     row.build_type = info_.build_type;
     row.host = info_.host;

@@ -210,6 +210,21 @@ SweepSpec parseSweepSpec(const std::string& yaml_text, const std::string& source
       spec.excludes.push_back(std::move(pairs));
     }
   }
+  const std::string store = sweep.optionalString("store").value_or("summary");
+  if (store == "summary") {
+    spec.store = StoreLevel::kSummary;
+  } else if (store == "profiles") {
+    spec.store = StoreLevel::kProfiles;
+  } else if (store == "trajectory") {
+    spec.store = StoreLevel::kTrajectory;
+  } else {
+    sweep.fail("store", "expected summary, profiles or trajectory, got '" + store + "'");
+  }
+  if (sweep.has("sample_rate")) {
+    if (spec.store != StoreLevel::kTrajectory) sweep.fail("sample_rate", "only with store: trajectory");
+    spec.sample_rate = sweep.getDouble("sample_rate");
+    if (!(spec.sample_rate > 0.0) || !std::isfinite(spec.sample_rate)) sweep.fail("sample_rate", "expected a finite number > 0");
+  }
   if (spec.cellCount() > kMaxCells) sweep.fail("parameters", "more than " + std::to_string(kMaxCells) + " cells");
   return spec;
 }
@@ -244,6 +259,10 @@ const std::vector<ConfigKey>& sweepConfigKeys() {
        "key path (problem keys by their short name, e.g. N) -> a list, or {range: [from, to, step]}, "
        "{linspace: [from, to, count]}, {logspace: [from, to, count]}"},
       {"sweep.exclude", "list of maps", "[]", "", "cells to drop: each {name: value, ...} drops the cells that match it all"},
+      {"sweep.store", "string", "summary", "",
+       "summary (figures only), profiles (also each cell's s, b, a, tau arrays in the profiles table) or trajectory "
+       "(also the motion resampled in time); read back by catchopt export --profiles"},
+      {"sweep.sample_rate", "number", "1000", "Hz", "store: trajectory: samples per second of the stored motion"},
   };
   return keys;
 }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -106,6 +107,67 @@ TEST(SweepCommand, RefusesBadSpecsWithOneLine) {
   const CommandRun shard = run("sweep " + writeSpec(folder, "    N: [10]\n").string() + " --shard 3/2", folder);
   EXPECT_EQ(shard.status, 2);
   EXPECT_NE(shard.err.find("--shard"), std::string::npos) << shard.err;
+}
+
+// store: profiles on real solves: the arrays describe the stored result
+// (the time law of b gives its duration, s spans the grid, tau is nq x N),
+// and export --profiles gives them back exactly.
+TEST(SweepCommand, StoresProfilesAndTrajectoriesAndExportsThemExactly) {
+  const auto folder = scratch("profiles");
+  const auto spec = folder / "spec.yaml";
+  std::ofstream(spec) << "sweep:\n  scenario: " CATCHOPT_SOURCE_DIR "/experiments/reference.yaml\n  parameters:\n"
+                      << "    objective: [time]\n    solver: [reachability, ipopt]\n    N: [50]\n  store: trajectory\n  sample_rate: 500\n";
+  const CommandRun sweep =
+      run("sweep " + spec.string() + " --out " + (folder / "out").string() + " --jobs 2 --no-oracle --progress none", folder);
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const CommandRun exported = run("export " + (folder / "out").string() + " --profiles --format json", folder);
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  const auto cells = nlohmann::json::parse(exported.out);
+  ASSERT_EQ(cells.size(), 2u);
+  catchopt::experiments::ResultStore store((folder / "out" / "results.sqlite").string(),
+                                           catchopt::experiments::StoreMode::kReadOnly);
+  const auto records = store.all();
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const auto result = nlohmann::json::parse(records[k].result_json);
+    ASSERT_EQ(records[k].status, "optimal") << records[k].result_json;
+    const auto& profiles = cells[k]["profiles"];
+    for (const char* name : {"s", "b", "a", "tau", "trajectory.t", "trajectory.q", "trajectory.tau"}) {
+      ASSERT_TRUE(profiles.contains(name)) << name;
+    }
+    const auto s = profiles["s"]["values"].get<std::vector<double>>();
+    const auto b = profiles["b"]["values"].get<std::vector<double>>();
+    ASSERT_EQ(s.size(), 50u);
+    ASSERT_EQ(b.size(), 50u);
+    EXPECT_EQ(profiles["a"]["cols"].get<int>(), 49);
+    EXPECT_EQ(profiles["tau"]["rows"].get<int>(), 6);
+    EXPECT_EQ(profiles["tau"]["cols"].get<int>(), 50);
+    EXPECT_DOUBLE_EQ(s.front(), 0.0);
+    EXPECT_NEAR(s.back(), 1.0, 1e-15);
+    EXPECT_DOUBLE_EQ(b.front(), result["b_init"].get<double>());
+    // T = sum 2 ds / (sqrt(b_i) + sqrt(b_{i+1})) (Verscheure et al. 2009), the verifier's duration.
+    double duration = 0.0;
+    for (std::size_t i = 0; i + 1 < b.size(); ++i) duration += 2.0 * (s[i + 1] - s[i]) / (std::sqrt(b[i]) + std::sqrt(b[i + 1]));
+    EXPECT_NEAR(duration, result["duration_s"].get<double>(), 1e-9 * duration);
+    const auto t = profiles["trajectory.t"]["values"].get<std::vector<double>>();
+    EXPECT_NEAR(t.back(), result["duration_s"].get<double>(), 1e-9);
+    EXPECT_NEAR(t[1] - t[0], 1.0 / 500.0, 1e-15);
+    // The exported text is the stored doubles exactly.
+    for (const auto& array : store.profiles(records[k].key)) {
+      EXPECT_EQ(profiles[array.name]["values"].get<std::vector<double>>(), array.values) << array.name;
+    }
+  }
+  // A sweep that stores figures only has no profiles, and its cell keys are
+  // not those of the profile-storing sweep.
+  const auto plain = folder / "plain.yaml";
+  std::ofstream(plain) << "sweep:\n  scenario: " CATCHOPT_SOURCE_DIR "/experiments/reference.yaml\n  parameters:\n"
+                       << "    objective: [time]\n    solver: [reachability]\n    N: [50]\n";
+  ASSERT_EQ(run("sweep " + plain.string() + " --out " + (folder / "plain").string() + " --no-oracle --progress none", folder).status, 0);
+  const CommandRun none = run("export " + (folder / "plain").string() + " --profiles --format json", folder);
+  ASSERT_EQ(none.status, 0) << none.err;
+  const auto plain_cells = nlohmann::json::parse(none.out);
+  ASSERT_EQ(plain_cells.size(), 1u);
+  EXPECT_TRUE(plain_cells[0]["profiles"].empty());
+  EXPECT_NE(plain_cells[0]["cell_key"], cells[0]["cell_key"]);
 }
 
 }  // namespace

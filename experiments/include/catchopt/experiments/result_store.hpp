@@ -13,6 +13,9 @@
 //         <one column per figure in resultColumns()>, in_spec INTEGER,
 //         git_revision TEXT, build_type TEXT, host TEXT, worker_ms REAL,
 //         finished_at TEXT)
+//   profiles(cell_key TEXT, name TEXT, rows INTEGER, cols INTEGER,
+//            encoding TEXT ('f64le' or 'zlib-f64le'), data BLOB,
+//            PRIMARY KEY(cell_key, name))   -- only with `store: profiles`
 //
 // sqlite3 stays out of this header.
 
@@ -23,6 +26,19 @@
 #include <vector>
 
 namespace catchopt::experiments {
+
+/// One stored array of a cell (`store: profiles` / `trajectory`): rows x
+/// cols float64 values, column-major (Eigen's order), e.g. "b" 1 x N or
+/// "tau" nq x N. Stored as little-endian float64 bytes, zlib-compressed when
+/// that is smaller (ProfileArray round-trips bit for bit).
+struct ProfileArray {
+  std::string name;
+  int rows = 0;
+  int cols = 0;
+  std::vector<double> values;  ///< rows * cols, column-major
+
+  bool operator==(const ProfileArray&) const = default;
+};
 
 struct CellRecord {
   std::string key;              ///< the cell's identity: SHA-256 of its resolved inputs (cell_identity.hpp)
@@ -40,6 +56,9 @@ struct CellRecord {
   double worker_ms = 0.0;  ///< wall time of the cell in its worker
   std::string finished_at;  ///< ISO 8601 UTC
   bool in_spec = true;      ///< false: its inputs are no longer in the sweep (stale)
+  /// Written by insert() in the cell's transaction; all() and select() leave
+  /// it empty (read it with ResultStore::profiles).
+  std::vector<ProfileArray> profiles;
 };
 
 /// An equality filter on a swept parameter (export --where N=50).
@@ -79,6 +98,11 @@ class ResultStore {
   /// bound as SQL parameters).
   std::vector<CellRecord> select(const std::vector<ParameterFilter>& filters) const;
 
+  /// The stored arrays of one cell, in name order (empty if none).
+  std::vector<ProfileArray> profiles(const std::string& cell_key) const;
+  /// Bytes of the profiles table's data column (for the size figures).
+  long long profileBytes() const;
+
   /// Marks the cells of the sweep being run (key -> its cell index) as
   /// current and every other stored cell stale, in one transaction.
   void markCurrent(const std::vector<std::pair<std::string, int>>& current);
@@ -104,5 +128,17 @@ class ResultStore {
 /// CSV and JSON text of records (typed: numbers bare, text quoted as needed).
 std::string recordsCsv(const std::vector<CellRecord>& records);
 std::string recordsJson(const std::vector<CellRecord>& records);
+
+/// The stored arrays as JSON ([{cell_index, cell_key, parameters, profiles:
+/// {name: {rows, cols, values}}}]) or CSV (one line per array: cell_index,
+/// cell_key, name, rows, cols, then the values column-major), numbers with
+/// 17 significant digits so they read back bit for bit.
+std::string profilesJson(const ResultStore& store, const std::vector<CellRecord>& records);
+std::string profilesCsv(const ResultStore& store, const std::vector<CellRecord>& records);
+
+/// The bytes a ProfileArray is stored as, and back (throws InputError for a
+/// blob that does not decode to rows * cols values).
+std::string encodeProfile(const ProfileArray& array, std::string* encoding);
+std::vector<double> decodeProfile(const std::string& blob, const std::string& encoding, long long count);
 
 }  // namespace catchopt::experiments

@@ -9,7 +9,9 @@
 // in a temporary file in the destination folder, under its lock, and renamed
 // over DEST/results.sqlite only when every source was accepted, so a
 // refused merge leaves no half-written database behind. DEST/results.csv
-// is written beside it.
+// is written beside it. A source holding fewer cells than its shard has
+// (its task died or was pre-empted before the end) is merged and named in
+// MergeSummary::incomplete.
 
 #include <string>
 #include <vector>
@@ -21,6 +23,8 @@ struct MergeSummary {
   int shard_count = 0;                 ///< n of the shards' i/n
   std::vector<std::string> missing;    ///< "i/n" of shards not given
   std::vector<long long> added;        ///< cells taken from each source, in order
+  /// "i/n (k of m cells)" of the sources that lack cells of their shard.
+  std::vector<std::string> incomplete;
   std::string database, csv;
 };
 

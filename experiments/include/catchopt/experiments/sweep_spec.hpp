@@ -14,6 +14,11 @@
 //       seed: {range: [1, 100, 1]}          # e.g. random scenarios by seed
 //     exclude:                        # optional: drop the cells that match
 //       - {solver: reachability, objective: energy}
+//     store: profiles                 # optional: summary (default), profiles
+//                                     # (each cell's s, b, a, tau arrays) or
+//                                     # trajectory (those and the motion
+//                                     # resampled in time at sample_rate Hz)
+//     sample_rate: 1000               # store: trajectory only
 //
 // Cells are the cartesian product of the value lists in file order (the last
 // parameter varies fastest), or, with combine: zip, the lists taken element
@@ -49,6 +54,9 @@ struct Cell {
   const ParameterValue* find(const std::string& name) const;
 };
 
+/// What each cell stores beside its figures (docs/database.md, profiles).
+enum class StoreLevel { kSummary, kProfiles, kTrajectory };
+
 struct SweepSpec {
   std::string source_path;    ///< the experiment file
   std::string source_text;    ///< its content, stored with the results
@@ -57,6 +65,8 @@ struct SweepSpec {
   std::vector<Parameter> parameters;
   /// A cell is dropped when it has every (name, value) of one of these.
   std::vector<std::vector<std::pair<std::string, ParameterValue>>> excludes;
+  StoreLevel store = StoreLevel::kSummary;
+  double sample_rate = 1000.0;  ///< Hz, store: trajectory
 
   /// Every cell in sweep order, excluded ones dropped; Cell::index counts
   /// the kept cells from 0.
