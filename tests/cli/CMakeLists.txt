@@ -36,3 +36,9 @@ add_dependencies(test_cli_closed_loop_paths catchopt)
 add_test(NAME test_slurm_sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_sweep.sh $<TARGET_FILE:catchopt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# The README's sweep, shard, merge, export and status lines, run as written
+# (in a temporary copy of the files they read and write).
+add_test(NAME test_readme_sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_sweep.sh $<TARGET_FILE:catchopt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_readme_sweep PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
