@@ -181,6 +181,12 @@ void runSweepCommand(const SweepArguments& args) {
     const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
     std::cout << "  throughput: " << static_cast<double>(summary.ran) / summary.wall_s << " cells/s ("
               << static_cast<double>(summary.ran) / summary.wall_s / std::max(1, jobs) << " per worker)\n";
+    const double ran = static_cast<double>(summary.ran);
+    // What a cell costs beyond its solve: the worker's pipe round trip and
+    // scheduling (the rest of jobs x wall) and the database write.
+    std::cout << "  per cell: " << 1e3 * summary.worker_s / ran << " ms in the worker, "
+              << 1e3 * summary.store_s / ran << " ms database write, "
+              << 1e3 * (jobs * summary.wall_s - summary.worker_s) / ran << " ms overhead per worker slot\n";
   }
 }
 

@@ -340,7 +340,10 @@ class Scheduler {
     row.host = info_.host;
     row.worker_ms = worker_ms;
     row.finished_at = utcTimestamp();
+    const auto store_start = Clock::now();
     store_.insert(row);
+    summary_.store_s += secondsSince(store_start);
+    summary_.worker_s += worker_ms / 1e3;
     ++summary_.ran;
     ++done_;
     if (row.status != "optimal") {

@@ -76,6 +76,10 @@ struct SweepSummary {
   long long failed = 0;   ///< run now with a status other than optimal
   long long worker_deaths = 0;
   double wall_s = 0.0;
+  /// Sum over the cells run now of their time in the worker (solve, verifier,
+  /// oracle) and of the parent's database write (one transaction each).
+  double worker_s = 0.0;
+  double store_s = 0.0;
   std::string database;  ///< path of results.sqlite
 };
 
