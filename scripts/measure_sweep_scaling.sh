@@ -44,7 +44,8 @@ YAML
 
 echo "machine: $(nproc) cores, load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 run() {  # run SPEC JOBS NAME -> prints "cells wall_s worker_ms store_ms"
-  "$catchopt" sweep "$1" --out "$work/$3" --jobs "$2" --progress none ${4:-} > "$work/$3.log"
+  "$catchopt" sweep "$1" --out "$work/$3" --jobs "$2" --progress none ${4:-} > "$work/$3.log" 2> "$work/$3.err" ||
+    { cat "$work/$3.err" >&2; echo "measure_sweep_scaling: the sweep failed" >&2; exit 1; }
   python3 - "$work/$3.log" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
