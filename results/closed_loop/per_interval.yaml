@@ -13,9 +13,6 @@ problem:                                     # the problem every solve of the lo
   objective: energy                          # time | energy | time-energy
   t_catch: ball                              # ball: T <= T_catch - t in every solve; none: no time constraint
   torque_limits: peak                        # the URDF's effort limits (the only set the loop takes)
-  velocity_limits: false                     # the report's torque-only problem
-  discretization: midpoint                   # the report's midpoint collocation
-  friction: coulomb                          # the report's model (no viscous friction in the optimizer)
 ball:
   position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
   velocity: [-3.15, 0.0, 2.86]               # [m/s]
@@ -41,11 +38,11 @@ loop:
   plant:                                     # the simulated robot
     mass_scale: 1.05                         # link masses +5 % against the controller's model
     inertia_scale: 1.05
-    viscous_friction_scale: 1.0              # Fv as in the URDF (the optimizer leaves it out)
+    viscous_friction_scale: 1.0              # Fv as in the URDF (the optimizer has it too: friction: coulomb_viscous)
     coulomb_friction_scale: 1.0
     integration_step: 0.00025                # RK4 step [s]
     saturate: true                           # clip at the effort limits
     position_noise_std: 0.0                  # [rad]
     velocity_noise_std: 0.0                  # [rad/s]
     seed: 1
-solver: ipm                                  # sparse interior point: < 4 ms per solve (docs/backends.md)
+solver: conic                                # second-order cone interior point, banded KKT (docs/backends.md)
