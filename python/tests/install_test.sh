@@ -17,6 +17,10 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 # reference scenario is copied out, and the source tree's robots are not
 # reachable from the prefix.
 cp "$source/experiments/reference.yaml" "$work/reference.yaml"
+# At N = 15: NLopt's dense SLSQP takes minutes per solve at the file's N = 50
+# on the default problem (docs/backends.md), and every backend runs here.
+sed -i 's/^  N: 50 /  N: 15 /' "$work/reference.yaml"
+grep -q '^  N: 15 ' "$work/reference.yaml"
 test -f "$prefix/share/catchopt/robots/irb120/irb120.urdf"
 test -f "$prefix/lib/cmake/catchopt/catchoptConfig.cmake"
 

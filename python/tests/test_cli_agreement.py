@@ -29,8 +29,9 @@ def test_solvers_and_options_match_the_registry(catchopt):
 def test_solve_matches_cli_json(catchopt, backend, objective):
     if backend not in catchopt.solvers():
         pytest.skip(f"{backend} not built")
-    expected = cli_json("solve", "--config", REFERENCE, "--solver", backend, "--objective", objective)
-    result = catchopt.solve(catchopt.Scenario.load(REFERENCE), solver=backend, objective=objective)
+    # N = 15: NLopt's dense SLSQP takes minutes per solve at N = 50 on the default problem.
+    expected = cli_json("solve", "--config", REFERENCE, "--solver", backend, "--objective", objective, "--N", "15")
+    result = catchopt.solve(catchopt.Scenario.load(REFERENCE), solver=backend, objective=objective, N=15)
     assert result.status == expected["status"]
     assert result.solver_status == expected["solver_status"]
     assert close(result.T, expected["duration_s"])

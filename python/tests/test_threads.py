@@ -35,7 +35,8 @@ def test_python_thread_runs_during_a_solve(catchopt):
 def test_thread_pool_equals_sequential_for_every_backend(catchopt):
     b_inits = [0.5, 1.5, 2.5, 4.0]
     for backend in catchopt.solvers():
-        jobs = [dict(solver=backend, N=30, b_init=b) for b in b_inits]
+        # N = 15: NLopt's dense SLSQP is slow on the default problem at larger N.
+        jobs = [dict(solver=backend, N=15, b_init=b) for b in b_inits]
         sequential = [catchopt.solve(REFERENCE, **job) for job in jobs]
         with ThreadPoolExecutor(max_workers=2) as pool:
             parallel = list(pool.map(lambda job: catchopt.solve(REFERENCE, **job), jobs))
