@@ -67,23 +67,6 @@ void checkEveryValue(const std::string& base_text, const experiments::SweepSpec&
   }
 }
 
-// A cell's inputs: its resolved scenario and the run options that change
-// what it stores (with or without the oracle's verdict, its profiles). The
-// store level enters only when it is not the default, so the keys of sweeps
-// that store figures only are those they always had.
-experiments::CellInputs scenarioInputs(const std::string& base_text, const experiments::SweepSpec& spec,
-                                       bool with_oracle) {
-  return [&base_text, &spec, with_oracle](const experiments::Cell& cell) {
-    nlohmann::json inputs{{"scenario", experiments::scenarioCellInputs(base_text, spec, cell)}, {"oracle", with_oracle}};
-    if (spec.store == experiments::StoreLevel::kProfiles) inputs["store"] = "profiles";
-    if (spec.store == experiments::StoreLevel::kTrajectory) {
-      inputs["store"] = "trajectory";
-      inputs["sample_rate"] = spec.sample_rate;
-    }
-    return inputs.dump();
-  };
-}
-
 // One cell in its worker: the summary, and the arrays when the sweep stores them.
 std::string runScenarioCell(const std::string& base_text, const experiments::SweepSpec& spec,
                             experiments::ScenarioRunOptions run_options, const experiments::Cell& cell) {
@@ -115,7 +98,7 @@ void printStatus(const std::string& dir) {
   const experiments::SweepSpec spec =
       on_disk ? experiments::loadSweepSpec(spec_path) : experiments::parseSweepSpec(spec_text, spec_path);
   const std::string base_text = readTextFile(spec.scenario_path);
-  const auto status = experiments::sweepStatus(spec, dir, scenarioInputs(base_text, spec, with_oracle));
+  const auto status = experiments::sweepStatus(spec, dir, experiments::scenarioSweepInputs(base_text, spec, with_oracle));
   std::cout << dir << ": sweep " << spec_path << (on_disk ? "" : " (file gone: its stored text)") << ", shard "
             << status.shard << "\n  cells:   " << status.cells << "\n  done:    " << status.done << " ("
             << status.failed << " failed: solver_error)\n  missing: " << status.missing << "\n  stale:   "
@@ -158,7 +141,7 @@ void runSweepCommand(const SweepArguments& args) {
   const auto summary = experiments::runSweep(
       spec, options,
       [&](const experiments::Cell& cell) { return runScenarioCell(base_text, spec, run_options, cell); },
-      scenarioInputs(base_text, spec, run_options.with_oracle));
+      experiments::scenarioSweepInputs(base_text, spec, run_options.with_oracle));
 
   const experiments::ResultStore store(summary.database, experiments::StoreMode::kReadOnly);
   const std::string csv = (std::filesystem::path(options.out_dir) / "results.csv").string();

@@ -19,3 +19,8 @@ sweep:
     # steps a cell takes about 5 s at N = 15 and over a minute at N = 30.
     - {solver: nlopt, N: 30}
     - {solver: nlopt, N: 50}
+    # Ceres's augmented Lagrangian needs thousands of LM steps on the
+    # time-optimal problem (bang-bang): on the default problem a cell takes
+    # about 16 s at N = 15 and two minutes at N = 30.
+    - {solver: ceres, objective: time, N: 30}
+    - {solver: ceres, objective: time, N: 50}

@@ -1,4 +1,5 @@
 #include "catchopt/experiments/cell_identity.hpp"
+#include "catchopt/experiments/sweep_runner.hpp"
 
 #include <openssl/evp.h>
 #include <yaml-cpp/yaml.h>
@@ -168,6 +169,18 @@ std::string scenarioCellInputs(const std::string& base_text, const SweepSpec& sp
 
 std::string parameterCellInputs(const Cell& cell) {
   return json{{"parameters", json::parse(cell.toJson())}}.dump();
+}
+
+CellInputs scenarioSweepInputs(const std::string& base_text, const SweepSpec& spec, bool with_oracle) {
+  return [&base_text, &spec, with_oracle](const Cell& cell) {
+    nlohmann::json inputs{{"scenario", scenarioCellInputs(base_text, spec, cell)}, {"oracle", with_oracle}};
+    if (spec.store == StoreLevel::kProfiles) inputs["store"] = "profiles";
+    if (spec.store == StoreLevel::kTrajectory) {
+      inputs["store"] = "trajectory";
+      inputs["sample_rate"] = spec.sample_rate;
+    }
+    return inputs.dump();
+  };
 }
 
 }  // namespace catchopt::experiments

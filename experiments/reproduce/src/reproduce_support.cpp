@@ -107,9 +107,15 @@ SweepRun runScenarioSweep(const Context& context, const fs::path& spec_path, con
   experiments::ScenarioRunOptions run_options;
   run_options.with_oracle = true;
   const auto start = std::chrono::steady_clock::now();
-  experiments::runSweep(spec, sweepOptions(context, folder), [&](const experiments::Cell& cell) {
-    return experiments::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options).summary.dump();
-  });
+  // The cells are keyed as `catchopt sweep` keys them, so that a finding's
+  // database resumes with the command line.
+  experiments::runSweep(
+      spec, sweepOptions(context, folder),
+      [&](const experiments::Cell& cell) {
+        return experiments::solveScenario(experiments::cellScenario(base_text, spec, cell.values), run_options)
+            .summary.dump();
+      },
+      experiments::scenarioSweepInputs(base_text, spec, run_options.with_oracle));
   SweepRun run = readBack(folder, secondsSince(start));
   experiments::ResultStore store((folder / "results.sqlite").string());
   experiments::writeSolverComparison(store, (folder / "summary.md").string());

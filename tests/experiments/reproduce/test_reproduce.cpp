@@ -243,4 +243,42 @@ TEST(ReproduceLibrary, AFailingFindingIsRecordedAndTheOthersKept) {
   if (!HasFailure()) fs::remove_all(folder);
 }
 
+TEST(ReproduceLibrary, TheReportsProblemRunsByNameAndIsWrittenBesideTheDefaults) {
+  // time_vs_energy on the reference path: the report's problem (no speed
+  // limits, midpoint collocation, Coulomb friction only, no armature) gives
+  // the peak time optimum 0.110 s, the defaults 0.173 s
+  // (results/reference/comparison.md).
+  const auto folder = scratch("beside");
+  catchopt::reproduce::ReproduceOptions report;
+  report.out_dir = (folder / "report_problem").string();
+  report.only = {"time_vs_energy"};
+  report.jobs = 1;
+  report.report_problem = true;
+  const auto first = catchopt::reproduce::runReproduce(report);
+  ASSERT_EQ(first.findings.size(), 1u);
+  EXPECT_NE(first.findings[0].ours.find("peak limits 0.110 s"), std::string::npos) << first.findings[0].ours;
+  const std::string findings = slurp(folder / "report_problem" / "findings.json");
+  EXPECT_NE(findings.find("\"report_problem\": true"), std::string::npos) << findings;
+
+  catchopt::reproduce::ReproduceOptions defaults = report;
+  defaults.report_problem = false;
+  defaults.out_dir = (folder / "defaults").string();
+  defaults.beside_dir = report.out_dir;
+  const auto second = catchopt::reproduce::runReproduce(defaults);
+  ASSERT_EQ(second.findings.size(), 1u);
+  EXPECT_NE(second.findings[0].ours.find("peak limits 0.173 s"), std::string::npos) << second.findings[0].ours;
+  const std::string text = slurp(folder / "defaults" / "REPORT.md");
+  EXPECT_NE(text.find("Problem solved: the physically faithful defaults"), std::string::npos);
+  EXPECT_NE(text.find("**On the report's problem** ([section](../report_problem/REPORT.md#time_vs_energy))"),
+            std::string::npos);
+  EXPECT_NE(text.find("peak limits 0.110 s"), std::string::npos);
+
+  catchopt::reproduce::ReproduceOptions nowhere = defaults;
+  nowhere.beside_dir = (folder / "missing").string();
+  std::string error;
+  EXPECT_FALSE(nowhere.IsValid(&error));
+  EXPECT_NE(error.find("findings.json"), std::string::npos) << error;
+  if (!HasFailure()) fs::remove_all(folder);
+}
+
 }  // namespace

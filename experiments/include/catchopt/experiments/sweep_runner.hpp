@@ -66,6 +66,14 @@ using CellRunner = std::function<std::string(const Cell& cell)>;
 /// SHA-256. Runs in the parent, once per cell.
 using CellInputs = std::function<std::string(const Cell& cell)>;
 
+/// A scenario sweep's cell inputs, the same for `catchopt sweep` and
+/// `catchopt reproduce`: the cell's resolved scenario (scenarioCellInputs)
+/// and the run options that change what it stores (with or without the
+/// oracle's verdict, its profiles). The store level enters only when it is
+/// not the default, so sweeps that store figures only keep their keys.
+/// base_text and spec must outlive the returned function.
+CellInputs scenarioSweepInputs(const std::string& base_text, const SweepSpec& spec, bool with_oracle);
+
 struct SweepSummary {
   long long total = 0;    ///< cells in this shard
   long long skipped = 0;  ///< already stored (resume)
