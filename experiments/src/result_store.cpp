@@ -81,6 +81,24 @@ void execute(sqlite3* db, const std::string& sql) {
   }
 }
 
+// Deletes the cells matching where_sql (a fixed condition of this file,
+// never input) and their profiles in one transaction; returns the cells
+// deleted.
+long long deleteCellsWhere(sqlite3* db, const std::string& where_sql) {
+  execute(db, "BEGIN IMMEDIATE");
+  try {
+    execute(db, "DELETE FROM profiles WHERE cell_key IN (SELECT cell_key FROM cells WHERE " + where_sql + ")");
+    execute(db, "DELETE FROM cells WHERE " + where_sql);
+    const long long deleted = sqlite3_changes(db);
+    execute(db, "COMMIT");
+    return deleted;
+  } catch (...) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+
 // Looks a figure up in the result first, then in the cell's parameters.
 const nlohmann::json* lookup(const nlohmann::json& result, const nlohmann::json& parameters, const std::string& name) {
   if (result.is_object() && result.contains(name)) return &result[name];
@@ -374,34 +392,10 @@ long long ResultStore::profileBytes() const {
 
 // Profiles go with their cell (one transaction: never a cell without its
 // arrays or arrays without their cell).
-long long ResultStore::pruneStale() {
-  execute(impl_->db, "BEGIN IMMEDIATE");
-  try {
-    execute(impl_->db, "DELETE FROM profiles WHERE cell_key IN (SELECT cell_key FROM cells WHERE in_spec = 0)");
-    execute(impl_->db, "DELETE FROM cells WHERE in_spec = 0");
-    const long long deleted = sqlite3_changes(impl_->db);
-    execute(impl_->db, "COMMIT");
-    return deleted;
-  } catch (...) {
-    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
-}
+long long ResultStore::pruneStale() { return deleteCellsWhere(impl_->db, "in_spec = 0"); }
 
 long long ResultStore::removeRetryableFailures() {
-  // A failed cell has no profiles; the first DELETE is for safety only.
-  execute(impl_->db, "BEGIN IMMEDIATE");
-  try {
-    execute(impl_->db,
-            "DELETE FROM profiles WHERE cell_key IN (SELECT cell_key FROM cells WHERE failure IN ('signal', 'timeout'))");
-    execute(impl_->db, "DELETE FROM cells WHERE failure IN ('signal', 'timeout')");
-    const long long deleted = sqlite3_changes(impl_->db);
-    execute(impl_->db, "COMMIT");
-    return deleted;
-  } catch (...) {
-    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+  return deleteCellsWhere(impl_->db, "failure IN ('signal', 'timeout')");
 }
 
 void ResultStore::checkpoint() {
