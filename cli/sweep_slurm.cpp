@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <regex>
+#include <cctype>
 
 #include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
@@ -60,12 +60,35 @@ void writeScript(const fs::path& path, const std::string& text) {
   fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
 }
 
+// Slurm's --time forms M, M:S, H:M:S, D-H, D-H:M, D-H:M:S: the pattern
+// (\d+-)?\d+(:\d\d){0,2}, matched by hand (std::regex trips GCC 12's
+// maybe-uninitialized warning in the sanitized build).
+bool isSlurmTime(const std::string& text) {
+  std::size_t at = 0;
+  const auto digits = [&](std::size_t least, std::size_t most) {
+    std::size_t count = 0;
+    while (at < text.size() && count < most && std::isdigit(static_cast<unsigned char>(text[at]))) ++at, ++count;
+    return count >= least;
+  };
+  const std::size_t unlimited = text.size() + 1;
+  if (!digits(1, unlimited)) return false;
+  if (at < text.size() && text[at] == '-') {
+    ++at;
+    if (!digits(1, unlimited)) return false;
+  }
+  for (int group = 0; group < 2 && at < text.size() && text[at] == ':'; ++group) {
+    ++at;
+    if (!digits(2, 2)) return false;
+  }
+  return at == text.size();
+}
+
 }  // namespace
 
 void submitSlurmSweep(const std::string& spec_path, const std::string& out_dir, const SlurmOptions& options) {
   if (options.array < 1) throw InputError("--array: need at least 1 task");
   if (options.cpus_per_task < 1) throw InputError("--cpus-per-task: need at least 1");
-  if (!std::regex_match(options.time, std::regex(R"((\d+-)?\d+(:\d\d){0,2})"))) {
+  if (!isSlurmTime(options.time)) {
     throw InputError("--time: expected HH:MM:SS (or D-HH:MM:SS), got '" + options.time + "'");
   }
   const fs::path out = fs::absolute(out_dir);

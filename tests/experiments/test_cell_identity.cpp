@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/cell_identity.hpp"
@@ -15,6 +14,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// text with every occurrence of from replaced by to.
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
 void writeFile(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 // A copy of the IRB 120 (its YAML and URDF) and a base scenario naming it,
@@ -25,7 +32,7 @@ struct SweepFolder {
   explicit SweepFolder(const std::string& name) : folder(testing::scratchFolder(name)) {
     fs::copy(CATCHOPT_SOURCE_DIR "/robots/irb120", folder / "irb120");
     scenario = readTextFile(CATCHOPT_SOURCE_DIR "/experiments/reference.yaml");
-    scenario = std::regex_replace(scenario, std::regex("robot: irb120 "), "robot: irb120/irb120.yaml ");
+    scenario = replaceAll(scenario, "robot: irb120 ", "robot: irb120/irb120.yaml ");
     urdf = readTextFile((folder / "irb120" / "irb120.urdf").string());
     writeFile(folder / "base.yaml", scenario);
   }
@@ -58,12 +65,12 @@ TEST(CellIdentity, AChangedBaseScenarioOrUrdfGivesNewKeys) {
   SweepFolder f("identity_inputs");
   const auto before = f.keys(kSweep);
   ASSERT_EQ(before.size(), 4u);
-  writeFile(f.folder / "base.yaml", std::regex_replace(f.scenario, std::regex("b_init: 2.5 "), "b_init: 2.0 "));
+  writeFile(f.folder / "base.yaml", replaceAll(f.scenario, "b_init: 2.5 ", "b_init: 2.0 "));
   const auto edited_scenario = f.keys(kSweep);
   writeFile(f.folder / "base.yaml", f.scenario);
   EXPECT_EQ(f.keys(kSweep), before);
   // One effort limit of the URDF, 6.3 -> 6: the same file names, new inputs.
-  const std::string weaker = std::regex_replace(f.urdf, std::regex("effort=\"6.3\""), "effort=\"6\"");
+  const std::string weaker = replaceAll(f.urdf, "effort=\"6.3\"", "effort=\"6\"");
   ASSERT_NE(weaker, f.urdf);
   writeFile(f.folder / "irb120" / "irb120.urdf", weaker);
   const auto edited_urdf = f.keys(kSweep);
@@ -90,7 +97,7 @@ TEST(CellIdentity, ResumeAfterAnEditRunsEveryCellAgainAndMixesNoRows) {
         [&](const Cell& cell) { return scenarioCellInputs(base, spec, cell); });
   };
   EXPECT_EQ(run(false).ran, 4);
-  writeFile(f.folder / "base.yaml", std::regex_replace(f.scenario, std::regex("b_init: 2.5 "), "b_init: 2.0 "));
+  writeFile(f.folder / "base.yaml", replaceAll(f.scenario, "b_init: 2.5 ", "b_init: 2.0 "));
   const auto after = run(true);
   EXPECT_EQ(after.ran, 4);
   EXPECT_EQ(after.skipped, 0);
