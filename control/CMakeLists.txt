@@ -9,5 +9,5 @@ add_library(catchopt_control ${CATCHOPT_CONTROL_SOURCES})
 add_library(catchopt::control ALIAS catchopt_control)
 target_include_directories(catchopt_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(catchopt_control PUBLIC catchopt::core catchopt::problems catchopt::solvers
-                                       PRIVATE Ceres::ceres nlohmann_json::nlohmann_json)
+                                       PRIVATE catchopt::solver_reachability Ceres::ceres nlohmann_json::nlohmann_json)
 catchopt_target_defaults(catchopt_control)

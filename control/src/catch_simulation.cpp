@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "catchopt/control/catchability.hpp"
 #include "catchopt/core/ball/catch_plan.hpp"
+#include "catchopt/core/enum_text.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/urdf.hpp"
 
@@ -81,15 +83,37 @@ PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, cons
 namespace {
 // A ball out of reach is a result (caught: false, with the reason), not an
 // error: the input was well formed, the throw just cannot be caught.
-ClosedLoopResult uncatchable(const std::string& reason) {
+ClosedLoopResult runCatch(const CatchSimulationConfig& config, Solver* solver);
+
+ClosedLoopResult uncatchable(const std::string& reason, CatchabilityStage stage) {
   ClosedLoopResult result;
   result.summary.caught = false;
+  result.summary.catchable = false;
+  result.summary.catchability = std::string(toString(stage));
   result.summary.message = "the ball cannot be caught: " + reason;
   return result;
 }
 }  // namespace
 
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
+  // The reader found no catch on the true flight: classify it for its stage.
+  const Catchability catchability = classifyCatchability(config);
+  // A path that fixes its own end is run even when the ball passes it by
+  // (pathEndTarget says how far): the run is what the caller asked for.
+  const bool fixed_path_end = config.first_path && config.path_fixes_end && !config.moving;
+  if (!fixed_path_end && (catchability.stage == CatchabilityStage::kNoCatchPoint ||
+                          catchability.stage == CatchabilityStage::kNoInverseKinematics))
+    return uncatchable(catchability.reason, catchability.stage);
+  if (!config.uncatchable_reason.empty()) return uncatchable(config.uncatchable_reason, CatchabilityStage::kNoCatchPoint);
+  ClosedLoopResult result = runCatch(config, solver);
+  result.summary.catchable = catchability.catchable;
+  result.summary.catchability = std::string(toString(catchability.stage));
+  if (!catchability.catchable && result.summary.message.empty()) result.summary.message = catchability.reason;
+  return result;
+}
+
+namespace {
+ClosedLoopResult runCatch(const CatchSimulationConfig& config, Solver* solver) {
   const Model model = config.robot.urdf_path.empty() ? loadUrdf(defaultRobotPath()) : config.robot.loadModel();
   if (config.q_init.size() != model.nq)
     throw InputError("q_init has " + std::to_string(config.q_init.size()) + " entries, the robot " +
@@ -133,17 +157,13 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
     setup.target = pathEndTarget(model, *config.first_path, truth, config, setup.message);
   } else if (!config.moving) {
     const CatchPlan plan = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
-    if (!plan.catchable) return uncatchable(plan.reason);
+    if (!plan.catchable) return uncatchable(plan.reason, CatchabilityStage::kNoCatchPoint);
     setup.target = toTarget(plan);
   } else {
     BallEstimatorOptions estimator_options = config.ball_estimator;
     estimator_options.ball = config.ball_parameters;
     camera = std::make_unique<BallObservationGenerator>(truth, config.observations);
     estimator = std::make_unique<BallTrajectoryEstimator>(estimator_options);
-    // Catchability is checked once on the true flight, so that a config whose
-    // ball never comes within reach is refused instead of idling.
-    const CatchPlan check = planCatch(model, data, *ik, truth, 0.0, config.q_init, config.catch_point);
-    if (!check.catchable) return uncatchable(check.reason);
     setup.provider = [&](double t, const Eigen::VectorXd&) -> std::optional<CatchTarget> {
       for (const BallObservation& obs : camera->until(t)) estimator->addObservation(obs);
       if (estimator->numObservations() < config.min_observations) return std::nullopt;
@@ -156,5 +176,6 @@ ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solv
   }
   return runClosedLoop(setup, *solver, config.loop);
 }
+}  // namespace
 
 }  // namespace catchopt

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <utility>
 
 #include "catchopt/control/catch_check.hpp"
@@ -20,6 +21,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the calling thread [ms]: what a step costs, whatever else the
+// machine runs.
+double threadCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
+}
+
+// The value of nearest rank q (in (0, 1]) of sorted values (not empty).
+double nearestRank(const std::vector<double>& sorted, double q) {
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::min(sorted.size() - 1, std::max<std::size_t>(rank, 1) - 1)];
 }
 
 // Median, 99th percentile (nearest rank) and maximum of values (not empty).
@@ -48,7 +63,9 @@ class PlantLoop {
         options_(options),
         n_(setup.controller_model->nq),
         controller_(*setup.controller_model, solver, options),
-        catch_check_(options, setup.ball) {}
+        catch_check_(options, setup.ball),
+        predictor_(*setup.controller_model, options.predictor, plant_.kp(), plant_.kd(), plant_.options().saturate,
+                   options.sample_time) {}
 
   ClosedLoopResult run();
 
@@ -64,10 +81,13 @@ class PlantLoop {
   const int n_;
   ShrinkingHorizonController controller_;
   CatchCheck catch_check_;
+  StatePredictor predictor_;
+  PendingCommands pending_;
+  Eigen::VectorXd q_plan_, qd_plan_;  ///< the state the controller plans from
   double next_camera_ = 0.0, t_end_ = 5.0;
   double t_motion_start_ = -1.0, t_hold_ = -1.0, energy_at_hold_ = 0.0;
   ClosedLoopResult result_;
-  std::vector<double> solve_times_, solve_cpu_times_;
+  std::vector<double> solve_times_, solve_cpu_times_, step_cpu_times_;
 };
 
 // A new target estimate: the first starts the motion, a moved one
@@ -137,6 +157,10 @@ ClosedLoopResult PlantLoop::run() {
     t_motion_start_ = 0.0;
     t_end_ = setup_.target->t_catch + options_.time_after_catch;
   }
+  // Before the first computed command arrives the drives hold q_init.
+  pending_.reset(options_.actuation_delay_samples, controller_.command());
+  const bool compensate = options_.predictor != StatePredictorKind::kNone;
+  const double delay = options_.actuation_delay_samples * ts;
   Eigen::VectorXd qm(n_), qdm(n_);
   for (long k = 0;; ++k) {
     const double t = k * ts;
@@ -147,13 +171,21 @@ ClosedLoopResult PlantLoop::run() {
     sample.qd = plant_.qd();
     plant_.measure(qm, qdm);
     const auto step_start = Clock::now();
+    const double step_cpu_start = threadCpuMs();
     if (setup_.provider && t + 1e-12 >= next_camera_) onCameraFrame(t, qm);
-    const PlantCommand& command = controller_.step(t, qm, qdm, sample);
+    // With a delay the command acts from t + delay: planned from the state
+    // predicted there (state_predictor.hpp), or, uncompensated, from the
+    // measurement as if it were current.
+    predictor_.predict(qm, qdm, pending_, q_plan_, qd_plan_);
+    const PlantCommand& computed = controller_.step(compensate ? t + delay : t, q_plan_, qd_plan_, sample);
+    const PlantCommand& command = pending_.exchange(computed);
     if (controller_.holding() && t_hold_ < 0.0) {
       t_hold_ = t;
       energy_at_hold_ = plant_.normalizedEnergy();
     }
     sample.step_ms = msSince(step_start);
+    sample.step_cpu_ms = threadCpuMs() - step_cpu_start;
+    step_cpu_times_.push_back(sample.step_cpu_ms);
     if (sample.grid_points > 0) {
       solve_times_.push_back(sample.solve_ms);
       solve_cpu_times_.push_back(sample.solve_cpu_ms);
@@ -177,12 +209,22 @@ void PlantLoop::summarize() {
   summary.t_catch = controller_.target().t_catch;
   summary.solves = controller_.solves();
   summary.failed_solves = controller_.failedSolves();
+  summary.least_time_fallbacks = controller_.leastTimeFallbacks();
   summary.solves_over_sample_time = controller_.solvesOverSampleTime();
   summary.regenerations = controller_.regenerations();
   summary.terminated = controller_.terminated();
   if (!solve_times_.empty()) {
     percentiles(solve_times_, summary.median_solve_ms, summary.p99_solve_ms, summary.max_solve_ms);
     percentiles(solve_cpu_times_, summary.median_solve_cpu_ms, summary.p99_solve_cpu_ms, summary.max_solve_cpu_ms);
+  }
+  if (!step_cpu_times_.empty()) {
+    std::vector<double> sorted = step_cpu_times_;
+    std::sort(sorted.begin(), sorted.end());
+    summary.median_step_cpu_ms = nearestRank(sorted, 0.5);
+    summary.p999_step_cpu_ms = nearestRank(sorted, 0.999);
+    summary.max_step_cpu_ms = sorted.back();
+    summary.steps_over_sample_time = static_cast<int>(
+        std::count_if(sorted.begin(), sorted.end(), [&](double ms) { return ms > 1e3 * ts; }));
   }
   result_.final_target = controller_.target();
   summary.message = setup_.message;

@@ -29,6 +29,9 @@ bool ClosedLoopOptions::IsValid(std::string* error) const {
   if (!(nonNegative(time_after_catch) && time_after_catch <= caps::kMaxTimeAfterCatch)) {
     return fail("time_after_catch must be in [0, 60] s (the cap on simulated time after the catch)");
   }
+  if (actuation_delay_samples < 0 || actuation_delay_samples > caps::kMaxDelaySamples) {
+    return fail("actuation_delay_samples must be in [0, " + std::to_string(caps::kMaxDelaySamples) + "]");
+  }
   if (!positive(catch_radius)) return fail("catch_radius must be > 0");
   if (!positive(rest_speed)) return fail("rest_speed must be > 0");
   if (!nonNegative(tool_offset)) return fail("tool_offset must be >= 0");

@@ -11,6 +11,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path/quartic_path.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
 #include "catchopt/solvers/sequential_convex.hpp"
 
 namespace catchopt {
@@ -325,9 +326,23 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   if (status != SolveStatus::kOptimal || !verified) {
     ++failed_solves_;
     sample.status = "fallback:" + std::string(toString(status));
+    if (options_.least_time_fallback && problem_ && problem_->data().t_catch && solveLeastTime(sample)) {
+      sample.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+      sample.solve_cpu_ms = 1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+      return true;
+    }
     return false;
   }
   sample.status = "optimal";
+  storeSolution();
+  stored_.point.x = result->x;
+  stored_.point.multipliers = result->multipliers;
+  stored_.point.lower_bound_multipliers = result->lower_bound_multipliers;
+  stored_.point.upper_bound_multipliers = result->upper_bound_multipliers;
+  return true;
+}
+
+void ShrinkingHorizonController::storeSolution() {
   stored_.valid = true;
   stored_.a = solution_a_;
   stored_.b = solution_b_;
@@ -336,10 +351,27 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   for (int i = 0; i < N; ++i) stored_.s[i] = problem_->data().gridPoint(i);
   stored_.tau_mid = verification_.tau_mid;
   stored_.dt = verification_.dt;
-  stored_.point.x = result->x;
-  stored_.point.multipliers = result->multipliers;
-  stored_.point.lower_bound_multipliers = result->lower_bound_multipliers;
-  stored_.point.upper_bound_multipliers = result->upper_bound_multipliers;
+}
+
+bool ShrinkingHorizonController::solveLeastTime(ClosedLoopSample& sample) {
+  // The least-time profile under the very rows the failed solve had (the
+  // reachability analysis is exact on them), checked by the verifier on the
+  // same data without T_catch: every torque and speed limit must hold.
+  const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_->pathConstraints(), problem_->data());
+  if (!profile.report.feasible || !std::isfinite(profile.duration)) return false;
+  relaxed_data_ = problem_->data();
+  relaxed_data_.t_catch.reset();
+  solution_a_ = profile.a;
+  solution_b_ = profile.b;
+  verifyPathSolution(problem_->pathConstraints(), relaxed_data_, problem_->objectiveSpec(), solution_a_, solution_b_,
+                     VerificationTolerances{}, verification_);
+  if (!verification_.passed) return false;
+  ++least_time_fallbacks_;
+  sample.status += "+least_time";
+  storeSolution();
+  // No multipliers belong to this point: the next solve starts from the
+  // shifted profile alone (prepareWarmStart).
+  stored_.point.x.resize(0);
   return true;
 }
 

@@ -122,18 +122,22 @@ void readPathAndBall(const ConfigDocument& document, const RobotDescription& rob
   const experiments::PathConfig path = experiments::readPathConfig(node, document.baseDir());
   if (path.q_catch) node.fail("q_catch", "simulate: q_catch comes from the ball's catch point: leave it out");
   c.q_init = path.start();  // the plant starts at rest at q(0)
-  // The cubic loop plans its own catch (simulateCatch): a throw out of reach
-  // is then its result (caught: false, with the reason); the other kinds
-  // build their first path to the catch pose here and need one.
-  const bool heuristic_needed = (path.needsCatch() || c.moving) && path.kind != "cubic";
+  // A throw out of reach is a result, not bad input (simulateCatch: caught
+  // and catchable false, with the reason): the first path to a catch pose
+  // that does not exist is then not made.
   const experiments::BallSection ball =
-      experiments::readBallSection(document.section("ball"), robot, c.q_init, heuristic_needed);
+      experiments::readBallSection(document.section("ball"), robot, c.q_init, false);
   c.ball.t = 0.0;
   c.ball.position = ball.flight.position;
   c.ball.velocity = ball.flight.velocity;
   c.ball_parameters = ball.parameters;
   c.catch_point = ball.catch_point;
   c.loop.tool_offset = c.catch_point.tool_offset;
+  const bool needs_plan = path.needsCatch() || c.moving;
+  if (needs_plan && !ball.plan.catchable) {
+    c.uncatchable_reason = ball.plan.reason;
+    return;
+  }
   if (path.kind != "cubic") return readFirstPath(node, path, ball, robot, c);
   // The loop's own default slope is the chord q_catch - q_init (factors [1, 1], dq left empty).
   const bool explicit_tangents = path.dq_start.has_value();
@@ -176,6 +180,9 @@ void readLoop(const YamlReader& node, CatchSimulationConfig& c) {
   o.estimator.search_half_width = node.optionalDouble("search_half_width").value_or(o.estimator.search_half_width);
   o.estimator.discrete_samples = node.optionalInt("discrete_samples").value_or(o.estimator.discrete_samples);
   o.interpolation.measured_slope = node.optionalBool("measured_slope").value_or(o.interpolation.measured_slope);
+  o.least_time_fallback = node.optionalBool("least_time_fallback").value_or(o.least_time_fallback);
+  o.actuation_delay_samples = node.optionalInt("actuation_delay_samples").value_or(o.actuation_delay_samples);
+  readEnum(node, "predictor", o.predictor);
   o.time_after_catch = node.optionalDouble("time_after_catch").value_or(o.time_after_catch);
   o.catch_radius = node.optionalDouble("catch_radius").value_or(o.catch_radius);
   o.rest_speed = node.optionalDouble("rest_speed").value_or(o.rest_speed);
@@ -241,6 +248,12 @@ const std::vector<ConfigKey>& loopConfigKeys() {
       {"loop.search_half_width", "number", "0.05", "", "half width of the estimator's search about the last s"},
       {"loop.discrete_samples", "integer", "200", "", "samples of the discrete estimator"},
       {"loop.measured_slope", "boolean", "true", "", "interpolate the torque with the measured path slope"},
+      {"loop.least_time_fallback", "boolean", "true", "",
+       "a failed solve under T_catch is replaced by the verified least-time motion"},
+      {"loop.actuation_delay_samples", "integer", "1", "samples",
+       "from the measurement a command is computed from to the drives applying it"},
+      {"loop.predictor", "string", "model", "",
+       "delay compensation: model (the controller's model over the delay), linear (constant velocity) or none"},
       {"loop.time_after_catch", "number", "0.2", "s", "simulated time after T_catch"},
       {"loop.catch_radius", "number", "0.02", "m", "a catch: the tool within this distance of the ball"},
       {"loop.rest_speed", "number", "0.1", "m/s", "a catch: the tool slower than this"},

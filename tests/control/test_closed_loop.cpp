@@ -128,10 +128,25 @@ TEST(ClosedLoop, SurvivesForcedSolverFailures) {
 }
 
 TEST(ClosedLoop, AllFailingStillEndsWithAResult) {
+  // Without the least-time fallback nothing ever moves the arm.
+  CatchSimulationConfig config = perfect();
+  config.loop.least_time_fallback = false;
+  FailingSolver solver(0, 1 << 30);
+  const ClosedLoopResult result = simulateCatch(config, &solver);
+  EXPECT_EQ(result.summary.failed_solves, result.summary.solves);
+  EXPECT_EQ(result.summary.least_time_fallbacks, 0);
+  EXPECT_FALSE(result.summary.caught);
+}
+
+TEST(ClosedLoop, TheLeastTimeFallbackReplacesEveryFailedSolve) {
+  // Every solve fails while T_catch is imposed: each is replaced by the
+  // verified least-time motion, which takes the arm to the catch pose.
   FailingSolver solver(0, 1 << 30);
   const ClosedLoopResult result = simulateCatch(perfect(), &solver);
+  EXPECT_GT(result.summary.solves, 0);
   EXPECT_EQ(result.summary.failed_solves, result.summary.solves);
-  EXPECT_FALSE(result.summary.caught);
+  EXPECT_EQ(result.summary.least_time_fallbacks, result.summary.failed_solves);
+  EXPECT_LT(result.summary.final_joint_error, 0.05);
 }
 
 void expectRefused(const std::string& yaml, const std::string& fragment) {

@@ -9,5 +9,5 @@ catchopt_add_test(test_core_no_allocation
 # Ball flight, catch point, inverse kinematics, quartic and spline paths. The
 # ball estimator lives in control (its drag fit needs Ceres).
 catchopt_add_test(test_planning_core
-  SOURCES test_ball.cpp test_catch_point.cpp test_inverse_kinematics.cpp test_paths.cpp test_tool_frame.cpp test_knot_spline_paths.cpp
+  SOURCES test_ball.cpp test_catch_point.cpp test_inverse_kinematics.cpp test_paths.cpp test_tool_frame.cpp test_knot_spline_paths.cpp test_throw_generator.cpp
   LIBS catchopt::control catchopt::core catchopt::test_support)

@@ -1,6 +1,6 @@
 catchopt_add_test(test_experiments_sweep
   SOURCES test_sweep_spec.cpp test_result_store.cpp test_sweep_runner.cpp test_cell_identity.cpp test_yaml_reader.cpp test_scenario_overrides.cpp test_scenario_ball.cpp test_sweep_tables.cpp test_cell_profiles.cpp
-          test_config.cpp
+          test_config.cpp test_catch_statistics.cpp
           test_robot_description.cpp
   LIBS catchopt::experiments catchopt::test_support SQLite::SQLite3)
 

@@ -51,6 +51,10 @@ struct CatchSimulationConfig {
   /// simulateCatch). false: the path was made to end at the catch plan's
   /// q_catch (cubic, quartic, smooth).
   bool path_fixes_end = false;
+  /// Set by a reader that found no catch on the true flight (no catch point
+  /// or no IK solution): simulateCatch then returns the run as a result
+  /// (caught and catchable false, the reason in the message) without a loop.
+  std::string uncatchable_reason;
 };
 
 /// When the flight passes nearest point within [0, horizon], before it
@@ -75,13 +79,15 @@ PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, cons
                           const CatchPointOptions& options);
 
 /// Runs the configured simulation. solver: nullptr to build config.solver
-/// with config.solver_options; otherwise used as given. Throws InputError
-/// if the catch-point heuristic finds no catch (no catch point or no IK
-/// solution) where it plans the catch: always with a moving catch point,
-/// and for a fixed one unless path_fixes_end. A path that fixes its own end
-/// and that the ball never passes within loop.catch_radius is run all the
-/// same (T_catch at the nearest approach) and reported not caught, with the
-/// distance in the summary's message: an uncatchable plan is a result.
+/// with config.solver_options; otherwise used as given. The throw is first
+/// classified (classifyCatchability, catchability.hpp) and the summary says
+/// whether it was catchable. A throw without a catch point or IK solution
+/// on its true flight is a result without a loop (caught: false, the reason
+/// in the message); one that is infeasible under the robot's limits is run
+/// all the same. A path that fixes its own end and that the ball never
+/// passes within loop.catch_radius is run too (T_catch at the nearest
+/// approach) and reported not caught, with the distance in the message.
+/// Throws InputError only on a malformed config.
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver = nullptr);
 
 }  // namespace catchopt

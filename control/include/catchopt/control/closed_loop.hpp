@@ -56,6 +56,7 @@
 #include <vector>
 
 #include "catchopt/control/path_estimator.hpp"
+#include "catchopt/control/state_predictor.hpp"
 #include "catchopt/control/termination.hpp"
 #include "catchopt/control/torque_interpolation.hpp"
 #include "catchopt/core/ball/ball_flight.hpp"
@@ -104,6 +105,13 @@ struct ClosedLoopOptions {
   double termination_tolerance = 1.0;
   TerminationAveraging averaging = TerminationAveraging::kCount;
   ResolvePolicy resolve = ResolvePolicy::kEverySample;
+  /// A solve that fails while T <= T_catch - t is imposed is replaced by the
+  /// least-time motion on the same grid (the reachability analysis, O(N)),
+  /// verified against every limit but T_catch: when the remaining time is
+  /// too short (a regenerated path, a late estimate) the arm goes as fast as
+  /// its limits allow instead of following a stale plan. false: the last
+  /// good solution is kept (the report's loop).
+  bool least_time_fallback = true;
   /// Warm-start each solve from the previous solution shifted onto the new
   /// grid, with its multipliers where the backend takes a dual warm start
   /// (Solver::setWarmStart: ipopt, ipm).
@@ -121,6 +129,16 @@ struct ClosedLoopOptions {
   /// sample linearizes the viscous term once, around the previous solution
   /// shifted onto the new grid: one solve per sample.
   Friction friction = Friction::kCoulombViscous;
+  /// Samples from the measurement a command is computed from to the moment
+  /// the drives apply it (state_predictor.hpp), >= 0: on a real robot at
+  /// least one (the computation, then the bus). 0: the command acts at the
+  /// instant of its measurement.
+  int actuation_delay_samples = 1;
+  /// How the controller compensates the delay (state_predictor.hpp): kModel
+  /// (default) plans from the controller's model integrated over the delay
+  /// under the commands already sent; kLinear extrapolates at constant
+  /// velocity; kNone plans from the measurement as if it were current.
+  StatePredictorKind predictor = StatePredictorKind::kModel;
   /// Simulated time after the (last) T_catch [s], >= 0.
   double time_after_catch = 0.2;
   /// A catch: the tool within catch_radius [m] of the ball at its arrival
@@ -183,7 +201,8 @@ struct ClosedLoopSample {
   /// The same in CPU time of the process: on a shared machine the wall time
   /// also counts the time other programs held the core.
   double solve_cpu_ms = 0.0;
-  double step_ms = 0.0;      ///< the whole controller step
+  double step_ms = 0.0;      ///< the whole controller step (predict, estimate, update, solve, interpolate), wall time
+  double step_cpu_ms = 0.0;  ///< the same in CPU time of the calling thread
   double b_init = 0.0;       ///< b_init this step's solve was posed with (0: no solve) [1/s^2]
   int grid_points = 0;       ///< N of this step's solve (0: none)
   std::string status;        ///< solve status, or "termination" / "hold" / "wait" / "fallback:<status>"
@@ -194,6 +213,10 @@ struct ClosedLoopSample {
 
 struct ClosedLoopSummary {
   bool caught = false;
+  /// Whether the throw can be caught at all (control/catchability.hpp),
+  /// filled by simulateCatch; nullopt for a loop run without a ball check.
+  std::optional<bool> catchable;
+  std::string catchability;  ///< its stage ("catchable", "infeasible", ...), with catchable
   double catch_position_error_m = 0.0;
   double catch_velocity_error = 0.0;  ///< tool speed at the ball's arrival [m/s]
   double duration_s = 0.0;            ///< start of motion to the hold at q_end
@@ -202,8 +225,16 @@ struct ClosedLoopSummary {
   double max_solve_cpu_ms = 0.0, p99_solve_cpu_ms = 0.0, median_solve_cpu_ms = 0.0;  ///< CPU time per solve
   /// Solves whose wall time exceeded the sample time Ts (missed deadlines).
   int solves_over_sample_time = 0;
+  /// CPU time per controller step [ms] (every sample of the run, solve or
+  /// not): median, 99.9th percentile (nearest rank), maximum; and the steps
+  /// whose CPU time exceeded Ts: the real-time figure of a step, which a
+  /// shared machine's wall time would blur.
+  double median_step_cpu_ms = 0.0, p999_step_cpu_ms = 0.0, max_step_cpu_ms = 0.0;
+  int steps_over_sample_time = 0;
   int solves = 0;
   int failed_solves = 0;
+  /// Failed solves replaced by the least-time motion (least_time_fallback).
+  int least_time_fallbacks = 0;
   int regenerations = 0;
   double t_catch = 0.0;               ///< the final target's arrival time [s]
   double final_joint_error = 0.0;     ///< |q(t_catch) - q_catch| [rad]

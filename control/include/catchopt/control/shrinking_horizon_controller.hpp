@@ -85,6 +85,8 @@ class ShrinkingHorizonController {
   /// Solves so far, those that failed (kept the last good solution), and
   /// those whose wall time exceeded the sample time.
   int solves() const { return solves_; }
+  /// Failed solves replaced by the least-time motion (ClosedLoopOptions::least_time_fallback).
+  int leastTimeFallbacks() const { return least_time_fallbacks_; }
   int failedSolves() const { return failed_solves_; }
   int solvesOverSampleTime() const { return solves_over_sample_time_; }
 
@@ -109,6 +111,10 @@ class ShrinkingHorizonController {
   /// (the previous solution shifted; the first time, the offline programme's).
   void linearizeViscousFriction(const PathParameterData& built);
   bool acceptSolution(const SolveResult& result, ClosedLoopSample& sample);
+  /// The least-time fallback of a solve that cannot meet T_catch.
+  bool solveLeastTime(ClosedLoopSample& sample);
+  /// Stores (solution_a_, solution_b_) with verification_'s figures.
+  void storeSolution();
   void interpolate(double s_now, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm, bool solved_now,
                    ClosedLoopSample& sample);
 
@@ -130,7 +136,8 @@ class ShrinkingHorizonController {
   double s_old_ = 0.0, s_true_old_ = 0.0, b_ref_ = 0.0;
   bool first_solve_ = true, terminated_ = false, holding_ = false, tau_nlp_set_ = false, use_x0_ = false;
   int samples_left_ = 0, regenerations_ = 0;
-  int solves_ = 0, failed_solves_ = 0, solves_over_sample_time_ = 0;
+  int solves_ = 0, failed_solves_ = 0, solves_over_sample_time_ = 0, least_time_fallbacks_ = 0;
+  PathParameterData relaxed_data_;  ///< the problem's data without T_catch, for the fallback's check
 
   // The problem and its session, kept from sample to sample.
   PathParameterSettings settings_;

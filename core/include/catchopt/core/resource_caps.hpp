@@ -31,5 +31,7 @@ inline constexpr double kMaxCameraRateHz = 1e4;
 inline constexpr double kMaxTimeAfterCatch = 60.0;
 inline constexpr double kMinCameraPeriod = 1e-4;
 inline constexpr double kMaxCameraPeriod = 10.0;
+/// Actuation delay of the closed loop [samples]: a second at 1 kHz.
+inline constexpr int kMaxDelaySamples = 1000;
 
 }  // namespace catchopt::caps
