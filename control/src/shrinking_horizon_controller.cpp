@@ -249,13 +249,24 @@ void ShrinkingHorizonController::linearizeViscousFriction(const PathParameterDat
     // onto the new grid as the warm start is.
     for (int i = 0; i < N; ++i) viscous_reference_[i] = std::max(0.0, stored_.bAt(built.gridPoint(i)));
   } else {
-    // No solution yet: the offline programme gives the first reference.
-    const SequentialConvexResult programme =
-        solveSequentialConvex(built, {options_.objective, options_.gamma}, options_.problem, solver_);
-    viscous_reference_.setZero();
-    if (programme.result.hasSolution()) {
-      Eigen::VectorXd a;
-      programme.problem->unpack(programme.result.x, a, viscous_reference_);
+    // No solution yet: the least-time profile of the exact problem (the
+    // reachability analysis re-linearized at its own profile, O(N) per
+    // pass) is the first reference. Every optimum of the path lies below
+    // it, so within the chords' trust region, and one convex solve around
+    // it is conservative; the later samples move the reference to the
+    // solution, one linearization each. The full offline programme (several
+    // cold solves) is the fallback where the analysis finds nothing.
+    const TimeOptimalProfile least_time = computeRelinearizedTimeOptimalProfile(built);
+    if (least_time.report.feasible && least_time.b.size() == N) {
+      viscous_reference_ = least_time.b;
+    } else {
+      const SequentialConvexResult programme =
+          solveSequentialConvex(built, {options_.objective, options_.gamma}, options_.problem, solver_);
+      viscous_reference_.setZero();
+      if (programme.result.hasSolution()) {
+        Eigen::VectorXd a;
+        programme.problem->unpack(programme.result.x, a, viscous_reference_);
+      }
     }
   }
   builder_.setViscousReference(viscous_reference_);
