@@ -19,8 +19,10 @@ ProportionInterval wilsonInterval(int successes, int trials, double z) {
   const double centre = (p + z2 / (2.0 * n)) / scale;
   const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / scale;
   out.estimate = p;
-  out.lower = std::max(0.0, centre - half);
-  out.upper = std::min(1.0, centre + half);
+  // At 0 or n successes one end is exactly 0 or 1 (centre -+ half in exact
+  // arithmetic); rounding must not move it.
+  out.lower = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  out.upper = successes == trials ? 1.0 : std::min(1.0, centre + half);
   return out;
 }
 
