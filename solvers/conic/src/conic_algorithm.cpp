@@ -101,6 +101,8 @@ namespace {
 
 /// Corrections of dz towards the first row per step (run()).
 constexpr int kDualCorrections = 3;
+/// The dual row's error after the step, relative to the residual it leaves.
+constexpr double kCorrectionAccuracy = 1e-2;
 
 // The iteration on a prepared workspace from its (x, s, z, tau, kappa).
 class Iteration {
@@ -275,9 +277,16 @@ void Iteration::run() {
     // The same for the first row, G^T dz + c dtau = -(1 - sigma) R1: W^-1
     // loses digits near the optimum, so dz gets the least correction in the
     // H metric that restores the row, H^-1 G M^-1 (target - G^T dz).
+    // A pass is made only while the row's error would matter: against the
+    // residual the step leaves, (1 - alpha (1 - sigma)) ||R1||, or the
+    // tolerance (most iterations need none).
+    const double r1_norm = w.r1.norm();
+    const double allowed = kCorrectionAccuracy * std::max((1.0 - alpha * (1.0 - sigma)) * r1_norm,
+                                                          o_.feasibility_tolerance * w.tau * std::max(1.0, p_.c.norm()));
     for (int pass = 0; pass < kDualCorrections; ++pass) {
       multiplyGt(p_, w.dz, w.rhs_n);
       w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
+      if (alpha * w.rhs_n.norm() <= allowed) break;
       w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
       multiplyG(p_, w.x1, w.tmp_m);
       w.cones.applyWinv(w.tmp_m, w.tmp_m2);
