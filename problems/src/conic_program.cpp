@@ -57,18 +57,22 @@ void PathConicView::layoutOf(const PathParameterData& data, Layout& layout) {
   layout.num_joints = data.numJoints();
   layout.b_end_fixed = data.b_end.has_value();
   layout.t_catch = totalTimeLimit(constraints_, data).has_value();
-  rows_.resize(static_cast<std::size_t>(rowsPerInterval(constraints_, data)));
+  // Every interval's rows, kept for appendHalfPlanes (one pass over the constraints).
+  const auto per_interval = static_cast<std::size_t>(rowsPerInterval(constraints_, data));
+  rows_.resize(per_interval * static_cast<std::size_t>(std::max(data.numIntervals(), 0)));
   std::vector<IntervalRow>& rows = rows_;
   for (int i = 0; i < data.numIntervals(); ++i) {
     std::size_t k = 0;
+    const std::size_t first = static_cast<std::size_t>(i) * per_interval;
     for (const auto& constraint : constraints_) {
       const int count = constraint->rowsPerInterval(data);
       if (count == 0) continue;
-      const std::span<IntervalRow> span(rows.data() + k, static_cast<std::size_t>(count));
+      const std::span<IntervalRow> span(rows.data() + first + k, static_cast<std::size_t>(count));
       constraint->intervalRows(data, i, span);
       k += static_cast<std::size_t>(count);
     }
-    for (const IntervalRow& row : rows) {
+    for (std::size_t r = first; r < first + per_interval; ++r) {
+      const IntervalRow& row = rows[r];
       layout.row_lower.push_back(row.lower > -kInfinity);
       layout.row_upper.push_back(row.upper < kInfinity);
     }
@@ -131,12 +135,10 @@ void PathConicView::energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen:
   }
 }
 
-namespace {
-
 // Writes the rows of G and h: while sizing, collects triplets and h; while
 // refilling, writes the values into the slots found after sizing, in the
 // same order.
-class RowWriter {
+class PathConicView::RowWriter {
  public:
   RowWriter(bool sizing, std::vector<Eigen::Triplet<double>>& triplets, const std::vector<int>& slots, double* values,
             std::vector<double>& h_sized, Eigen::VectorXd& h)
@@ -180,8 +182,6 @@ class RowWriter {
   int row_ = -1, entry_ = 0;
 };
 
-}  // namespace
-
 namespace {
 /// The box edge standing in for an absent upper bound on b: a polygon that
 /// reaches it is unbounded there, and keeps every row.
@@ -190,18 +190,15 @@ constexpr double kArtificialBound = 1e9;
 
 void PathConicView::appendHalfPlanes(const PathParameterData& data, int i, std::size_t& canonical,
                                      std::vector<HalfPlane>& planes) {
-  std::size_t k = 0;
-  for (const auto& constraint : constraints_) {
-    const int count = constraint->rowsPerInterval(data);
-    if (count == 0) continue;
-    constraint->intervalRows(data, i, std::span<IntervalRow>(rows_.data() + k, static_cast<std::size_t>(count)));
-    k += static_cast<std::size_t>(count);
-  }
+  // rows_: interval i's rows of data, written by layoutOf(data).
+  const std::size_t per_interval = rows_.size() / static_cast<std::size_t>(data.numIntervals());
+  const std::span<const IntervalRow> rows(rows_.data() + static_cast<std::size_t>(i) * per_interval, per_interval);
   const double ds = data.ds;
-  for (const IntervalRow& row : rows_) {
-    // a = (b_{i+1} - b_i) / (2 ds) substituted; each side scaled to unit norm.
+  for (const IntervalRow& row : rows) {
+    // a = (b_{i+1} - b_i) / (2 ds) substituted; each side scaled to unit norm
+    // (coefficients of moderate size: no hypot needed against overflow).
     const double c0 = row.b0 - row.a / (2.0 * ds), c1 = row.b1 + row.a / (2.0 * ds);
-    const double norm = std::hypot(c0, c1), scale = norm > 0.0 ? 1.0 / norm : 1.0;
+    const double norm = std::sqrt(c0 * c0 + c1 * c1), scale = norm > 0.0 ? 1.0 / norm : 1.0;
     if (layout_.row_upper[canonical]) planes.push_back({scale * c0, scale * c1, scale * (row.upper - row.offset)});
     if (layout_.row_lower[canonical]) planes.push_back({-scale * c0, -scale * c1, scale * (row.offset - row.lower)});
     ++canonical;
@@ -238,6 +235,8 @@ void PathConicView::supportingRows(const PathParameterData& data, int i, const s
   for (int r = begin; r < end; ++r) {
     const HalfPlane& plane = planes[static_cast<std::size_t>(r)];
     const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
+    // Most rows do not cut the polygon: then it stays as it is.
+    if (std::all_of(polygon_.begin(), polygon_.end(), [&](const Vertex& v) { return excess(v) <= 0.0; })) continue;
     clipped_.clear();
     const std::size_t n = polygon_.size();
     for (std::size_t v = 0; v < n; ++v) {
@@ -309,16 +308,22 @@ bool PathConicView::selectRows(const PathParameterData& data, bool sizing, std::
 }
 
 void PathConicView::emitRows(bool sizing) {
-  const int N = data_.num_points, nq = data_.numJoints();
-  const double ds = data_.ds;
   std::vector<double> h_sized;
   if (sizing) triplets_.clear();
   RowWriter w(sizing, triplets_, value_slot_, program_.G.valuePtr(), h_sized, program_.h);
-  const auto fixedB = [&](int i) { return i == 0 ? data_.b_init : (data_.b_end ? *data_.b_end : 0.0); };
+  emitLinearRows(w);
+  program_.num_linear = w.row() + 1;
+  emitCones(w);
+  if (sizing) compressRows(w.row() + 1, h_sized);
+}
 
-  // Linear rows, stage by stage: the slots of every interval (its supporting
-  // row sides, the file comment of conic_program.hpp), the
-  // point bounds, e_i <= sqrt(b_i) of the fixed points.
+double PathConicView::fixedB(int i) const { return i == 0 ? data_.b_init : (data_.b_end ? *data_.b_end : 0.0); }
+
+void PathConicView::emitLinearRows(RowWriter& w) {
+  // Stage by stage: the slots of every interval (its supporting row sides,
+  // the file comment of conic_program.hpp), the point bounds, e_i <= sqrt(b_i)
+  // of the fixed points; then T_catch.
+  const int N = data_.num_points;
   std::size_t slot = 0;
   for (int i = 0; i < N; ++i) {
     if (i < N - 1) {
@@ -350,11 +355,13 @@ void PathConicView::emitRows(bool sizing) {
     for (int i = 0; i < N - 1; ++i) w.entry(dtIndex(i), 1.0);
     program_.coupling_rows.push_back(w.row());
   }
-  program_.num_linear = w.row() + 1;
-  program_.cone_dims.clear();
+}
 
-  // The cones, stage by stage (file comment of conic_program.hpp).
-  const double k = 2.0 * std::sqrt(2.0 * ds);
+void PathConicView::emitCones(RowWriter& w) {
+  // Stage by stage (file comment of conic_program.hpp).
+  const int N = data_.num_points, nq = data_.numJoints();
+  const double k = 2.0 * std::sqrt(2.0 * data_.ds);
+  program_.cone_dims.clear();
   for (int i = 0; i < N; ++i) {
     if (bIndex(i) >= 0) {  // (b + 1, b - 1, 2 e)
       w.beginRow(1.0);
@@ -394,9 +401,10 @@ void PathConicView::emitRows(bool sizing) {
       program_.cone_dims.push_back(nq + 2);
     }
   }
-  if (!sizing) return;
+}
 
-  const int m = w.row() + 1, n = static_cast<int>(program_.c.size());
+void PathConicView::compressRows(int m, const std::vector<double>& h_sized) {
+  const int n = static_cast<int>(program_.c.size());
   program_.h = Eigen::Map<const Eigen::VectorXd>(h_sized.data(), m);
   program_.G.resize(m, n);
   program_.G.setFromTriplets(triplets_.begin(), triplets_.end());
@@ -414,10 +422,7 @@ void PathConicView::emitRows(bool sizing) {
 bool PathConicView::update(const PathParameterData& data) {
   validatePathParameterData(data);
   layoutOf(data, next_layout_);
-  if (next_layout_ != layout_) {
-    rows_.resize(static_cast<std::size_t>(rowsPerInterval(constraints_, data_)));
-    return false;
-  }
+  if (next_layout_ != layout_) return false;
   if (!selectRows(data, false, next_planes_, next_selection_)) return false;
   data_ = data;
   std::swap(planes_, next_planes_);

@@ -27,11 +27,12 @@ namespace catchopt {
 using detail::conic::BandedKkt;
 using detail::conic::ConeScaling;
 using detail::conic::multiplyG;
-using detail::conic::multiplyGt;
+using detail::conic::TransposedG;
 
 struct ConicInteriorPoint::Workspace {
   ConeScaling cones;
   BandedKkt kkt;
+  TransposedG gt;
   int n = 0, m = 0;
   std::vector<int> outer, inner, cone_dims;  ///< the structure prepare() saw
   int num_linear = 0;
@@ -40,6 +41,21 @@ struct ConicInteriorPoint::Workspace {
   Eigen::VectorXd wds, wdz;  ///< W^-T ds and W dz of the last direction
   double tau = 1.0, kappa = 1.0;
   ConicSolution solution;
+  /// The iterates of the last solve (iterate k in slot k % depth; the
+  /// last depth of them), the relative residual each had, and how many
+  /// there were (the optimum included) if that solve ended optimal.
+  std::vector<Eigen::VectorXd> ring_x, ring_s, ring_z;
+  std::vector<double> ring_tau, ring_kappa, ring_residual;
+  int kept_iterates = 0;
+  bool has_warm = false;
+
+  /// Iterate k (residual: its relative residual) into the ring.
+  void remember(int k, double residual);
+  /// The residual of the ring's iterate k on program's numbers, relative as in converged().
+  double residualOn(const ConicProgram& program, int k);
+  /// The latest kept iterate whose residual on program is at most ratio
+  /// times its own (the data's change does not dominate it), or the earliest.
+  int warmIterate(const ConicProgram& program, double ratio);
 
   /// [[0, G^T], [G, -W^T W]] (dx, dz) = (rx, rz), returning dx and W dz.
   void solveKkt(const ConicProgram& program, const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement,
@@ -50,14 +66,51 @@ void ConicInteriorPoint::Workspace::solveKkt(const ConicProgram& program, const 
                                              const Eigen::VectorXd& rz, int refinement, Eigen::VectorXd& out_x,
                                              Eigen::VectorXd& out_wz) {
   // M dx = rx + G^T W^-1 W^-1 rz,  W dz = W^-1 (G dx - rz)  (W symmetric).
-  cones.applyWinv(rz, tmp_m2);
-  cones.applyWinv(tmp_m2, tmp_m);
-  multiplyGt(program, tmp_m, rhs_n);
+  cones.applyHinv(rz, tmp_m);
+  gt.multiply(tmp_m, rhs_n);
   rhs_n += rx;
   kkt.solve(program, cones, rhs_n, refinement, out_x);
   multiplyG(program, out_x, tmp_m);
   tmp_m -= rz;
   cones.applyWinv(tmp_m, out_wz);
+}
+
+void ConicInteriorPoint::Workspace::remember(int k, double residual) {
+  const auto slot = static_cast<std::size_t>(k) % ring_x.size();
+  ring_x[slot] = x;
+  ring_s[slot] = s;
+  ring_z[slot] = z;
+  ring_tau[slot] = tau;
+  ring_kappa[slot] = kappa;
+  ring_residual[slot] = residual;
+}
+
+double ConicInteriorPoint::Workspace::residualOn(const ConicProgram& program, int k) {
+  const auto slot = static_cast<std::size_t>(k) % ring_x.size();
+  const double t = ring_tau[slot];
+  multiplyG(program, ring_x[slot], tmp_m);
+  tmp_m = t * program.h - tmp_m - ring_s[slot];
+  const double pres = tmp_m.norm() / t / std::max(1.0, program.h.norm());
+  gt.multiply(ring_z[slot], rhs_n);
+  rhs_n += t * program.c;
+  const double dres = rhs_n.norm() / t / std::max(1.0, program.c.norm());
+  return std::max(pres, dres);
+}
+
+int ConicInteriorPoint::Workspace::warmIterate(const ConicProgram& program, double ratio) {
+  // Bisection on k: the old residual falls with k, the data's change does not.
+  const int depth = static_cast<int>(ring_x.size());
+  int good = std::max(kept_iterates - depth, 0), bad = kept_iterates;  // [good, bad)
+  const auto fits = [&](int k) {
+    const double own = ring_residual[static_cast<std::size_t>(k) % ring_x.size()];
+    return residualOn(program, k) <= ratio * std::max(own, 1e-300);
+  };
+  if (!fits(good)) return good;
+  while (bad - good > 1) {
+    const int middle = (good + bad) / 2;
+    (fits(middle) ? good : bad) = middle;
+  }
+  return good;
 }
 
 ConicInteriorPoint::ConicInteriorPoint(const ConicOptions& options) : options_(options) {
@@ -80,11 +133,20 @@ void ConicInteriorPoint::prepare(const ConicProgram& program) {
   w.num_linear = program.num_linear;
   w.cones.setup(program);
   w.kkt.setup(program, w.cones);
+  w.gt.setup(program);
   for (Eigen::VectorXd* v : {&w.x, &w.dx, &w.x1, &w.x2, &w.rhs_n, &w.r1, &w.solution.x}) v->setZero(w.n);
   for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc, &w.rz, &w.tmp_m,
                              &w.tmp_m2, &w.wds, &w.wdz, &w.solution.s, &w.solution.z}) {
     v->setZero(w.m);
   }
+  const auto depth = static_cast<std::size_t>(options_.warm_start_depth);
+  w.ring_x.assign(depth, Eigen::VectorXd::Zero(w.n));
+  w.ring_s.assign(depth, Eigen::VectorXd::Zero(w.m));
+  w.ring_z.assign(depth, Eigen::VectorXd::Zero(w.m));
+  w.ring_tau.assign(depth, 1.0);
+  w.ring_kappa.assign(depth, 1.0);
+  w.ring_residual.assign(depth, 0.0);
+  w.has_warm = false;
 }
 
 bool ConicInteriorPoint::prepared(const ConicProgram& program) const {
@@ -181,7 +243,7 @@ bool Iteration::converged(ConicStatus& status) {
   // Farkas: z in K, G^T z = 0, h^T z < 0 (the embedding drives tau to 0).
   const double hz = p_.h.dot(w.z);
   if (hz < 0.0 && w.kappa > w.tau) {
-    multiplyGt(p_, w.z, w.rhs_n);
+    w.gt.multiply(w.z, w.rhs_n);
     if (w.rhs_n.norm() / -hz < o_.feasibility_tolerance) {
       status = ConicStatus::kPrimalInfeasible;
       return true;
@@ -213,11 +275,16 @@ void Iteration::finish(ConicStatus status, int iterations) {
   out.status = status;
   out.iterations = iterations;
   out.certificate_residual = 0.0;
+  w.has_warm = status == ConicStatus::kOptimal;
+  if (w.has_warm) {
+    w.remember(iterations, std::max(out.primal_residual, out.dual_residual));
+    w.kept_iterates = iterations + 1;
+  }
   if (status == ConicStatus::kPrimalInfeasible) {
     out.z = (-1.0 / p_.h.dot(w.z)) * w.z;
     out.x.setZero();
     out.s.setZero();
-    multiplyGt(p_, out.z, w.rhs_n);
+    w.gt.multiply(out.z, w.rhs_n);
     out.certificate_residual = w.rhs_n.norm();
   } else if (status == ConicStatus::kDualInfeasible) {
     const double scale = -1.0 / p_.c.dot(w.x);
@@ -238,13 +305,14 @@ void Iteration::run() {
   Workspace& w = w_;
   const int degree = w.cones.degree();
   for (int iteration = 0;; ++iteration) {
-    multiplyGt(p_, w.z, w.r1);
+    w.gt.multiply(w.z, w.r1);
     w.r1 += w.tau * p_.c;
     multiplyG(p_, w.x, w.tmp_m);
     w.r3 = w.tau * p_.h - w.tmp_m - w.s;
     const double r4 = -p_.c.dot(w.x) - p_.h.dot(w.z) - w.kappa;
     ConicStatus status = ConicStatus::kNumericalError;
     if (converged(status)) return finish(status, iteration);
+    w.remember(iteration, std::max(w.solution.primal_residual, w.solution.dual_residual));
     if (iteration >= o_.max_iterations) return finish(ConicStatus::kIterationLimit, iteration);
     if (!w.cones.compute(w.s, w.z, w.lambda) || !w.kkt.factorize(p_, w.cones, o_.regularization)) {
       return finish(stalled(), iteration);
@@ -284,14 +352,13 @@ void Iteration::run() {
     const double allowed = kCorrectionAccuracy * std::max((1.0 - alpha * (1.0 - sigma)) * r1_norm,
                                                           o_.feasibility_tolerance * w.tau * std::max(1.0, p_.c.norm()));
     for (int pass = 0; pass < kDualCorrections; ++pass) {
-      multiplyGt(p_, w.dz, w.rhs_n);
+      w.gt.multiply(w.dz, w.rhs_n);
       w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
       if (alpha * w.rhs_n.norm() <= allowed) break;
       w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
       multiplyG(p_, w.x1, w.tmp_m);
-      w.cones.applyWinv(w.tmp_m, w.tmp_m2);
-      w.cones.applyWinv(w.tmp_m2, w.tmp_m);
-      w.dz += w.tmp_m;
+      w.cones.applyHinv(w.tmp_m, w.tmp_m2);
+      w.dz += w.tmp_m2;
     }
     multiplyG(p_, w.dx, w.tmp_m);
     w.ds = dtau * p_.h - w.tmp_m + (1.0 - sigma) * w.r3;
@@ -309,6 +376,7 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program) {
   if (!prepared(program)) prepare(program);
   Workspace& w = *workspace_;
   w.kkt.refresh(program);
+  w.gt.refresh(program);
   // The cold start of CVXOPT's conelp (sec. 6.1): with W = I,
   //   x = argmin ||G x - h||, s = h - G x;   z = G x with G^T G x = -c;
   // each shifted into its cone by (1 + t) e if not interior.
@@ -340,6 +408,7 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program, cons
   Workspace& w = *workspace_;
   if (x.size() != w.n || z.size() != w.m || !x.allFinite() || !z.allFinite()) return solve(program);
   w.kkt.refresh(program);
+  w.gt.refresh(program);
   w.x = x;
   multiplyG(program, w.x, w.tmp_m);
   w.s = program.h - w.tmp_m;
@@ -348,6 +417,32 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program, cons
   w.cones.pushInside(options_.warm_start_push, w.z);
   w.tau = 1.0;
   w.kappa = w.s.dot(w.z) / w.cones.degree();
+  Iteration(program, options_, w).run();
+  return w.solution;
+}
+
+bool ConicInteriorPoint::hasWarmPoint() const { return workspace_ && workspace_->has_warm; }
+
+const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, const Eigen::VectorXd* x) {
+  if (!prepared(program) || !workspace_->has_warm) return solve(program);
+  Workspace& w = *workspace_;
+  w.kkt.refresh(program);
+  w.gt.refresh(program);
+  // An iterate of the last solve, short of its optimum, on the new numbers
+  // (Yildirim and Wright, SIAM J. Optim. 12, 2002; Gondzio and Grothey
+  // 2003): close to the central path, it keeps its centrality, and the
+  // data's change enters the embedding's residuals, not (s, z). The
+  // iterate is the latest whose residual the change does not dominate: an
+  // optimum's, at mu ~ 1e-10, would be swamped by a change of 1e-2 and take
+  // more steps than a cold start.
+  const int k = w.warmIterate(program, options_.warm_start_ratio);
+  const auto slot = static_cast<std::size_t>(k) % w.ring_x.size();
+  const double scale = 1.0 / w.ring_tau[slot];
+  w.x = x != nullptr && x->size() == w.n && x->allFinite() ? *x : scale * w.ring_x[slot];
+  w.s = scale * w.ring_s[slot];
+  w.z = scale * w.ring_z[slot];
+  w.tau = 1.0;
+  w.kappa = scale * w.ring_kappa[slot];
   Iteration(program, options_, w).run();
   return w.solution;
 }

@@ -11,11 +11,6 @@ namespace catchopt::detail::conic {
 namespace {
 // ||u_1||^2 of the cone at [begin, begin + q).
 double tailSquared(const Eigen::VectorXd& u, int begin, int q) { return u.segment(begin + 1, q - 1).squaredNorm(); }
-// u0^2 - ||u1||^2 as (u0 - ||u1||)(u0 + ||u1||): fewer digits lost near the boundary.
-double coneResidual(const Eigen::VectorXd& u, int begin, int q) {
-  const double tail = u.segment(begin + 1, q - 1).norm();
-  return (u[begin] - tail) * (u[begin] + tail);
-}
 }  // namespace
 
 void ConeScaling::setup(const ConicProgram& program) {
@@ -30,100 +25,135 @@ void ConeScaling::setup(const ConicProgram& program) {
     row += dims_[k];
   }
   w_linear_.setOnes(l_);
+  winv_linear_.setOnes(l_);
+  eta_inv_.assign(dims_.size(), 1.0);
   wbar_.setZero(m_);
   setIdentity();
 }
 
 void ConeScaling::setIdentity() {
   w_linear_.setOnes();
+  winv_linear_.setOnes();
   wbar_.setZero();
   for (int k = 0; k < numCones(); ++k) {
     eta_[static_cast<std::size_t>(k)] = 1.0;
+    eta_inv_[static_cast<std::size_t>(k)] = 1.0;
     wbar_[coneBegin(k)] = 1.0;
   }
 }
 
 bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Eigen::VectorXd& lambda) {
+  const double* sp = s.data();
+  const double* zp = z.data();
   for (int i = 0; i < l_; ++i) {
-    if (!(s[i] > 0.0 && z[i] > 0.0)) return false;
-    w_linear_[i] = std::sqrt(s[i] / z[i]);
+    if (!(sp[i] > 0.0 && zp[i] > 0.0)) return false;
+    w_linear_[i] = std::sqrt(sp[i] / zp[i]);
+    winv_linear_[i] = 1.0 / w_linear_[i];
   }
+  double* wbar = wbar_.data();
   for (int k = 0; k < numCones(); ++k) {
-    const int b = coneBegin(k), q = coneDim(k);
-    const double s_res = coneResidual(s, b, q), z_res = coneResidual(z, b, q);
-    if (!(s[b] > 0.0 && z[b] > 0.0 && s_res > 0.0 && z_res > 0.0)) return false;
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    const double* sk = sp + b;
+    const double* zk = zp + b;
+    double s_tail = 0.0, z_tail = 0.0, dot = sk[0] * zk[0];
+    for (int j = 1; j < q; ++j) {
+      s_tail += sk[j] * sk[j];
+      z_tail += zk[j] * zk[j];
+      dot += sk[j] * zk[j];
+    }
+    // u0^2 - ||u1||^2 as (u0 - ||u1||)(u0 + ||u1||): fewer digits lost near the boundary.
+    s_tail = std::sqrt(s_tail);
+    z_tail = std::sqrt(z_tail);
+    const double s_res = (sk[0] - s_tail) * (sk[0] + s_tail), z_res = (zk[0] - z_tail) * (zk[0] + z_tail);
+    if (!(sk[0] > 0.0 && zk[0] > 0.0 && s_res > 0.0 && z_res > 0.0)) return false;
     const double s_norm = std::sqrt(s_res), z_norm = std::sqrt(z_res);
-    const double dot = s.segment(b, q).dot(z.segment(b, q)) / (s_norm * z_norm);
-    const double gamma = std::sqrt(0.5 * (1.0 + dot));
-    wbar_[b] = (s[b] / s_norm + z[b] / z_norm) / (2.0 * gamma);
-    wbar_.segment(b + 1, q - 1) = (s.segment(b + 1, q - 1) / s_norm - z.segment(b + 1, q - 1) / z_norm) / (2.0 * gamma);
+    const double gamma = std::sqrt(0.5 * (1.0 + dot / (s_norm * z_norm)));
+    const double cs = 1.0 / (2.0 * gamma * s_norm), cz = 1.0 / (2.0 * gamma * z_norm);
+    double tail = 0.0;
+    for (int j = 1; j < q; ++j) {
+      wbar[b + j] = cs * sk[j] - cz * zk[j];
+      tail += wbar[b + j] * wbar[b + j];
+    }
     // wbar^T J wbar = 1 holds only to rounding after the division; wbar0
     // from the tail makes it exact, so that W and W^-1 = J Wbar J / eta
     // describe one matrix.
-    wbar_[b] = std::sqrt(1.0 + wbar_.segment(b + 1, q - 1).squaredNorm());
+    wbar[b] = std::sqrt(1.0 + tail);
     eta_[static_cast<std::size_t>(k)] = std::sqrt(s_norm / z_norm);
+    eta_inv_[static_cast<std::size_t>(k)] = 1.0 / eta_[static_cast<std::size_t>(k)];
   }
   applyW(z, lambda);
   return lambda.allFinite();
 }
 
 void ConeScaling::applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
-  out.head(l_) = w_linear_.cwiseProduct(u.head(l_));
+  const double* up = u.data();
+  double* op = out.data();
+  for (int i = 0; i < l_; ++i) op[i] = w_linear_[i] * up[i];
   for (int k = 0; k < numCones(); ++k) {
-    const int b = coneBegin(k), q = coneDim(k);
-    const double eta = eta_[static_cast<std::size_t>(k)], w0 = wbar_[b];
-    const auto w1 = wbar_.segment(b + 1, q - 1);
-    const double t = w1.dot(u.segment(b + 1, q - 1));
-    out[b] = eta * (w0 * u[b] + t);
-    out.segment(b + 1, q - 1) = eta * (u.segment(b + 1, q - 1) + (u[b] + t / (1.0 + w0)) * w1);
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    const double eta = eta_[static_cast<std::size_t>(k)];
+    const double* w = wbar_.data() + b;
+    const double* uk = up + b;
+    double* ok = op + b;
+    double t = 0.0;
+    for (int j = 1; j < q; ++j) t += w[j] * uk[j];
+    const double c = uk[0] + t / (1.0 + w[0]);
+    ok[0] = eta * (w[0] * uk[0] + t);
+    for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
   }
 }
 
 void ConeScaling::applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
-  // Wbar^-1 = J Wbar J.
-  out.head(l_) = u.head(l_).cwiseQuotient(w_linear_);
+  const double* up = u.data();
+  double* op = out.data();
+  for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * up[i];
+  for (int k = 0; k < numCones(); ++k) applyConeWinv(k, up + begin_[static_cast<std::size_t>(k)], op + begin_[static_cast<std::size_t>(k)]);
+}
+
+void ConeScaling::applyHinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
+  const double* up = u.data();
+  double* op = out.data();
+  for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * (winv_linear_[i] * up[i]);
   for (int k = 0; k < numCones(); ++k) {
-    const int b = coneBegin(k), q = coneDim(k);
-    const double eta = eta_[static_cast<std::size_t>(k)], w0 = wbar_[b];
-    const auto w1 = wbar_.segment(b + 1, q - 1);
-    const double t = w1.dot(u.segment(b + 1, q - 1));
-    out[b] = (w0 * u[b] - t) / eta;
-    out.segment(b + 1, q - 1) = (u.segment(b + 1, q - 1) - (u[b] - t / (1.0 + w0)) * w1) / eta;
+    const int b = begin_[static_cast<std::size_t>(k)];
+    applyConeWinv(k, up + b, op + b);
+    applyConeWinv(k, op + b, op + b);
   }
 }
 
-void ConeScaling::applyConeWinv(int cone, const double* u, double* out) const {
-  const int b = coneBegin(cone), q = coneDim(cone);
-  const double eta = eta_[static_cast<std::size_t>(cone)], w0 = wbar_[b];
-  double t = 0.0;
-  for (int k = 1; k < q; ++k) t += wbar_[b + k] * u[k];
-  const double u0 = u[0], c = u0 - t / (1.0 + w0);
-  out[0] = (w0 * u0 - t) / eta;
-  for (int k = 1; k < q; ++k) out[k] = (u[k] - c * wbar_[b + k]) / eta;
-}
-
 void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
-  out.head(l_) = u.head(l_).cwiseProduct(v.head(l_));
+  const double* up = u.data();
+  const double* vp = v.data();
+  double* op = out.data();
+  for (int i = 0; i < l_; ++i) op[i] = up[i] * vp[i];
   for (int k = 0; k < numCones(); ++k) {
-    const int b = coneBegin(k), q = coneDim(k);
-    const double u0 = u[b], v0 = v[b];
-    out[b] = u.segment(b, q).dot(v.segment(b, q));
-    out.segment(b + 1, q - 1) = u0 * v.segment(b + 1, q - 1) + v0 * u.segment(b + 1, q - 1);
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    const double u0 = up[b], v0 = vp[b];
+    double dot = u0 * v0;
+    for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
+    for (int j = 1; j < q; ++j) op[b + j] = u0 * vp[b + j] + v0 * up[b + j];
+    op[b] = dot;
   }
 }
 
 void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r, Eigen::VectorXd& out) const {
-  out.head(l_) = r.head(l_).cwiseQuotient(lambda.head(l_));
+  const double* lp = lambda.data();
+  const double* rp = r.data();
+  double* op = out.data();
+  for (int i = 0; i < l_; ++i) op[i] = rp[i] / lp[i];
   for (int k = 0; k < numCones(); ++k) {
     // Arrow(lambda) out = r: out0 = (l0 r0 - l1^T r1) / (l0^2 - ||l1||^2),
     // out1 = (r1 - out0 l1) / l0.
-    const int b = coneBegin(k), q = coneDim(k);
-    const double l0 = lambda[b];
-    const auto l1 = lambda.segment(b + 1, q - 1);
-    const double det = l0 * l0 - l1.squaredNorm();
-    const double x0 = (l0 * r[b] - l1.dot(r.segment(b + 1, q - 1))) / det;
-    out[b] = x0;
-    out.segment(b + 1, q - 1) = (r.segment(b + 1, q - 1) - x0 * l1) / l0;
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    const double l0 = lp[b];
+    double tail = 0.0, dot = 0.0;
+    for (int j = 1; j < q; ++j) {
+      tail += lp[b + j] * lp[b + j];
+      dot += lp[b + j] * rp[b + j];
+    }
+    const double x0 = (l0 * rp[b] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
+    for (int j = 1; j < q; ++j) op[b + j] = (rp[b + j] - x0 * lp[b + j]) * inv_l0;
+    op[b] = x0;
   }
 }
 
@@ -134,16 +164,25 @@ void ConeScaling::addIdentity(double t, Eigen::VectorXd& out) const {
 
 double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du) const {
   double alpha = std::numeric_limits<double>::infinity();
+  const double* up = u.data();
+  const double* dp = du.data();
   for (int i = 0; i < l_; ++i) {
-    if (du[i] < 0.0) alpha = std::min(alpha, -u[i] / du[i]);
+    if (dp[i] < 0.0) alpha = std::min(alpha, -up[i] / dp[i]);
   }
   for (int k = 0; k < numCones(); ++k) {
     // The first positive root of (u0 + a du0)^2 - ||u1 + a du1||^2.
-    const int b = coneBegin(k), q = coneDim(k);
-    const double qa = du[b] * du[b] - tailSquared(du, b, q);
-    const double qb = u[b] * du[b] - u.segment(b + 1, q - 1).dot(du.segment(b + 1, q - 1));
-    const double qc = std::max(coneResidual(u, b, q), 0.0);
-    if (du[b] < 0.0) alpha = std::min(alpha, -u[b] / du[b]);
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    double du_tail = 0.0, u_tail = 0.0, cross = 0.0;
+    for (int j = 1; j < q; ++j) {
+      du_tail += dp[b + j] * dp[b + j];
+      u_tail += up[b + j] * up[b + j];
+      cross += up[b + j] * dp[b + j];
+    }
+    u_tail = std::sqrt(u_tail);
+    const double qa = dp[b] * dp[b] - du_tail;
+    const double qb = up[b] * dp[b] - cross;
+    const double qc = std::max((up[b] - u_tail) * (up[b] + u_tail), 0.0);
+    if (dp[b] < 0.0) alpha = std::min(alpha, -up[b] / dp[b]);
     const double disc = qb * qb - qa * qc;
     if (disc < 0.0) continue;
     const double root = qb >= 0.0 ? -(qb + std::sqrt(disc)) : -(qb - std::sqrt(disc));

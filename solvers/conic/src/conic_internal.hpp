@@ -31,8 +31,20 @@ class ConeScaling {
   /// out = W u, out = W^-1 u (W symmetric). out must not alias u.
   void applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
   void applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
+  /// out = H^-1 u = W^-1 W^-1 u in one pass (out must not alias u).
+  void applyHinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
   /// out = W^-1 u on one cone's q entries (u, out of dim q, may alias).
-  void applyConeWinv(int cone, const double* u, double* out) const;
+  void applyConeWinv(int cone, const double* u, double* out) const {
+    // Wbar^-1 = J Wbar J; inline: the band's assembly calls it per column.
+    const int b = begin_[static_cast<std::size_t>(cone)], q = dims_[static_cast<std::size_t>(cone)];
+    const double eta_inv = eta_inv_[static_cast<std::size_t>(cone)];
+    const double* w = wbar_.data() + b;
+    double t = 0.0;
+    for (int k = 1; k < q; ++k) t += w[k] * u[k];
+    const double u0 = u[0], c = u0 - t / (1.0 + w[0]);
+    out[0] = (w[0] * u0 - t) * eta_inv;
+    for (int k = 1; k < q; ++k) out[k] = (u[k] - c * w[k]) * eta_inv;
+  }
   /// W_ii of an orthant row.
   double orthantW(int row) const { return w_linear_[row]; }
 
@@ -60,8 +72,8 @@ class ConeScaling {
  private:
   int m_ = 0, l_ = 0;
   std::vector<int> dims_, begin_;
-  Eigen::VectorXd w_linear_;                ///< orthant: W_ii
-  std::vector<double> eta_;                 ///< per cone
+  Eigen::VectorXd w_linear_, winv_linear_;  ///< orthant: W_ii and 1 / W_ii
+  std::vector<double> eta_, eta_inv_;       ///< per cone
   Eigen::VectorXd wbar_;                    ///< per cone, at the cone's rows
 };
 
@@ -85,25 +97,50 @@ class BandedKkt {
 
  private:
   /// A group of rows of G whose H^-1 block is dense (one orthant row or one
-  /// cone), its columns and its dense G block (rows x cols, row-major).
+  /// cone): its columns cols_[col_begin ..], its dense G block at g_[g_begin ..]
+  /// (num_rows x num_cols, row-major) and the band slots of its column pairs
+  /// at pair_slot_[pair_begin ..]. Flat arrays: one pass over memory per assembly.
   struct Block {
     int first_row = 0, num_rows = 0, cone = -1;
-    std::vector<int> cols;
-    std::vector<double> g;
+    int col_begin = 0, num_cols = 0, g_begin = 0, pair_begin = 0;
   };
+  /// Columns, G blocks and the bandwidth of blocks_ (allocates).
+  void layOutBlocks(const ConicProgram& program);
   double& band(int i, int j) { return band_[static_cast<std::size_t>(i * (p_ + 1) + (i - j))]; }
   double band(int i, int j) const { return band_[static_cast<std::size_t>(i * (p_ + 1) + (i - j))]; }
   void bandSolve(Eigen::VectorXd& x) const;
+  /// Assembles the band of M from the blocks (the scaled blocks W^-1 G_b).
+  void assembleBand(const ConeScaling& cones);
+  /// The coupling rows' factor after the band's: false if not positive definite.
+  bool factorizeCoupling(const ConeScaling& cones);
   void applyM(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& x, Eigen::VectorXd& out);
 
   int n_ = 0, p_ = 0;
   std::vector<Block> blocks_;
-  std::vector<double> band_, local_, diagonal_;
+  std::vector<int> cols_, pair_slot_;
+  std::vector<double> g_;
+  std::vector<double> band_, local_, diagonal_, pivot_inverse_;
   std::vector<int> coupling_;          ///< rows of G
   Eigen::MatrixXd coupling_u_;         ///< n x k: G rows of the coupling rows, transposed
   Eigen::MatrixXd coupling_v_;         ///< n x k: M_band^-1 U
   Eigen::MatrixXd capacitance_;        ///< k x k: Omega^-1 + U^T M_band^-1 U, Cholesky factor
   Eigen::VectorXd coupling_work_, gx_, scaled_, residual_, correction_;
+};
+
+/// G^T stored row-major (G column by column), so that y = G^T z gathers
+/// each y_j in one sum instead of scattering into y row by row.
+class TransposedG {
+ public:
+  /// The pattern of program's G (allocates), then refresh().
+  void setup(const ConicProgram& program);
+  /// Re-reads the values of G (same pattern).
+  void refresh(const ConicProgram& program);
+  /// y = G^T z.
+  void multiply(const Eigen::VectorXd& z, Eigen::VectorXd& y) const;
+
+ private:
+  std::vector<int> outer_, row_, source_;  ///< per column: rows, and each entry's index in G
+  std::vector<double> value_;
 };
 
 /// y = G x and y = G^T z by walking the row-major G (no temporaries).

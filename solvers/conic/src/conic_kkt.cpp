@@ -38,6 +38,43 @@ void multiplyGt(const ConicProgram& program, const Eigen::VectorXd& z, Eigen::Ve
   }
 }
 
+void TransposedG::setup(const ConicProgram& program) {
+  const auto& G = program.G;
+  const int n = static_cast<int>(G.cols()), nnz = static_cast<int>(G.nonZeros());
+  outer_.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int e = 0; e < nnz; ++e) ++outer_[static_cast<std::size_t>(G.innerIndexPtr()[e]) + 1];
+  for (int j = 0; j < n; ++j) outer_[static_cast<std::size_t>(j) + 1] += outer_[static_cast<std::size_t>(j)];
+  row_.assign(static_cast<std::size_t>(nnz), 0);
+  source_.assign(static_cast<std::size_t>(nnz), 0);
+  value_.assign(static_cast<std::size_t>(nnz), 0.0);
+  std::vector<int> next(outer_.begin(), outer_.end() - 1);
+  for (int r = 0; r < G.rows(); ++r) {
+    for (int e = G.outerIndexPtr()[r]; e < G.outerIndexPtr()[r + 1]; ++e) {
+      const auto slot = static_cast<std::size_t>(next[static_cast<std::size_t>(G.innerIndexPtr()[e])]++);
+      row_[slot] = r;
+      source_[slot] = e;
+    }
+  }
+  refresh(program);
+}
+
+void TransposedG::refresh(const ConicProgram& program) {
+  const double* value = program.G.valuePtr();
+  for (std::size_t e = 0; e < value_.size(); ++e) value_[e] = value[source_[e]];
+}
+
+void TransposedG::multiply(const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
+  const double* zp = z.data();
+  const int n = static_cast<int>(outer_.size()) - 1;
+  for (int j = 0; j < n; ++j) {
+    double sum = 0.0;
+    for (int e = outer_[static_cast<std::size_t>(j)]; e < outer_[static_cast<std::size_t>(j) + 1]; ++e) {
+      sum += value_[static_cast<std::size_t>(e)] * zp[row_[static_cast<std::size_t>(e)]];
+    }
+    y[j] = sum;
+  }
+}
+
 void BandedKkt::setup(const ConicProgram& program, const ConeScaling& cones) {
   n_ = program.numVariables();
   const int m = program.numRows();
@@ -46,25 +83,27 @@ void BandedKkt::setup(const ConicProgram& program, const ConeScaling& cones) {
   for (const int r : coupling_) is_coupling[static_cast<std::size_t>(r)] = 1;
   blocks_.clear();
   for (int r = 0; r < cones.numLinear(); ++r) {
-    if (!is_coupling[static_cast<std::size_t>(r)]) blocks_.push_back({r, 1, -1, {}, {}});
+    if (!is_coupling[static_cast<std::size_t>(r)]) blocks_.push_back({r, 1, -1});
   }
-  for (int k = 0; k < cones.numCones(); ++k) blocks_.push_back({cones.coneBegin(k), cones.coneDim(k), k, {}, {}});
-  const auto& G = program.G;
-  p_ = 0;
-  std::size_t largest = 1;
-  for (Block& block : blocks_) {
-    for (int r = block.first_row; r < block.first_row + block.num_rows; ++r) {
-      for (int e = G.outerIndexPtr()[r]; e < G.outerIndexPtr()[r + 1]; ++e) block.cols.push_back(G.innerIndexPtr()[e]);
-    }
-    std::sort(block.cols.begin(), block.cols.end());
-    block.cols.erase(std::unique(block.cols.begin(), block.cols.end()), block.cols.end());
-    block.g.assign(static_cast<std::size_t>(block.num_rows) * block.cols.size(), 0.0);
-    if (!block.cols.empty()) p_ = std::max(p_, block.cols.back() - block.cols.front());
-    largest = std::max(largest, static_cast<std::size_t>(block.num_rows) * (block.cols.size() + 1));
-  }
+  for (int k = 0; k < cones.numCones(); ++k) blocks_.push_back({cones.coneBegin(k), cones.coneDim(k), k});
+  layOutBlocks(program);
   band_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(p_ + 1), 0.0);
   diagonal_.assign(static_cast<std::size_t>(n_), 0.0);
+  pivot_inverse_.assign(static_cast<std::size_t>(n_), 0.0);
+  std::size_t largest = 1;
+  for (const Block& block : blocks_) {
+    largest = std::max(largest, static_cast<std::size_t>(block.num_rows) * static_cast<std::size_t>(block.num_cols + 1));
+  }
   local_.assign(largest, 0.0);
+  // Every block's pairs (a, b), b <= a, and their place in the band.
+  pair_slot_.clear();
+  for (Block& block : blocks_) {
+    block.pair_begin = static_cast<int>(pair_slot_.size());
+    const int* cols = cols_.data() + block.col_begin;
+    for (int a = 0; a < block.num_cols; ++a) {
+      for (int b = 0; b <= a; ++b) pair_slot_.push_back(cols[a] * (p_ + 1) + (cols[a] - cols[b]));
+    }
+  }
   const auto k = static_cast<Eigen::Index>(coupling_.size());
   coupling_u_.setZero(n_, k);
   coupling_v_.setZero(n_, k);
@@ -77,17 +116,38 @@ void BandedKkt::setup(const ConicProgram& program, const ConeScaling& cones) {
   refresh(program);
 }
 
+void BandedKkt::layOutBlocks(const ConicProgram& program) {
+  const auto& G = program.G;
+  p_ = 0;
+  cols_.clear();
+  int g_size = 0;
+  for (Block& block : blocks_) {
+    block.col_begin = static_cast<int>(cols_.size());
+    for (int r = block.first_row; r < block.first_row + block.num_rows; ++r) {
+      for (int e = G.outerIndexPtr()[r]; e < G.outerIndexPtr()[r + 1]; ++e) cols_.push_back(G.innerIndexPtr()[e]);
+    }
+    const auto first = cols_.begin() + block.col_begin;
+    std::sort(first, cols_.end());
+    cols_.erase(std::unique(first, cols_.end()), cols_.end());
+    block.num_cols = static_cast<int>(cols_.size()) - block.col_begin;
+    block.g_begin = g_size;
+    g_size += block.num_rows * block.num_cols;
+    if (block.num_cols > 0) p_ = std::max(p_, cols_.back() - cols_[static_cast<std::size_t>(block.col_begin)]);
+  }
+  g_.assign(static_cast<std::size_t>(g_size), 0.0);
+}
+
 void BandedKkt::refresh(const ConicProgram& program) {
   const auto& G = program.G;
-  for (Block& block : blocks_) {
-    std::fill(block.g.begin(), block.g.end(), 0.0);
-    const std::size_t nc = block.cols.size();
+  std::fill(g_.begin(), g_.end(), 0.0);
+  for (const Block& block : blocks_) {
+    const int* cols = cols_.data() + block.col_begin;
+    double* g = g_.data() + block.g_begin;
     for (int r = 0; r < block.num_rows; ++r) {
       const int row = block.first_row + r;
       for (int e = G.outerIndexPtr()[row]; e < G.outerIndexPtr()[row + 1]; ++e) {
-        const auto c = static_cast<std::size_t>(
-            std::lower_bound(block.cols.begin(), block.cols.end(), G.innerIndexPtr()[e]) - block.cols.begin());
-        block.g[static_cast<std::size_t>(r) * nc + c] = G.valuePtr()[e];
+        const auto c = std::lower_bound(cols, cols + block.num_cols, G.innerIndexPtr()[e]) - cols;
+        g[r * block.num_cols + c] = G.valuePtr()[e];
       }
     }
   }
@@ -100,19 +160,21 @@ void BandedKkt::refresh(const ConicProgram& program) {
   }
 }
 
-bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones, double regularization) {
-  (void)program;
+void BandedKkt::assembleBand(const ConeScaling& cones) {
   // M = sum over blocks of (W^-1 G_b)^T (W^-1 G_b): the scaled block is
   // formed first (CVXOPT sec. 5.1), so that W's condition is not squared.
   std::fill(band_.begin(), band_.end(), 0.0);
+  double* band = band_.data();
   for (const Block& block : blocks_) {
-    const int nc = static_cast<int>(block.cols.size()), q = block.num_rows;
+    const int nc = block.num_cols, q = block.num_rows;
     if (nc == 0) continue;
-    const double* g = block.g.data();
+    const double* g = g_.data() + block.g_begin;
+    const int* slot = pair_slot_.data() + block.pair_begin;
     if (block.cone < 0) {
       const double w = cones.orthantW(block.first_row), omega = 1.0 / (w * w);
       for (int a = 0; a < nc; ++a) {
-        for (int b = 0; b <= a; ++b) band(block.cols[static_cast<std::size_t>(a)], block.cols[static_cast<std::size_t>(b)]) += omega * g[a] * g[b];
+        const double ga = omega * g[a];
+        for (int b = 0; b <= a; ++b) band[*slot++] += ga * g[b];
       }
       continue;
     }
@@ -127,10 +189,15 @@ bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones,
       for (int b = 0; b <= a; ++b) {
         double sum = 0.0;
         for (int r = 0; r < q; ++r) sum += t[a * q + r] * t[b * q + r];
-        band(block.cols[static_cast<std::size_t>(a)], block.cols[static_cast<std::size_t>(b)]) += sum;
+        band[*slot++] += sum;
       }
     }
   }
+}
+
+bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones, double regularization) {
+  (void)program;
+  assembleBand(cones);
   // Each pivot raised by `regularization` of itself: a relative
   // perturbation the refinement removes. (One delta for all, relative to
   // the largest pivot, would swamp the small pivots near the optimum,
@@ -139,7 +206,8 @@ bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones,
     diagonal_[static_cast<std::size_t>(i)] = band(i, i);
     band(i, i) += regularization * std::max(band(i, i), 1e-12);
   }
-  // Banded Cholesky M = L L^T in place (Golub and Van Loan, alg. 4.3.5).
+  // Banded Cholesky M = L L^T in place (Golub and Van Loan, alg. 4.3.5),
+  // keeping 1 / L_jj for the solves.
   for (int j = 0; j < n_; ++j) {
     const int last = std::min(n_ - 1, j + p_);
     for (int i = j; i <= last; ++i) {
@@ -152,11 +220,16 @@ bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones,
         if (!std::isfinite(sum)) return false;
         const double floor = kPivotFloor * std::max(diagonal_[static_cast<std::size_t>(j)], 1e-12);
         band(j, j) = std::sqrt(std::max(sum, floor));
+        pivot_inverse_[static_cast<std::size_t>(j)] = 1.0 / band(j, j);
       } else {
-        band(i, j) = sum / band(j, j);
+        band(i, j) = sum * pivot_inverse_[static_cast<std::size_t>(j)];
       }
     }
   }
+  return factorizeCoupling(cones);
+}
+
+bool BandedKkt::factorizeCoupling(const ConeScaling& cones) {
   // The coupling rows: V = M_band^-1 U, C = Omega^-1 + U^T V (Cholesky, in place).
   const auto k = static_cast<Eigen::Index>(coupling_.size());
   for (Eigen::Index j = 0; j < k; ++j) {
@@ -187,17 +260,24 @@ bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones,
   return true;
 }
 
-void BandedKkt::bandSolve(Eigen::VectorXd& x) const {
+void BandedKkt::bandSolve(Eigen::VectorXd& vector) const {
+  double* x = vector.data();
+  const double* inverse = pivot_inverse_.data();
+  const int p = p_;
+  // L y = x: row i of L is band_[i (p + 1) + d] = L(i, i - d), contiguous.
   for (int i = 0; i < n_; ++i) {
+    const double* row = band_.data() + static_cast<std::ptrdiff_t>(i) * (p + 1);
     double sum = x[i];
-    for (int k = std::max(0, i - p_); k < i; ++k) sum -= band(i, k) * x[k];
-    x[i] = sum / band(i, i);
+    for (int d = std::min(i, p); d >= 1; --d) sum -= row[d] * x[i - d];
+    x[i] = sum * inverse[i];
   }
+  // L^T x = y: column i of L below the diagonal is L(i + d, i), a stride p apart.
   for (int i = n_ - 1; i >= 0; --i) {
     double sum = x[i];
-    const int last = std::min(n_ - 1, i + p_);
-    for (int k = i + 1; k <= last; ++k) sum -= band(k, i) * x[k];
-    x[i] = sum / band(i, i);
+    const int last = std::min(n_ - 1 - i, p);
+    const double* column = band_.data() + static_cast<std::ptrdiff_t>(i) * (p + 1);
+    for (int d = 1; d <= last; ++d) sum -= column[static_cast<std::ptrdiff_t>(d) * (p + 1) + d] * x[i + d];
+    x[i] = sum * inverse[i];
   }
 }
 

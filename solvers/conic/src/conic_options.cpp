@@ -22,7 +22,12 @@ const OptionTable<ConicOptions>& ConicOptions::table() {
            "static regularization of the reduced KKT matrix, relative to each diagonal entry"},
           {"warm_start", &O::warm_start, anyValue(),
            "start a session's solve from the previous optimum (or setWarmStart()), pushed inside the cones"},
-          {"warm_start_push", &O::warm_start_push, positive(), "how far inside its cones a warm start is pushed"},
+          {"warm_start_push", &O::warm_start_push, positive(),
+           "how far inside its cones a warm start given as a point (x, z) is pushed"},
+          {"warm_start_depth", &O::warm_start_depth, atLeast(1),
+           "how many of its last iterates a solve keeps as candidates for the next warm start"},
+          {"warm_start_ratio", &O::warm_start_ratio, positive(),
+           "a warm start is the latest kept iterate whose residual on the new numbers is at most this times its own"},
       });
   return table;
 }

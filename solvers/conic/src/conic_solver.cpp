@@ -126,7 +126,9 @@ class ConicSession final : public SolverSession {
     if (!view_->update(path.data())) setUp();  // a new structure: set up again (allocates)
     const bool warm = options_.warm_start && has_warm_;
     if (warm && warm_from_b_) view_->pack(warm_b_, warm_x_);
-    const ConicSolution& solution = warm ? method_.solve(view_->program(), warm_x_, last_z_) : method_.solve(view_->program());
+    const ConicSolution& solution = !warm                   ? method_.solve(view_->program())
+                                    : method_.hasWarmPoint() ? method_.solveWarm(view_->program(), warm_from_b_ ? &warm_x_ : nullptr)
+                                                             : method_.solve(view_->program(), warm_x_, last_z_);
     result_.solve_ms = millisecondsSince(begin);
     result_.setup_ms = 0.0;
     fillResult(*view_, solution, path, warm, a_, b_, result_);

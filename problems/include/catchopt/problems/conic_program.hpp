@@ -137,12 +137,20 @@ class PathConicView {
     std::vector<char> point_lower, point_upper;  ///< per grid point: bound row present
     bool operator==(const Layout&) const = default;
   };
-  /// data's layout into out (capacity kept: no allocation once sized).
+  /// data's layout into out and data's interval rows into rows_ (capacity
+  /// kept: no allocation once sized).
   void layoutOf(const PathParameterData& data, Layout& out);
   void placeVariables();
+  class RowWriter;
   /// Writes every row: sizing (triplets collected) or refilling (values in
-  /// place). The one place the rows are stated.
+  /// place). The one place the rows are stated: the linear rows, then the cones.
   void emitRows(bool sizing);
+  void emitLinearRows(RowWriter& w);
+  void emitCones(RowWriter& w);
+  /// G compressed from the triplets (m rows) and each triplet's value slot.
+  void compressRows(int m, const std::vector<double>& h_sized);
+  /// The constant b_i of a fixed point (b_init, b_end).
+  double fixedB(int i) const;
   /// The present sides of interval i's rows (data's numbers), appended to planes.
   void appendHalfPlanes(const PathParameterData& data, int i, std::size_t& canonical, std::vector<HalfPlane>& planes);
   /// Which of planes[begin, end) (interval i's) support its polygon, into
@@ -163,7 +171,7 @@ class PathConicView {
   Layout layout_, next_layout_;
   ConicProgram program_;
   std::vector<int> b_index_, e_index_, dt_index_, w_index_;
-  std::vector<IntervalRow> rows_;  ///< canonical rows of one interval, all kinds
+  std::vector<IntervalRow> rows_;  ///< canonical rows of every interval (interval-major), all kinds
   std::vector<HalfPlane> planes_, next_planes_;  ///< every interval's, in order
   std::vector<Vertex> polygon_, clipped_;
   std::vector<int> supporting_;

@@ -61,9 +61,16 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// "warm_start": start a session's solve from the previous optimum (or
   /// the point given with setWarmStart()), pushed inside the cones.
   bool warm_start = true;
-  /// "warm_start_push": how far inside its cones a warm start is pushed
-  /// (absolute, in the units of s and z), > 0.
+  /// "warm_start_push": how far inside its cones a warm start given as a
+  /// point (x, z) is pushed (absolute, in the units of s and z), > 0.
   double warm_start_push = 1e-4;
+  /// "warm_start_depth": how many of its last iterates a solve keeps as
+  /// candidates for the next warm start, >= 1.
+  int warm_start_depth = 30;
+  /// "warm_start_ratio": the next solve starts from the latest kept iterate
+  /// whose residual on the new numbers is at most this many times its own
+  /// (the data's change does not dominate it), > 0.
+  double warm_start_ratio = 30.0;
 
   /// Key, field, range and doc of every option (conic_options.cpp).
   static const OptionTable<ConicOptions>& table();
@@ -125,6 +132,14 @@ class ConicInteriorPoint {
   /// The same from (x, z): s = h - G x and z pushed warm_start_push inside
   /// their cones. Allocates nothing.
   const ConicSolution& solve(const ConicProgram& program, const Eigen::VectorXd& x, const Eigen::VectorXd& z);
+  /// True if the last solve ended optimal and kept its iterates.
+  bool hasWarmPoint() const;
+  /// Solves program (of the prepared structure) from a kept iterate of the
+  /// last solve (warm_start_ratio): its (s, z, kappa) as they are, its x
+  /// or, if given (dim n), x. The embedding takes the point's residuals on
+  /// program's numbers as they are (a start need not be feasible), so
+  /// nothing is pushed. Cold if there is no kept iterate. Allocates nothing.
+  const ConicSolution& solveWarm(const ConicProgram& program, const Eigen::VectorXd* x = nullptr);
 
   const ConicOptions& options() const { return options_; }
 
