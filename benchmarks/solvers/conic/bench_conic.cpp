@@ -1,6 +1,6 @@
 // conic, ipm and Ipopt on the same instances in one run: the energy-optimal
 // (and time-optimal) reference problem, cold and warm-started on the
-// shifted grid of the next sample, the solve alone (the path-dynamics
+// shifted grid of the next sample (solveBenchmark), the solve alone (the path-dynamics
 // coefficients are built outside the timed region; the figure the CLI
 // reports as solve_ms), through each backend's session. Two problems: the
 // default one (speed limits, safe scheme; viscous friction's first convex
@@ -41,8 +41,11 @@ double threadCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Times session->solve() alone (manual time: thread CPU time), cold or warm from the
-// previous sample's optimum on the grid shifted by a tenth of an interval.
+// Times session->solve() alone (manual time: thread CPU time) on the next
+// sample's problem (the grid shifted by a tenth of an interval, b_init from
+// the profile), cold, or warm as in the closed loop: the session has just
+// solved the previous sample's problem (untimed, cold) and is given that
+// optimum's profile, so that the warm start carries what one step leaves.
 void solveBenchmark(benchmark::State& state, const char* backend, PathObjective objective, Kind kind, bool warm) {
   const int N = static_cast<int>(state.range(0));
   const PathParameterData first = testing::referenceData(objective, N, settingsOf(kind, 0.0, 0.0));
@@ -61,10 +64,14 @@ void solveBenchmark(benchmark::State& state, const char* backend, PathObjective 
       testing::referenceData(objective, N, settingsOf(kind, shift, 0.9 * b[0] + 0.1 * b[1]));
   int iterations = 0;
   for (auto _ : state) {
-    problem->update(next);
     if (warm) {
+      problem->update(first);
+      session->clearWarmStart();
+      if (!session->solve().isOptimal()) state.SkipWithError("previous sample not optimal");
+      problem->update(next);
       session->setWarmStart(start);
     } else {
+      problem->update(next);
       session->clearWarmStart();
     }
     const double begin = threadCpuSeconds();
@@ -72,7 +79,6 @@ void solveBenchmark(benchmark::State& state, const char* backend, PathObjective 
     state.SetIterationTime(threadCpuSeconds() - begin);
     iterations = result.iterations;
     if (!result.isOptimal()) state.SkipWithError(("not optimal: " + result.message).c_str());
-    problem->update(first);
   }
   state.counters["iterations"] = iterations;
 }
@@ -103,7 +109,9 @@ CATCHOPT_REGISTER(Conic)
 CATCHOPT_REGISTER(Ipm)
 CATCHOPT_REGISTER(Ipopt)
 
-// Cost against N: the conic backend's cold energy solve, N = 5 .. 1000, ipm beside it.
+// Cost against N: the conic backend's cold energy solve, N = 5 .. 1000 (N =
+// 1000 against N = 50 is the linearity ratio), ipm beside it.
+BENCHMARK(BM_Conic_EnergyCold)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Conic_EnergyTorqueOnlyMidpointCold)
     ->Arg(5)->Arg(15)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ipm_EnergyTorqueOnlyMidpointCold)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);

@@ -171,7 +171,8 @@ class Iteration {
  public:
   using Workspace = ConicInteriorPoint::Workspace;
   Iteration(const ConicProgram& program, const ConicOptions& options, Workspace& w)
-      : p_(program), o_(options), w_(w) {}
+      : p_(program), o_(options), w_(w), h_norm_(std::max(1.0, program.h.norm())),
+        c_norm_(std::max(1.0, program.c.norm())) {}
 
   void run();
 
@@ -180,6 +181,8 @@ class Iteration {
   /// w_.rc and r_kappa: fills dx, wdz, wds and returns dtau, dkappa.
   void direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa);
   double stepLength(double dtau, double dkappa) const;
+  /// Corrects dz (W^-1 of the scaled direction) towards the first row.
+  void correctDualRow(double sigma, double alpha, double dtau);
   bool converged(ConicStatus& status);
   /// kOptimalReducedAccuracy if the iterate meets reduced_tolerance, else kNumericalError.
   ConicStatus stalled() const;
@@ -188,13 +191,15 @@ class Iteration {
   const ConicProgram& p_;
   const ConicOptions& o_;
   Workspace& w_;
+  double h_norm_, c_norm_;  ///< max(1, ||h||), max(1, ||c||)
 };
 
 void Iteration::direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa) {
   Workspace& w = w_;
-  // rz = (1 - sigma) R3 - W (lambda \ rc), rx = -(1 - sigma) R1.
-  w.cones.divide(w.lambda, w.rc, w.tmp_m2);
-  w.cones.applyW(w.tmp_m2, w.rz);
+  // rz = (1 - sigma) R3 - W (lambda \ rc), rx = -(1 - sigma) R1; lambda \ rc
+  // kept in wds for the last line.
+  w.cones.divide(w.lambda, w.rc, w.wds);
+  w.cones.applyW(w.wds, w.rz);
   w.rz = (1.0 - sigma) * w.r3 - w.rz;
   w.dx = -(1.0 - sigma) * w.r1;
   w.solveKkt(p_, w.dx, w.rz, o_.refinement_steps, w.x1, w.wz1);
@@ -206,9 +211,29 @@ void Iteration::direction(double sigma, double r4, double r_kappa, double& dtau,
   w.dx = w.x1 + dtau * w.x2;
   w.wdz = w.wz1 + dtau * w.wz2;
   // W^-T ds = lambda \ rc - W dz.
-  w.cones.divide(w.lambda, w.rc, w.wds);
   w.wds -= w.wdz;
   dkappa = (r_kappa - w.kappa * dtau) / w.tau;
+}
+
+void Iteration::correctDualRow(double sigma, double alpha, double dtau) {
+  Workspace& w = w_;
+  // The first row, G^T dz + c dtau = -(1 - sigma) R1: W^-1 loses digits
+  // near the optimum, so dz gets the least correction in the H metric that
+  // restores the row, H^-1 G M^-1 (target - G^T dz). A pass is made only
+  // while the row's error would matter: against the residual the step
+  // leaves, (1 - alpha (1 - sigma)) ||R1||, or the tolerance (most
+  // iterations need none).
+  const double allowed = kCorrectionAccuracy * std::max((1.0 - alpha * (1.0 - sigma)) * w.r1.norm(),
+                                                        o_.feasibility_tolerance * w.tau * c_norm_);
+  for (int pass = 0; pass < kDualCorrections; ++pass) {
+    w.gt.multiply(w.dz, w.rhs_n);
+    w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
+    if (alpha * w.rhs_n.norm() <= allowed) break;
+    w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
+    multiplyG(p_, w.x1, w.tmp_m);
+    w.cones.applyHinv(w.tmp_m, w.tmp_m2);
+    w.dz += w.tmp_m2;
+  }
 }
 
 double Iteration::stepLength(double dtau, double dkappa) const {
@@ -222,7 +247,7 @@ double Iteration::stepLength(double dtau, double dkappa) const {
 
 bool Iteration::converged(ConicStatus& status) {
   Workspace& w = w_;
-  const double h_norm = std::max(1.0, p_.h.norm()), c_norm = std::max(1.0, p_.c.norm());
+  const double h_norm = h_norm_, c_norm = c_norm_;
   const double pcost = p_.c.dot(w.x) / w.tau, dcost = -p_.h.dot(w.z) / w.tau;
   const double gap = w.s.dot(w.z) / (w.tau * w.tau);
   const double pres = w.r3.norm() / w.tau / h_norm, dres = w.r1.norm() / w.tau / c_norm;
@@ -335,33 +360,20 @@ void Iteration::run() {
     w.cones.addIdentity(sigma * mu, w.rc);
     const double r_kappa = -w.tau * w.kappa - dtau * dkappa + sigma * mu;
     direction(sigma, r4, r_kappa, dtau, dkappa);
-    const double alpha = std::min(1.0, o_.step_fraction * stepLength(dtau, dkappa));
+    double alpha = std::min(1.0, o_.step_fraction * stepLength(dtau, dkappa));
     if (!(alpha > 1e-10) || !w.dx.allFinite() || !std::isfinite(dtau)) return finish(stalled(), iteration);
     // Back from the scaled space: dz = W^-1 (W dz); ds from the linearized
     // third row, -G dx + h dtau - ds = -(1 - sigma) R3, which keeps the
     // primal residual shrinking by exactly (1 - alpha (1 - sigma)) instead
     // of carrying W's rounding into it.
     w.cones.applyWinv(w.wdz, w.dz);
-    // The same for the first row, G^T dz + c dtau = -(1 - sigma) R1: W^-1
-    // loses digits near the optimum, so dz gets the least correction in the
-    // H metric that restores the row, H^-1 G M^-1 (target - G^T dz).
-    // A pass is made only while the row's error would matter: against the
-    // residual the step leaves, (1 - alpha (1 - sigma)) ||R1||, or the
-    // tolerance (most iterations need none).
-    const double r1_norm = w.r1.norm();
-    const double allowed = kCorrectionAccuracy * std::max((1.0 - alpha * (1.0 - sigma)) * r1_norm,
-                                                          o_.feasibility_tolerance * w.tau * std::max(1.0, p_.c.norm()));
-    for (int pass = 0; pass < kDualCorrections; ++pass) {
-      w.gt.multiply(w.dz, w.rhs_n);
-      w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
-      if (alpha * w.rhs_n.norm() <= allowed) break;
-      w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
-      multiplyG(p_, w.x1, w.tmp_m);
-      w.cones.applyHinv(w.tmp_m, w.tmp_m2);
-      w.dz += w.tmp_m2;
-    }
+    correctDualRow(sigma, alpha, dtau);
     multiplyG(p_, w.dx, w.tmp_m);
     w.ds = dtau * p_.h - w.tmp_m + (1.0 - sigma) * w.r3;
+    // ds and dz are not W^T (W^-T ds) and W^-1 (W dz) to the last digit
+    // (the rows restored above): the step that kept the scaled pair inside
+    // may leave a cone with them near the optimum; so it is capped on them too.
+    alpha = std::min({alpha, o_.step_fraction * w.cones.maxStep(w.s, w.ds), o_.step_fraction * w.cones.maxStep(w.z, w.dz)});
     w.x += alpha * w.dx;
     w.s += alpha * w.ds;
     w.z += alpha * w.dz;
@@ -438,7 +450,11 @@ const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, 
   const int k = w.warmIterate(program, options_.warm_start_ratio);
   const auto slot = static_cast<std::size_t>(k) % w.ring_x.size();
   const double scale = 1.0 / w.ring_tau[slot];
-  w.x = x != nullptr && x->size() == w.n && x->allFinite() ? *x : scale * w.ring_x[slot];
+  if (x != nullptr && x->size() == w.n && x->allFinite()) {
+    w.x = *x;
+  } else {
+    w.x = scale * w.ring_x[slot];
+  }
   w.s = scale * w.ring_s[slot];
   w.z = scale * w.ring_z[slot];
   w.tau = 1.0;
