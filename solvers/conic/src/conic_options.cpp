@@ -21,7 +21,7 @@ const OptionTable<ConicOptions>& ConicOptions::table() {
           {"regularization", &O::regularization, positive(),
            "static regularization of the reduced KKT matrix, relative to each diagonal entry"},
           {"warm_start", &O::warm_start, anyValue(),
-           "start a session's solve from the previous optimum (or setWarmStart()), pushed inside the cones"},
+           "start a session's solve from an iterate of the previous optimal solve (x from setWarmStart() if given)"},
           {"warm_start_push", &O::warm_start_push, positive(),
            "how far inside its cones a warm start given as a point (x, z) is pushed"},
           {"warm_start_depth", &O::warm_start_depth, atLeast(1),

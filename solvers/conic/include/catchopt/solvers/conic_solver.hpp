@@ -58,15 +58,16 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// "regularization": static regularization of the reduced KKT matrix,
   /// relative to each diagonal entry, > 0.
   double regularization = 1e-13;
-  /// "warm_start": start a session's solve from the previous optimum (or
-  /// the point given with setWarmStart()), pushed inside the cones.
+  /// "warm_start": start a session's solve from an iterate of the previous
+  /// optimal solve (warm_start_ratio; x from the profile given with
+  /// setWarmStart() if there is one).
   bool warm_start = true;
   /// "warm_start_push": how far inside its cones a warm start given as a
   /// point (x, z) is pushed (absolute, in the units of s and z), > 0.
   double warm_start_push = 1e-4;
   /// "warm_start_depth": how many of its last iterates a solve keeps as
   /// candidates for the next warm start, >= 1.
-  int warm_start_depth = 30;
+  int warm_start_depth = 20;
   /// "warm_start_ratio": the next solve starts from the latest kept iterate
   /// whose residual on the new numbers is at most this many times its own
   /// (the data's change does not dominate it), > 0.
