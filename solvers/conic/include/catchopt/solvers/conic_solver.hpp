@@ -71,7 +71,7 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// "warm_start_ratio": the next solve starts from the latest kept iterate
   /// whose residual on the new numbers is at most this many times its own
   /// (the data's change does not dominate it), > 0.
-  double warm_start_ratio = 30.0;
+  double warm_start_ratio = 200.0;
 
   /// Key, field, range and doc of every option (conic_options.cpp).
   static const OptionTable<ConicOptions>& table();
