@@ -1,4 +1,6 @@
-// Rigid-body and path dynamics of the IRB 120 (6 joints).
+// Rigid-body and path dynamics of the IRB 120 (6 joints). The path
+// coefficients' cost per point is quoted in RNEA calls: time per point of
+// PathCoefficientsN50 (and of its three-pass baseline) over Rnea's, one run.
 //   bench_core --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -62,9 +64,16 @@ BENCHMARK_F(Irb120, ForwardDynamics)(benchmark::State& state) {
   }
 }
 
-// The coefficients one path-parameter problem needs at N = 50 grid points:
-// the 49 interval midpoints and the 50 grid points, on a CubicPath.
-BENCHMARK_F(Irb120, PathCoefficientsN50)(benchmark::State& state) {
+// The path-dynamics coefficients at the 49 interval midpoints and the 50
+// grid points of N = 50 on a CubicPath (99 points, items_per_second counts
+// points): the fused recursion (computePathDynamics) against the three
+// inverse-dynamics passes per point it replaces (computePathDynamicsThreePass).
+// Time per point / Rnea is the cost in RNEA calls per point.
+using PathDynamicsFunction = void (*)(const Model&, Data&, const GeometricPath&,
+                                      const Eigen::Ref<const Eigen::VectorXd>&, PathDynamicsCoefficients&);
+
+void timePathCoefficients(benchmark::State& state, const Model& model, Data& data, const Eigen::VectorXd& q,
+                          PathDynamicsFunction coefficients) {
   const int N = 50;
   Eigen::VectorXd q_end = q;
   q_end.head(3) *= -0.5;
@@ -73,11 +82,20 @@ BENCHMARK_F(Irb120, PathCoefficientsN50)(benchmark::State& state) {
   const Eigen::VectorXd midpoints = 0.5 * (grid.head(N - 1) + grid.tail(N - 1));
   PathDynamicsCoefficients at_grid, at_midpoints;
   for (auto _ : state) {
-    computePathDynamics(model, *data, path, midpoints, at_midpoints);
-    computePathDynamics(model, *data, path, grid, at_grid);
+    coefficients(model, data, path, midpoints, at_midpoints);
+    coefficients(model, data, path, grid, at_grid);
     benchmark::DoNotOptimize(at_grid.m.data());
     benchmark::DoNotOptimize(at_midpoints.m.data());
   }
+  state.SetItemsProcessed(state.iterations() * (2 * N - 1));
+}
+
+BENCHMARK_F(Irb120, PathCoefficientsN50)(benchmark::State& state) {
+  timePathCoefficients(state, model, *data, q, computePathDynamics);
+}
+
+BENCHMARK_F(Irb120, PathCoefficientsN50ThreePass)(benchmark::State& state) {
+  timePathCoefficients(state, model, *data, q, computePathDynamicsThreePass);
 }
 
 }  // namespace

@@ -26,6 +26,23 @@ void copyCoefficients(const PathDynamicsCoefficients& from, Eigen::MatrixXd& m, 
   dq = from.dq;
   ddq = from.ddq;
 }
+
+// Columns first, first + stride, ... (count of them) of from into to.
+void takeColumns(const PathDynamicsCoefficients& from, int first, int stride, int count,
+                 PathDynamicsCoefficients& to) {
+  to.resize(static_cast<int>(from.q.rows()), count);
+  for (int k = 0; k < count; ++k) {
+    const int column = first + k * stride;
+    to.s[k] = from.s[column];
+    to.q.col(k) = from.q.col(column);
+    to.dq.col(k) = from.dq.col(column);
+    to.ddq.col(k) = from.ddq.col(column);
+    to.m.col(k) = from.m.col(column);
+    to.c.col(k) = from.c.col(column);
+    to.g.col(k) = from.g.col(column);
+    to.fv.col(k) = from.fv.col(column);
+  }
+}
 }  // namespace
 
 bool PathParameterSettings::IsValid(std::string* error) const {
@@ -129,17 +146,10 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   out.t_catch = settings.t_catch;
   fillLimits(model, settings, out);
 
-  // Midpoints s_{i+1/2} and grid points s_i, each in one computePathDynamics call.
-  const int K = N - 1;
-  s_mid_.resize(K);
-  s_grid_.resize(N);
-  for (int i = 0; i < N; ++i) s_grid_[i] = std::min(out.gridPoint(i), 1.0);
-  for (int i = 0; i < K; ++i) s_mid_[i] = out.gridPoint(i) + 0.5 * out.ds;
-  computePathDynamics(model, data, path, s_mid_, mid_);
+  evaluateCoefficients(model, data, path, settings.dense_samples);
   copyCoefficients(mid_, out.m_mid, out.c_mid, out.g_mid, out.dq_mid, out.ddq_mid);
-  computePathDynamics(model, data, path, s_grid_, grid_);
   copyCoefficients(grid_, out.m_grid, out.c_grid, out.g_grid, out.dq_grid, out.ddq_grid);
-  buildDense(model, data, path, settings);
+  buildDense(model, settings);
   fillViscous(viscous);
   if (settings.velocity_limits) {
     speed_bound_.compute(path, out);
@@ -163,8 +173,49 @@ const PathParameterData& PathParameterBuilder::build(const Model& model, Data& d
   return out;
 }
 
-void PathParameterBuilder::buildDense(const Model& model, Data& data, const GeometricPath& path,
-                                      const PathParameterSettings& settings) {
+void PathParameterBuilder::evaluateCoefficients(const Model& model, Data& data, const GeometricPath& path,
+                                                int dense_samples) {
+  const PathParameterData& out = data_;
+  const int N = out.num_points, K = N - 1, S = dense_samples;
+  // Midpoints s_{i+1/2} = s_i + ds / 2, grid points s_i, and the dense
+  // samples s_i + (r / S) ds, r = 0..S-1, then s_{N-1}: r = 0 is s_i itself
+  // and r = S / 2 the midpoint, to the bit (r / S = 1/2 exactly).
+  s_mid_.resize(K);
+  s_grid_.resize(N);
+  for (int i = 0; i < N; ++i) s_grid_[i] = std::min(out.gridPoint(i), 1.0);
+  for (int i = 0; i < K; ++i) s_mid_[i] = out.gridPoint(i) + 0.5 * out.ds;
+  if (S > 0) {
+    s_dense_.resize(S * K + 1);
+    for (int i = 0; i < K; ++i) {
+      for (int r = 0; r < S; ++r) {
+        s_dense_[i * S + r] = std::min(out.gridPoint(i) + out.ds * (static_cast<double>(r) / S), 1.0);
+      }
+    }
+    s_dense_[S * K] = s_grid_[K];
+  }
+  if (evaluation_ == PathDynamicsEvaluation::kThreePassEverySet) {
+    computePathDynamicsThreePass(model, data, path, s_mid_, mid_);
+    computePathDynamicsThreePass(model, data, path, s_grid_, grid_);
+    if (S > 0) computePathDynamicsThreePass(model, data, path, s_dense_, dense_);
+    return;
+  }
+  if (S == 0) {
+    computePathDynamics(model, data, path, s_mid_, mid_);
+    computePathDynamics(model, data, path, s_grid_, grid_);
+    return;
+  }
+  computePathDynamics(model, data, path, s_dense_, dense_);
+  takeColumns(dense_, 0, S, N, grid_);
+  bool midpoints_sampled = S % 2 == 0;
+  for (int i = 0; i < K && midpoints_sampled; ++i) midpoints_sampled = s_dense_[i * S + S / 2] == s_mid_[i];
+  if (midpoints_sampled) {
+    takeColumns(dense_, S / 2, S, K, mid_);
+  } else {
+    computePathDynamics(model, data, path, s_mid_, mid_);
+  }
+}
+
+void PathParameterBuilder::buildDense(const Model& model, const PathParameterSettings& settings) {
   PathParameterData& out = data_;
   out.dense_samples = settings.dense_samples;
   out.discretization = settings.discretization;
@@ -172,10 +223,6 @@ void PathParameterBuilder::buildDense(const Model& model, Data& data, const Geom
   if (count == 0) {
     for (Eigen::MatrixXd* m : {&out.m_dense, &out.c_dense, &out.g_dense}) m->resize(0, 0);
   } else {
-    s_dense_.resize(count);
-    const double step = out.ds / out.dense_samples;
-    for (int k = 0; k < count; ++k) s_dense_[k] = std::min(out.s_begin + k * step, 1.0);
-    computePathDynamics(model, data, path, s_dense_, dense_);
     out.m_dense = dense_.m;
     out.c_dense = dense_.c;
     out.g_dense = dense_.g;

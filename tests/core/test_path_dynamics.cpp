@@ -1,4 +1,5 @@
-// Path dynamics coefficients and CubicPath.
+// Path dynamics coefficients (the fused recursion against the three-pass
+// reference, CRBA and the Coriolis matrix) and CubicPath.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -80,6 +81,72 @@ TEST(PathDynamics, CoefficientsEqualExplicitProducts) {
   }
 }
 
+// The IRB 120 with a rotor inertia on every joint, so that the armature
+// terms (armature q' in m, armature q'' in c) are exercised.
+Model irb120WithArmature() {
+  Model model = test::irb120();
+  model.armature = (Eigen::VectorXd(6) << 0.9, 1.1, 0.4, 0.05, 0.06, 0.02).finished();
+  return model;
+}
+
+// Largest entry of |a - b| relative to max(1, |b|) (torques in Nm).
+double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return ((a - b).array().abs() / b.array().abs().max(1.0)).maxCoeff();
+}
+
+TEST(PathDynamics, FusedRecursionEqualsTheThreePassReferenceOnRandomPaths) {
+  for (const bool armature : {false, true}) {
+    const Model model = armature ? irb120WithArmature() : test::irb120();
+    Data data(model);
+    std::mt19937 rng(armature ? 31 : 30);
+    for (int trial = 0; trial < 20; ++trial) {
+      const CubicPath path = randomPath(model, rng);
+      Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(13, 0.0, 1.0);
+      s.segment(1, 11) += test::randomVector(11, 0.03, rng);  // off the even grid too
+      PathDynamicsCoefficients fused, reference;
+      computePathDynamics(model, data, path, s, fused);
+      computePathDynamicsThreePass(model, data, path, s, reference);
+      EXPECT_EQ(fused.q, reference.q);
+      EXPECT_EQ(fused.dq, reference.dq);
+      EXPECT_EQ(fused.fv, reference.fv);
+      EXPECT_LT(relativeDifference(fused.m, reference.m), 1e-12) << "trial " << trial;
+      EXPECT_LT(relativeDifference(fused.c, reference.c), 1e-12) << "trial " << trial;
+      EXPECT_LT(relativeDifference(fused.g, reference.g), 1e-12) << "trial " << trial;
+      // Independently of RNEA: m = M q' (CRBA), c = M q'' + C(q, q') q'
+      // (the Coriolis matrix), g = G + Fs sgn(q').
+      for (int k = 0; k < s.size(); ++k) {
+        const Eigen::VectorXd q = fused.q.col(k), dq = fused.dq.col(k), ddq = fused.ddq.col(k);
+        crba(model, data, q);
+        const Eigen::MatrixXd M = data.M;
+        computeCoriolisMatrix(model, data, q, dq);
+        computeGravity(model, data, q);
+        Eigen::VectorXd g = data.g;
+        for (int j = 0; j < model.nq; ++j) {
+          g[j] += model.coulomb_friction[j] * (dq[j] > 0 ? 1.0 : (dq[j] < 0 ? -1.0 : 0.0));
+        }
+        EXPECT_LT(relativeDifference(fused.m.col(k), M * dq), 1e-12);
+        EXPECT_LT(relativeDifference(fused.c.col(k), M * ddq + data.C * dq), 1e-12);
+        EXPECT_LT(relativeDifference(fused.g.col(k), g), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(PathDynamics, FusedRecursionKeepsTheArmatureOutOfTheGravityTerm) {
+  const Model geared = irb120WithArmature(), bare = test::irb120();
+  Data geared_data(geared), bare_data(bare);
+  std::mt19937 rng(32);
+  const CubicPath path = randomPath(bare, rng);
+  const Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(9, 0.0, 1.0);
+  PathDynamicsCoefficients with, without;
+  computePathDynamics(geared, geared_data, path, s, with);
+  computePathDynamics(bare, bare_data, path, s, without);
+  const Eigen::ArrayXd armature = geared.armature.array();
+  EXPECT_LT(relativeDifference(with.m, without.m + (with.dq.array().colwise() * armature).matrix()), 1e-12);
+  EXPECT_LT(relativeDifference(with.c, without.c + (with.ddq.array().colwise() * armature).matrix()), 1e-12);
+  EXPECT_LT(relativeDifference(with.g, without.g), 1e-12);
+}
+
 TEST(PathDynamics, AffineFormEqualsRneaAlongATimedPath) {
   // s(t) = 3 t^2 - 2 t^3 on t in [0, 1]: tau = m s'' + c s'^2 + g (+ fv s')
   // must equal RNEA plus friction at qd = q' s', qdd = q' s'' + q'' s'^2.
@@ -120,6 +187,7 @@ TEST(PathDynamics, RefusesAPathOfTheWrongDimension) {
                        Eigen::VectorXd::Zero(5));
   PathDynamicsCoefficients out;
   EXPECT_THROW(computePathDynamics(model, data, path, Eigen::VectorXd::Zero(3), out), std::invalid_argument);
+  EXPECT_THROW(computePathDynamicsThreePass(model, data, path, Eigen::VectorXd::Zero(3), out), std::invalid_argument);
 }
 
 }  // namespace

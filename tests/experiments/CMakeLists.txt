@@ -21,3 +21,11 @@ catchopt_add_test(test_scenario_trajectory
 catchopt_add_test(test_experiments_paths
   SOURCES test_path_config.cpp
   LIBS catchopt::experiments catchopt::test_support)
+
+# Cold iterations of the conic backend on the 100 random throws of
+# experiments/random_catch_points.yaml (N = 50, energy and time).
+if(TARGET catchopt::solver_conic)
+  catchopt_add_test(test_random_throw_iterations
+    SOURCES test_random_throw_iterations.cpp
+    LIBS catchopt::experiments catchopt::solver_conic catchopt::solvers catchopt::problems catchopt::core)
+endif()

@@ -1,5 +1,6 @@
 catchopt_add_test(test_path_parameter_problems
   SOURCES test_derivatives.cpp test_problem_layout.cpp test_verifier.cpp test_speed_bound.cpp
+          test_path_parameter_builder.cpp
   LIBS catchopt::problems catchopt::test_support)
 # Own program: it replaces malloc to count allocations in update() and the evaluations.
 catchopt_add_test(test_problem_update

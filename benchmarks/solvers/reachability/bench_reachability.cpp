@@ -3,9 +3,15 @@
 //
 //   BM_Feasibility         sets K, R and the verdict, coefficients given
 //   BM_TimeOptimal         + the greedy pass and certificate, coefficients given
-//   BM_TimeOptimalWithCoefficients  + buildPathParameterData (3 inverse
-//                          dynamics calls at each of the 2N - 1 midpoints and
-//                          grid points), i.e. from robot and path to answer
+//   BM_TimeOptimalWithCoefficients  + buildPathParameterData, i.e. from
+//                          robot and path to answer, midpoint scheme: the
+//                          fused recursion once at each of the 10 (N - 1) + 1
+//                          dense samples, which hold the grid points and
+//                          midpoints
+//   ...ThreePass           the same with the former evaluation (3 inverse
+//                          dynamics passes per point, on the midpoints, grid
+//                          points and dense samples each): the baseline
+//   ...Safe, ...SafeThreePass  the same in the safe scheme
 //   BM_IpoptTimeOptimal    makePathParameterProblem + IpoptSolver::solve,
 //                          coefficients given
 //
@@ -14,6 +20,7 @@
 
 #include <stdexcept>
 
+#include "catchopt/problems/path_parameter_builder.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/solvers/ipopt_solver.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
@@ -57,23 +64,51 @@ void BM_TimeOptimal(benchmark::State& state) {
 }
 BENCHMARK(BM_TimeOptimal)->Apply(gridSizes);
 
-void BM_TimeOptimalWithCoefficients(benchmark::State& state) {
+// From robot and path to answer: the steps of buildPathParameterData (a
+// fresh builder, its data copied out) and the time-optimal profile, on the
+// report's torque-only problem (Coulomb friction) in either discretization,
+// the coefficients evaluated by the fused recursion on the distinct points
+// (buildPathParameterData's default) or by the former three passes on every
+// point set (the baseline).
+void timeOptimalWithCoefficients(benchmark::State& state, catchopt::Discretization discretization,
+                                 catchopt::PathDynamicsEvaluation evaluation) {
   Irb120Reference& reference = robot();
   const catchopt::CubicPath path = reference.path();
   catchopt::PathParameterSettings settings;
   settings.num_points = static_cast<int>(state.range(0));
   settings.b_init = kBInit;
-  settings.discretization = catchopt::Discretization::kMidpoint;  // the report's midpoint collocation
+  settings.discretization = discretization;
   settings.velocity_limits = false;  // the report's torque-only problem
   settings.friction = catchopt::Friction::kCoulomb;  // the report's model
   for (auto _ : state) {
-    const catchopt::PathParameterData data =
-        catchopt::buildPathParameterData(reference.model, reference.data, path, settings);
+    catchopt::PathParameterBuilder builder(evaluation);
+    const catchopt::PathParameterData data = builder.build(reference.model, reference.data, path, settings);
     catchopt::TimeOptimalProfile profile = catchopt::computeTimeOptimalProfile(data);
     benchmark::DoNotOptimize(profile.duration);
   }
 }
+
+void BM_TimeOptimalWithCoefficients(benchmark::State& state) {
+  timeOptimalWithCoefficients(state, catchopt::Discretization::kMidpoint, catchopt::PathDynamicsEvaluation::kFused);
+}
 BENCHMARK(BM_TimeOptimalWithCoefficients)->Apply(gridSizes);
+
+void BM_TimeOptimalWithCoefficientsThreePass(benchmark::State& state) {
+  timeOptimalWithCoefficients(state, catchopt::Discretization::kMidpoint,
+                              catchopt::PathDynamicsEvaluation::kThreePassEverySet);
+}
+BENCHMARK(BM_TimeOptimalWithCoefficientsThreePass)->Apply(gridSizes);
+
+void BM_TimeOptimalWithCoefficientsSafe(benchmark::State& state) {
+  timeOptimalWithCoefficients(state, catchopt::Discretization::kSafe, catchopt::PathDynamicsEvaluation::kFused);
+}
+BENCHMARK(BM_TimeOptimalWithCoefficientsSafe)->Apply(gridSizes);
+
+void BM_TimeOptimalWithCoefficientsSafeThreePass(benchmark::State& state) {
+  timeOptimalWithCoefficients(state, catchopt::Discretization::kSafe,
+                              catchopt::PathDynamicsEvaluation::kThreePassEverySet);
+}
+BENCHMARK(BM_TimeOptimalWithCoefficientsSafeThreePass)->Apply(gridSizes);
 
 void BM_IpoptTimeOptimal(benchmark::State& state) {
   timeOnReferenceData(state, [](const catchopt::PathParameterData& data) {

@@ -40,12 +40,27 @@ struct PathDynamicsCoefficients {
   void resize(int nq, int num_points);
 };
 
-/// Fills out at the points s (dim K, each in [0, 1]) with three inverse
-/// dynamics calls per point (rnea with qdd = q', with (q', q''), and the
-/// gravity torque), as TOPP-RA's joint-torque constraint does. out is resized
-/// only if its size differs, so repeated calls on one grid do not allocate.
+/// Fills out at the points s (dim K, each in [0, 1]) with one recursion over
+/// the links per point: with qd = q' and qdd = q'', the forward pass gives
+/// the body velocities v_i = sum_{j<=i} S_j q'_j, which are also the body
+/// accelerations of the pass for m (qd = 0, qdd = q'), and the accelerations
+/// of the pass for c; the backward pass sums the three body forces
+/// I_i v_i (for m), I_i a_i + v_i x* I_i v_i (for c) and the gravity wrench
+/// (for G) over each subtree and projects them on S_i (Featherstone 2008,
+/// Table 5.1, the three passes of computePathDynamicsThreePass in one, the
+/// spatial inertias applied without forming them). Armature and friction as
+/// in the header comment. out is resized only if its size differs, so
+/// repeated calls on one grid do not allocate; data's kinematic workspace
+/// (placements, axes, velocities, accelerations) is left at the last point.
 /// Throws std::invalid_argument if path.dof() != model.nq.
 void computePathDynamics(const Model& model, Data& data, const GeometricPath& path,
                          const Eigen::Ref<const Eigen::VectorXd>& s, PathDynamicsCoefficients& out);
+
+/// The same coefficients by three inverse dynamics calls per point on shared
+/// kinematics (rnea with qdd = q', with (q', q''), and the gravity torque), as
+/// TOPP-RA's joint-torque constraint does: the reference computePathDynamics
+/// is tested against and the baseline of its benchmark. Same contract.
+void computePathDynamicsThreePass(const Model& model, Data& data, const GeometricPath& path,
+                                  const Eigen::Ref<const Eigen::VectorXd>& s, PathDynamicsCoefficients& out);
 
 }  // namespace catchopt

@@ -106,8 +106,12 @@ class JointSpeedBound {
   Eigen::MatrixXd dq_samples_, ddq_samples_;  ///< nq x (kSpeedBoundSubintervals + 1)
 };
 
-/// Evaluates the path dynamics (computePathDynamics) at the N - 1 midpoints
-/// and N grid points of settings' grid and fills PathParameterData.
+/// Evaluates the path dynamics at the N - 1 midpoints, the N grid points and
+/// the dense samples of settings' grid (PathDynamicsEvaluation::kFused) and
+/// fills PathParameterData. Both discretizations keep all three sets: the
+/// midpoint scheme's torque rows and the energy use the midpoints, the safe
+/// scheme's rows the grid points and its curvature bounds the dense samples,
+/// and the verifier checks the torque on all three.
 /// model, data: the robot (data is workspace); path.dof() == model.nq.
 /// Throws InputError for invalid settings, limits of the wrong size, or an
 /// effort limit that is not positive when tau_min/tau_max are empty.
@@ -121,8 +125,26 @@ PathParameterData buildPathParameterData(const Model& model, Data& data, const G
 /// of buildPathParameterData(); a build with new sizes validates the data
 /// in full, one with the previous sizes checks that the coefficients are
 /// finite (the rest holds by construction once the settings are valid).
+/// How PathParameterBuilder evaluates the path-dynamics coefficients.
+enum class PathDynamicsEvaluation {
+  /// The fused recursion (computePathDynamics) once per distinct point: the
+  /// dense samples contain the grid points (column i dense_samples) and, for
+  /// an even dense_samples, the midpoints (column i dense_samples +
+  /// dense_samples / 2), which are copied from them; without dense samples
+  /// the midpoints and grid points are evaluated.
+  kFused,
+  /// Three inverse-dynamics passes per point (computePathDynamicsThreePass)
+  /// on the midpoints, grid points and dense samples, each evaluated: the
+  /// former evaluation, the reference of the tests and the benchmarks'
+  /// baseline. The same numbers as kFused to round-off.
+  kThreePassEverySet,
+};
+
 class PathParameterBuilder {
  public:
+  explicit PathParameterBuilder(PathDynamicsEvaluation evaluation = PathDynamicsEvaluation::kFused)
+      : evaluation_(evaluation) {}
+
   /// Same arguments and errors as buildPathParameterData(); the result
   /// stays valid until the next build.
   const PathParameterData& build(const Model& model, Data& data, const GeometricPath& path,
@@ -135,12 +157,17 @@ class PathParameterBuilder {
   }
 
  private:
+  // mid_, grid_ and (dense_samples > 0) dense_ at s_mid_, s_grid_ and the
+  // dense samples, as evaluation_ says.
+  void evaluateCoefficients(const Model& model, Data& data, const GeometricPath& path, int dense_samples);
+
   // The dense samples and, with kSafe, the curvature bounds into data_.
-  void buildDense(const Model& model, Data& data, const GeometricPath& path, const PathParameterSettings& settings);
+  void buildDense(const Model& model, const PathParameterSettings& settings);
 
   // fv and the viscous bound's reference into data_ (viscous: kCoulombViscous).
   void fillViscous(bool viscous);
 
+  PathDynamicsEvaluation evaluation_;
   PathParameterData data_;
   Eigen::VectorXd s_mid_, s_grid_;
   PathDynamicsCoefficients mid_, grid_, dense_;

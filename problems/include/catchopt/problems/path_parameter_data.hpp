@@ -80,7 +80,8 @@ struct PathParameterData {
   Eigen::MatrixXd dq_grid, ddq_grid;
 
   /// Dense samples of the coefficients: dense_samples sub-intervals per
-  /// interval, column k at s_begin + k ds / dense_samples, dim nq x
+  /// interval, column i dense_samples + r at s_i + (r / dense_samples) ds
+  /// (r = 0..dense_samples-1; the last column at s_{N-1}), dim nq x
   /// (dense_samples (N - 1) + 1); empty with dense_samples = 0 (then the
   /// verifier cannot measure the torque between grid points).
   int dense_samples = 0;
