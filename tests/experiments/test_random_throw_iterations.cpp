@@ -2,9 +2,11 @@
 // experiments/random_catch_points.yaml (experiments/random_catch.yaml with
 // ball.random_seed 1..100, N = 50), energy- and time-optimal, on the default
 // problem (speed limits on the whole motion, the safe scheme, viscous
-// friction's first convex step at the data's reference): every solve ends
-// optimal or infeasible (then with its certificate) in at most 40
-// iterations. The distribution and the worst throws are printed.
+// friction by sequential convex programming, sequential_convex.hpp): every
+// convex step is a cold conic solve, and each ends within 40 iterations; the
+// programme ends optimal (verified) or infeasible. The distribution of the
+// cold iterations of the Coulomb-only start and of the largest step of each
+// programme, and the worst throws, are printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,6 +22,7 @@
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
 #include "catchopt/solvers/conic_solver.hpp"
+#include "catchopt/solvers/sequential_convex.hpp"
 
 namespace catchopt::experiments {
 namespace {
@@ -29,12 +32,14 @@ constexpr int kMaxIterations = 40;
 
 struct ThrowSolve {
   int seed = 0;
-  SolveStatus status = SolveStatus::kSolverError;
-  int iterations = 0;
+  SolveStatus status = SolveStatus::kSolverError;  ///< of the programme, verified
   std::string message;
+  int start_iterations = 0;  ///< the Coulomb-only start
+  int max_iterations = 0;    ///< the largest of every step's
+  int steps = 0;
 };
 
-// Cold conic solves of every throw for one objective, each from a fresh backend.
+// The programme of every throw for one objective, each on a fresh backend.
 std::vector<ThrowSolve> solveThrows(const std::string& base_text, const std::string& objective) {
   const std::string file = CATCHOPT_SOURCE_DIR "/experiments/random_catch.yaml";
   std::vector<ThrowSolve> solves;
@@ -46,27 +51,33 @@ std::vector<ThrowSolve> solveThrows(const std::string& base_text, const std::str
     Data data(model);
     const auto path = makeScenarioPath(scenario, model);
     const PathParameterData problem_data = buildPathParameterData(model, data, *path, scenario.settings);
-    auto problem = makePathParameterProblem(problem_data, scenario.settings.objectiveSpec(), scenario.problem_options);
     ConicSolver conic;
-    SolveResult result = conic.solve(*problem);
-    verifyAndDowngrade(*problem, result);
-    solves.push_back({seed, result.status, result.iterations, result.message});
+    SequentialConvexResult programme =
+        solveSequentialConvex(problem_data, scenario.settings.objectiveSpec(), scenario.problem_options, conic);
+    verifyAndDowngrade(*programme.problem, programme.result);
+    ThrowSolve solve{seed, programme.result.status, programme.result.message};
+    solve.steps = static_cast<int>(programme.steps.size());
+    solve.start_iterations = programme.steps.empty() ? 0 : programme.steps.front().solver_iterations;
+    for (const SequentialConvexStep& step : programme.steps) {
+      solve.max_iterations = std::max(solve.max_iterations, step.solver_iterations);
+    }
+    solves.push_back(solve);
   }
   return solves;
 }
 
-// "iterations: count" of the distribution, the median and the worst throws.
-std::string distribution(std::vector<ThrowSolve> solves) {
+// "iterations:count" of the distribution of field, its median and the worst throws.
+std::string distribution(std::vector<ThrowSolve> solves, int ThrowSolve::*field) {
   std::map<int, int> histogram;
-  for (const ThrowSolve& solve : solves) ++histogram[solve.iterations];
+  for (const ThrowSolve& solve : solves) ++histogram[solve.*field];
   std::ostringstream text;
   text << "iterations:count";
   for (const auto& [iterations, count] : histogram) text << " " << iterations << ":" << count;
   std::sort(solves.begin(), solves.end(),
-            [](const ThrowSolve& a, const ThrowSolve& b) { return a.iterations > b.iterations; });
-  text << "; median " << solves[solves.size() / 2].iterations << "; worst";
+            [field](const ThrowSolve& a, const ThrowSolve& b) { return a.*field > b.*field; });
+  text << "; median " << solves[solves.size() / 2].*field << "; worst";
   for (std::size_t k = 0; k < std::min<std::size_t>(3, solves.size()); ++k) {
-    text << " seed " << solves[k].seed << " (" << solves[k].iterations << ", " << toString(solves[k].status) << ")";
+    text << " seed " << solves[k].seed << " (" << solves[k].*field << ")";
   }
   return text.str();
 }
@@ -76,15 +87,18 @@ TEST(RandomThrows, ConicColdIterationsStayWithinFortyOnEveryThrow) {
   for (const std::string objective : {"energy", "time"}) {
     SCOPED_TRACE(objective);
     const std::vector<ThrowSolve> solves = solveThrows(base_text, objective);
-    int optimal = 0;
+    int optimal = 0, most_steps = 0;
     for (const ThrowSolve& solve : solves) {
       EXPECT_TRUE(solve.status == SolveStatus::kOptimal || solve.status == SolveStatus::kInfeasible)
           << "seed " << solve.seed << ": " << toString(solve.status) << ", " << solve.message;
-      EXPECT_LE(solve.iterations, kMaxIterations) << "seed " << solve.seed << ", " << toString(solve.status);
+      EXPECT_LE(solve.max_iterations, kMaxIterations) << "seed " << solve.seed << ", " << toString(solve.status);
       optimal += solve.status == SolveStatus::kOptimal ? 1 : 0;
+      most_steps = std::max(most_steps, solve.steps);
     }
-    std::cout << objective << ", N = 50, " << solves.size() << " throws, " << optimal << " optimal: "
-              << distribution(solves) << "\n";
+    std::cout << objective << ", N = 50, " << solves.size() << " throws, " << optimal << " optimal, at most "
+              << most_steps << " convex steps\n  Coulomb-only start: "
+              << distribution(solves, &ThrowSolve::start_iterations)
+              << "\n  largest step: " << distribution(solves, &ThrowSolve::max_iterations) << "\n";
   }
 }
 
