@@ -115,7 +115,7 @@ void PlantLoop::record(ClosedLoopSample& sample, const PlantCommand& command) {
   sample.qd_ref = command.qd_ref;
   sample.tau_ff = command.tau_ff;
   sample.tau_applied.resize(n_);
-  drivesTorque(plant_.model(), plant_.kp(), plant_.kd(), plant_.options().saturate, command, plant_.q(), plant_.qd(),
+  drivesTorque(plant_.torqueLimit(), plant_.kp(), plant_.kd(), plant_.options().saturate, command, plant_.q(), plant_.qd(),
                sample.tau_applied);
   if (controller_.mode() != ControllerMode::kWait && controller_.hasPath()) {
     double& s_true = controller_.sTrue();
@@ -145,6 +145,7 @@ ClosedLoopResult PlantLoop::run() {
     sample.t = t;
     sample.q = plant_.q();
     sample.qd = plant_.qd();
+    sample.energy = plant_.normalizedEnergy();
     plant_.measure(qm, qdm);
     const auto step_start = Clock::now();
     if (setup_.provider && t + 1e-12 >= next_camera_) onCameraFrame(t, qm);

@@ -19,16 +19,25 @@ bool ModelScaling::IsValid(std::string* error) const {
   if (!isFinitePositive(inertia_scale)) return fail("inertia_scale must be > 0");
   if (!isFiniteNonNegative(viscous_friction_scale)) return fail("viscous_friction_scale must be >= 0");
   if (!isFiniteNonNegative(coulomb_friction_scale)) return fail("coulomb_friction_scale must be >= 0");
+  if (link_mass_scale.size() > 0 && !(link_mass_scale.allFinite() && (link_mass_scale.array() > 0.0).all())) {
+    return fail("link_mass_scale must be finite and > 0");
+  }
   return true;
 }
 
 Model scaledModel(const Model& model, const ModelScaling& scaling) {
   std::string error;
   if (!scaling.IsValid(&error)) throw InputError("model scaling: " + error);
+  if (scaling.link_mass_scale.size() != 0 && scaling.link_mass_scale.size() != model.nq) {
+    throw InputError("model scaling: link_mass_scale has " + std::to_string(scaling.link_mass_scale.size()) +
+                     " entries, the robot " + std::to_string(model.nq) + " moving links");
+  }
   Model scaled = model;
   for (std::size_t body = 1; body < scaled.inertias.size(); ++body) {
-    scaled.inertias[body].mass *= scaling.mass_scale;
-    scaled.inertias[body].inertia *= scaling.inertia_scale;
+    // Mass and rotational inertia scale together: the same shape, denser.
+    const double link = scaling.link_mass_scale.size() ? scaling.link_mass_scale[static_cast<Eigen::Index>(body - 1)] : 1.0;
+    scaled.inertias[body].mass *= scaling.mass_scale * link;
+    scaled.inertias[body].inertia *= scaling.inertia_scale * link;
   }
   scaled.viscous_friction *= scaling.viscous_friction_scale;
   scaled.coulomb_friction *= scaling.coulomb_friction_scale;
@@ -46,14 +55,23 @@ bool PlantOptions::IsValid(std::string* error) const {
   if (!isFinitePositive(damping_ratio)) return fail("damping_ratio must be > 0");
   if (!isFiniteNonNegative(position_noise_std)) return fail("position_noise_std must be >= 0");
   if (!isFiniteNonNegative(velocity_noise_std)) return fail("velocity_noise_std must be >= 0");
+  if (torque_limit_scale.size() > 0 && !(torque_limit_scale.allFinite() && (torque_limit_scale.array() > 0.0).all())) {
+    return fail("torque_limit_scale must be finite and > 0");
+  }
   return true;
 }
 
 void drivesTorque(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd, bool saturate,
                   const PlantCommand& command, const Eigen::Ref<const Eigen::VectorXd>& q,
                   const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau) {
+  drivesTorque(model.effort_limit, kp, kd, saturate, command, q, qd, tau);
+}
+
+void drivesTorque(const Eigen::VectorXd& limit, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd, bool saturate,
+                  const PlantCommand& command, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau) {
   tau = command.tau_ff + kp.cwiseProduct(command.q_ref - q) + kd.cwiseProduct(command.qd_ref - qd);
-  if (saturate) tau = tau.cwiseMax(-model.effort_limit).cwiseMin(model.effort_limit);
+  if (saturate) tau = tau.cwiseMax(-limit).cwiseMin(limit);
 }
 
 struct PlantSimulator::Impl {
@@ -65,6 +83,7 @@ struct PlantSimulator::Impl {
   double t = 0.0;
   double energy = 0.0;
   Eigen::VectorXd tau, tau_normalizer;
+  Eigen::VectorXd torque_limit;  // the drives' clipping bound
   // RK4 stages: k_q = qd, k_qd = qdd.
   Eigen::VectorXd k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v, q_stage, qd_stage, rhs;
   std::mt19937_64 engine;
@@ -77,6 +96,8 @@ struct PlantSimulator::Impl {
     qd = Eigen::VectorXd::Zero(n);
     tau = Eigen::VectorXd::Zero(n);
     tau_normalizer = model.effort_limit.cwiseMax(1e-12).cwiseInverse();
+    torque_limit = options.torque_limit_scale.size() ? Eigen::VectorXd(model.effort_limit.cwiseProduct(options.torque_limit_scale))
+                                                     : model.effort_limit;
     for (Eigen::VectorXd* v : {&k1q, &k1v, &k2q, &k2v, &k3q, &k3v, &k4q, &k4v, &q_stage, &qd_stage, &rhs})
       v->setZero(n);
     setDefaultDamping();
@@ -95,7 +116,7 @@ struct PlantSimulator::Impl {
   // its normalised square (for the energy integral) as the return value.
   double acceleration(const PlantCommand& command, const Eigen::VectorXd& qs, const Eigen::VectorXd& qds,
                       Eigen::VectorXd& qdd) {
-    drivesTorque(model, kp, kd, options.saturate, command, qs, qds, tau);
+    drivesTorque(torque_limit, kp, kd, options.saturate, command, qs, qds, tau);
     rhs = tau - model.viscous_friction.cwiseProduct(qds);  // Coulomb: after the step (see coulombStep)
     forwardDynamics(model, data, qs, qds, rhs);
     qdd = data.qdd;
@@ -155,6 +176,9 @@ PlantSimulator::PlantSimulator(const Model& model, const PlantOptions& options) 
   if (options.kd.size() != 0 && options.kd.size() != model.nq)
     throw InputError("plant: kd has " + std::to_string(options.kd.size()) + " entries, the robot " +
                      std::to_string(model.nq) + " joints");
+  if (options.torque_limit_scale.size() != 0 && options.torque_limit_scale.size() != model.nq)
+    throw InputError("plant: torque_limit_scale has " + std::to_string(options.torque_limit_scale.size()) +
+                     " entries, the robot " + std::to_string(model.nq) + " joints");
   impl_ = std::make_unique<Impl>(model, options);
 }
 
@@ -208,5 +232,6 @@ const Model& PlantSimulator::model() const { return impl_->model; }
 const PlantOptions& PlantSimulator::options() const { return impl_->options; }
 const Eigen::VectorXd& PlantSimulator::kp() const { return impl_->kp; }
 const Eigen::VectorXd& PlantSimulator::kd() const { return impl_->kd; }
+const Eigen::VectorXd& PlantSimulator::torqueLimit() const { return impl_->torque_limit; }
 
 }  // namespace catchopt

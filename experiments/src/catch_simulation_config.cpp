@@ -36,11 +36,16 @@ void readPlant(const YamlReader& node, CatchSimulationConfig& c) {
   s.viscous_friction_scale = node.optionalDouble("viscous_friction_scale").value_or(s.viscous_friction_scale);
   s.coulomb_friction_scale = node.optionalDouble("coulomb_friction_scale").value_or(s.coulomb_friction_scale);
   checkValid(node, "mass_scale", s);
+  // Per link and per joint: one list entry per joint of the robot (checked
+  // against it once the robot is read, in checkPlantSizes).
+  if (auto link = node.optionalDoubles("link_mass_scales")) s.link_mass_scale = vectorOf(*link);
+  checkValid(node, "link_mass_scales", s);
   auto& p = c.plant;
   p.integration_step = node.optionalDouble("integration_step").value_or(p.integration_step);
   if (auto kp = node.optionalDoubles("kp")) p.kp = vectorOf(*kp);
   if (auto kd = node.optionalDoubles("kd")) p.kd = vectorOf(*kd);
   p.saturate = node.optionalBool("saturate").value_or(p.saturate);
+  if (auto limits = node.optionalDoubles("torque_limit_scales")) p.torque_limit_scale = vectorOf(*limits);
   p.position_noise_std = node.optionalDouble("position_noise_std").value_or(p.position_noise_std);
   p.velocity_noise_std = node.optionalDouble("velocity_noise_std").value_or(p.velocity_noise_std);
   if (auto seed = node.optionalInt("seed")) {
@@ -48,6 +53,9 @@ void readPlant(const YamlReader& node, CatchSimulationConfig& c) {
     p.seed = static_cast<std::uint64_t>(*seed);
   }
   checkValid(node, "integration_step", p);
+  if (p.torque_limit_scale.size() > 0 && !(p.torque_limit_scale.array() > 0.0).all()) {
+    node.fail("torque_limit_scales", "must be > 0");
+  }
 }
 
 void readMoving(const YamlReader& mv, CatchSimulationConfig& c) {
@@ -183,6 +191,19 @@ void readLoop(const YamlReader& node, CatchSimulationConfig& c) {
   if (auto moving = node.optionalChild("moving_catch_point")) readMoving(*moving, c);
 }
 
+// The per-link and per-joint plant lists against the robot's joint count.
+void checkPlantSizes(const YamlReader& loop, const CatchSimulationConfig& c, Eigen::Index nq) {
+  const auto plant = loop.optionalChild("plant");
+  if (!plant) return;
+  const auto check = [&](const char* key, const Eigen::VectorXd& values) {
+    if (values.size() != 0 && values.size() != nq) {
+      plant->fail(key, "expected " + std::to_string(nq) + " numbers (one per joint), got " + std::to_string(values.size()));
+    }
+  };
+  check("link_mass_scales", c.plant_scaling.link_mass_scale);
+  check("torque_limit_scales", c.plant.torque_limit_scale);
+}
+
 }  // namespace
 
 CatchSimulationConfig catchSimulationFromConfig(const ConfigDocument& document) {
@@ -199,6 +220,7 @@ CatchSimulationConfig catchSimulationFromConfig(const ConfigDocument& document) 
   c.robot = robot;
   readLoop(document.section("loop"), c);  // first: whether the catch point moves
   readPathAndBall(document, robot, c);
+  checkPlantSizes(document.section("loop"), c, c.q_init.size());
   readLoopProblem(document.section("problem"), c);
   if (std::string error; !c.loop.IsValid(&error)) document.section("loop").fail("", error);
   c.solver = document.root().optionalString("solver").value_or(c.solver);
@@ -249,10 +271,14 @@ const std::vector<ConfigKey>& loopConfigKeys() {
       {"loop.plant.inertia_scale", "number", "1", "", "link inertias against the controller's model"},
       {"loop.plant.viscous_friction_scale", "number", "1", "", "viscous friction Fv of the URDF, scaled"},
       {"loop.plant.coulomb_friction_scale", "number", "1", "", "Coulomb friction Fc of the URDF, scaled"},
+      {"loop.plant.link_mass_scales", "list of numbers", "all 1", "",
+       "per moving link (one per joint, > 0): its mass and rotational inertia scaled together, on top of mass_scale and inertia_scale"},
       {"loop.plant.integration_step", "number", "0.00025", "s", "RK4 step of the plant"},
       {"loop.plant.kp", "list of numbers", "10 effort_limit per rad", "N m/rad", "drive PD proportional gains"},
       {"loop.plant.kd", "list of numbers", "damping ratio 0.7", "N m s/rad", "drive PD derivative gains"},
       {"loop.plant.saturate", "boolean", "true", "", "clip the applied torque at the effort limits"},
+      {"loop.plant.torque_limit_scales", "list of numbers", "all 1", "",
+       "per joint (> 0): the drives clip at this times the effort limit; the controller and the energy keep the URDF's limits"},
       {"loop.plant.position_noise_std", "number", "0", "rad", "measurement noise of q"},
       {"loop.plant.velocity_noise_std", "number", "0", "rad/s", "measurement noise of qd"},
       {"loop.plant.seed", "integer", "1", "", "seed of the measurement noise"},

@@ -35,7 +35,7 @@ std::vector<std::string> keysOf(const std::string& kind) {
   }
   if (kind == "smooth") {
     return {"kind", "q_init", "q_catch", "num_points", "weight_gravity", "weight_velocity", "weight_acceleration",
-            "solver"};
+            "solver", "waypoint_count"};
   }
   if (kind == "waypoints") return {"kind", "waypoints", "file", "s", "dq_start", "dq_end"};
   return {"kind", "file"};
@@ -180,6 +180,13 @@ void readEnds(const YamlReader& path, PathConfig& config) {
     s.weight_acceleration = path.optionalDouble("weight_acceleration").value_or(s.weight_acceleration);
     if (std::string error; !s.IsValid(&error)) path.fail("", error);
     config.smoothing_solver = path.optionalString("solver").value_or(config.smoothing_solver);
+    if (auto count = path.optionalInt("waypoint_count")) {
+      if (*count < 2 || *count > s.num_points) {
+        path.fail("waypoint_count", "must be in [2, num_points = " + std::to_string(s.num_points) + "], got " +
+                                        std::to_string(*count));
+      }
+      config.waypoint_count = *count;
+    }
     return;
   }
   const bool explicit_tangents = path.has("dq_start") || path.has("dq_end");
@@ -270,7 +277,17 @@ std::unique_ptr<GeometricPath> smoothPath(const PathConfig& config, const Model&
                              ") returned no solution: " + std::string(toString(result.status)) +
                              (result.message.empty() ? "" : " (" + result.message + ")"));
   }
-  return std::make_unique<SplinePath>(problem.toPath(result.x));
+  if (config.waypoint_count == 0) return std::make_unique<SplinePath>(problem.toPath(result.x));
+  // Waypoints through the optimum: K of its N points, evenly spaced by index
+  // (both ends kept), as a waypoints path with its default chord-length knots.
+  const Eigen::MatrixXd points = problem.points(result.x);
+  const int k_count = config.waypoint_count;
+  Eigen::MatrixXd waypoints(k_count, points.cols());
+  for (int k = 0; k < k_count; ++k) {
+    const long index = std::lround(static_cast<double>(k) * static_cast<double>(points.rows() - 1) / (k_count - 1));
+    waypoints.row(k) = points.row(index);
+  }
+  return std::make_unique<WaypointPath>(waypoints);
 }
 
 std::unique_ptr<GeometricPath> buildPath(const PathConfig& config, const Model& model) {
@@ -330,6 +347,8 @@ const std::vector<ConfigKey>& pathConfigKeys() {
       {"path.weight_velocity", "number", "1", "1/rad^2", "smooth: weight of the first differences"},
       {"path.weight_acceleration", "number", "0.001", "1/rad^2", "smooth: weight of the second differences"},
       {"path.solver", "string", "ceres", "", "smooth: backend of the smoothing problem (catchopt solvers)"},
+      {"path.waypoint_count", "integer", "none (the spline through every point)", "",
+       "smooth: a waypoints path (chord-length knots) through this many of the optimum's points, evenly spaced by index, ends kept (2 .. num_points)"},
       {"path.waypoints", "list of lists of numbers", "required (or file)", "rad", "waypoints: the configurations, one list each"},
       {"path.file", "string", "required", "",
        "waypoints: CSV, one row per waypoint, columns q1..qn; samples: CSV, columns s, q1..qn (relative to this file)"},

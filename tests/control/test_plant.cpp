@@ -121,6 +121,57 @@ TEST(Plant, DrivesSaturateAndPdActs) {
   EXPECT_TRUE(tau.isApprox(model.effort_limit));
 }
 
+TEST(Plant, LinkMassScaleScalesOneLinksMassAndInertiaOnly) {
+  const Model model = loadUrdf(defaultRobotPath());
+  ModelScaling scaling;
+  scaling.link_mass_scale = Eigen::VectorXd::Ones(6);
+  scaling.link_mass_scale[1] = 1.1;  // link 2
+  const Model scaled = scaledModel(model, scaling);
+  for (std::size_t body = 1; body < model.inertias.size(); ++body) {
+    const double factor = body == 2 ? 1.1 : 1.0;
+    EXPECT_DOUBLE_EQ(scaled.inertias[body].mass, factor * model.inertias[body].mass) << body;
+    EXPECT_TRUE(scaled.inertias[body].inertia.isApprox(factor * model.inertias[body].inertia)) << body;
+  }
+  // A heavier link 2 needs more holding torque at joint 2 (arm stretched out).
+  Data data(model), scaled_data(scaled);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  q[1] = 0.8;
+  computeGravity(model, data, q);
+  computeGravity(scaled, scaled_data, q);
+  EXPECT_GT(std::abs(scaled_data.g[1]), std::abs(data.g[1]) * (1.0 + 1e-3));
+  // All ones is the model itself, bit for bit.
+  scaling.link_mass_scale = Eigen::VectorXd::Ones(6);
+  const Model same = scaledModel(model, scaling);
+  for (std::size_t body = 1; body < model.inertias.size(); ++body) EXPECT_EQ(same.inertias[body].mass, model.inertias[body].mass);
+  scaling.link_mass_scale = Eigen::VectorXd::Ones(5);
+  EXPECT_THROW(scaledModel(model, scaling), InputError);
+  scaling.link_mass_scale = Eigen::VectorXd::Ones(6);
+  scaling.link_mass_scale[3] = 0.0;
+  std::string error;
+  EXPECT_FALSE(scaling.IsValid(&error));
+  EXPECT_NE(error.find("link_mass_scale"), std::string::npos) << error;
+}
+
+TEST(Plant, TorqueLimitScaleClipsTheDrivesButNotTheEnergyNormalisation) {
+  const Model model = loadUrdf(defaultRobotPath());
+  PlantOptions options;
+  options.torque_limit_scale = Eigen::VectorXd::Constant(6, 0.5);
+  PlantSimulator plant(model, options);
+  EXPECT_TRUE(plant.torqueLimit().isApprox(0.5 * model.effort_limit));
+  plant.reset(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
+  // A command far beyond every limit: each drive clips at half its limit in
+  // every stage, so E = sum_j (0.5 tau_max,j / tau_max,j)^2 t = 1.5 t.
+  const PlantCommand command{Eigen::VectorXd::Constant(6, 1e6), Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+  plant.advance(command, 0.01);
+  EXPECT_TRUE(plant.lastAppliedTorque().isApprox(0.5 * model.effort_limit));
+  EXPECT_NEAR(plant.normalizedEnergy(), 6 * 0.25 * 0.01, 1e-12);
+  PlantOptions bad;
+  bad.torque_limit_scale = Eigen::VectorXd::Constant(6, -1.0);
+  EXPECT_FALSE(bad.IsValid(nullptr));
+  bad.torque_limit_scale = Eigen::VectorXd::Ones(3);
+  EXPECT_THROW(PlantSimulator(model, bad), InputError);
+}
+
 TEST(Plant, NoiseIsSeededAndAbsentByDefault) {
   const Model model = loadUrdf(defaultRobotPath());
   PlantOptions options;

@@ -145,6 +145,26 @@ TEST(PathConfig, SmoothKindSolvesTheSmoothingProblem) {
   EXPECT_LT(q(*path, 0.0).norm(), 1e-12);
 }
 
+TEST(PathConfig, SmoothWaypointCountPassesThroughTheOptimumsPoints) {
+  const std::string section =
+      "  kind: smooth\n  q_init: [0, 0, 0, 0, 0, 0]\n  q_catch: [0.5, 0.6, -0.3, 0.3, -0.5, 0.2]\n  num_points: 13\n";
+  const auto spline = makePath(read(section), robot());  // through all 13 points, at s = i / 12
+  const PathConfig config = read(section + "  waypoint_count: 4\n");
+  EXPECT_EQ(config.waypoint_count, 4);
+  const auto waypoints = makePath(config, robot());
+  // Points 0, 4, 8, 12 of the optimum, at their chord-length knots.
+  Eigen::MatrixXd points(4, 6);
+  for (int k = 0; k < 4; ++k) points.row(k) = q(*spline, 4.0 * k / 12.0).transpose();
+  const Eigen::VectorXd knots = WaypointPath::chordLengthKnots(points);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_LT((q(*waypoints, knots[k]) - points.row(k).transpose()).norm(), 1e-9) << k;
+  }
+  // Between them it is not the spline through every point.
+  EXPECT_GT((q(*waypoints, 0.5) - q(*spline, 0.5)).norm(), 1e-6);
+  expectRefused([&] { read(section + "  waypoint_count: 1\n"); }, "path.waypoint_count");
+  expectRefused([&] { read(section + "  waypoint_count: 14\n"); }, "path.waypoint_count");
+}
+
 TEST(PathConfig, BadSectionsAreRefusedWithOneLineNamingTheKey) {
   writeScratch("short.csv", "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0.4,0.2,0.1,0,-0.3\n");
   writeScratch("nan.csv", "0,0,0,0,0,0\n0.4,0.2,nan,0,-0.3,0\n");

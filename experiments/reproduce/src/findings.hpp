@@ -34,6 +34,10 @@ std::vector<Finding> closedLoopFindings(const Context& context);
 std::vector<Finding> pathSmoothing(const Context& context);
 // reproduce_solver_comparison.cpp
 std::vector<Finding> solverComparison(const Context& context);
+// reproduce_path_energy.cpp (beyond the report)
+std::vector<Finding> pathEnergy(const Context& context);
+// reproduce_sensitivity.cpp (beyond the report)
+std::vector<Finding> sensitivity(const Context& context);
 
 /// fn(), or, if it throws, the failed finding `id` (title from findingGroups()).
 Finding guarded(const std::string& id, const std::function<Finding()>& fn);

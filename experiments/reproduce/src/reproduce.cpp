@@ -68,6 +68,8 @@ const std::vector<FindingGroup>& findingGroups() {
        closedLoopFindings},
       {{{"path_smoothing", "The path-smoothing heuristic for large w_g and for large w_d, w_a"}}, pathSmoothing},
       {{{"solver_comparison", "Beyond the report: the solver comparison"}}, solverComparison},
+      {{{"path_energy", "Beyond the report: the choice of path against thermal energy"}}, pathEnergy},
+      {{{"sensitivity", "Beyond the report: sensitivity of the energy-optimal catch"}}, sensitivity},
   };
   return groups;
 }

@@ -143,6 +143,17 @@ SweepRun runJobs(const Context& context, const std::string& description, const s
   return readBack(folder, secondsSince(start));
 }
 
+SweepRun runSpecCells(const Context& context, const fs::path& spec_path, const fs::path& folder,
+                      const std::function<std::string(const std::string& text, const experiments::SweepSpec& spec)>& run_cell) {
+  const experiments::SweepSpec spec = experiments::loadSweepSpec(spec_path.string());
+  const std::string base_text = experiments::overrideScenarioText(readTextFile(spec.scenario_path), context.overrides());
+  const auto start = std::chrono::steady_clock::now();
+  experiments::runSweep(spec, sweepOptions(context, folder), [&](const experiments::Cell& cell) {
+    return run_cell(experiments::overrideScenarioText(base_text, cell.values), spec);
+  });
+  return readBack(folder, secondsSince(start));
+}
+
 Link drawPlot(const Context& context, const fs::path& folder, const std::string& name, const std::string& script,
               const fs::path& data_file) {
   const std::string script_name = name + ".gp";

@@ -74,6 +74,15 @@ struct FindingSweep {
 /// Runs experiments/spec_relative into a fresh folder out_dir/id.
 FindingSweep runFindingSweep(const Context& context, const std::string& id, const std::string& spec_relative);
 
+/// Runs the cells of the sweep file spec_path (its parameters set on its
+/// base's text after the run's overrides(), as a sweep would) through
+/// run_cell in the sweep runner's worker processes, into folder/results.sqlite,
+/// and reads every cell back; for files whose cells are not solves (closed
+/// loops). run_cell gets the edited text and the spec, and returns a JSON
+/// object text with "status". Cells are keyed by their parameters.
+SweepRun runSpecCells(const Context& context, const fs::path& spec_path, const fs::path& folder,
+                      const std::function<std::string(const std::string& text, const experiments::SweepSpec& spec)>& run_cell);
+
 /// Runs named jobs in the sweep runner's worker processes (one job per cell,
 /// isolated and in parallel); run_job returns a JSON object text with
 /// "status". The jobs' results are stored in folder/results.sqlite.

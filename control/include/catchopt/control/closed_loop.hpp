@@ -178,6 +178,9 @@ struct ClosedLoopSample {
   Eigen::VectorXd q_ref, qd_ref, tau_ff, tau_applied;
   Eigen::VectorXd qd_error;  ///< qd(t + Ts) - qd_ref: the velocity tracking error
   double b_inter = 0.0;
+  /// The plant's normalized thermal energy from t = 0 to t [s] (the integral
+  /// of PlantSimulator::normalizedEnergy), e.g. to compare runs over one window.
+  double energy = 0.0;
   double first_interval_dt = 0.0;  ///< dt_0 of the solution in use [s]
   double solve_ms = 0.0;     ///< build + solve of the path-parameter problem, wall time (0: none)
   /// The same in CPU time of the process: on a shared machine the wall time

@@ -17,7 +17,8 @@
 //   smooth     the path-smoothing heuristic (problems/path_smoothing.hpp)
 //              between q_init and q_catch: num_points, weight_gravity,
 //              weight_velocity, weight_acceleration, solved by the backend
-//              `solver` (default ceres), as a natural C2 spline.
+//              `solver` (default ceres), as a natural C2 spline; with
+//              waypoint_count K, the waypoints path through K of its points.
 //   waypoints  the C2 spline through a list of configurations, inline
 //              (`waypoints: [[q1..qn], ...]`) or from a CSV `file` (one row
 //              per waypoint, columns q1..qn, optional header), knots at the
@@ -76,6 +77,10 @@ struct PathConfig {
   // smooth.
   PathSmoothingSettings smoothing;
   std::string smoothing_solver = "ceres";
+  /// smooth: 0 for the spline through every point of the optimum, else the
+  /// waypoints path (chord-length knots) through this many of them, evenly
+  /// spaced by index with both ends kept.
+  int waypoint_count = 0;
   // waypoints (points, optional knots) and samples (points at knots).
   Eigen::MatrixXd points;  ///< N x n
   Eigen::VectorXd knots;   ///< dim N, or empty (waypoints: chord length)

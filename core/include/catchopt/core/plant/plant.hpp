@@ -38,6 +38,12 @@ struct ModelScaling {
   double viscous_friction_scale = 1.0;
   /// Factor on the Coulomb friction coefficients Fs (>= 0).
   double coulomb_friction_scale = 1.0;
+  /// Per moving link j = 1..nq (dim nq, each > 0; empty: all 1): a factor on
+  /// that link's mass and on its rotational inertia about its centre of mass
+  /// together, a denser link of the same shape (centre of mass kept). On top
+  /// of mass_scale and inertia_scale. One link at a time is how a
+  /// sensitivity study perturbs the arm (results/sensitivity).
+  Eigen::VectorXd link_mass_scale;
 
   bool IsValid(std::string* error) const;
 };
@@ -63,6 +69,12 @@ struct PlantOptions {
   double damping_ratio = 0.7;
   /// Clip the applied torque to +-effort_limit (the drives' peak torque).
   bool saturate = true;
+  /// Per joint (dim nq, each > 0; empty: all 1): the drives' true peak
+  /// torque against the model's effort limit, so a saturating drive clips at
+  /// torque_limit_scale_j * effort_limit_j. The controller and the energy's
+  /// normalisation keep the model's effort limits: the drive is weaker or
+  /// stronger than the controller believes.
+  Eigen::VectorXd torque_limit_scale;
   /// Standard deviation of the noise added to measured q [rad] and qd
   /// [rad/s] (>= 0; 0 is noiseless). The plant's true state is never noisy.
   double position_noise_std = 0.0;
@@ -115,6 +127,8 @@ class PlantSimulator {
   /// The gains in force (the options' or their defaults), dim nq.
   const Eigen::VectorXd& kp() const;
   const Eigen::VectorXd& kd() const;
+  /// The drives' clipping bound: effort_limit times torque_limit_scale, dim nq.
+  const Eigen::VectorXd& torqueLimit() const;
 
  private:
   struct Impl;
@@ -124,6 +138,11 @@ class PlantSimulator {
 /// The applied torque for a state and a command: the PD law above, saturated
 /// if options.saturate. kp, kd: dim nq. Result in tau (dim nq).
 void drivesTorque(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd, bool saturate,
+                  const PlantCommand& command, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau);
+/// The same law clipped at +-limit (dim nq) when saturate: the plant's drives
+/// with their torqueLimit().
+void drivesTorque(const Eigen::VectorXd& limit, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd, bool saturate,
                   const PlantCommand& command, const Eigen::Ref<const Eigen::VectorXd>& q,
                   const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau);
 
