@@ -52,10 +52,10 @@ void readPlant(const YamlReader& node, CatchSimulationConfig& c) {
     if (*seed < 0) node.fail("seed", "must be >= 0");
     p.seed = static_cast<std::uint64_t>(*seed);
   }
-  checkValid(node, "integration_step", p);
-  if (p.torque_limit_scale.size() > 0 && !(p.torque_limit_scale.array() > 0.0).all()) {
-    node.fail("torque_limit_scales", "must be > 0");
+  if (p.torque_limit_scale.size() > 0 && !(p.torque_limit_scale.allFinite() && (p.torque_limit_scale.array() > 0.0).all())) {
+    node.fail("torque_limit_scales", "must be finite and > 0");
   }
+  checkValid(node, "integration_step", p);
 }
 
 void readMoving(const YamlReader& mv, CatchSimulationConfig& c) {

@@ -32,6 +32,7 @@ std::pair<std::string, std::string> pathLabel(const std::string& path) {
 struct PathCell {
   std::string status;
   double energy = NAN, duration = NAN, t_catch = NAN;
+  double min_duration = NAN;  // the exact oracle's time optimum along the path
   bool active = false;
   bool optimal() const { return status == "optimal" && std::isfinite(energy); }
 };
@@ -58,6 +59,7 @@ PathTable readCells(const SweepRun& run) {
     out.duration = numberOr(cell.result, "duration_s");
     out.t_catch = numberOr(cell.result, "t_catch");
     out.active = cell.result.value("t_catch_active", false);
+    out.min_duration = numberOr(cell.result, "oracle_min_duration_s");
   }
   return table;
 }
@@ -173,7 +175,7 @@ std::string plotScript(std::size_t paths) {
          "     1 with lines dt 2 lc rgb 'gray40' notitle\n"
          "unset logscale y\n"
          "set title \"The report's ball: energy-optimal E and T per path\"\nset ylabel 'E [s]'\nset y2label 'T [s]'\n"
-         "set ytics nomirror\nset y2tics\nset style fill solid 0.6\nset boxwidth 0.6\nset yrange [0:*]\nset y2range [0:*]\n"
+         "set key outside right top\nset ytics nomirror\nset y2tics\nset style fill solid 0.6\nset boxwidth 0.6\nset yrange [0:*]\nset y2range [0:*]\n"
          "plot 'report_ball.dat' using 1:2:xtic(4) with boxes title 'E', '' using 1:3 axes x1y2 with points pt 5 ps 1.4 "
          "title 'T'\nunset multiplot\n";
 }
@@ -227,23 +229,51 @@ std::vector<Finding> pathEnergy(const Context& context) {
   const auto most = std::max_element(wins.begin(), wins.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   const double med = median(ratios);
   const std::string n = std::to_string(table.throws.size());
-  f.ours = "over " + n + " throws the best of " + std::to_string(table.paths.size()) + " paths has E / E_cubic " +
+  // The report's two claims: the path moves E (the spread between the
+  // dearest and the cheapest path of a throw), and it moves feasibility (a
+  // throw on which one path is infeasible and another is not).
+  std::vector<double> spreads;
+  int feasibility_moves = 0, infeasible_cells = 0, too_slow = 0;
+  for (const std::string& throw_label : table.throws) {
+    double least = INFINITY, most_e = -INFINITY;
+    bool infeasible = false, feasible = false;
+    for (const auto& [path, cell] : table.cells.at(throw_label)) {
+      infeasible = infeasible || cell.status == "infeasible";
+      infeasible_cells += cell.status == "infeasible" ? 1 : 0;
+      too_slow += cell.status == "infeasible" && cell.min_duration > cell.t_catch ? 1 : 0;
+      feasible = feasible || cell.optimal();
+      if (!cell.optimal()) continue;
+      least = std::min(least, cell.energy);
+      most_e = std::max(most_e, cell.energy);
+    }
+    if (std::isfinite(least)) spreads.push_back(most_e / least - 1.0);
+    feasibility_moves += infeasible && feasible ? 1 : 0;
+  }
+  const double spread = median(spreads);
+  const bool energy_moves = spread > 0.05;
+  f.ours = "over " + n + " throws the dearest path needs " + fixed(100.0 * spread, 0) +
+           " % more energy than the cheapest (median); on " + std::to_string(feasibility_moves) +
+           " throws some paths are infeasible and others feasible (" + std::to_string(infeasible_cells) +
+           " infeasible cells, " + std::to_string(too_slow) + " of them slower than T_catch even time-optimally); the best of " + std::to_string(table.paths.size()) + " paths against the cubic [0.5, 1.5]: E_best / E_cubic " +
            fixed(med, 3) + " (median; quartiles " + fixed(percentile(ratios, 25), 3) + " .. " +
            fixed(percentile(ratios, 75), 3) + ", range " + fixed(percentile(ratios, 0), 3) + " .. " +
            fixed(percentile(ratios, 100), 3) + "); best path by family: " + family_text + "; most often " + most->first +
            " (" + std::to_string(most->second) + "); " + std::to_string(rescued) +
            " throws infeasible on the cubic but feasible on another path";
-  const int quarter = static_cast<int>(std::count_if(ratios.begin(), ratios.end(), [](double r) { return r < 0.95; }));
-  f.verdict = med < 0.95 ? Verdict::kAgree : (4 * quarter >= static_cast<int>(ratios.size()) ? Verdict::kPartly : Verdict::kDiffer);
-  f.rule = "agree if the best path's energy optimum is below the cubic's by more than 5 % in the median over the throws; "
-           "partly if so in at least a quarter of them; differ otherwise";
+  f.verdict = energy_moves && feasibility_moves > 0 ? Verdict::kAgree
+                                                    : (energy_moves || feasibility_moves > 0 ? Verdict::kPartly : Verdict::kDiffer);
+  f.rule = "the path influences E if the dearest path of a throw needs more than 5 % more energy than its cheapest "
+           "(median over the throws), and feasibility if on some throw one path is infeasible and another feasible; "
+           "agree if both, partly if one, differ if neither";
   f.explanation =
       "Each cell is the energy-optimal problem (conic backend, N = 50, verified; the toolkit's defaults: speed limits, "
       "torque limits on the whole motion, viscous friction, rotor inertia) along one fixed joint path from rest at q = 0 "
-      "to the throw's catch configuration, with T <= the ball's flight time. The paths differ in how far the joints "
-      "travel and how far the arm reaches out against gravity, and the energy is dominated by the holding torque "
-      "integrated over the motion, so a path that is shorter in joint space or keeps the heavy links nearer the "
-      "vertical pays less. The best path is the best among the paths tried, not a path optimum: the report's "
+      "to the throw's catch configuration, with T <= the ball's flight time. Along the smoothing paths E grows with "
+      "the gravity weight w_g, and so does T, which reaches T_catch more often (the per-path table): the heuristic "
+      "lowers the holding torque at its points, not the energy of the timed motion along them; "
+      "and along the largest weights the arm cannot reach the catch in time on some throws (infeasible: the exact "
+      "oracle's shortest duration exceeds T_catch). The cubics, the quartics "
+      "and the smoothing paths of the smallest w_g lie close together (the per-path table). The best path is the best among the paths tried, not a path optimum: the report's "
       "question whether a path prevails over the others is answered for these families only.";
   if (context.quick()) {
     f.quick_note = "--quick runs the report's ball and 2 random throws on 5 paths (experiments/report/path_energy_quick.yaml) "

@@ -108,7 +108,7 @@ struct FactorRow {
   std::string factor;
   double scale = 1.0;
   std::vector<double> change;  // E / E_nominal - 1 per throw
-  int caught = 0, runs = 0, lost = 0, saturated_runs = 0;
+  int caught = 0, runs = 0, lost = 0, saturated_runs = 0, failed_runs = 0;
   double max_peak = 0.0;
 };
 
@@ -140,7 +140,7 @@ Mismatch readMismatch(const SweepRun& run) {
     auto row = std::find_if(m.rows.begin(), m.rows.end(),
                             [&](const FactorRow& r) { return r.factor == factor && r.scale == scale; });
     if (row == m.rows.end()) {
-      m.rows.push_back({factor, scale, {}, 0, 0, 0, 0, 0.0});
+      m.rows.push_back({factor, scale, {}, 0, 0, 0, 0, 0, 0.0});
       row = m.rows.end() - 1;
     }
     const LoopCell here = loopCell(cell);
@@ -148,6 +148,7 @@ Mismatch readMismatch(const SweepRun& run) {
     ++row->runs;
     row->caught += here.caught ? 1 : 0;
     row->saturated_runs += here.saturated > 0 ? 1 : 0;
+    row->failed_runs += here.failed > 0 ? 1 : 0;
     row->max_peak = std::max(row->max_peak, here.peak);
     if (base == nominal.end()) continue;
     row->lost += base->second.caught && !here.caught ? 1 : 0;
@@ -163,18 +164,22 @@ std::string percent(double fraction) { return std::isfinite(fraction) ? fixed(10
 // -10 % and +10 %, ordered by the larger magnitude) and its CSV.
 std::string mismatchTable(const Mismatch& m, const fs::path& folder) {
   std::string md = "| plant factor | scale | caught | lost against nominal | median E change | range | runs saturating | "
-                   "peak tau / tau_max |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  std::string csv = "factor,scale,runs,caught,lost,median_E_change,min_E_change,max_E_change,saturating_runs,peak_tau_over_limit\n";
+                   "peak tau / tau_max | runs with failed solves |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string csv =
+      "factor,scale,runs,caught,lost,median_E_change,min_E_change,max_E_change,saturating_runs,peak_tau_over_limit,"
+      "failed_solve_runs\n";
   std::map<std::string, std::pair<double, double>> tornado;  // factor -> (low, high)
   for (const FactorRow& row : m.rows) {
     const double med = median(row.change);
     md += "| " + row.factor + " | " + fixed(row.scale, 2) + " | " + std::to_string(row.caught) + " / " +
           std::to_string(row.runs) + " | " + std::to_string(row.lost) + " | " + percent(med) + " | " +
           percent(percentile(row.change, 0)) + " .. " + percent(percentile(row.change, 100)) + " | " +
-          std::to_string(row.saturated_runs) + " | " + fixed(row.max_peak, 3) + " |\n";
+          std::to_string(row.saturated_runs) + " | " + fixed(row.max_peak, 3) + " | " + std::to_string(row.failed_runs) +
+          " |\n";
     csv += row.factor + "," + datum(row.scale) + "," + std::to_string(row.runs) + "," + std::to_string(row.caught) + "," +
            std::to_string(row.lost) + "," + datum(med) + "," + datum(percentile(row.change, 0)) + "," +
-           datum(percentile(row.change, 100)) + "," + std::to_string(row.saturated_runs) + "," + datum(row.max_peak) + "\n";
+           datum(percentile(row.change, 100)) + "," + std::to_string(row.saturated_runs) + "," + datum(row.max_peak) + "," +
+           std::to_string(row.failed_runs) + "\n";
     if (row.factor == "+0 %") continue;
     auto& entry = tornado.try_emplace(row.factor, 0.0, 0.0).first->second;
     (row.scale < 1.0 ? entry.first : entry.second) = 100.0 * med;
@@ -251,7 +256,7 @@ std::string noiseScript() {
   return plotHeader("noise", 900, 500) +
          "set title 'Energy-optimal catch with a moving catch point: the ball estimator noise'\nset logscale x\nset grid\n"
          "set xlabel 'camera noise per axis [mm]'\nset ylabel 'caught share'\nset yrange [0:1.05]\nset y2label 'E [s]'\n"
-         "set ytics nomirror\nset y2tics\nset key bottom left\n"
+         "set ytics nomirror\nset y2tics\nset key outside below\n"
          "plot 'noise.dat' using 1:2 with linespoints pt 7 title 'caught share', \\\n"
          "     '' using 1:3:4:5 axes x1y2 with yerrorlines pt 5 title 'E: median and range'\n";
 }
@@ -308,7 +313,8 @@ std::vector<Finding> sensitivity(const Context& context) {
       "every run of a throw; the loop's own figure, to the hold, is in the databases as \"energy\"), so a heavier link costs energy the controller did not "
       "plan (its PD loop and the measured slope make up for it) and a drive's torque limit matters only where the "
       "motion reaches it (the peak column: the energy optimum stays well inside). The +0 % row writes every factor "
-      "out at 1 and must equal the nominal run. The noise rows move the catch point with the ball estimate from the "
+      "out at 1 and must equal the nominal run. A failed solve (last column) is not a lost catch: the loop goes on with "
+      "its last good solution (docs/closed_loop.md). The noise rows move the catch point with the ball estimate from the "
       "100 Hz camera, as experiments/closed_loop_moving.yaml.";
   if (context.quick()) {
     f.quick_note = "--quick runs the report's ball only with the nominal plant, +0 %, link 3's mass and joint 2's torque "
