@@ -67,6 +67,21 @@ void checkEveryValue(const std::string& base_text, const experiments::SweepSpec&
   }
 }
 
+// A sweep's cells are solves: a parameter of the closed loop (loop.*) would
+// change nothing they compute, so such a file is refused rather than run as
+// solves that ignore it (experiments/sensitivity.yaml is run by `catchopt
+// reproduce --only sensitivity`, whose cells are closed loops).
+void refuseLoopParameters(const experiments::SweepSpec& spec) {
+  for (const auto& parameter : spec.parameters) {
+    const std::string key = experiments::scenarioKeyPath(parameter.name);
+    if (key == "loop" || key.rfind("loop.", 0) == 0) {
+      throw InputError(spec.source_path + ": sweep parameter " + parameter.name +
+                       ": sweep runs solves, which no loop key changes (closed-loop sweeps run with `catchopt reproduce`, "
+                       "e.g. --only sensitivity)");
+    }
+  }
+}
+
 // One cell in its worker: the summary, and the arrays when the sweep stores them.
 std::string runScenarioCell(const std::string& base_text, const experiments::SweepSpec& spec,
                             experiments::ScenarioRunOptions run_options, const experiments::Cell& cell) {
@@ -113,6 +128,7 @@ void runSweepCommand(const SweepArguments& args) {
   if (args.spec.empty()) throw InputError("sweep: an experiment file is needed (or --status DIR)");
   if ((args.prune || args.retry_failed) && !args.resume) throw InputError("--prune and --retry-failed need --resume");
   const experiments::SweepSpec spec = experiments::loadSweepSpec(args.spec);
+  refuseLoopParameters(spec);
   const std::string base_text = readTextFile(spec.scenario_path);
   checkEveryValue(base_text, spec);
   const std::string out_dir =
