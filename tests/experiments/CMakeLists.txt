@@ -21,3 +21,9 @@ catchopt_add_test(test_scenario_trajectory
 catchopt_add_test(test_experiments_paths
   SOURCES test_path_config.cpp
   LIBS catchopt::experiments catchopt::test_support)
+
+# The studies beyond the report (experiments/studies/): root finder, the
+# quick Pareto front and the quick calibration (seconds).
+catchopt_add_test(test_experiment_studies
+  SOURCES test_studies.cpp
+  LIBS catchopt::experiments catchopt::test_support)

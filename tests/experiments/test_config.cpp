@@ -17,10 +17,13 @@
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/path_config.hpp"
+#include "catchopt/experiments/calibration_study.hpp"
+#include "catchopt/experiments/pareto_study.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/scenario.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/sweep_spec.hpp"
+#include "catchopt/experiments/yaml_reader.hpp"
 #include "catchopt/test_support/sweep_fixtures.hpp"
 
 namespace catchopt::experiments {
@@ -42,6 +45,16 @@ std::vector<fs::path> shippedConfigFiles() {
 
 // Which readers take the file, by the sections it holds; each is run.
 std::vector<std::string> acceptingReaders(const fs::path& file) {
+  // The study files (experiments/studies/) have a schema of their own.
+  const YamlReader root = YamlReader::fromFile(file.string());
+  if (root.has("pareto")) {
+    (void)loadParetoStudySpec(file.string());
+    return {"pareto study"};
+  }
+  if (root.has("calibration")) {
+    (void)loadCalibrationSpec(file.string());
+    return {"calibration study"};
+  }
   const ConfigDocument document = loadConfig(file.string());
   std::vector<std::string> readers;
   const RobotDescription robot = robotFromConfig(document);

@@ -34,6 +34,9 @@ std::vector<Finding> closedLoopFindings(const Context& context);
 std::vector<Finding> pathSmoothing(const Context& context);
 // reproduce_solver_comparison.cpp
 std::vector<Finding> solverComparison(const Context& context);
+// reproduce_pareto.cpp, reproduce_calibration.cpp (studies beyond the report)
+std::vector<Finding> paretoFront(const Context& context);
+std::vector<Finding> calibration(const Context& context);
 
 /// fn(), or, if it throws, the failed finding `id` (title from findingGroups()).
 Finding guarded(const std::string& id, const std::function<Finding()>& fn);

@@ -68,6 +68,8 @@ const std::vector<FindingGroup>& findingGroups() {
        closedLoopFindings},
       {{{"path_smoothing", "The path-smoothing heuristic for large w_g and for large w_d, w_a"}}, pathSmoothing},
       {{{"solver_comparison", "Beyond the report: the solver comparison"}}, solverComparison},
+      {{{"pareto", "Beyond the report: the time-energy Pareto front"}}, paretoFront},
+      {{{"calibration", "Beyond the report: a calibrated reading of its numbers"}}, calibration},
   };
   return groups;
 }
