@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "catchopt/experiments/yaml_reader.hpp"
 
@@ -97,8 +98,15 @@ CalibrationSpec loadCalibrationSpec(const std::string& path) {
   return spec;
 }
 
-CalibrationCase calibrateTorqueScale(const Scenario& base, const std::string& problem, const CalibrationSpec& spec,
+CalibrationCase calibrateTorqueScale(const Scenario& given, const std::string& problem, const CalibrationSpec& spec,
                                      std::vector<StudyRecord>& records) {
+  Scenario base = given;
+  if (base.settings.tau_max.size() == 0) {
+    // "peak" leaves the limits to the problem builder (the URDF's effort
+    // limits); written out here so that they can be scaled.
+    base.settings.tau_max = loadUrdf(base.robot_path).effort_limit;
+    base.settings.tau_min = -base.settings.tau_max;
+  }
   CalibrationCase out;
   out.problem = problem;
   out.torque_limits = base.torque_limit_rule;

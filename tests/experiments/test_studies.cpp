@@ -160,11 +160,11 @@ TEST(CalibrationStudy, QuickCalibrationReSolvedIndependentlyGivesTheReportsDurat
   EXPECT_NEAR(c.duration, 0.376, 1e-6);
   EXPECT_EQ(c.resolve_status, "optimal");
   EXPECT_NEAR(c.resolve_duration, 0.376, 1e-4);
-  // Ipopt, neither the root finder's backend nor the study's re-solve.
+  // ipm, neither the root finder's backend nor the study's re-solve.
   Scenario scenario = loadScenarioWithOverrides(spec.scenario, {{"torque_limits", ParameterValue("holding")}});
   scenario.settings.tau_min *= c.alpha;
   scenario.settings.tau_max *= c.alpha;
-  const ScenarioSolve check = solveOnce(scenario, "ipopt", PathObjective::kTime);
+  const ScenarioSolve check = solveOnce(scenario, "ipm", PathObjective::kTime);
   ASSERT_EQ(check.summary["status"], "optimal");
   EXPECT_NEAR(check.summary["duration_s"].get<double>(), 0.376, 1e-4);
   // Just below alpha the arm is slower: the root is a crossing, not a plateau.

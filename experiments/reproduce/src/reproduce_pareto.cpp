@@ -159,13 +159,14 @@ std::vector<Finding> paretoFront(const Context& context) {
   f.explanation =
       "E*(T_catch) = min {E : T <= T_catch} is the perturbation function of a convex programme (T and E are convex in "
       "the profile), so it must be convex and non-increasing; " +
-      std::string(all_convex && all_monotone ? "every front computed is both, and the weighted sums land on the "
-                                               "epsilon chain, as they can only on a convex front. "
+      std::string(all_convex && all_monotone ? "every front computed is both (the slopes along the epsilon chain never "
+                                               "decrease), and the weighted-sum points lie on the same curve (none "
+                                               "above the chain's chords by more than 1e-4 of the span). "
                                              : "a front that is not is a numerical defect of its solves (see the table). ") +
       "The knee is the point farthest below the chord joining the two ends, in coordinates that map them to (0, 1) "
       "and (1, 0). On " + first.label() + " it lies at x = " + fixed(first.knee_x, 2) + " of the extra time and keeps " +
-      fixed(1.0 - first.knee_y, 2) + " of the saving (y = " + fixed(first.knee_y, 2) +
-      "): past it each further second of the slow-down buys little. The report's two points are its own ends of the "
+      fixed(1.0 - first.knee_y, 2) + " of the saving (y = " + fixed(first.knee_y, 2) + "): the remaining " + fixed(1.0 - first.knee_x, 2) +
+      " of the extra time buys the last " + fixed(first.knee_y, 2) + " of it. The report's two points are its own ends of the "
       "front, (T_energy / T_min, E_time / E_min) = (1.53, 1.47); ours span " +
       [&] {
         double lo_t = INFINITY, hi_t = 0, lo_e = INFINITY, hi_e = 0;
