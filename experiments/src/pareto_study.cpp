@@ -166,7 +166,10 @@ void analyzeParetoFront(ParetoFront& front) {
                    std::all_of(front.epsilon.begin(), front.epsilon.end(), optimal);
   front.max_check_gap = 0.0;
   for (const ParetoCheck& c : front.checks) {
-    front.max_check_gap = std::max(front.max_check_gap, c.status == "optimal" ? c.relativeGap() : kNaN);
+    // A check that did not end optimal (or gives no objective) is no agreement.
+    const double gap = c.status == "optimal" ? c.relativeGap() : kNaN;
+    front.max_check_gap = std::isfinite(gap) ? std::max(front.max_check_gap, gap) : std::numeric_limits<double>::infinity();
+    if (!std::isfinite(gap)) break;
   }
   if (!optimal(t_end) || !optimal(e_end)) return;
   const double t_span = std::max(1e-12, e_end.duration - t_end.duration);

@@ -86,6 +86,42 @@ TEST(StudySpecs, BadFilesAreOneLineErrorsNamingTheKey) {
   for (const fs::path& file : {typo, few, problem}) fs::remove(file);
 }
 
+ParetoPoint point(const std::string& method, double t, double e) { return {method, 0.0, "optimal", t, e}; }
+
+// The analysis on fronts made by hand: it must tell a convex, monotone front
+// from a concave one and from one whose E rises, and find the knee.
+TEST(ParetoAnalysis, TellsConvexFromConcaveAndRisingFronts) {
+  ParetoFront front;
+  front.time_optimal = point("time", 1.0, 2.0);
+  front.energy_optimal = point("energy", 2.0, 1.0);
+  // E = 1 + (2 - T)^2: convex, knee at the chord's farthest point T = 1.5.
+  for (int k = 1; k <= 9; ++k) front.epsilon.push_back(point("epsilon", 1.0 + 0.1 * k, 1.0 + std::pow(1.0 - 0.1 * k, 2)));
+  front.gamma = {point("gamma", 1.25, 1.5625)};
+  analyzeParetoFront(front);
+  EXPECT_TRUE(front.complete);
+  EXPECT_TRUE(front.monotone());
+  EXPECT_TRUE(front.convex());
+  EXPECT_NEAR(front.knee.duration, 1.5, 1e-12);
+  EXPECT_NEAR(front.knee_distance, 0.25 / std::sqrt(2.0), 1e-12);
+  ParetoFront concave = front;
+  for (ParetoPoint& p : concave.epsilon) p.energy = 2.0 - std::pow(p.duration - 1.0, 2);
+  concave.gamma.clear();
+  analyzeParetoFront(concave);
+  EXPECT_TRUE(concave.monotone());
+  EXPECT_FALSE(concave.convex());
+  ParetoFront rising = front;
+  rising.epsilon[4].energy = 1.9;
+  analyzeParetoFront(rising);
+  EXPECT_FALSE(rising.monotone());
+  ParetoFront failed = front;
+  failed.epsilon[2].status = "infeasible";
+  failed.checks = {{"time", 0.0, "solver_error", 1.0, 1.0}};
+  analyzeParetoFront(failed);
+  EXPECT_FALSE(failed.complete);
+  EXPECT_FALSE(failed.monotone());
+  EXPECT_TRUE(std::isinf(failed.max_check_gap));
+}
+
 ScenarioSolve solveOnce(Scenario scenario, const std::string& solver, PathObjective objective) {
   scenario.solver = solver;
   scenario.settings.objective = objective;
