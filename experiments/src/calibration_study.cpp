@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 #include "catchopt/core/error.hpp"
@@ -35,6 +36,93 @@ std::string verdictOf(const nlohmann::json& summary) {
   const auto found = summary.find("oracle_feasible");
   if (found == summary.end() || !found->is_boolean()) return "undecided";
   return found->get<bool>() ? "feasible" : "infeasible";
+}
+
+// A solve of the study, stored: (scenario, step, alpha, options) -> record.
+using Recorder = std::function<StudyRecord(const Scenario&, const std::string&, double, const ScenarioRunOptions&)>;
+
+struct Bracket {
+  double low = 0.0, t_low = kInf, high = 0.0, t_high = kInf;
+  std::string message;  ///< why there is none ("" when bracketed)
+};
+
+// T(alpha) is non-increasing and +inf below the least feasible scale. The
+// ladder alpha = 2^k gives the first scale (from below) whose T is at or
+// below the target and the one before it; when that one is infeasible, the
+// feasibility boundary is bisected until a feasible scale above the target
+// is found (or T jumps past the target there: no root).
+Bracket bracketTarget(const std::function<double(double, const std::string&)>& duration, const CalibrationSpec& spec,
+                      double target) {
+  Bracket b;
+  for (int k = spec.ladder_min; k <= spec.ladder_max; ++k) {
+    const double alpha = std::ldexp(1.0, k);
+    const double t = duration(alpha, "ladder");
+    if (t <= target) {
+      b.high = alpha, b.t_high = t;
+      break;
+    }
+    b.low = alpha, b.t_low = t;
+  }
+  if (b.high == 0.0) {
+    b.message = "T stays above the target up to alpha = 2^" + std::to_string(spec.ladder_max) + " (T = " +
+                numberText(b.t_low) + " s): the speed limits or the path, not the torque limits, bound it";
+    return b;
+  }
+  if (b.low == 0.0) {
+    b.message = "T is below the target already at alpha = 2^" + std::to_string(spec.ladder_min);
+    return b;
+  }
+  for (int k = 0; k < 60 && !std::isfinite(b.t_low) && b.high - b.low > 1e-12 * b.high; ++k) {
+    const double mid = 0.5 * (b.low + b.high);
+    const double t = duration(mid, "boundary");
+    if (!std::isfinite(t)) {
+      b.low = mid;
+    } else if (t <= target) {
+      b.high = mid, b.t_high = t;
+    } else {
+      b.low = mid, b.t_low = t;
+    }
+  }
+  if (!std::isfinite(b.t_low)) {
+    b.message = "no feasible alpha gives T above the target: the least feasible scale " + numberText(b.high) +
+                " already gives T = " + numberText(b.t_high) + " s";
+  }
+  return b;
+}
+
+// With alpha fixed: the re-solve, the energy optimum (T_catch left out) and
+// the exact verdicts (T_catch as the base has it, the ball's).
+void predictAtAlpha(const Scenario& base, const CalibrationSpec& spec, const Recorder& record, CalibrationCase& out) {
+  ScenarioRunOptions quiet;
+  quiet.with_oracle = false;
+  Scenario at = scaled(base, out.alpha);
+  at.solver = spec.check_solver;
+  at.settings.t_catch.reset();
+  at.settings.objective = PathObjective::kTime;
+  const StudyRecord& resolve = record(at, "resolve", out.alpha, quiet);
+  out.resolve_status = resolve.status;
+  out.resolve_duration = studyNumber(resolve.result, "duration_s", kNaN);
+  out.time_energy = studyNumber(resolve.result, "energy", kNaN);
+  at.settings.objective = PathObjective::kEnergy;
+  const StudyRecord& energy = record(at, "energy", out.alpha, quiet);
+  out.energy_status = energy.status;
+  out.energy_duration = studyNumber(energy.result, "duration_s", kNaN);
+  out.energy_energy = studyNumber(energy.result, "energy", kNaN);
+
+  ScenarioRunOptions oracle;
+  oracle.with_oracle = true;
+  const auto verdict = [&](const std::string& key, int n, double b_init) {
+    Scenario scenario = scaled(base, out.alpha);  // T_catch as the base has it (the ball's)
+    scenario.solver = "reachability";
+    scenario.settings.objective = PathObjective::kTime;
+    scenario.settings.num_points = n;
+    scenario.settings.b_init = b_init;
+    const StudyRecord& r = record(scenario, "verdict", out.alpha, oracle);
+    out.verdicts[key] = verdictOf(r.result);
+    out.least_durations[key] = studyNumber(r.result, "oracle_min_duration_s", kNaN);
+  };
+  for (const int n : spec.feasibility_grids) verdict(feasibilityKey("N", n), n, base.settings.b_init);
+  for (const double b : spec.feasibility_b_init) verdict(feasibilityKey("b_init", b), base.settings.num_points, b);
 }
 }  // namespace
 
@@ -133,47 +221,12 @@ CalibrationCase calibrateTorqueScale(const Scenario& given, const std::string& p
     return r.status == "optimal" ? studyNumber(r.result, "duration_s", kInf) : kInf;
   };
 
-  // Bracket on the ladder: the first alpha (from below) whose T is at or
-  // below the target, and the one before it.
-  double low = 0.0, t_low = kInf, high = 0.0, t_high = kInf;
-  for (int k = spec.ladder_min; k <= spec.ladder_max; ++k) {
-    const double alpha = std::ldexp(1.0, k);
-    const double t = duration(alpha, "ladder");
-    if (t <= target) {
-      high = alpha, t_high = t;
-      break;
-    }
-    low = alpha, t_low = t;
-  }
-  if (high == 0.0) {
-    out.message = "T stays above the target up to alpha = 2^" + std::to_string(spec.ladder_max) + " (T = " +
-                  numberText(t_low) + " s): the speed limits or the path, not the torque limits, bound it";
+  const Bracket bracket = bracketTarget(duration, spec, target);
+  if (!bracket.message.empty()) {
+    out.message = bracket.message;
     return out;
   }
-  if (low == 0.0) {
-    out.message = "T is below the target already at alpha = 2^" + std::to_string(spec.ladder_min);
-    return out;
-  }
-  if (!std::isfinite(t_low)) {
-    // Infeasible below: bisect the feasibility boundary; T jumps there.
-    for (int k = 0; k < 60 && high - low > 1e-12 * high; ++k) {
-      const double mid = 0.5 * (low + high);
-      const double t = duration(mid, "boundary");
-      if (!std::isfinite(t)) {
-        low = mid;
-      } else if (t <= target) {
-        high = mid, t_high = t;
-      } else {
-        low = mid, t_low = t;
-        break;
-      }
-    }
-    if (!std::isfinite(t_low)) {
-      out.message = "no feasible alpha gives T above the target: the least feasible scale " + numberText(high) +
-                    " already gives T = " + numberText(t_high) + " s";
-      return out;
-    }
-  }
+  const double low = bracket.low, t_low = bracket.t_low, high = bracket.high, t_high = bracket.t_high;
   out.bracket_low = low;
   out.bracket_high = high;
   RootFindingOptions options;
@@ -190,35 +243,7 @@ CalibrationCase calibrateTorqueScale(const Scenario& given, const std::string& p
     (void)duration(0.5 * out.alpha * std::pow(8.0, k / (spec.curve_points - 1.0)), "curve");
   }
 
-  // With alpha fixed: the re-solve, the energy optimum, the verdicts.
-  Scenario at = scaled(base, out.alpha);
-  at.solver = spec.check_solver;
-  at.settings.t_catch.reset();
-  at.settings.objective = PathObjective::kTime;
-  const StudyRecord& resolve = record(at, "resolve", out.alpha, quiet);
-  out.resolve_status = resolve.status;
-  out.resolve_duration = studyNumber(resolve.result, "duration_s", kNaN);
-  out.time_energy = studyNumber(resolve.result, "energy", kNaN);
-  at.settings.objective = PathObjective::kEnergy;
-  const StudyRecord& energy = record(at, "energy", out.alpha, quiet);
-  out.energy_status = energy.status;
-  out.energy_duration = studyNumber(energy.result, "duration_s", kNaN);
-  out.energy_energy = studyNumber(energy.result, "energy", kNaN);
-
-  ScenarioRunOptions oracle;
-  oracle.with_oracle = true;
-  const auto verdict = [&](const std::string& key, int n, double b_init) {
-    Scenario scenario = scaled(base, out.alpha);  // T_catch as the base has it (the ball's)
-    scenario.solver = "reachability";
-    scenario.settings.objective = PathObjective::kTime;
-    scenario.settings.num_points = n;
-    scenario.settings.b_init = b_init;
-    const StudyRecord& r = record(scenario, "verdict", out.alpha, oracle);
-    out.verdicts[key] = verdictOf(r.result);
-    out.least_durations[key] = studyNumber(r.result, "oracle_min_duration_s", kNaN);
-  };
-  for (const int n : spec.feasibility_grids) verdict(feasibilityKey("N", n), n, base.settings.b_init);
-  for (const double b : spec.feasibility_b_init) verdict(feasibilityKey("b_init", b), base.settings.num_points, b);
+  predictAtAlpha(base, spec, record, out);
   return out;
 }
 
