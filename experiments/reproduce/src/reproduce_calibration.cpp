@@ -84,6 +84,50 @@ std::string curveData(const std::vector<experiments::CalibrationCase>& cases,
   }
   return data;
 }
+// Why: the best reading's figures against the report's, and the least
+// durations behind the infeasibilities the report states.
+std::string explanation(const std::vector<experiments::CalibrationCase>& cases, const experiments::CalibrationSpec& spec,
+                        int best) {
+  const experiments::ReportFigures& r = spec.report;
+  std::string figures;
+  const auto percent = [](double ours, double report) {
+    return std::isfinite(ours) ? (ours >= report ? "+" : "") + fixed(100.0 * (ours / report - 1.0), 1) + " %" : "n/a";
+  };
+  double n15_low = INFINITY, n15_high = -INFINITY, b_low = INFINITY, b_high = -INFINITY, t_catch = NAN;
+  int infeasible_found = 0;
+  for (const auto& c : cases) {
+    if (!c.found) continue;
+    t_catch = c.ball_t_catch;
+    const auto at = [&](const std::string& key) { return c.least_durations.count(key) ? c.least_durations.at(key) : NAN; };
+    const double n15 = at(experiments::feasibilityKey("N", 15)), b6 = at(experiments::feasibilityKey("b_init", 1e-6));
+    n15_low = std::min(n15_low, n15), n15_high = std::max(n15_high, n15);
+    b_low = std::min(b_low, b6), b_high = std::max(b_high, b6);
+    for (const auto& [key, verdict] : c.verdicts) infeasible_found += verdict == "infeasible";
+    if (matches(c, r) != best) continue;
+    figures += " " + c.problem + ", " + c.torque_limits + " (alpha " + fixed(c.alpha, 4) + "): time-optimal E " +
+               fixed(c.time_energy, 4) + " (" + percent(c.time_energy, r.time_optimal_energy) + "), energy-optimal T " +
+               fixed(c.energy_duration, 4) + " s (" + percent(c.energy_duration, r.energy_optimal_duration) + ") and E " +
+               fixed(c.energy_energy, 4) + " (" + percent(c.energy_energy, r.energy_optimal_energy) + ").";
+  }
+  return
+      "Each reading fixes one number, the scale alpha on a limit set, from the report's time optimum; everything else "
+      "follows from our model. The evidence supports most the reading(s) matching most (" + std::to_string(best) + " of " +
+      std::to_string(kPredictions) + "):" + figures +
+      (infeasible_found == 0
+           ? " No reading produces any of the report's infeasibilities: at alpha the exact least duration is " +
+                 fixed(n15_low, 3) + " ... " + fixed(n15_high, 3) + " s at N = 15 and " + fixed(b_low, 3) + " ... " +
+                 fixed(b_high, 3) + " s at b_init = 1e-6 (N = 50), below the ball's T_catch = " + fixed(t_catch, 4) +
+                 " s, and no torque stage empties. Since each alpha already makes the time optimum as slow as the "
+                 "report's, tighter torque limits alone do not explain its infeasible cases: that points to a "
+                 "different path, b_init or time budget in the report's runs (the report's N = 15, ds = 1/16, is our "
+                 "N = 17, a finer grid than the N = 15 tried here)."
+           : " Some of the report's infeasibilities emerge from the calibration (the table): evidence that its model "
+             "is ours with scaled limits.") +
+      " The verdicts are the exact reachability oracle's with T_catch the ball's flight time; the energy optimum "
+      "leaves T_catch out (the report's 0.575 s exceeds the ball's flight time). T(alpha) is solved by " + spec.solver +
+      " (exact for the discrete problem) to " + number(spec.duration_tolerance) + " s and re-solved by " +
+      spec.check_solver + ". The study runs each problem its file names, whether or not --report-problem is given.";
+}
 }  // namespace
 
 std::vector<Finding> calibration(const Context& context) {
@@ -105,7 +149,6 @@ std::vector<Finding> calibration(const Context& context) {
       "ball T_catch [s] | N = 15 (infeasible) | N = 50 (feasible) | b_init = 1e-6 (infeasible) | b_init = 10 (feasible) | "
       "matches |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int best = -1;
-  std::string best_readings;
   std::string csv = "problem,torque_limits,found,alpha,duration_s,resolve_duration_s,time_optimal_energy,"
                     "energy_optimal_duration_s,energy_optimal_energy,ball_t_catch_s";
   for (const Expected& e : expectedVerdicts()) csv += "," + e.key;
@@ -113,8 +156,7 @@ std::vector<Finding> calibration(const Context& context) {
   for (const auto& c : cases) {
     table += caseRow(c, r);
     const int m = matches(c, r);
-    if (m > best) best = m, best_readings.clear();
-    if (m == best) best_readings += std::string(best_readings.empty() ? "" : "; ") + c.problem + ", " + c.torque_limits;
+    best = std::max(best, m);
     csv += c.problem + "," + c.torque_limits + "," + (c.found ? "true" : "false") + "," + datum(c.alpha) + "," +
            datum(c.duration) + "," + datum(c.resolve_duration) + "," + datum(c.time_energy) + "," +
            datum(c.energy_duration) + "," + datum(c.energy_energy) + "," + datum(c.ball_t_catch);
@@ -134,46 +176,7 @@ std::vector<Finding> calibration(const Context& context) {
   f.rule = "alpha from T = 0.376 s alone; then " + std::to_string(kPredictions) +
            " predictions (three figures within 10 % of the report's, four exact feasibility verdicts); agree if the best "
            "reading matches at least 6, partly if at least 3, differ otherwise";
-  // The best reading's figures against the report's, and the least
-  // durations behind the infeasibilities the report states.
-  std::string figures;
-  const auto percent = [](double ours, double report) {
-    return std::isfinite(ours) ? (ours >= report ? "+" : "") + fixed(100.0 * (ours / report - 1.0), 1) + " %" : "n/a";
-  };
-  double n15_low = INFINITY, n15_high = -INFINITY, b_low = INFINITY, b_high = -INFINITY, t_catch = NAN;
-  int infeasible_found = 0;
-  for (const auto& c : cases) {
-    if (!c.found) continue;
-    t_catch = c.ball_t_catch;
-    const auto at = [&](const std::string& key) { return c.least_durations.count(key) ? c.least_durations.at(key) : NAN; };
-    const double n15 = at(experiments::feasibilityKey("N", 15)), b6 = at(experiments::feasibilityKey("b_init", 1e-6));
-    n15_low = std::min(n15_low, n15), n15_high = std::max(n15_high, n15);
-    b_low = std::min(b_low, b6), b_high = std::max(b_high, b6);
-    for (const auto& [key, verdict] : c.verdicts) infeasible_found += verdict == "infeasible";
-    if (matches(c, r) != best) continue;
-    figures += " " + c.problem + ", " + c.torque_limits + " (alpha " + fixed(c.alpha, 4) + "): time-optimal E " +
-               fixed(c.time_energy, 4) + " (" + percent(c.time_energy, r.time_optimal_energy) + "), energy-optimal T " +
-               fixed(c.energy_duration, 4) + " s (" + percent(c.energy_duration, r.energy_optimal_duration) + ") and E " +
-               fixed(c.energy_energy, 4) + " (" + percent(c.energy_energy, r.energy_optimal_energy) + ").";
-  }
-  f.explanation =
-      "Each reading fixes one number, the scale alpha on a limit set, from the report's time optimum; everything else "
-      "follows from our model. The evidence supports most the reading(s) matching most (" + std::to_string(best) + " of " +
-      std::to_string(kPredictions) + "):" + figures +
-      (infeasible_found == 0
-           ? " No reading produces any of the report's infeasibilities: at alpha the exact least duration is " +
-                 fixed(n15_low, 3) + " ... " + fixed(n15_high, 3) + " s at N = 15 and " + fixed(b_low, 3) + " ... " +
-                 fixed(b_high, 3) + " s at b_init = 1e-6 (N = 50), below the ball's T_catch = " + fixed(t_catch, 4) +
-                 " s, and no torque stage empties. Since each alpha already makes the time optimum as slow as the "
-                 "report's, tighter torque limits alone do not explain its infeasible cases: that points to a "
-                 "different path, b_init or time budget in the report's runs (the report's N = 15, ds = 1/16, is our "
-                 "N = 17, a finer grid than the N = 15 tried here)."
-           : " Some of the report's infeasibilities emerge from the calibration (the table): evidence that its model "
-             "is ours with scaled limits.") +
-      " The verdicts are the exact reachability oracle's with T_catch the ball's flight time; the energy optimum "
-      "leaves T_catch out (the report's 0.575 s exceeds the ball's flight time). T(alpha) is solved by " + spec.solver +
-      " (exact for the discrete problem) to " + number(spec.duration_tolerance) + " s and re-solved by " +
-      spec.check_solver + ". The study runs each problem its file names, whether or not --report-problem is given.";
+  f.explanation = explanation(cases, spec, best);
   if (context.quick()) f.quick_note = "--quick calibrates the holding set on the defaults only.";
   f.details.push_back(table);
   writeText(folder / "calibration.md", table);

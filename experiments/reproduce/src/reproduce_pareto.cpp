@@ -107,6 +107,44 @@ std::string plotScript(const std::vector<experiments::ParetoFront>& fronts, bool
   }
   return script + "unset multiplot\n";
 }
+// Why: the front's shape from convexity, the knee of the first front, and
+// the normalized ends against the report's.
+std::string explanation(const std::vector<experiments::ParetoFront>& fronts, bool monotone_and_convex) {
+  const auto& first = fronts.front();
+  // The front whose normalized ends lie nearest the report's.
+  const experiments::ParetoFront* nearest = nullptr;
+  double nearest_distance = INFINITY;
+  for (const auto& p : fronts) {
+    const double d = std::hypot(p.energy_optimal.duration / p.time_optimal.duration - kReportEnergyT / kReportT,
+                                p.time_optimal.energy / p.energy_optimal.energy - kReportTE / kReportEnergyE);
+    if (d < nearest_distance) nearest_distance = d, nearest = &p;
+  }
+  return
+      "E*(T_catch) = min {E : T <= T_catch} is the perturbation function of a convex programme (T and E are convex in "
+      "the profile), so it must be convex and non-increasing; " +
+      std::string(monotone_and_convex ? "every front computed is both (the slopes along the epsilon chain never "
+                                               "decrease), and the weighted-sum points lie on the same curve (none "
+                                               "above the chain's chords by more than 1e-4 of the span). "
+                                             : "a front that is not is a numerical defect of its solves (see the table). ") +
+      "The knee is the point farthest below the chord joining the two ends, in coordinates that map them to (0, 1) "
+      "and (1, 0). On " + first.label() + " it lies at x = " + fixed(first.knee_x, 2) + " of the extra time and keeps " +
+      fixed(1.0 - first.knee_y, 2) + " of the saving (y = " + fixed(first.knee_y, 2) + "): the remaining " + fixed(1.0 - first.knee_x, 2) +
+      " of the extra time buys the last " + fixed(first.knee_y, 2) + " of it. The report's two points are its own ends of the "
+      "front, (T_energy / T_min, E_time / E_min) = (1.53, 1.47); ours span " +
+      [&] {
+        double lo_t = INFINITY, hi_t = 0, lo_e = INFINITY, hi_e = 0;
+        for (const auto& p : fronts) {
+          lo_t = std::min(lo_t, p.energy_optimal.duration / p.time_optimal.duration);
+          hi_t = std::max(hi_t, p.energy_optimal.duration / p.time_optimal.duration);
+          lo_e = std::min(lo_e, p.time_optimal.energy / p.energy_optimal.energy);
+          hi_e = std::max(hi_e, p.time_optimal.energy / p.energy_optimal.energy);
+        }
+        return fixed(lo_t, 2) + " ... " + fixed(hi_t, 2) + " and " + fixed(lo_e, 2) + " ... " + fixed(hi_e, 2);
+      }() +
+      "; the nearest to the report's is " + nearest->label() +
+      " (" + fixed(nearest->energy_optimal.duration / nearest->time_optimal.duration, 2) + ", " +
+      fixed(nearest->time_optimal.energy / nearest->energy_optimal.energy, 2) + ").";
+}
 }  // namespace
 
 std::vector<Finding> paretoFront(const Context& context) {
@@ -148,39 +186,7 @@ std::vector<Finding> paretoFront(const Context& context) {
   f.rule = "agree if every front is monotone (E non-increasing in T to 1e-6 of its span), convex (slopes non-decreasing "
            "along the epsilon chain and no weighted-sum point above it, to 1e-4) and " + spec.check_solver +
            " re-solves the ends and the check weights within 1e-5 of " + spec.solver + "'s objective; partly if monotone only; differ if a front is not monotone";
-  // The front whose normalized ends lie nearest the report's.
-  const experiments::ParetoFront* nearest = nullptr;
-  double nearest_distance = INFINITY;
-  for (const auto& p : fronts) {
-    const double d = std::hypot(p.energy_optimal.duration / p.time_optimal.duration - kReportEnergyT / kReportT,
-                                p.time_optimal.energy / p.energy_optimal.energy - kReportTE / kReportEnergyE);
-    if (d < nearest_distance) nearest_distance = d, nearest = &p;
-  }
-  f.explanation =
-      "E*(T_catch) = min {E : T <= T_catch} is the perturbation function of a convex programme (T and E are convex in "
-      "the profile), so it must be convex and non-increasing; " +
-      std::string(all_convex && all_monotone ? "every front computed is both (the slopes along the epsilon chain never "
-                                               "decrease), and the weighted-sum points lie on the same curve (none "
-                                               "above the chain's chords by more than 1e-4 of the span). "
-                                             : "a front that is not is a numerical defect of its solves (see the table). ") +
-      "The knee is the point farthest below the chord joining the two ends, in coordinates that map them to (0, 1) "
-      "and (1, 0). On " + first.label() + " it lies at x = " + fixed(first.knee_x, 2) + " of the extra time and keeps " +
-      fixed(1.0 - first.knee_y, 2) + " of the saving (y = " + fixed(first.knee_y, 2) + "): the remaining " + fixed(1.0 - first.knee_x, 2) +
-      " of the extra time buys the last " + fixed(first.knee_y, 2) + " of it. The report's two points are its own ends of the "
-      "front, (T_energy / T_min, E_time / E_min) = (1.53, 1.47); ours span " +
-      [&] {
-        double lo_t = INFINITY, hi_t = 0, lo_e = INFINITY, hi_e = 0;
-        for (const auto& p : fronts) {
-          lo_t = std::min(lo_t, p.energy_optimal.duration / p.time_optimal.duration);
-          hi_t = std::max(hi_t, p.energy_optimal.duration / p.time_optimal.duration);
-          lo_e = std::min(lo_e, p.time_optimal.energy / p.energy_optimal.energy);
-          hi_e = std::max(hi_e, p.time_optimal.energy / p.energy_optimal.energy);
-        }
-        return fixed(lo_t, 2) + " ... " + fixed(hi_t, 2) + " and " + fixed(lo_e, 2) + " ... " + fixed(hi_e, 2);
-      }() +
-      "; the nearest to the report's is " + nearest->label() +
-      " (" + fixed(nearest->energy_optimal.duration / nearest->time_optimal.duration, 2) + ", " +
-      fixed(nearest->time_optimal.energy / nearest->energy_optimal.energy, 2) + ").";
+  f.explanation = explanation(fronts, all_monotone && all_convex);
   if (context.quick()) f.quick_note = "--quick runs one front (reference, holding, safe) with 9 weights and 5 epsilon constraints.";
   f.details.push_back(table);
   writeText(folder / "pareto_summary.md", table);
