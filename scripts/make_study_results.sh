@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
-# The studies beyond the report into results/: path choice against thermal
-# energy (experiments/path_energy.yaml -> results/path_energy) and the
-# sensitivity of the energy-optimal catch (experiments/sensitivity.yaml and
+# The studies beyond the report into results/: the time-energy Pareto front
+# (experiments/studies/pareto.yaml -> results/pareto), the calibrated reading
+# of the report's numbers (experiments/studies/calibration.yaml ->
+# results/calibration), path choice against thermal energy
+# (experiments/path_energy.yaml -> results/path_energy) and the sensitivity
+# of the energy-optimal catch (experiments/sensitivity.yaml and
 # sensitivity_noise.yaml -> results/sensitivity). Runs their findings of
 # `catchopt reproduce` and copies each finding's folder (README.md, tables,
 # plots with their gnuplot scripts and data, databases) to results/ID.
-# Arguments: finding ids (default: path_energy sensitivity). QUICK=1 runs
+# Arguments: finding ids (default: all four). QUICK=1 runs
 # the quick variants (into results-quick/ID instead).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 catchopt="${CATCHOPT:-$root/build/cli/catchopt}"
 jobs="${JOBS:-$(nproc)}"
 ids=("$@")
-[ ${#ids[@]} -gt 0 ] || ids=(path_energy sensitivity)
+[ ${#ids[@]} -gt 0 ] || ids=(pareto calibration path_energy sensitivity)
 quick=()
 target="$root/results"
 if [ "${QUICK:-0}" = 1 ]; then
