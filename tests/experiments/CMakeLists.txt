@@ -29,3 +29,8 @@ if(TARGET catchopt::solver_conic)
     SOURCES test_random_throw_iterations.cpp
     LIBS catchopt::experiments catchopt::solver_conic catchopt::solvers catchopt::problems catchopt::core)
 endif()
+# The studies beyond the report (experiments/studies/): root finder, the
+# quick Pareto front and the quick calibration (seconds).
+catchopt_add_test(test_experiment_studies
+  SOURCES test_studies.cpp
+  LIBS catchopt::experiments catchopt::test_support)

@@ -70,6 +70,8 @@ const std::vector<FindingGroup>& findingGroups() {
       {{{"solver_comparison", "Beyond the report: the solver comparison"}}, solverComparison},
       {{{"path_energy", "Beyond the report: the choice of path against thermal energy"}}, pathEnergy},
       {{{"sensitivity", "Beyond the report: sensitivity of the energy-optimal catch"}}, sensitivity},
+      {{{"pareto", "Beyond the report: the time-energy Pareto front"}}, paretoFront},
+      {{{"calibration", "Beyond the report: a calibrated reading of its numbers"}}, calibration},
   };
   return groups;
 }
