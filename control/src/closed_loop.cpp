@@ -13,6 +13,7 @@
 #include "catchopt/control/shrinking_horizon_controller.hpp"
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/solvers/failure_cause.hpp"
 
 namespace catchopt {
 
@@ -210,6 +211,15 @@ void PlantLoop::summarize() {
   summary.solves = controller_.solves();
   summary.failed_solves = controller_.failedSolves();
   summary.least_time_fallbacks = controller_.leastTimeFallbacks();
+  for (std::size_t c = 0; c < controller_.failureCauses().size(); ++c) {
+    const int count = controller_.failureCauses()[c];
+    // Index kNone holds the problems that could not be built.
+    const auto cause = static_cast<FailureCause>(c);
+    if (count > 0) summary.failure_causes[cause == FailureCause::kNone ? "unposed" : std::string(toString(cause))] = count;
+  }
+  summary.first_failure_t = controller_.firstFailureTime();
+  summary.first_failure_s = controller_.firstFailureS();
+  summary.first_failure_cause = controller_.firstFailureCause();
   summary.solves_over_sample_time = controller_.solvesOverSampleTime();
   summary.regenerations = controller_.regenerations();
   summary.terminated = controller_.terminated();

@@ -46,6 +46,10 @@ std::string closedLoopSummaryJson(const ClosedLoopSummary& s, int indent) {
   j["steps_over_sample_time"] = s.steps_over_sample_time;
   j["failed_solves"] = s.failed_solves;
   j["least_time_fallbacks"] = s.least_time_fallbacks;
+  j["failure_causes"] = s.failure_causes;
+  if (!s.first_failure_cause.empty()) {
+    j["first_failure"] = {{"t", s.first_failure_t}, {"s", s.first_failure_s}, {"cause", s.first_failure_cause}};
+  }
   j["solves"] = s.solves;
   j["regenerations"] = s.regenerations;
   j["t_catch"] = s.t_catch;

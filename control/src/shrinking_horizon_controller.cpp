@@ -11,6 +11,7 @@
 #include "catchopt/core/error.hpp"
 #include "catchopt/core/path/cubic_path.hpp"
 #include "catchopt/core/path/quartic_path.hpp"
+#include "catchopt/solvers/failure_cause.hpp"
 #include "catchopt/solvers/reachability_analysis.hpp"
 #include "catchopt/solvers/sequential_convex.hpp"
 
@@ -118,6 +119,7 @@ const PlantCommand& ShrinkingHorizonController::step(double t, const Eigen::Vect
                                                       const Eigen::VectorXd& qd_measured, ClosedLoopSample& sample) {
   sample.status.clear();
   sample.mode.clear();
+  sample.failure_cause.clear();
   sample.s_estimated = sample.b_inter = sample.first_interval_dt = 0.0;
   sample.solve_ms = sample.solve_cpu_ms = sample.b_init = 0.0;
   sample.grid_points = 0;
@@ -337,6 +339,7 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   if (status != SolveStatus::kOptimal || !verified) {
     ++failed_solves_;
     sample.status = "fallback:" + std::string(toString(status));
+    diagnoseFailure(s_now, t, sample);
     if (options_.least_time_fallback && problem_ && problem_->data().t_catch && solveLeastTime(sample)) {
       sample.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
       sample.solve_cpu_ms = 1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -351,6 +354,20 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   stored_.point.lower_bound_multipliers = result->lower_bound_multipliers;
   stored_.point.upper_bound_multipliers = result->upper_bound_multipliers;
   return true;
+}
+
+void ShrinkingHorizonController::diagnoseFailure(double s_now, double t, ClosedLoopSample& sample) {
+  // Before the fallback: the cause is about the problem the backend failed
+  // on, whatever replaces its answer. O(N J^2), on failures only.
+  FailureCause cause = FailureCause::kNone;
+  if (problem_) cause = diagnoseFailedSolve(problem_->pathConstraints(), problem_->data(), relaxed_data_);
+  sample.failure_cause = problem_ ? std::string(toString(cause)) : "unposed";
+  ++failure_causes_[static_cast<std::size_t>(cause)];
+  if (first_failure_cause_.empty()) {
+    first_failure_t_ = t;
+    first_failure_s_ = s_now;
+    first_failure_cause_ = sample.failure_cause;
+  }
 }
 
 void ShrinkingHorizonController::storeSolution() {

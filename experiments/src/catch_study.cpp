@@ -106,6 +106,8 @@ CatchStudyResult runCatchStudy(const CatchSimulationConfig& base, const CatchStu
         if (sample.status.rfind("fallback:", 0) == 0) ++record.fallbacks[sample.status.substr(9)];
       }
       for (const auto& [status, count] : record.fallbacks) result.fallbacks[status] += count;
+      for (const auto& [cause, count] : loop.summary.failure_causes) result.failure_causes[cause] += count;
+      if (!loop.summary.first_failure_cause.empty()) ++result.first_failure_causes[loop.summary.first_failure_cause];
       if (loop.summary.caught) {
         ++result.caught;
       } else {
@@ -123,7 +125,9 @@ CatchStudyResult runCatchStudy(const CatchSimulationConfig& base, const CatchStu
 void writeCatchStudyCsv(const CatchStudyResult& result, std::ostream& out) {
   out << "index,x0,y0,z0,vx0,vy0,vz0,speed,mass_scale,inertia_scale,viscous_scale,coulomb_scale,catchability,"
          "t_catch,t_min,ran,caught,position_error_m,velocity_error,energy,duration_s,solves,failed_solves,"
-         "regenerations,median_step_cpu_ms,p999_step_cpu_ms,max_step_cpu_ms,steps_over_sample_time,miss_cause\n"
+         "regenerations,median_step_cpu_ms,p999_step_cpu_ms,max_step_cpu_ms,steps_over_sample_time,miss_cause,"
+         "least_time_fallbacks,failed_time,failed_speed,failed_torque,failed_solver,failed_unposed,"
+         "first_failure_t,first_failure_s,first_failure_cause\n"
       << std::setprecision(10);
   for (const CatchStudyRecord& r : result.records) {
     const Eigen::Vector3d& p = r.ball.state.position;
@@ -136,7 +140,16 @@ void writeCatchStudyCsv(const CatchStudyResult& result, std::ostream& out) {
         << r.ran << "," << s.caught << "," << s.catch_position_error_m << "," << s.catch_velocity_error << ","
         << s.energy << "," << s.duration_s << "," << s.solves << "," << s.failed_solves << "," << s.regenerations
         << "," << s.median_step_cpu_ms << "," << s.p999_step_cpu_ms << "," << s.max_step_cpu_ms << ","
-        << s.steps_over_sample_time << "," << r.miss_cause << "\n";
+        << s.steps_over_sample_time << "," << r.miss_cause << "," << s.least_time_fallbacks;
+    for (const char* cause : {"time", "speed", "torque", "solver", "unposed"}) {
+      const auto found = s.failure_causes.find(cause);
+      out << "," << (found == s.failure_causes.end() ? 0 : found->second);
+    }
+    if (s.first_failure_cause.empty()) {
+      out << ",,,\n";
+    } else {
+      out << "," << s.first_failure_t << "," << s.first_failure_s << "," << s.first_failure_cause << "\n";
+    }
   }
 }
 
@@ -159,6 +172,10 @@ std::string catchStudySummaryJson(const CatchStudyResult& result, const CatchStu
   j["catchability"] = result.stages;
   j["miss_causes"] = result.miss_causes;
   j["fallbacks"] = result.fallbacks;
+  j["discretization"] = std::string(toString(base.loop.discretization));
+  j["least_time_fallback"] = base.loop.least_time_fallback;
+  j["failure_causes"] = result.failure_causes;
+  j["first_failure_causes"] = result.first_failure_causes;
   j["steps"] = result.steps;
   j["median_step_cpu_ms"] = result.median_step_cpu_ms;
   j["p999_step_cpu_ms"] = result.p999_step_cpu_ms;

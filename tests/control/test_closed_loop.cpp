@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
+#include <string>
 
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
@@ -123,6 +125,18 @@ TEST(ClosedLoop, SurvivesForcedSolverFailures) {
   int fallbacks = 0;
   for (const auto& sample : result.samples) fallbacks += sample.status.rfind("fallback:", 0) == 0;
   EXPECT_EQ(fallbacks, 10);
+  // The problems were feasible (the inner backend solves their neighbours):
+  // the oracle puts every failure down to the backend, the first at the
+  // 11th solve.
+  EXPECT_EQ(result.summary.failure_causes, (std::map<std::string, int>{{"solver", 10}}));
+  EXPECT_EQ(result.summary.first_failure_cause, "solver");
+  const auto first = std::find_if(result.samples.begin(), result.samples.end(),
+                                  [](const ClosedLoopSample& s) { return !s.failure_cause.empty(); });
+  ASSERT_NE(first, result.samples.end());
+  EXPECT_EQ(first->failure_cause, "solver");
+  // Posed for the instant its command acts: the sample's time plus the delay.
+  const ClosedLoopOptions& loop = perfect().loop;
+  EXPECT_NEAR(result.summary.first_failure_t, first->t + loop.actuation_delay_samples * loop.sample_time, 1e-12);
   // The last good solution carried the arm through: it still gets there.
   EXPECT_LT(result.summary.catch_position_error_m, 2e-2);
 }

@@ -34,6 +34,8 @@ std::vector<Finding> closedLoopFindings(const Context& context);
 std::vector<Finding> pathSmoothing(const Context& context);
 // reproduce_solver_comparison.cpp
 std::vector<Finding> solverComparison(const Context& context);
+// reproduce_feasibility_in_operation.cpp
+std::vector<Finding> feasibilityInOperation(const Context& context);
 
 /// fn(), or, if it throws, the failed finding `id` (title from findingGroups()).
 Finding guarded(const std::string& id, const std::function<Finding()>& fn);

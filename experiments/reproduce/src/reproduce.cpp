@@ -68,6 +68,7 @@ const std::vector<FindingGroup>& findingGroups() {
        closedLoopFindings},
       {{{"path_smoothing", "The path-smoothing heuristic for large w_g and for large w_d, w_a"}}, pathSmoothing},
       {{{"solver_comparison", "Beyond the report: the solver comparison"}}, solverComparison},
+      {{{"feasibility_in_operation", "Beyond the report: feasibility lost during operation"}}, feasibilityInOperation},
   };
   return groups;
 }

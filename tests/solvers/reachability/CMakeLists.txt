@@ -19,3 +19,8 @@ if(TARGET catchopt::solver_ipm)
     SOURCES test_constraint_extension.cpp
     LIBS catchopt::solver_reachability catchopt::solver_ipm catchopt::problems catchopt::core catchopt::test_support)
 endif()
+
+# The cause of a failed solve (failure_cause.hpp) on hand-made infeasible IRB 120 problems.
+catchopt_add_test(test_failure_cause
+  SOURCES test_failure_cause.cpp
+  LIBS catchopt::solver_reachability catchopt::problems catchopt::core catchopt::test_support)

@@ -50,6 +50,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
+#include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -207,6 +209,11 @@ struct ClosedLoopSample {
   int grid_points = 0;       ///< N of this step's solve (0: none)
   std::string status;        ///< solve status, or "termination" / "hold" / "wait" / "fallback:<status>"
   std::string mode;          ///< "track", "terminate", "hold", "wait"
+  /// A failed solve only ("" otherwise): why its problem had no solution, by
+  /// the exact oracle on the problem as posed (solvers/failure_cause.hpp):
+  /// "time", "speed", "torque", or "solver" (feasible, the backend failed);
+  /// "unposed" when the problem could not be built.
+  std::string failure_cause;
   /// The NLP's own torque at s_now (tau_mid of the interval in use) for the comparison plot.
   Eigen::VectorXd tau_nlp;
 };
@@ -235,6 +242,15 @@ struct ClosedLoopSummary {
   int failed_solves = 0;
   /// Failed solves replaced by the least-time motion (least_time_fallback).
   int least_time_fallbacks = 0;
+  /// Failed solves by cause (ClosedLoopSample::failure_cause), zero counts left out.
+  std::map<std::string, int> failure_causes;
+  /// The first failed solve: the time it was posed for [s] (the instant its
+  /// command acts: the sample's time plus the actuation delay when the
+  /// predictor compensates it), the estimated s it was posed from (on the
+  /// path then followed) and its cause; NaN and "" without one.
+  double first_failure_t = std::numeric_limits<double>::quiet_NaN();
+  double first_failure_s = std::numeric_limits<double>::quiet_NaN();
+  std::string first_failure_cause;
   int regenerations = 0;
   double t_catch = 0.0;               ///< the final target's arrival time [s]
   double final_joint_error = 0.0;     ///< |q(t_catch) - q_catch| [rad]

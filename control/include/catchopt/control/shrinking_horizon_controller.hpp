@@ -16,7 +16,10 @@
 // PlantLoop (closed_loop.cpp) and catch_check.hpp.
 
 #include <Eigen/Core>
+#include <array>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "catchopt/control/closed_loop.hpp"
@@ -88,6 +91,12 @@ class ShrinkingHorizonController {
   /// Failed solves replaced by the least-time motion (ClosedLoopOptions::least_time_fallback).
   int leastTimeFallbacks() const { return least_time_fallbacks_; }
   int failedSolves() const { return failed_solves_; }
+  /// Failed solves of each cause (index: FailureCause; "unposed" ones under kNone).
+  const std::array<int, 5>& failureCauses() const { return failure_causes_; }
+  /// Time, s and cause of the first failed solve (NaN, NaN, "" before one).
+  double firstFailureTime() const { return first_failure_t_; }
+  double firstFailureS() const { return first_failure_s_; }
+  const std::string& firstFailureCause() const { return first_failure_cause_; }
   int solvesOverSampleTime() const { return solves_over_sample_time_; }
 
  private:
@@ -110,6 +119,8 @@ class ShrinkingHorizonController {
   /// With viscous friction: the bound's reference into the builder's data
   /// (the previous solution shifted; the first time, the offline programme's).
   void linearizeViscousFriction(const PathParameterData& built);
+  /// The failed solve's cause into sample.failure_cause and the counts.
+  void diagnoseFailure(double s_now, double t, ClosedLoopSample& sample);
   bool acceptSolution(const SolveResult& result, ClosedLoopSample& sample);
   /// The least-time fallback of a solve that cannot meet T_catch.
   bool solveLeastTime(ClosedLoopSample& sample);
@@ -137,6 +148,10 @@ class ShrinkingHorizonController {
   bool first_solve_ = true, terminated_ = false, holding_ = false, tau_nlp_set_ = false, use_x0_ = false;
   int samples_left_ = 0, regenerations_ = 0;
   int solves_ = 0, failed_solves_ = 0, solves_over_sample_time_ = 0, least_time_fallbacks_ = 0;
+  std::array<int, 5> failure_causes_{};
+  double first_failure_t_ = std::numeric_limits<double>::quiet_NaN();
+  double first_failure_s_ = std::numeric_limits<double>::quiet_NaN();
+  std::string first_failure_cause_;
   PathParameterData relaxed_data_;  ///< the problem's data without T_catch, for the fallback's check
 
   // The problem and its session, kept from sample to sample.

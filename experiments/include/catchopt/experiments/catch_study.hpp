@@ -63,6 +63,9 @@ struct CatchStudyResult {
   std::map<std::string, int> stages;       ///< throws by catchability stage
   std::map<std::string, int> miss_causes;
   std::map<std::string, int> fallbacks;    ///< failed solves by status over all runs
+  /// Failed solves by cause over all runs (ClosedLoopSummary::failure_causes),
+  /// and the runs with at least one failed solve by the cause of their first.
+  std::map<std::string, int> failure_causes, first_failure_causes;
   /// CPU time per controller step over every step of every run [ms].
   double median_step_cpu_ms = 0.0, p999_step_cpu_ms = 0.0, max_step_cpu_ms = 0.0;
   long steps = 0, steps_over_sample_time = 0;
@@ -75,7 +78,9 @@ struct CatchStudyResult {
 CatchStudyResult runCatchStudy(const CatchSimulationConfig& base, const CatchStudySettings& settings,
                                const std::function<void(const CatchStudyRecord&)>& progress = {});
 
-/// The per-throw table (CSV, one row per draw) and the summary (JSON).
+/// The per-throw table (CSV, one row per draw; the last columns: the failed
+/// solves by cause and the time, s and cause of the first, empty without
+/// one) and the summary (JSON).
 void writeCatchStudyCsv(const CatchStudyResult& result, std::ostream& out);
 std::string catchStudySummaryJson(const CatchStudyResult& result, const CatchStudySettings& settings,
                                   const CatchSimulationConfig& base, int indent = 2);

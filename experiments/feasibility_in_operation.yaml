@@ -1,0 +1,58 @@
+# Feasibility lost during operation (results/feasibility_in_operation/):
+# seeded random throws (core/ball/throw_generator.hpp) through the closed
+# loop with a fixed catch point (no moving_catch_point), the catchable ones
+# run, every failed re-solve put down to a cause by the exact oracle
+# (solvers/failure_cause.hpp: time, speed, torque, or the backend's).
+#   catchopt catch-study --config experiments/feasibility_in_operation.yaml \
+#     --throws 40 --seed 21 --objective time --set discretization=midpoint
+# scripts/make_feasibility_in_operation_results.sh runs the study's matrix:
+# objective time | energy | time-energy x discretization midpoint | safe,
+# least_time_fallback as the loop runs it (true) and, for time, false too.
+# Otherwise closed_loop.yaml's loop; objective time is the report's case.
+# The ball below is the report's; the study replaces it throw by throw.
+# Every key is checked; omitted keys take the defaults of
+# docs/experiments.md's key reference.
+robot: irb120                                # robots/irb120/irb120.yaml
+path:
+  kind: cubic
+  q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0]     # start configuration [rad], at rest
+  tangent_factors: [1, 1]                    # the loop's cubic: the chord q_catch - q_init at both ends
+problem:                                     # the problem every solve of the loop poses
+  N: 15                                      # points of the shrinking grid
+  objective: time                            # time | energy | time-energy (the report saw the loss in time-optimal control)
+  discretization: safe                       # safe (default) | midpoint (the report's collocation)
+  t_catch: ball                              # ball: T <= T_catch - t in every solve; none: no time constraint
+  torque_limits: peak                        # the URDF's effort limits (the only set the loop takes)
+ball:
+  position: [2.0, 0.0, 0.0]                  # [m], base frame, at t = 0
+  velocity: [-3.15, 0.0, 2.86]               # [m/s]
+  drag: false
+  workspace_radius: 0.58                     # [m] about the shoulder (default: the robot's workspace_sphere)
+  tool_offset: 0.0                           # tool tip along tool0 z [m]
+loop:
+  sample_time: 0.004                         # Ts [s], 250 Hz
+  # Terminate when dt_0 < this * Ts. The report used 1; with sub-millisecond
+  # solves the loop can keep re-solving until the first interval is a quarter
+  # of a sample, which shortens the blind termination phase whose error grows
+  # (see results/closed_loop/README.md).
+  termination_tolerance: 0.25
+  averaging: count                           # termination: count (report) | duration
+  resolve: every_sample                      # every_sample | per_interval (report's loop)
+  warm_start: true
+  estimator: continuous                      # continuous | discrete
+  estimator_gamma: 0.001
+  search_half_width: 0.05
+  time_after_catch: 0.2                      # [s] simulated after T_catch
+  catch_radius: 0.02                         # [m]
+  rest_speed: 0.1                            # [m/s]
+  plant:                                     # the simulated robot
+    mass_scale: 1.05                         # link masses +5 % against the controller's model
+    inertia_scale: 1.05
+    viscous_friction_scale: 1.0              # Fv as in the URDF (the optimizer has it too: friction: coulomb_viscous)
+    coulomb_friction_scale: 1.0
+    integration_step: 0.00025                # RK4 step [s]
+    saturate: true                           # clip at the effort limits
+    position_noise_std: 0.0                  # [rad]
+    velocity_noise_std: 0.0                  # [rad/s]
+    seed: 1
+solver: conic                                # second-order cone interior point, banded KKT (docs/backends.md)
