@@ -4,7 +4,7 @@
 # run, every failed re-solve put down to a cause by the exact oracle
 # (solvers/failure_cause.hpp: time, speed, torque, or the backend's).
 #   catchopt catch-study --config experiments/feasibility_in_operation.yaml \
-#     --throws 40 --seed 21 --objective time --set discretization=midpoint
+#     --throws 50 --seed 21 --objective time --set discretization=midpoint
 # scripts/make_feasibility_in_operation_results.sh runs the study's matrix:
 # objective time | energy | time-energy x discretization midpoint | safe,
 # least_time_fallback as the loop runs it (true) and, for time, false too.

@@ -220,6 +220,7 @@ void PlantLoop::summarize() {
   summary.first_failure_t = controller_.firstFailureTime();
   summary.first_failure_s = controller_.firstFailureS();
   summary.first_failure_cause = controller_.firstFailureCause();
+  summary.first_failure_b_init_excess = controller_.firstFailureBInitExcess();
   summary.solves_over_sample_time = controller_.solvesOverSampleTime();
   summary.regenerations = controller_.regenerations();
   summary.terminated = controller_.terminated();

@@ -1,6 +1,7 @@
 // CSV and JSON output of a closed-loop run (closed_loop_output.hpp).
 #include "catchopt/control/closed_loop_output.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 
@@ -49,6 +50,7 @@ std::string closedLoopSummaryJson(const ClosedLoopSummary& s, int indent) {
   j["failure_causes"] = s.failure_causes;
   if (!s.first_failure_cause.empty()) {
     j["first_failure"] = {{"t", s.first_failure_t}, {"s", s.first_failure_s}, {"cause", s.first_failure_cause}};
+    if (std::isfinite(s.first_failure_b_init_excess)) j["first_failure"]["b_init_excess"] = s.first_failure_b_init_excess;
   }
   j["solves"] = s.solves;
   j["regenerations"] = s.regenerations;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <utility>
 
 #include "catchopt/core/dynamics.hpp"
@@ -120,6 +121,7 @@ const PlantCommand& ShrinkingHorizonController::step(double t, const Eigen::Vect
   sample.status.clear();
   sample.mode.clear();
   sample.failure_cause.clear();
+  sample.failure_b_init_excess = std::numeric_limits<double>::quiet_NaN();
   sample.s_estimated = sample.b_inter = sample.first_interval_dt = 0.0;
   sample.solve_ms = sample.solve_cpu_ms = sample.b_init = 0.0;
   sample.grid_points = 0;
@@ -359,13 +361,15 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
 void ShrinkingHorizonController::diagnoseFailure(double s_now, double t, ClosedLoopSample& sample) {
   // Before the fallback: the cause is about the problem the backend failed
   // on, whatever replaces its answer. O(N J^2), on failures only.
-  FailureCause cause = FailureCause::kNone;
-  if (problem_) cause = diagnoseFailedSolve(problem_->pathConstraints(), problem_->data(), relaxed_data_);
-  sample.failure_cause = problem_ ? std::string(toString(cause)) : "unposed";
-  ++failure_causes_[static_cast<std::size_t>(cause)];
+  FailureDiagnosis diagnosis;
+  if (problem_) diagnosis = diagnoseFailedSolve(problem_->pathConstraints(), problem_->data(), relaxed_data_);
+  sample.failure_cause = problem_ ? std::string(toString(diagnosis.cause)) : "unposed";
+  sample.failure_b_init_excess = diagnosis.b_init_excess;
+  ++failure_causes_[static_cast<std::size_t>(diagnosis.cause)];
   if (first_failure_cause_.empty()) {
     first_failure_t_ = t;
     first_failure_s_ = s_now;
+    first_failure_excess_ = diagnosis.b_init_excess;
     first_failure_cause_ = sample.failure_cause;
   }
 }

@@ -127,7 +127,7 @@ void writeCatchStudyCsv(const CatchStudyResult& result, std::ostream& out) {
          "t_catch,t_min,ran,caught,position_error_m,velocity_error,energy,duration_s,solves,failed_solves,"
          "regenerations,median_step_cpu_ms,p999_step_cpu_ms,max_step_cpu_ms,steps_over_sample_time,miss_cause,"
          "least_time_fallbacks,failed_time,failed_speed,failed_torque,failed_solver,failed_unposed,"
-         "first_failure_t,first_failure_s,first_failure_cause\n"
+         "first_failure_t,first_failure_s,first_failure_cause,first_failure_b_init_excess\n"
       << std::setprecision(10);
   for (const CatchStudyRecord& r : result.records) {
     const Eigen::Vector3d& p = r.ball.state.position;
@@ -146,9 +146,11 @@ void writeCatchStudyCsv(const CatchStudyResult& result, std::ostream& out) {
       out << "," << (found == s.failure_causes.end() ? 0 : found->second);
     }
     if (s.first_failure_cause.empty()) {
-      out << ",,,\n";
+      out << ",,,,\n";
     } else {
-      out << "," << s.first_failure_t << "," << s.first_failure_s << "," << s.first_failure_cause << "\n";
+      out << "," << s.first_failure_t << "," << s.first_failure_s << "," << s.first_failure_cause << ",";
+      if (!std::isnan(s.first_failure_b_init_excess)) out << s.first_failure_b_init_excess;
+      out << "\n";
     }
   }
 }

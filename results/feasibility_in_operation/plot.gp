@@ -1,6 +1,6 @@
 # Feasibility lost during operation: runs with a failed re-solve by the
 # cause of the first failure, and where (s, time left) the first came.
-set terminal pngcairo size 1300,520 font ',10'
+set terminal pngcairo size 1500,600 font ',10'
 set output 'feasibility_in_operation.png'
 set multiplot layout 1,2
 set title 'Runs with a lost re-solve, by the cause of the first loss'
@@ -20,5 +20,8 @@ set xlabel 's at the first failed solve'; set ylabel 'T_catch - t [s]'
 set xtics norotate enhanced
 set key top right noenhanced
 set xrange [0:1]
-plot for [i=0:7] 'first_loss_points.dat' using ($1 == i ? $3 : NaN):4 with points pt 7 ps 0.8 title word("time/midpoint time/safe energy/midpoint energy/safe time-energy/midpoint time-energy/safe time/midpoint/no-fallback time/safe/no-fallback", i + 1)
+set yrange [0:*]
+titles = "shipped:time-optimal shipped:energy,time-energy report-problem:time-optimal report-problem:matched-plant"
+plot for [i=0:3] 'first_loss_points.dat' using ($1 == i ? $3 : NaN):4 with points pt (i + 4) ps 1.0 \
+     title word(titles, i + 1)
 unset multiplot

@@ -19,7 +19,7 @@ namespace {
 
 // The study of results/feasibility_in_operation (its script's seed and throws).
 constexpr std::uint64_t kSeed = 21;
-constexpr int kThrows = 40, kQuickThrows = 3;
+constexpr int kThrows = 50, kQuickThrows = 16;
 
 struct Cell {
   PathObjective objective = PathObjective::kTime;
@@ -69,9 +69,9 @@ Cell runCell(const Context& context, const fs::path& folder, PathObjective objec
 }
 
 std::string verdictRule() {
-  return "agree if the time-optimal midpoint loop loses a re-solve in more runs than the energy-optimal one and the "
-         "first losses are mostly torque; partly if time-optimal runs lose feasibility but the majority cause is "
-         "another or energy-optimal runs lose as often; differ if no time-optimal midpoint run loses one";
+  return "agree if the time-optimal midpoint loop loses a re-solve in more runs than the energy-optimal one, its "
+         "first losses are mostly torque, and the safe scheme halves its losses (the report's explanation); partly "
+         "if time-optimal runs lose feasibility but one of those fails; differ if no time-optimal midpoint run loses one";
 }
 
 }  // namespace
@@ -103,10 +103,11 @@ std::vector<Finding> feasibilityInOperation(const Context& context) {
   const Cell& time_safe = cells[1];
   const Cell* energy_mid = cells.size() > 2 ? &cells[2] : nullptr;
   const bool more_than_energy = energy_mid == nullptr || time_mid.lost > energy_mid->lost;
+  const bool safe_removes = 2 * time_safe.lost <= time_mid.lost;
   if (time_mid.lost == 0) {
     f.verdict = Verdict::kDiffer;
   } else {
-    f.verdict = more_than_energy && majority(time_mid) == "torque" ? Verdict::kAgree : Verdict::kPartly;
+    f.verdict = more_than_energy && majority(time_mid) == "torque" && safe_removes ? Verdict::kAgree : Verdict::kPartly;
   }
   f.ours = "time-optimal: a lost re-solve in " + std::to_string(time_mid.lost) + " of " +
            std::to_string(time_mid.catchable) + " runs with the midpoint scheme (first losses mostly " +
@@ -121,11 +122,12 @@ std::vector<Finding> feasibilityInOperation(const Context& context) {
       "but slower than it is \"time\", infeasible with the speed limits but not without them is \"speed\", "
       "infeasible even without them is \"torque\", feasible as posed is the backend's (\"solver\"). The loop runs "
       "as shipped (least-time fallback on, delay 1 sample, mismatched plant), the throws are the seeded random "
-      "catchable ones of core/ball/throw_generator.hpp; results/feasibility_in_operation/README.md reads the "
-      "figures.";
+      "catchable ones of core/ball/throw_generator.hpp (with --report-problem: the report's torque-only problem). "
+      "results/feasibility_in_operation/README.md reads the figures, with the report's problem and a matched plant "
+      "beside them.";
   if (context.quick())
     f.quick_note = "--quick runs " + std::to_string(kQuickThrows) +
-                   " throws, time-optimal only, instead of 40 throws for each objective.";
+                   " throws, time-optimal only, instead of 50 throws for each objective.";
   f.details.push_back(table);
   f.experiments.push_back(context.experimentLink(context.experiment("feasibility_in_operation.yaml")));
   for (const Cell& c : cells) {

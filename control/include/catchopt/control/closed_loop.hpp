@@ -214,6 +214,9 @@ struct ClosedLoopSample {
   /// "time", "speed", "torque", or "solver" (feasible, the backend failed);
   /// "unposed" when the problem could not be built.
   std::string failure_cause;
+  /// With "speed" / "torque": b_init / max K_0 - 1, how far b_init lay above
+  /// the feasible set's largest start (FailureDiagnosis::b_init_excess); NaN otherwise.
+  double failure_b_init_excess = std::numeric_limits<double>::quiet_NaN();
   /// The NLP's own torque at s_now (tau_mid of the interval in use) for the comparison plot.
   Eigen::VectorXd tau_nlp;
 };
@@ -251,6 +254,7 @@ struct ClosedLoopSummary {
   double first_failure_t = std::numeric_limits<double>::quiet_NaN();
   double first_failure_s = std::numeric_limits<double>::quiet_NaN();
   std::string first_failure_cause;
+  double first_failure_b_init_excess = std::numeric_limits<double>::quiet_NaN();  ///< its b_init excess
   int regenerations = 0;
   double t_catch = 0.0;               ///< the final target's arrival time [s]
   double final_joint_error = 0.0;     ///< |q(t_catch) - q_catch| [rad]

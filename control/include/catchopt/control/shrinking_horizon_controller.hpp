@@ -97,6 +97,7 @@ class ShrinkingHorizonController {
   double firstFailureTime() const { return first_failure_t_; }
   double firstFailureS() const { return first_failure_s_; }
   const std::string& firstFailureCause() const { return first_failure_cause_; }
+  double firstFailureBInitExcess() const { return first_failure_excess_; }
   int solvesOverSampleTime() const { return solves_over_sample_time_; }
 
  private:
@@ -151,6 +152,7 @@ class ShrinkingHorizonController {
   std::array<int, 5> failure_causes_{};
   double first_failure_t_ = std::numeric_limits<double>::quiet_NaN();
   double first_failure_s_ = std::numeric_limits<double>::quiet_NaN();
+  double first_failure_excess_ = std::numeric_limits<double>::quiet_NaN();
   std::string first_failure_cause_;
   PathParameterData relaxed_data_;  ///< the problem's data without T_catch, for the fallback's check
 

@@ -18,6 +18,7 @@
 // verdict is about the problem the backend was given.
 
 #include <array>
+#include <limits>
 
 #include "catchopt/core/enum_text.hpp"
 #include "catchopt/problems/constraint.hpp"
@@ -35,11 +36,21 @@ constexpr std::array<EnumName<FailureCause>, 5> enumNames(FailureCause) {
            {FailureCause::kSolver, "solver"}}};
 }
 
+struct FailureDiagnosis {
+  FailureCause cause = FailureCause::kNone;
+  /// kSpeed / kTorque: b_init / max K_0 - 1, how far b_init lies above the
+  /// largest b_init of the problem as posed from which the limits still let
+  /// the arm reach b_end (K_0, reachability_analysis.hpp); +inf when K_0 is
+  /// empty, NaN for the other causes. A tiny excess: the plan rode the
+  /// boundary of the feasible set and the state came out just beyond it.
+  double b_init_excess = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// The cause of a failed solve of data under constraints (the problem's own
 /// set, e.g. PathParameterProblem::pathConstraints()). scratch: a copy of
 /// data is made into it for the relaxed checks (reused storage; may be
 /// anything). Throws InputError on malformed data.
-FailureCause diagnoseFailedSolve(const PathConstraintSet& constraints, const PathParameterData& data,
-                                 PathParameterData& scratch);
+FailureDiagnosis diagnoseFailedSolve(const PathConstraintSet& constraints, const PathParameterData& data,
+                                     PathParameterData& scratch);
 
 }  // namespace catchopt
