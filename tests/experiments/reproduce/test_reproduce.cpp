@@ -63,6 +63,7 @@ const std::vector<std::pair<std::string, std::string>> kSections = {
     {"path_smoothing", "path-smoothing heuristic"},
     {"solver_comparison", "the solver comparison"},
     {"closed_loop_timing", "solve times against the 4 ms budget"},
+    {"feasibility_in_operation", "feasibility lost during operation"},
 };
 
 /// The text of one finding's section (from its anchor to the next).
