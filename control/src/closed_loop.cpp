@@ -215,7 +215,8 @@ void PlantLoop::summarize() {
     const int count = controller_.failureCauses()[c];
     // Index kNone holds the problems that could not be built.
     const auto cause = static_cast<FailureCause>(c);
-    if (count > 0) summary.failure_causes[cause == FailureCause::kNone ? "unposed" : std::string(toString(cause))] = count;
+    const std::string name = cause == FailureCause::kNone ? "unposed" : std::string(toString(cause));
+    if (count > 0) summary.failure_causes[name] = count;
   }
   summary.first_failure_t = controller_.firstFailureTime();
   summary.first_failure_s = controller_.firstFailureS();

@@ -50,7 +50,8 @@ std::string closedLoopSummaryJson(const ClosedLoopSummary& s, int indent) {
   j["failure_causes"] = s.failure_causes;
   if (!s.first_failure_cause.empty()) {
     j["first_failure"] = {{"t", s.first_failure_t}, {"s", s.first_failure_s}, {"cause", s.first_failure_cause}};
-    if (std::isfinite(s.first_failure_b_init_excess)) j["first_failure"]["b_init_excess"] = s.first_failure_b_init_excess;
+    if (std::isfinite(s.first_failure_b_init_excess))
+      j["first_failure"]["b_init_excess"] = s.first_failure_b_init_excess;
   }
   j["solves"] = s.solves;
   j["regenerations"] = s.regenerations;

@@ -53,7 +53,8 @@ Cell runCell(const Context& context, const fs::path& folder, PathObjective objec
   cell.scheme = scheme;
   context.progress("feasibility_in_operation: " + label(cell));
   const experiments::CatchStudyResult study = experiments::runCatchStudy(config, settings);
-  CheckedOutputFile csv((folder / (std::string(toString(objective)) + "_" + std::string(toString(scheme)) + ".csv")).string());
+  const std::string name = std::string(toString(objective)) + "_" + std::string(toString(scheme)) + ".csv";
+  CheckedOutputFile csv((folder / name).string());
   experiments::writeCatchStudyCsv(study, csv.stream());
   csv.commit();
   cell.catchable = study.catchable;

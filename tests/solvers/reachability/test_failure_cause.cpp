@@ -60,9 +60,11 @@ TEST_F(FailureCauseTest, StartAboveTheSpeedBoundIsSpeedAndBeyondTheBrakesIsTorqu
   EXPECT_EQ(cause(build(1.5 * torque_bound, std::nullopt)), FailureCause::kTorque);
   EXPECT_EQ(cause(build(1.5 * torque_bound, std::nullopt, false)), FailureCause::kTorque);
   // The excess is measured against K_0 of the problem as posed.
-  const FailureDiagnosis above = diagnoseFailedSolve(defaultPathConstraints(), build(1.5 * torque_bound, std::nullopt, false), scratch);
+  const FailureDiagnosis above =
+      diagnoseFailedSolve(defaultPathConstraints(), build(1.5 * torque_bound, std::nullopt, false), scratch);
   EXPECT_NEAR(above.b_init_excess, 0.5, 1e-6);
-  EXPECT_TRUE(std::isnan(diagnoseFailedSolve(defaultPathConstraints(), build(0.0, std::nullopt), scratch).b_init_excess));
+  const FailureDiagnosis feasible = diagnoseFailedSolve(defaultPathConstraints(), build(0.0, std::nullopt), scratch);
+  EXPECT_TRUE(std::isnan(feasible.b_init_excess));
   // Just below the speed bound the problem is feasible again.
   EXPECT_EQ(cause(build(0.9 * speed_bound, std::nullopt)), FailureCause::kSolver);
 }
