@@ -72,6 +72,7 @@ const std::vector<FindingGroup>& findingGroups() {
       {{{"sensitivity", "Beyond the report: sensitivity of the energy-optimal catch"}}, sensitivity},
       {{{"pareto", "Beyond the report: the time-energy Pareto front"}}, paretoFront},
       {{{"calibration", "Beyond the report: a calibrated reading of its numbers"}}, calibration},
+      {{{"feasibility_in_operation", "Beyond the report: feasibility lost during operation"}}, feasibilityInOperation},
   };
   return groups;
 }

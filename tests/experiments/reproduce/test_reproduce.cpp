@@ -65,6 +65,7 @@ const std::vector<std::pair<std::string, std::string>> kSections = {
     {"closed_loop_timing", "solve times against the 4 ms budget"},
     {"pareto", "the time-energy Pareto front"},
     {"calibration", "a calibrated reading of its numbers"},
+    {"feasibility_in_operation", "feasibility lost during operation"},
 };
 
 /// The text of one finding's section (from its anchor to the next).
