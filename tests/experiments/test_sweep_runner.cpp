@@ -112,6 +112,40 @@ TEST(SweepRunner, ASecondWriterIsRefusedNamingTheHolder) {
   EXPECT_FALSE(std::filesystem::exists(folder / "results.sqlite"));
 }
 
+TEST(SweepRunner, AForkedChildDoesNotKeepTheFolderLocked) {
+  // A sweep's workers are forked while it holds the lock; when the sweep is
+  // gone (a SIGKILL), a worker that lingers must not keep the folder locked.
+  const auto folder = testing::scratchFolder("lock_child");
+  pid_t child = -1;
+  int started[2];
+  ASSERT_EQ(::pipe(started), 0);
+  {
+    const FolderLock held(folder.string());
+    child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const char byte = 1;  // the child runs (its fork handlers have run)
+      if (::write(started[1], &byte, 1) != 1) _exit(1);
+      ::sleep(5);  // outlives the parent's lock by far
+      _exit(0);
+    }
+    char byte = 0;
+    ASSERT_EQ(::read(started[0], &byte, 1), 1);
+  }
+  ::close(started[0]);
+  ::close(started[1]);
+  bool taken = false;
+  try {
+    const FolderLock again(folder.string());
+    taken = true;
+  } catch (const InputError& error) {
+    ADD_FAILURE() << error.what();
+  }
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  EXPECT_TRUE(taken);
+}
+
 TEST(SweepRunner, RetryFailedRerunsKilledAndTimedOutCellsOnly) {
   const auto folder = testing::scratchFolder("retry");
   const SweepSpec spec = testing::syntheticSpec(3, 2);
