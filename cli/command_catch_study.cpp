@@ -14,35 +14,22 @@
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
+#include "loop_flags.hpp"
 
 namespace catchopt::cli {
 namespace {
 
 struct CatchStudyArguments {
-  std::string config;
+  LoopFlags loop;
   std::string out;
   bool json = false;
   int throws = 100;
   long long seed = 1;
   double mismatch = 0.10;
-  std::optional<int> num_points;
-  std::optional<double> sample_time;
-  std::string solver;
-  std::string objective;
-  std::vector<std::string> settings;
 };
 
 void runCatchStudyCommand(const CatchStudyArguments& args) {
-  const experiments::ConfigDocument document =
-      experiments::loadConfigWithOverrides(args.config, experiments::parseKeySettings(args.settings));
-  CatchSimulationConfig base = catchSimulationFromConfig(document);
-  if (args.num_points) base.loop.num_points = *args.num_points;
-  if (args.sample_time) base.loop.sample_time = *args.sample_time;
-  if (!args.solver.empty()) {
-    base.solver = args.solver;
-    base.solver_options = experiments::solverOptionsFromConfig(document, args.solver);
-  }
-  if (!args.objective.empty()) base.loop.objective = objectiveOption(args.objective);
+  const CatchSimulationConfig base = loopConfigFromFlags(args.loop);
   std::string error;
   if (!base.loop.IsValid(&error)) throw InputError("catch-study: " + error);
   if (args.seed < 0) throw InputError("catch-study: --seed must be >= 0");
@@ -73,19 +60,19 @@ void runCatchStudyCommand(const CatchStudyArguments& args) {
 void setupCatchStudy(CLI::App& app) {
   auto [command, args] = addCommand(app, "catch-study", "Seeded throws through the closed loop: catch rate, misses, CPU per step",
                                     &runCatchStudyCommand);
-  command->add_option("--config", args->config, "Closed-loop configuration (e.g. experiments/closed_loop_moving.yaml)")
+  command->add_option("--config", args->loop.config, "Closed-loop configuration (e.g. experiments/closed_loop_moving.yaml)")
       ->required();
   command->add_option("--throws", args->throws, "Throws drawn")->capture_default_str();
   command->add_option("--seed", args->seed, "Seed of the throw generator")->capture_default_str();
   command->add_option("--mismatch", args->mismatch, "Half-width of the plant's seeded scale factors")
       ->capture_default_str();
   command->add_option("--out", args->out, "Directory for throws.csv and summary.json");
-  addSetOption(command, args->settings);
+  addSetOption(command, args->loop.settings);
   addJsonFlag(command, args->json, "Print the summary as one JSON line (no progress lines)");
-  command->add_option("--N", args->num_points, "Points of the shrinking grid (overrides the file)");
-  command->add_option("--ts", args->sample_time, "Controller sample time [s] (overrides the file)");
-  command->add_option("--solver", args->solver, "Backend: " + backendList() + " (overrides the file)");
-  command->add_option("--objective", args->objective, "time, energy or time-energy (overrides the file)");
+  command->add_option("--N", args->loop.num_points, "Points of the shrinking grid (overrides the file)");
+  command->add_option("--ts", args->loop.sample_time, "Controller sample time [s] (overrides the file)");
+  command->add_option("--solver", args->loop.solver, "Backend: " + backendList() + " (overrides the file)");
+  command->add_option("--objective", args->loop.objective, "time, energy or time-energy (overrides the file)");
 }
 
 const CommandRegistrar registrar(61, &setupCatchStudy);
