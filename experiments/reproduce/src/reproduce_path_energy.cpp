@@ -180,6 +180,53 @@ std::string plotScript(std::size_t paths) {
          "title 'T'\nunset multiplot\n";
 }
 
+// Per path, the median over the throws of E / E_cubic (per_path.dat).
+std::string perPathMedians(const PathTable& table) {
+  std::string medians = "# index median label\n";
+  for (std::size_t p = 0; p < table.paths.size(); ++p) {
+    std::vector<double> ratios;
+    for (const std::string& throw_label : table.throws) {
+      const auto& row = table.cells.at(throw_label);
+      if (row.count(table.paths[p]) && row.at(table.paths[p]).optimal() && row.count(kBaseline) &&
+          row.at(kBaseline).optimal()) {
+        ratios.push_back(row.at(table.paths[p]).energy / row.at(kBaseline).energy);
+      }
+    }
+    medians += std::to_string(p) + " " + datum(median(ratios)) + " \"" + table.paths[p] + "\"\n";
+  }
+  return medians;
+}
+
+// The report's two claims: the path moves E (the spread between the dearest
+// and the cheapest path of a throw, median over the throws), and it moves
+// feasibility (a throw on which one path is infeasible and another is not).
+struct PathInfluence {
+  double spread = 0.0;
+  int feasibility_moves = 0, infeasible_cells = 0, too_slow = 0;
+};
+
+PathInfluence pathInfluence(const PathTable& table) {
+  PathInfluence out;
+  std::vector<double> spreads;
+  for (const std::string& throw_label : table.throws) {
+    double least = INFINITY, most_e = -INFINITY;
+    bool infeasible = false, feasible = false;
+    for (const auto& [path, cell] : table.cells.at(throw_label)) {
+      infeasible = infeasible || cell.status == "infeasible";
+      out.infeasible_cells += cell.status == "infeasible" ? 1 : 0;
+      out.too_slow += cell.status == "infeasible" && cell.min_duration > cell.t_catch ? 1 : 0;
+      feasible = feasible || cell.optimal();
+      if (!cell.optimal()) continue;
+      least = std::min(least, cell.energy);
+      most_e = std::max(most_e, cell.energy);
+    }
+    if (std::isfinite(least)) spreads.push_back(most_e / least - 1.0);
+    out.feasibility_moves += infeasible && feasible ? 1 : 0;
+  }
+  out.spread = median(spreads);
+  return out;
+}
+
 }  // namespace
 
 std::vector<Finding> pathEnergy(const Context& context) {
@@ -195,19 +242,7 @@ std::vector<Finding> pathEnergy(const Context& context) {
   std::string ratios_data;
   const std::string per_path = perPathTable(table, folder / "per_path.csv", ratios_data);
   writeText(folder / "ratios.dat", ratios_data);
-  std::string medians = "# index median label\n";
-  for (std::size_t p = 0; p < table.paths.size(); ++p) {
-    std::vector<double> ratios;
-    for (const std::string& throw_label : table.throws) {
-      const auto& row = table.cells.at(throw_label);
-      if (row.count(table.paths[p]) && row.at(table.paths[p]).optimal() && row.count(kBaseline) &&
-          row.at(kBaseline).optimal()) {
-        ratios.push_back(row.at(table.paths[p]).energy / row.at(kBaseline).energy);
-      }
-    }
-    medians += std::to_string(p) + " " + datum(median(ratios)) + " \"" + table.paths[p] + "\"\n";
-  }
-  writeText(folder / "per_path.dat", medians);
+  writeText(folder / "per_path.dat", perPathMedians(table));
   int rescued = 0;
   const std::vector<BestOfThrow> best = bestPaths(table, folder / "per_throw.csv", rescued);
   const std::string ball_table = reportBallTable(table, folder / "report_ball.dat");
@@ -229,27 +264,10 @@ std::vector<Finding> pathEnergy(const Context& context) {
   const auto most = std::max_element(wins.begin(), wins.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   const double med = median(ratios);
   const std::string n = std::to_string(table.throws.size());
-  // The report's two claims: the path moves E (the spread between the
-  // dearest and the cheapest path of a throw), and it moves feasibility (a
-  // throw on which one path is infeasible and another is not).
-  std::vector<double> spreads;
-  int feasibility_moves = 0, infeasible_cells = 0, too_slow = 0;
-  for (const std::string& throw_label : table.throws) {
-    double least = INFINITY, most_e = -INFINITY;
-    bool infeasible = false, feasible = false;
-    for (const auto& [path, cell] : table.cells.at(throw_label)) {
-      infeasible = infeasible || cell.status == "infeasible";
-      infeasible_cells += cell.status == "infeasible" ? 1 : 0;
-      too_slow += cell.status == "infeasible" && cell.min_duration > cell.t_catch ? 1 : 0;
-      feasible = feasible || cell.optimal();
-      if (!cell.optimal()) continue;
-      least = std::min(least, cell.energy);
-      most_e = std::max(most_e, cell.energy);
-    }
-    if (std::isfinite(least)) spreads.push_back(most_e / least - 1.0);
-    feasibility_moves += infeasible && feasible ? 1 : 0;
-  }
-  const double spread = median(spreads);
+  const PathInfluence influence = pathInfluence(table);
+  const double spread = influence.spread;
+  const int feasibility_moves = influence.feasibility_moves, infeasible_cells = influence.infeasible_cells,
+            too_slow = influence.too_slow;
   const bool energy_moves = spread > 0.05;
   f.ours = "over " + n + " throws the dearest path needs " + fixed(100.0 * spread, 0) +
            " % more energy than the cheapest (median); on " + std::to_string(feasibility_moves) +
