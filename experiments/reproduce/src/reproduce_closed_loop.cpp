@@ -115,7 +115,9 @@ Finding firstStepError(const Context& context, const Runs& runs, const fs::path&
                   "arm does not have: the error is " + std::string(e0 < std::min(e25, e3) ? "smallest" : "not smallest") +
                   " with the state's own b_init = 0 (" + fixed(e0, 3) + " rad/s). Between 2.5 and 3 the difference is " +
                   fixed(e3 - e25, 4) + " rad/s. From the second solve on b_init comes from the measured state, so only "
-                  "the first samples differ.";
+                  "the first samples differ. The first sample is the first the first computed command acts on (sample " +
+                  std::to_string(state.value("first_commanded_sample", 0)) +
+                  ": before it, the actuation delay, the drives hold q_init).";
   std::string table = "| first solve's b_init | first-sample error [rad/s] | max error, tracking [rad/s] | energy [s] |\n|---|---|---|---|\n";
   for (const auto* run : {&state, &low, &high}) {
     const auto& b = (*run)["first_b_init"];

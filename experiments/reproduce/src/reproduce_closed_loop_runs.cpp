@@ -1,5 +1,6 @@
 #include "reproduce_closed_loop_runs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -94,7 +95,13 @@ std::string runClosedLoopJob(const Context& context, const ClosedLoopRunSpec& sp
       if (sample.solve_ms <= 1e3 * config.loop.sample_time) ++within_ts;
     }
   }
-  const auto& first = result.samples.front();
+  // The first step's error is that of the first computed command: with an
+  // actuation delay of d samples the drives hold q_init for the first d
+  // samples (closed_loop.hpp), so the first command acts in sample d.
+  const std::size_t first_commanded = std::min<std::size_t>(
+      static_cast<std::size_t>(config.loop.actuation_delay_samples), result.samples.size() - 1);
+  const auto& first = result.samples[first_commanded];
+  out["first_commanded_sample"] = static_cast<int>(first_commanded);
   out["first_qd_err5"] = first.qd_error.size() > kJoint5 ? std::abs(first.qd_error(kJoint5)) : 0.0;
   out["track_rms_qd_err5"] = track_count > 0 ? std::sqrt(track_sum / track_count) : 0.0;
   out["track_max_qd_err5"] = track_max;

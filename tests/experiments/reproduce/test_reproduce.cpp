@@ -181,6 +181,15 @@ TEST(ReproduceCommand, QuickRunWritesEverySectionWithResolvingLinksAndRightFigur
     EXPECT_GT(time_e, energy_e);
   }
 
+  // First-step error: the arm starts at rest, so a first solve from
+  // b_init = 2.5 commands joint 5 a speed sqrt(2.5) |q5'(0)| it does not have
+  // (about 1.2 rad/s here). Measured at the first sample its command acts on:
+  // at the sample before, under the actuation delay, the drives still hold
+  // q_init and the error is zero whatever b_init is.
+  const std::vector<double> first_step = rowNumbers(section(report, "b_init_tracking"), "| 2.5 |");
+  ASSERT_GE(first_step.size(), 1u);
+  EXPECT_GT(first_step[0], 0.5);
+
   // The b_init interval against the oracle run here on the report's ball.
   const std::string b_init = section(report, "b_init_feasibility");
   const auto at = b_init.find("peak [");
