@@ -4,12 +4,19 @@
 // (experiments/catch_study.hpp): each throw classified, every catchable one
 // run; writes DIR/throws.csv (a row per throw) and DIR/summary.json (the
 // catch rate with its Wilson interval, miss causes, fallbacks, CPU per step).
+//
+// catchopt catch-study --study FILE --out DIR [--jobs J] [--resume] [--json]
+// The variants of a study file compared on the same throws
+// (experiments/catch_study_variants.hpp, e.g. experiments/catch_success.yaml):
+// each (variant, throw) stored in DIR/results.sqlite as it finishes, then
+// DIR/variants.md, variants.csv, records.csv and summary.json.
 #include <iostream>
 
 #include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/error.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/catch_study.hpp"
+#include "catchopt/experiments/catch_study_variants.hpp"
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/scenario_overrides.hpp"
 #include "command.hpp"
@@ -26,9 +33,43 @@ struct CatchStudyArguments {
   int throws = 100;
   long long seed = 1;
   double mismatch = 0.10;
+  std::string study;
+  int jobs = 0;
+  bool resume = false;
+  bool given_single = false;  ///< a flag of the one-configuration study was given
 };
 
+void runStudyFile(const CatchStudyArguments& args) {
+  if (args.out.empty()) throw InputError("catch-study: --study needs --out DIR (its database and tables)");
+  if (args.jobs < 0) throw InputError("catch-study: --jobs must be >= 0 (0: one per core)");
+  const experiments::CatchComparisonSpec spec = experiments::loadCatchComparisonSpec(args.study);
+  experiments::CatchComparisonOptions options;
+  options.out_dir = args.out;
+  options.jobs = args.jobs;
+  options.resume = args.resume;
+  options.progress = args.json ? experiments::ProgressMode::kNone : experiments::ProgressMode::kAuto;
+  const experiments::CatchComparisonRun run = experiments::runCatchComparison(spec, options);
+  experiments::writeCatchComparison(spec, run, args.out);
+  if (args.json) {
+    std::cout << experiments::catchComparisonJson(spec, run.comparison, -1) << "\n";
+  } else {
+    std::cout << experiments::catchComparisonMarkdown(spec, run.comparison) << "\n"
+              << run.sweep.ran << " cells run, " << run.sweep.skipped << " found stored; " << args.out
+              << "/variants.md, variants.csv, records.csv, summary.json, results.sqlite\n";
+  }
+}
+
 void runCatchStudyCommand(const CatchStudyArguments& args) {
+  if (!args.study.empty()) {
+    const LoopFlags& l = args.loop;
+    const bool loop_flags = !l.settings.empty() || l.num_points || l.sample_time || !l.solver.empty() || !l.objective.empty();
+    if (!l.config.empty() || args.given_single || loop_flags)
+      throw InputError("catch-study: --study takes its closed loop, throws and variants from the file: drop --config, "
+                       "--throws, --seed, --mismatch, --set and the loop flags");
+    return runStudyFile(args);
+  }
+  if (args.loop.config.empty()) throw InputError("catch-study: give --config FILE or --study FILE");
+  if (args.jobs != 0 || args.resume) throw InputError("catch-study: --jobs and --resume are for --study");
   const CatchSimulationConfig base = loopConfigFromFlags(args.loop);
   std::string error;
   if (!base.loop.IsValid(&error)) throw InputError("catch-study: " + error);
@@ -58,15 +99,25 @@ void runCatchStudyCommand(const CatchStudyArguments& args) {
 }
 
 void setupCatchStudy(CLI::App& app) {
-  auto [command, args] = addCommand(app, "catch-study", "Seeded throws through the closed loop: catch rate, misses, CPU per step",
+  auto [command, args] = addCommand(app, "catch-study",
+                                    "Seeded throws through the closed loop: catch rate, misses, CPU per step; or the "
+                                    "variants of a study file compared on the same throws",
                                     &runCatchStudyCommand);
-  command->add_option("--config", args->loop.config, "Closed-loop configuration (e.g. experiments/closed_loop_moving.yaml)")
-      ->required();
-  command->add_option("--throws", args->throws, "Throws drawn")->capture_default_str();
-  command->add_option("--seed", args->seed, "Seed of the throw generator")->capture_default_str();
-  command->add_option("--mismatch", args->mismatch, "Half-width of the plant's seeded scale factors")
+  command->add_option("--config", args->loop.config, "Closed-loop configuration (e.g. experiments/closed_loop_moving.yaml)");
+  command->add_option("--study", args->study,
+                      "Study file comparing variants on the same throws (e.g. experiments/catch_success.yaml)");
+  const auto single = [args = args](auto* option) {
+    option->each([args](const std::string&) { args->given_single = true; });
+    return option;
+  };
+  single(command->add_option("--throws", args->throws, "Throws drawn"))->capture_default_str();
+  single(command->add_option("--seed", args->seed, "Seed of the throw generator"))->capture_default_str();
+  single(command->add_option("--mismatch", args->mismatch, "Half-width of the plant's seeded scale factors"))
       ->capture_default_str();
-  command->add_option("--out", args->out, "Directory for throws.csv and summary.json");
+  command->add_option("--out", args->out,
+                      "Directory for throws.csv and summary.json (with --study: results.sqlite and the tables)");
+  command->add_option("--jobs", args->jobs, "With --study: worker processes (0: one per core)")->capture_default_str();
+  command->add_flag("--resume", args->resume, "With --study: run only the (variant, throw) cells not stored in --out");
   addSetOption(command, args->loop.settings);
   addJsonFlag(command, args->json, "Print the summary as one JSON line (no progress lines)");
   command->add_option("--N", args->loop.num_points, "Points of the shrinking grid (overrides the file)");

@@ -80,38 +80,59 @@ void summarize(CatchStudyResult& result, std::vector<double>& step_cpu, double s
 
 }  // namespace
 
-CatchStudyResult runCatchStudy(const CatchSimulationConfig& base, const CatchStudySettings& settings,
-                               const std::function<void(const CatchStudyRecord&)>& progress) {
+Throw studyThrow(const CatchStudySettings& settings, int index) {
+  ThrowGenerator generator(settings.distribution, settings.seed);
+  Throw ball = generator.next();
+  for (int i = 0; i < index; ++i) ball = generator.next();
+  return ball;
+}
+
+CatchStudyRecord runCatchStudyThrow(const CatchSimulationConfig& base, const CatchStudySettings& settings, int index,
+                                    const Throw& ball, std::vector<double>* step_cpu) {
+  CatchStudyRecord record;
+  record.index = index;
+  record.ball = ball;
+  const CatchSimulationConfig run = throwRun(base, settings, record);
+  record.catchability = classifyCatchability(run, settings.catchability);
+  if (!record.catchability.catchable) return record;
+  const ClosedLoopResult loop = simulateCatch(run);
+  record.ran = true;
+  record.summary = loop.summary;
+  record.steps = static_cast<long>(loop.samples.size());
+  for (const ClosedLoopSample& sample : loop.samples) {
+    if (step_cpu) step_cpu->push_back(sample.step_cpu_ms);
+    if (sample.status.rfind("fallback:", 0) == 0) ++record.fallbacks[sample.status.substr(9)];
+  }
+  if (!loop.summary.caught) record.miss_cause = missCause(loop.summary, run.loop.catch_radius);
+  return record;
+}
+
+namespace {
+void checkStudyBase(const CatchSimulationConfig& base, const CatchStudySettings& settings) {
   if (std::string error; !settings.IsValid(&error)) throw InputError(error);
   if (base.first_path || base.dq_start.size() || base.dq_end.size())
     throw InputError("catch study: the configuration's path must be the loop's cubic along the chord "
                      "(path.kind cubic, tangent_factors [1, 1]): other first paths are made for one throw");
+}
+}  // namespace
+
+CatchStudyResult runCatchStudy(const CatchSimulationConfig& base, const CatchStudySettings& settings,
+                               const std::function<void(const CatchStudyRecord&)>& progress) {
+  checkStudyBase(base, settings);
   ThrowGenerator generator(settings.distribution, settings.seed);
   CatchStudyResult result;
   std::vector<double> step_cpu;
   for (int i = 0; i < settings.throws; ++i) {
-    CatchStudyRecord record;
-    record.index = i;
-    record.ball = generator.next();
-    const CatchSimulationConfig run = throwRun(base, settings, record);
-    record.catchability = classifyCatchability(run, settings.catchability);
+    CatchStudyRecord record = runCatchStudyThrow(base, settings, i, generator.next(), &step_cpu);
     ++result.stages[std::string(toString(record.catchability.stage))];
     if (record.catchability.catchable) {
       ++result.catchable;
-      const ClosedLoopResult loop = simulateCatch(run);
-      record.ran = true;
-      record.summary = loop.summary;
-      for (const ClosedLoopSample& sample : loop.samples) {
-        step_cpu.push_back(sample.step_cpu_ms);
-        if (sample.status.rfind("fallback:", 0) == 0) ++record.fallbacks[sample.status.substr(9)];
-      }
       for (const auto& [status, count] : record.fallbacks) result.fallbacks[status] += count;
-      for (const auto& [cause, count] : loop.summary.failure_causes) result.failure_causes[cause] += count;
-      if (!loop.summary.first_failure_cause.empty()) ++result.first_failure_causes[loop.summary.first_failure_cause];
-      if (loop.summary.caught) {
+      for (const auto& [cause, count] : record.summary.failure_causes) result.failure_causes[cause] += count;
+      if (!record.summary.first_failure_cause.empty()) ++result.first_failure_causes[record.summary.first_failure_cause];
+      if (record.summary.caught) {
         ++result.caught;
       } else {
-        record.miss_cause = missCause(loop.summary, run.loop.catch_radius);
         ++result.miss_causes[record.miss_cause];
       }
     }

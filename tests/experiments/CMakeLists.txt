@@ -34,3 +34,11 @@ endif()
 catchopt_add_test(test_experiment_studies
   SOURCES test_studies.cpp
   LIBS catchopt::experiments catchopt::test_support)
+
+# The catch study of variants on the same throws (catch_study_variants.hpp):
+# the paired tests on hand-made records, bad study files, a resumed run
+# against the uninterrupted one (4 closed loops, seconds), the command's exit 2.
+catchopt_add_test(test_catch_study_variants
+  SOURCES test_catch_study_variants.cpp
+  LIBS catchopt::experiments SQLite::SQLite3)
+add_dependencies(test_catch_study_variants catchopt)

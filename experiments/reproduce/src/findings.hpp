@@ -43,6 +43,8 @@ std::vector<Finding> paretoFront(const Context& context);
 std::vector<Finding> calibration(const Context& context);
 // reproduce_feasibility_in_operation.cpp
 std::vector<Finding> feasibilityInOperation(const Context& context);
+// reproduce_catch_success.cpp (beyond the report)
+std::vector<Finding> catchSuccess(const Context& context);
 
 /// fn(), or, if it throws, the failed finding `id` (title from findingGroups()).
 Finding guarded(const std::string& id, const std::function<Finding()>& fn);

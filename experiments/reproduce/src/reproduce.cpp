@@ -73,6 +73,7 @@ const std::vector<FindingGroup>& findingGroups() {
       {{{"pareto", "Beyond the report: the time-energy Pareto front"}}, paretoFront},
       {{{"calibration", "Beyond the report: a calibrated reading of its numbers"}}, calibration},
       {{{"feasibility_in_operation", "Beyond the report: feasibility lost during operation"}}, feasibilityInOperation},
+      {{{"catch_success", "Beyond the report: the catch across seeded random throws"}}, catchSuccess},
   };
   return groups;
 }

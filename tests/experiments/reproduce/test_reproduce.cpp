@@ -66,6 +66,7 @@ const std::vector<std::pair<std::string, std::string>> kSections = {
     {"pareto", "the time-energy Pareto front"},
     {"calibration", "a calibrated reading of its numbers"},
     {"feasibility_in_operation", "feasibility lost during operation"},
+    {"catch_success", "the catch across seeded random throws"},
 };
 
 /// The text of one finding's section (from its anchor to the next).

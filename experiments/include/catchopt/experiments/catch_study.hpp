@@ -54,6 +54,7 @@ struct CatchStudyRecord {
   ClosedLoopSummary summary;
   std::map<std::string, int> fallbacks;  ///< failed solves by status
   std::string miss_cause;  ///< "" when caught or not run
+  long steps = 0;          ///< controller steps of the run
 };
 
 struct CatchStudyResult {
@@ -70,6 +71,17 @@ struct CatchStudyResult {
   double median_step_cpu_ms = 0.0, p999_step_cpu_ms = 0.0, max_step_cpu_ms = 0.0;
   long steps = 0, steps_over_sample_time = 0;
 };
+
+/// Throw index of a study: the index-th draw (0-based) of
+/// ThrowGenerator(settings.distribution, settings.seed).
+Throw studyThrow(const CatchStudySettings& settings, int index);
+
+/// One throw of a study (index, ball as studyThrow gives it): its own plant
+/// and noise, classified, and run through the loop when catchable. Appends
+/// the CPU time of each step to step_cpu when given. The same record
+/// runCatchStudy makes for that throw.
+CatchStudyRecord runCatchStudyThrow(const CatchSimulationConfig& base, const CatchStudySettings& settings, int index,
+                                    const Throw& ball, std::vector<double>* step_cpu = nullptr);
 
 /// Runs the study on base (its ball is replaced throw by throw). progress,
 /// if given, is called after every throw. Throws InputError on invalid
