@@ -8,6 +8,7 @@
 // energy, the failed re-solves and their causes, every miss by cause.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "catchopt/core/text_file.hpp"
 #include "catchopt/experiments/run_info.hpp"
@@ -140,6 +141,15 @@ std::string ratesLine(const CatchComparison& c) {
   return line;
 }
 
+// The 1, 5 and 15 minute load averages as the kernel gives them ("" off Linux):
+// the worker times of a shared machine are read against them.
+std::string loadAverage() {
+  std::ifstream file("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (!(file >> one >> five >> fifteen)) return "";
+  return ", load average " + one + " " + five + " " + fifteen + " at the end";
+}
+
 // folder/README.md, as results/catch_success holds it (links from there).
 void writeReadme(const Context& context, const fs::path& folder, const Finding& f,
                  const experiments::CatchComparisonSpec& spec, const experiments::CatchComparisonRun& run,
@@ -157,7 +167,7 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
       std::to_string(spec.settings.throws) + " throws drawn, plant mismatch +-" + fixed(100 * spec.settings.mismatch, 0) +
       " %; camera, plant and noise seeds per throw as catch_study.hpp derives them. " +
       std::to_string(run.sweep.ran) + " cells run here (" + fixed(per_cell, 3) + " s of worker time per "
-      "variant-throw on average, " + experiments::currentRunInfo().host + "), " + std::to_string(run.sweep.skipped) +
+      "variant-throw on average, " + experiments::currentRunInfo().host + loadAverage() + "), " + std::to_string(run.sweep.skipped) +
       " found stored.\n\n";
   text += "- **The report:** " + f.report_claim + "\n- **Ours:** " + f.ours + "\n- **Verdict: " +
           std::string(toString(f.verdict)) + "** (rule: " + f.rule + ")\n";
