@@ -28,7 +28,8 @@ const CatchVariantSummary& variantNamed(const CatchComparison& c, const std::str
   throw std::runtime_error("catch_success: no variant " + name);
 }
 
-std::string pText(double p) { return p < 1e-4 ? "< 1e-4" : number(p); }
+// "p = 0.0074" or "p < 1e-4".
+std::string pText(double p) { return p < 1e-4 ? "p < 1e-4" : "p = " + number(p); }
 
 std::string rateText(const CatchVariantSummary& v) {
   return std::to_string(v.caught) + " of " + std::to_string(v.catchable) + " (" + fixed(100.0 * v.rate.estimate, 1) +
@@ -52,7 +53,7 @@ std::string claimSentence(const CatchComparison& c, Verdict verdict) {
                               " runs, " + c.second + " in " + std::to_string(second.runs_with_loss) + " of " +
                               std::to_string(second.catchable) + " (paired: kept by " + c.first + " alone " +
                               std::to_string(c.feasibility.only_first) + ", by " + c.second + " alone " +
-                              std::to_string(c.feasibility.only_second) + ", McNemar exact p = " +
+                              std::to_string(c.feasibility.only_second) + ", McNemar exact " +
                               pText(c.feasibility.p_exact) + ")";
   switch (verdict) {
     case Verdict::kAgree:
@@ -154,6 +155,9 @@ std::string loadAverage() {
 void writeReadme(const Context& context, const fs::path& folder, const Finding& f,
                  const experiments::CatchComparisonSpec& spec, const experiments::CatchComparisonRun& run,
                  const std::string& study_file) {
+  int no_plan = 0;
+  for (const CatchVariantSummary& v : run.comparison.variants)
+    no_plan += v.miss_causes.count("estimate_too_late") ? v.miss_causes.at("estimate_too_late") : 0;
   const double per_cell = run.sweep.ran > 0 ? run.sweep.worker_s / static_cast<double>(run.sweep.ran) : NAN;
   std::string text =
       "# " + f.title + "\n\nMade by `scripts/make_catch_success_results.sh` (`catchopt reproduce " +
@@ -181,7 +185,15 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
           "[variants.md](variants.md), [variants.csv](variants.csv) (one row per variant), [records.csv](records.csv) "
           "(one row per variant and throw), [summary.json](summary.json), [results.sqlite](results.sqlite) (every "
           "cell with its full record, docs/database.md), rates.dat, errors.dat and the gnuplot scripts "
-          "catch_rates.gp, catch_errors.gp.\n";
+          "catch_rates.gp, catch_errors.gp.\n\n## Not included\n\n"
+          "- Raising the rate: changes to the library's regeneration policy, warm start across a regenerated path, "
+          "termination phase and estimator, and the rate before and after each on the same throws, then a fresh seed. "
+          "These runs are the code as it is, the measurement before any such change.\n"
+          "- Ts = 1 ms: every variant runs at the file's 4 ms sample time.\n"
+          "- An inverse-kinematics miss cause: an online estimate whose catch point has no IK solution gives the loop "
+          "no new target (it keeps the last one), which the loop does not count; " + std::to_string(no_plan) +
+          " runs over all variants had no plan at all (estimate_too_late), where such a loss would show.\n"
+          "- The drives' torque limits are not varied with the plant (masses, inertias and friction are).\n";
   writeText(folder / "README.md", text);
   fs::copy_file(context.experiment(study_file), folder / study_file, fs::copy_options::overwrite_existing);
   fs::copy_file(spec.closed_loop, folder / "closed_loop_moving.yaml", fs::copy_options::overwrite_existing);
@@ -210,10 +222,10 @@ std::vector<Finding> catchSuccess(const Context& context) {
 
   f.verdict = claimVerdict(c);
   f.ours = ratesLine(c) + "; caught by " + c.first + " alone " + std::to_string(c.catches.only_first) + ", by " +
-           c.second + " alone " + std::to_string(c.catches.only_second) + " (McNemar exact p = " +
+           c.second + " alone " + std::to_string(c.catches.only_second) + " (McNemar exact " +
            pText(c.catches.p_exact) + "); runs with a failed re-solve: " + c.first + " " +
            std::to_string(first.runs_with_loss) + ", " + c.second + " " + std::to_string(second.runs_with_loss) +
-           " (p = " + pText(c.feasibility.p_exact) + ")";
+           " (" + pText(c.feasibility.p_exact) + ")";
   f.rule = "on the same catchable throws, agree if " + c.first + " motion has fewer runs with a failed re-solve than " +
            c.second + " motion and the paired McNemar test of keeping feasibility gives exact p < 0.05; partly if "
            "fewer at p >= 0.05; differ otherwise";
