@@ -171,7 +171,8 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
       std::to_string(spec.settings.throws) + " throws drawn, plant mismatch +-" + fixed(100 * spec.settings.mismatch, 0) +
       " %; camera, plant and noise seeds per throw as catch_study.hpp derives them. " +
       std::to_string(run.sweep.ran) + " cells run here (" + fixed(per_cell, 3) + " s of worker time per "
-      "variant-throw on average, " + experiments::currentRunInfo().host + loadAverage() + "), " + std::to_string(run.sweep.skipped) +
+      "variant-throw on average, " + experiments::currentRunInfo().host + loadAverage() + ", revision " +
+      experiments::currentRunInfo().git_revision + "), " + std::to_string(run.sweep.skipped) +
       " found stored.\n\n";
   text += "- **The report:** " + f.report_claim + "\n- **Ours:** " + f.ours + "\n- **Verdict: " +
           std::string(toString(f.verdict)) + "** (rule: " + f.rule + ")\n";
