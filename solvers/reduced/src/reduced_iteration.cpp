@@ -1,0 +1,157 @@
+// The interior-point iteration of the reduced backend: starts, the
+// predictor-corrector loop and its stopping test (reduced_algorithm.cpp has
+// the Newton system).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "reduced_internal.hpp"
+
+namespace catchopt::detail::reduced {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int complementarityCount(const ReducedProgram& p) {
+  int count = static_cast<int>(p.rows.size()) + p.n + (p.has_t_catch ? 1 : 0);
+  for (int j = 0; j < p.n; ++j) count += p.upper[j] < kInf ? 1 : 0;
+  return count;
+}
+}  // namespace
+
+void ReducedInteriorPoint::coldStart(const ReducedProgram& p) {
+  // The largest constant profile each interval's rows allow, b_i = b_{i+1}
+  // = r / (c0 + c1) (rows with c0 + c1 > 0), halved: inside the rows where
+  // their right-hand sides are positive, and of the optimum's magnitude.
+  x_trial_.setConstant(kInf);
+  for (const Row& row : p.rows) {
+    const double sum = row.c0 + row.c1;
+    if (sum > 0.0 && row.rhs > 0.0) {
+      const double cap = row.rhs / sum;
+      x_trial_[row.var0] = std::min(x_trial_[row.var0], cap);
+      x_trial_[row.var1] = std::min(x_trial_[row.var1], cap);
+    }
+  }
+  for (int j = 0; j < p.n; ++j) {
+    const double guess = std::isfinite(x_trial_[j]) ? 0.5 * x_trial_[j] : 1.0;
+    const double lo = p.lower[j], hi = p.upper[j];
+    const double inner = hi < kInf ? 0.05 * (hi - lo) : 0.05 * std::max(1.0, guess);
+    x_[j] = std::clamp(guess, lo + inner, hi < kInf ? hi - inner : kInf);
+  }
+  evaluate(p, x_, false);
+  const double mu0 = std::max(std::abs(f_), 1e-6) / complementarityCount(p);
+  for (std::size_t k = 0; k < p.rows.size(); ++k) {
+    const Row& row = p.rows[k];
+    const auto e = static_cast<Eigen::Index>(k);
+    const double slack = row.rhs - row.c0 * x_[row.var0] - row.c1 * x_[row.var1];
+    s_[e] = std::max(slack, 0.1 * (std::abs(row.rhs) + 1e-3));
+    z_[e] = mu0 / s_[e];
+  }
+  for (int j = 0; j < p.n; ++j) {
+    zl_[j] = mu0 / (x_[j] - p.lower[j]);
+    zu_[j] = p.upper[j] < kInf ? mu0 / (p.upper[j] - x_[j]) : 0.0;
+  }
+  st_ = p.has_t_catch ? std::max(p.t_catch - t_, 0.1 * std::abs(p.t_catch) + 1e-6) : 0.0;
+  zt_ = p.has_t_catch ? mu0 / st_ : 0.0;
+}
+
+void ReducedInteriorPoint::warmStart(const ReducedProgram& p, const Eigen::VectorXd& x) {
+  // The previous point, x clipped inside its (new) bounds, the slacks
+  // recomputed from the new rows and raised, with the multipliers, to
+  // warm_start_push times their mean complementarity measure.
+  for (int j = 0; j < p.n; ++j) {
+    const double lo = p.lower[j], hi = p.upper[j];
+    const double inner = 1e-3 * (hi < kInf ? hi - lo : std::max(1.0, std::abs(x[j])));
+    x_[j] = std::clamp(x[j], lo + inner, hi < kInf ? hi - inner : kInf);
+  }
+  evaluate(p, x_, false);
+  const double mu = options_.warm_start_push * std::max(std::abs(f_), 1e-6) / complementarityCount(p);
+  for (std::size_t k = 0; k < p.rows.size(); ++k) {
+    const Row& row = p.rows[k];
+    const auto e = static_cast<Eigen::Index>(k);
+    s_[e] = std::max(row.rhs - row.c0 * x_[row.var0] - row.c1 * x_[row.var1], std::sqrt(mu) * 1e-3);
+    z_[e] = std::max(z_[e], mu / s_[e]);
+  }
+  for (int j = 0; j < p.n; ++j) {
+    zl_[j] = std::max(zl_[j], mu / (x_[j] - p.lower[j]));
+    zu_[j] = p.upper[j] < kInf ? std::max(zu_[j], mu / (p.upper[j] - x_[j])) : 0.0;
+  }
+  if (p.has_t_catch) {
+    st_ = std::max(p.t_catch - t_, 1e-3 * std::sqrt(mu));
+    zt_ = std::max(zt_, mu / st_);
+  }
+}
+
+const ReducedSolution& ReducedInteriorPoint::solve(const ReducedProgram& p) {
+  coldStart(p);
+  return iterate(p);
+}
+
+const ReducedSolution& ReducedInteriorPoint::solveWarm(const ReducedProgram& p, const Eigen::VectorXd& x) {
+  if (!has_duals_) return solve(p);
+  warmStart(p, x);
+  return iterate(p);
+}
+
+const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
+  solution_ = ReducedSolution{};
+  has_duals_ = false;
+  const int count = complementarityCount(p);
+  for (int iteration = 0;; ++iteration) {
+    evaluate(p, x_, true);
+    residuals(p);
+    const double gap = complementarity(p), mu = gap / count;
+    // Relative measures: rows are unit-norm, so r_p in the units of b; the
+    // dual residual times the size of x is the objective change it allows.
+    double primal = p.has_t_catch ? std::abs(rpt_) / std::max(1.0, p.t_catch) : 0.0;
+    for (Eigen::Index k = 0; k < rp_.size(); ++k) {
+      primal = std::max(primal, std::abs(rp_[k]) / std::max(1.0, std::abs(p.rows[static_cast<std::size_t>(k)].rhs)));
+    }
+    const double scale = std::max(std::abs(f_), 1e-12);
+    const double dual = rd_.lpNorm<Eigen::Infinity>() * std::max(1.0, x_.lpNorm<Eigen::Infinity>()) / scale;
+    solution_ = {ReducedStatus::kIterationLimit, iteration, f_, gap, primal, dual};
+    if (primal <= options_.feasibility_tolerance && dual <= options_.feasibility_tolerance &&
+        gap <= options_.relative_tolerance * std::max(std::abs(f_), 1e-2)) {
+      solution_.status = ReducedStatus::kOptimal;
+      has_duals_ = true;
+      return solution_;
+    }
+    if (iteration >= options_.max_iterations) return solution_;
+    if (!factor(p)) {
+      solution_.status = ReducedStatus::kNumericalError;
+      return solution_;
+    }
+    // Predictor: the affine direction (no centring).
+    rc_ = s_.cwiseProduct(z_);
+    rcl_ = (x_ - p.lower).cwiseProduct(zl_);
+    for (int j = 0; j < p.n; ++j) rcu_[j] = p.upper[j] < kInf ? (p.upper[j] - x_[j]) * zu_[j] : 0.0;
+    rct_ = st_ * zt_;
+    direction(p);
+    const double affine = stepToBoundary(p);
+    double gap_affine = (s_ + affine * ds_).dot(z_ + affine * dz_) + (p.has_t_catch ? (st_ + affine * dst_) * (zt_ + affine * dzt_) : 0.0);
+    for (int j = 0; j < p.n; ++j) {
+      gap_affine += (x_[j] - p.lower[j] + affine * dx_[j]) * (zl_[j] + affine * dzl_[j]);
+      if (p.upper[j] < kInf) gap_affine += (p.upper[j] - x_[j] - affine * dx_[j]) * (zu_[j] + affine * dzu_[j]);
+    }
+    const double sigma = std::pow(std::clamp(gap_affine / gap, 0.0, 1.0), 3);
+    // Corrector: centring sigma mu and the second-order term.
+    const double target = sigma * mu;
+    rc_ += ds_.cwiseProduct(dz_) - Eigen::VectorXd::Constant(rc_.size(), target);
+    for (int j = 0; j < p.n; ++j) {
+      rcl_[j] += dx_[j] * dzl_[j] - target;
+      if (p.upper[j] < kInf) rcu_[j] += -dx_[j] * dzu_[j] - target;
+    }
+    rct_ += dst_ * dzt_ - target;
+    direction(p);
+    const double step = std::min(1.0, options_.step_fraction * stepToBoundary(p));
+    x_ += step * dx_;
+    s_ += step * ds_;
+    z_ += step * dz_;
+    zl_ += step * dzl_;
+    zu_ += step * dzu_;
+    st_ += step * dst_;
+    zt_ += step * dzt_;
+  }
+}
+
+}  // namespace catchopt::detail::reduced
