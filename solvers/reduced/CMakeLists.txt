@@ -5,5 +5,5 @@
 # view (problems/conic_program.hpp); an iteration that does not end optimal
 # hands the problem to the conic backend for its status and certificate.
 catchopt_add_backend(reduced REGISTER registerReducedBackend
-  SOURCES src/reduced_program.cpp src/reduced_algorithm.cpp src/reduced_iteration.cpp src/reduced_options.cpp src/reduced_solver.cpp
+  SOURCES src/reduced_terms.cpp src/reduced_reader.cpp src/reduced_algorithm.cpp src/reduced_iteration.cpp src/reduced_options.cpp src/reduced_solver.cpp
   LIBRARIES Eigen3::Eigen catchopt::solver_conic)

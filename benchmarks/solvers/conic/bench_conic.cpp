@@ -1,4 +1,4 @@
-// conic, ipm and Ipopt on the same instances in one run: the energy-optimal
+// reduced, conic, ipm and Ipopt on the same instances in one run: the energy-optimal
 // (and time-optimal) reference problem, cold and warm-started on the
 // shifted grid of the next sample (solveBenchmark), the solve alone (the path-dynamics
 // coefficients are built outside the timed region; the figure the CLI
@@ -94,6 +94,7 @@ void solveBenchmark(benchmark::State& state, const char* backend, PathObjective 
   }                                                                                                                  \
   void BM_##Name##_TimeCold(benchmark::State& s) { solveBenchmark(s, backend, PathObjective::kTime, Kind::kDefault, false); }
 
+CATCHOPT_BACKEND_BENCHMARKS(Reduced, "reduced")
 CATCHOPT_BACKEND_BENCHMARKS(Conic, "conic")
 CATCHOPT_BACKEND_BENCHMARKS(Ipm, "ipm")
 CATCHOPT_BACKEND_BENCHMARKS(Ipopt, "ipopt")
@@ -105,13 +106,17 @@ CATCHOPT_BACKEND_BENCHMARKS(Ipopt, "ipopt")
   BENCHMARK(BM_##Name##_EnergyTorqueOnlyMidpointCold) CATCHOPT_AT_50; \
   BENCHMARK(BM_##Name##_EnergyTorqueOnlyMidpointWarm) CATCHOPT_AT_50; \
   BENCHMARK(BM_##Name##_TimeCold) CATCHOPT_AT_50;
+CATCHOPT_REGISTER(Reduced)
 CATCHOPT_REGISTER(Conic)
 CATCHOPT_REGISTER(Ipm)
 CATCHOPT_REGISTER(Ipopt)
 
-// Cost against N: the conic backend's cold energy solve, N = 5 .. 1000 (N =
-// 1000 against N = 50 is the linearity ratio), ipm beside it.
-BENCHMARK(BM_Conic_EnergyCold)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+// Cost against N: the reduced and conic backends' cold energy solves, N = 5
+// .. 1000 (N = 1000 against N = 50 is the linearity ratio), ipm beside them.
+BENCHMARK(BM_Reduced_EnergyCold)->Arg(5)->Arg(15)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reduced_EnergyTorqueOnlyMidpointCold)
+    ->Arg(5)->Arg(15)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Conic_EnergyCold)->Arg(5)->Arg(15)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Conic_EnergyTorqueOnlyMidpointCold)
     ->Arg(5)->Arg(15)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ipm_EnergyTorqueOnlyMidpointCold)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);

@@ -30,14 +30,26 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 void ReducedInteriorPoint::prepare(const ReducedProgram& p) {
-  const Eigen::Index n = p.n, m = static_cast<Eigen::Index>(p.rows.size());
+  const Eigen::Index n = p.n, m = static_cast<Eigen::Index>(p.rows.capacity());
   for (Eigen::VectorXd* v : {&x_, &zl_, &zu_, &dx_, &dzl_, &dzu_, &rcl_, &rcu_, &rd_,
                              &grad_f_, &grad_t_, &hd_, &md_, &ld_, &rhs_, &y_, &v_, &x_trial_}) {
     v->setZero(n);
   }
   for (Eigen::VectorXd* v : {&he_, &me_, &le_}) v->setZero(std::max<Eigen::Index>(n - 1, 0));
   for (Eigen::VectorXd* v : {&s_, &z_, &ds_, &dz_, &rc_, &rp_}) v->setZero(m);
+  kept_z_.setZero(static_cast<Eigen::Index>(p.intervals.size()) * p.sides_per_interval);
+  kept_keys_.clear();
+  kept_keys_.reserve(p.rows.capacity());
   has_duals_ = false;
+}
+
+void ReducedInteriorPoint::keepRowMultipliers(const ReducedProgram& p) {
+  for (const int key : kept_keys_) kept_z_[key] = 0.0;
+  kept_keys_.clear();
+  for (std::size_t k = 0; k < p.rows.size(); ++k) {
+    kept_keys_.push_back(rowKey(p, k));
+    kept_z_[kept_keys_.back()] = z_[static_cast<Eigen::Index>(k)];
+  }
 }
 
 void ReducedInteriorPoint::evaluate(const ReducedProgram& p, const Eigen::VectorXd& x, bool derivatives) {
@@ -83,7 +95,8 @@ void ReducedInteriorPoint::residuals(const ReducedProgram& p) {
 }
 
 double ReducedInteriorPoint::complementarity(const ReducedProgram& p) const {
-  double sum = s_.dot(z_) + (x_ - p.lower).dot(zl_) + (p.has_t_catch ? st_ * zt_ : 0.0);
+  const auto m = static_cast<Eigen::Index>(p.rows.size());
+  double sum = s_.head(m).dot(z_.head(m)) + (x_ - p.lower).dot(zl_) + (p.has_t_catch ? st_ * zt_ : 0.0);
   for (int j = 0; j < p.n; ++j) {
     if (p.upper[j] < kInf) sum += (p.upper[j] - x_[j]) * zu_[j];
   }
@@ -168,7 +181,7 @@ double ReducedInteriorPoint::stepToBoundary(const ReducedProgram& p) const {
   const auto limit = [&step](double value, double change) {
     if (change < 0.0) step = std::min(step, -value / change);
   };
-  for (Eigen::Index k = 0; k < s_.size(); ++k) {
+  for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(p.rows.size()); ++k) {
     limit(s_[k], ds_[k]);
     limit(z_[k], dz_[k]);
   }

@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "catchopt/problems/conic_program.hpp"
+#include "catchopt/problems/constraint.hpp"
+#include "catchopt/problems/path_objective.hpp"
+#include "catchopt/problems/path_parameter_data.hpp"
 #include "catchopt/solvers/reduced_solver.hpp"
 
 namespace catchopt::detail::reduced {
@@ -50,35 +52,57 @@ struct ReducedProgram {
   double t_catch = 0.0;
   std::vector<int> point;      ///< dim n
   std::vector<Interval> intervals;
-  std::vector<Row> rows;       ///< rows with two free b (or one, kept as a row)
+  /// Rows with two free b (capacity: every row side; no allocation on refill).
+  std::vector<Row> rows;
+  /// Per row: its interval and the index of its side among the interval's
+  /// (the identity a warm start maps multipliers by).
+  std::vector<int> row_interval, row_side;
+  int sides_per_interval = 0;  ///< row sides an interval can have
   Eigen::VectorXd lower, upper;  ///< dim n; upper may be +inf
   /// A row 0 <= rhs < 0, or lower > upper at some point: infeasible by the
   /// rows alone (no interior-point iteration needed).
   bool crossed = false;
 };
 
-/// Reads a PathConicView's programme into the reduced form: the structure
-/// once (build), the numbers on every update (refill, no allocation).
+/// Reads a path-parameter problem's numbers into the reduced form: the
+/// canonical interval rows of its constraint kinds (constraint.hpp) with
+/// a_i substituted, as half-planes in (b_i, b_{i+1}), pruned to those that
+/// support the interval's polygon (as the conic view does,
+/// conic_program.hpp), the point bounds, T_catch and the energy torque.
+/// build() sizes everything once; refill() allocates nothing.
 class ReducedReader {
  public:
-  /// Lays out program's structure (allocates).
-  void build(const PathConicView& view, ReducedProgram& out);
-  /// The view's current numbers into out (same structure). Allocates nothing.
-  void refill(const PathConicView& view, ReducedProgram& out) const;
+  void build(const PathParameterData& data, const PathObjectiveSpec& objective, const PathConstraintSet& constraints,
+             ReducedProgram& out);
+  /// data's numbers into out. False if data's structure is not the built one
+  /// (N, nq, rows per interval): build again.
+  bool refill(const PathParameterData& data, ReducedProgram& out);
 
  private:
-  enum class RowKind { kSkip, kOneVar, kTwoVars, kTCatch };
-  struct LinearRow {
-    RowKind kind = RowKind::kSkip;
-    int row = 0;
+  struct HalfPlane {
+    double c0 = 0.0, c1 = 0.0, rhs = 0.0;
   };
-  /// The energy rows (cone rows 2 .. q-1) of interval i's energy cone.
-  struct EnergyCone {
-    int interval = 0, first_row = 0, num_rows = 0;
+  struct Vertex {
+    double x0 = 0.0, x1 = 0.0;
   };
-  std::vector<int> column_var_;  ///< conic column -> free b index (-1: not a b column)
-  std::vector<LinearRow> linear_;
-  std::vector<EnergyCone> energy_;
+  /// Interval i's present row sides into planes_ (unit norm).
+  void intervalPlanes(const PathParameterData& data, int i);
+  /// Which of planes_ support interval i's polygon (all if it is empty or
+  /// unbounded), into supporting_.
+  void supportingPlanes(const double lo[2], const double hi[2], const bool artificial[2]);
+  /// The supporting planes as rows or bounds of the free ends.
+  void emitPlanes(int i, const Interval& interval, ReducedProgram& out);
+  void energyTerms(const PathParameterData& data, int i, Interval& interval) const;
+
+  PathObjectiveSpec objective_;
+  PathConstraintSet constraints_;
+  int num_points_ = 0, num_joints_ = 0, rows_per_interval_ = 0;
+  std::vector<IntervalRow> interval_rows_;
+  std::vector<HalfPlane> planes_;
+  std::vector<Vertex> polygon_, clipped_;
+  std::vector<int> supporting_;
+  mutable Eigen::MatrixXd tau_coef_;
+  mutable Eigen::VectorXd tau_offset_;
 };
 
 /// The iteration's outcome.
@@ -103,6 +127,8 @@ class ReducedInteriorPoint {
   /// The last iterate: the optimum after an optimal solve.
   const Eigen::VectorXd& x() const { return x_; }
   bool hasDuals() const { return has_duals_; }
+  /// Forgets the last solve's multipliers (the next warm start is cold).
+  void clearDuals() { has_duals_ = false; }
 
  private:
   struct Evaluation;
@@ -118,6 +144,12 @@ class ReducedInteriorPoint {
   void direction(const ReducedProgram& p);
   double stepToBoundary(const ReducedProgram& p) const;
   void tridiagonalSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) const;
+  /// The optimum's row multipliers by row identity (interval, side), for
+  /// the next warm start, whose pruned rows may differ.
+  void keepRowMultipliers(const ReducedProgram& p);
+  int rowKey(const ReducedProgram& p, std::size_t k) const {
+    return p.row_interval[k] * p.sides_per_interval + p.row_side[k];
+  }
 
   ReducedOptions options_;
   bool has_duals_ = false;
@@ -134,6 +166,8 @@ class ReducedInteriorPoint {
   // The Newton matrix: diagonal, off-diagonal, LDL^T factors, solves.
   Eigen::VectorXd hd_, he_, md_, me_, ld_, le_, rhs_, y_, v_, x_trial_;
   double v_dot_g_ = 0.0;  ///< g^T M^-1 g, g = grad T (the T_catch border)
+  Eigen::VectorXd kept_z_;      ///< by row key; zero but at kept_keys_
+  std::vector<int> kept_keys_;  ///< the keys written by the last optimum
   ReducedSolution solution_;
 };
 

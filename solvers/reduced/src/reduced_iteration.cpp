@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "reduced_internal.hpp"
 
@@ -60,8 +62,11 @@ void ReducedInteriorPoint::warmStart(const ReducedProgram& p, const Eigen::Vecto
   // recomputed from the new rows and raised, with the multipliers, to
   // warm_start_push times their mean complementarity measure.
   for (int j = 0; j < p.n; ++j) {
+    // Strictly inside [lower, upper], moved as little as possible: a
+    // warm start's b may sit at a bound (the speed limit) or near 0.
     const double lo = p.lower[j], hi = p.upper[j];
-    const double inner = 1e-3 * (hi < kInf ? hi - lo : std::max(1.0, std::abs(x[j])));
+    const double width = hi < kInf ? hi - lo : std::max(std::abs(x[j] - lo), 1e-6);
+    const double inner = 1e-6 * width;
     x_[j] = std::clamp(x[j], lo + inner, hi < kInf ? hi - inner : kInf);
   }
   evaluate(p, x_, false);
@@ -70,7 +75,7 @@ void ReducedInteriorPoint::warmStart(const ReducedProgram& p, const Eigen::Vecto
     const Row& row = p.rows[k];
     const auto e = static_cast<Eigen::Index>(k);
     s_[e] = std::max(row.rhs - row.c0 * x_[row.var0] - row.c1 * x_[row.var1], std::sqrt(mu) * 1e-3);
-    z_[e] = std::max(z_[e], mu / s_[e]);
+    z_[e] = std::max(kept_z_[rowKey(p, k)], mu / s_[e]);
   }
   for (int j = 0; j < p.n; ++j) {
     zl_[j] = std::max(zl_[j], mu / (x_[j] - p.lower[j]));
@@ -97,6 +102,7 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
   solution_ = ReducedSolution{};
   has_duals_ = false;
   const int count = complementarityCount(p);
+  const auto m = static_cast<Eigen::Index>(p.rows.size());
   for (int iteration = 0;; ++iteration) {
     evaluate(p, x_, true);
     residuals(p);
@@ -104,15 +110,17 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     // Relative measures: rows are unit-norm, so r_p in the units of b; the
     // dual residual times the size of x is the objective change it allows.
     double primal = p.has_t_catch ? std::abs(rpt_) / std::max(1.0, p.t_catch) : 0.0;
-    for (Eigen::Index k = 0; k < rp_.size(); ++k) {
+    for (Eigen::Index k = 0; k < m; ++k) {
       primal = std::max(primal, std::abs(rp_[k]) / std::max(1.0, std::abs(p.rows[static_cast<std::size_t>(k)].rhs)));
     }
     const double scale = std::max(std::abs(f_), 1e-12);
     const double dual = rd_.lpNorm<Eigen::Infinity>() * std::max(1.0, x_.lpNorm<Eigen::Infinity>()) / scale;
     solution_ = {ReducedStatus::kIterationLimit, iteration, f_, gap, primal, dual};
+    if (std::getenv("REDUCED_DEBUG")) std::fprintf(stderr, "it %d f %.12g gap %.3e primal %.3e dual %.3e\n", iteration, f_, gap, primal, dual);
     if (primal <= options_.feasibility_tolerance && dual <= options_.feasibility_tolerance &&
         gap <= options_.relative_tolerance * std::max(std::abs(f_), 1e-2)) {
       solution_.status = ReducedStatus::kOptimal;
+      keepRowMultipliers(p);
       has_duals_ = true;
       return solution_;
     }
@@ -122,13 +130,13 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
       return solution_;
     }
     // Predictor: the affine direction (no centring).
-    rc_ = s_.cwiseProduct(z_);
+    rc_.head(m) = s_.head(m).cwiseProduct(z_.head(m));
     rcl_ = (x_ - p.lower).cwiseProduct(zl_);
     for (int j = 0; j < p.n; ++j) rcu_[j] = p.upper[j] < kInf ? (p.upper[j] - x_[j]) * zu_[j] : 0.0;
     rct_ = st_ * zt_;
     direction(p);
     const double affine = stepToBoundary(p);
-    double gap_affine = (s_ + affine * ds_).dot(z_ + affine * dz_) + (p.has_t_catch ? (st_ + affine * dst_) * (zt_ + affine * dzt_) : 0.0);
+    double gap_affine = (s_.head(m) + affine * ds_.head(m)).dot(z_.head(m) + affine * dz_.head(m)) + (p.has_t_catch ? (st_ + affine * dst_) * (zt_ + affine * dzt_) : 0.0);
     for (int j = 0; j < p.n; ++j) {
       gap_affine += (x_[j] - p.lower[j] + affine * dx_[j]) * (zl_[j] + affine * dzl_[j]);
       if (p.upper[j] < kInf) gap_affine += (p.upper[j] - x_[j] - affine * dx_[j]) * (zu_[j] + affine * dzu_[j]);
@@ -136,7 +144,7 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     const double sigma = std::pow(std::clamp(gap_affine / gap, 0.0, 1.0), 3);
     // Corrector: centring sigma mu and the second-order term.
     const double target = sigma * mu;
-    rc_ += ds_.cwiseProduct(dz_) - Eigen::VectorXd::Constant(rc_.size(), target);
+    rc_.head(m) += ds_.head(m).cwiseProduct(dz_.head(m)) - Eigen::VectorXd::Constant(m, target);
     for (int j = 0; j < p.n; ++j) {
       rcl_[j] += dx_[j] * dzl_[j] - target;
       if (p.upper[j] < kInf) rcu_[j] += -dx_[j] * dzu_[j] - target;
@@ -145,8 +153,8 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     direction(p);
     const double step = std::min(1.0, options_.step_fraction * stepToBoundary(p));
     x_ += step * dx_;
-    s_ += step * ds_;
-    z_ += step * dz_;
+    s_.head(m) += step * ds_.head(m);
+    z_.head(m) += step * dz_.head(m);
     zl_ += step * dzl_;
     zu_ += step * dzu_;
     st_ += step * dst_;

@@ -33,7 +33,7 @@ const PathParameterProblem& pathProblem(const NonlinearProgram& program) {
   return *program.structure().path_parameter;  // capabilities() admit only path-parameter problems
 }
 
-// Prepared once: the conic view (the rows), the reduced programme and the
+// Prepared once: the reader (the rows), the reduced programme and the
 // interior-point workspace; a solve re-reads the problem's data (no
 // allocation) and starts from the previous optimum when there is one.
 class ReducedSession final : public SolverSession {
@@ -72,11 +72,7 @@ class ReducedSession final : public SolverSession {
       return fail(SolveStatus::kInfeasible, reason);
     }
     const auto begin = std::chrono::steady_clock::now();
-    if (view_->update(path.data())) {
-      reader_.refill(*view_, reduced_);
-    } else {
-      setUp();  // a new structure: set up again (allocates)
-    }
+    if (!reader_.refill(path.data(), reduced_)) setUp();  // a new structure: set up again (allocates)
     const bool warm = options_.warm_start && has_warm_ && method_.hasDuals();
     if (reduced_.crossed) return crossedBounds(begin);
     const ReducedSolution& solution = warm ? method_.solveWarm(reduced_, warm_x_) : method_.solve(reduced_);
@@ -92,10 +88,10 @@ class ReducedSession final : public SolverSession {
 
  private:
   void setUp() {
-    view_ = std::make_unique<PathConicView>(pathProblem(program()));
-    reader_.build(*view_, reduced_);
+    const PathParameterProblem& path = pathProblem(program());
+    reader_.build(path.data(), path.objectiveSpec(), path.pathConstraints(), reduced_);
     method_.prepare(reduced_);
-    const int N = view_->data().num_points;
+    const int N = path.data().num_points;
     a_.resize(N - 1);
     b_.resize(N);
     warm_x_.setZero(reduced_.n);
@@ -116,7 +112,7 @@ class ReducedSession final : public SolverSession {
   }
   // The profile b from the iterate: the free points, the constants b_0, b_end.
   void profileFromIterate() {
-    const PathParameterData& data = view_->data();
+    const PathParameterData& data = pathProblem(program()).data();
     b_[0] = data.b_init;
     if (data.b_end) b_[data.num_points - 1] = *data.b_end;
     for (int j = 0; j < reduced_.n; ++j) b_[reduced_.point[static_cast<std::size_t>(j)]] = method_.x()[j];
@@ -129,7 +125,6 @@ class ReducedSession final : public SolverSession {
   ReducedOptions options_;
   ReducedInteriorPoint method_;
   std::string unsupported_;
-  std::unique_ptr<PathConicView> view_;
   ReducedReader reader_;
   ReducedProgram reduced_;
   Eigen::VectorXd warm_x_, a_, b_;

@@ -54,7 +54,7 @@ struct ReducedOptions : TableOptions<ReducedOptions> {
   bool warm_start = true;
   /// "warm_start_push": a warm start's slacks and multipliers are raised to
   /// at least this times their mean (so that the start is well inside), > 0.
-  double warm_start_push = 1e-2;
+  double warm_start_push = 1e-3;
   /// "conic_fallback": a solve that does not end optimal is handed to the
   /// conic backend, whose status (and infeasibility certificate) is returned.
   bool conic_fallback = true;
