@@ -27,7 +27,7 @@ TEST(CliSolvers, JsonListsEveryBackendWithItsOptions) {
       EXPECT_TRUE(option.contains("type") && option.contains("range")) << option;
     }
   }
-  EXPECT_EQ(names, (std::set<std::string>{"ipopt", "nlopt", "ceres", "reachability", "ipm", "conic"}));
+  EXPECT_EQ(names, (std::set<std::string>{"ipopt", "nlopt", "ceres", "reachability", "ipm", "conic", "reduced"}));
   // The typed capability of the reachability backend is in the listing.
   for (const nlohmann::json& backend : listing.at("solvers")) {
     if (backend.at("name") != "reachability") continue;

@@ -7,12 +7,17 @@
 // with f and T sums of convex interval terms. The iterate keeps x inside
 // its bounds (so b > 0 and f is defined) and lets the rows' slacks start
 // infeasible. Newton on the perturbed KKT conditions (Nocedal and Wright,
-// sec. 19.2 / 16.6), slacks and multipliers eliminated:
-//   (H + A^T S^-1 Z A + Zl / Sl + Zu / Su + (zt / st) g g^T) dx
-//     = -r_d - A^T S^-1 (Z r_p - r_c) + (bounds, T_catch alike),
+// sec. 19.2 / 16.6), the rows' and bounds' slacks and multipliers eliminated:
+//   [ M    g        ] [dx ]   [ rhs                 ]
+//   [ g^T  -st / zt ] [dzt] = [ -r_pt + r_ct / zt   ],
+//   M = H + A^T S^-1 Z A + Zl / Sl + Zu / Su,
 // H the Hessian of f + zt T: tridiagonal (each term couples b_i, b_{i+1}),
-// as is A^T S^-1 Z A (each row does); g = grad T is dense and enters as
-// the rank-one term, solved by Sherman-Morrison. Mehrotra's
+// as is A^T S^-1 Z A (each row does); g = grad T, the one dense row, stays a
+// border solved by block elimination with M's LDL^T (eliminating dzt
+// instead would add (zt / st) g g^T, whose weight grows without bound as
+// T_catch becomes active: with Sherman-Morrison on it the dual residual rose
+// from 1e-8 again once the T_catch slack fell below 1e-10, and the energy
+// problems with an active T_catch ran to the iteration limit). Mehrotra's
 // predictor-corrector (Mehrotra, SIAM J. Optim. 1992) picks the centring
 // sigma = (mu_aff / mu)^3 and adds the second-order term ds_aff dz_aff; one
 // factorization, two solves per iteration; one step length for the primal
@@ -154,11 +159,8 @@ void ReducedInteriorPoint::direction(const ReducedProgram& p) {
   }
   tridiagonalSolve(rhs_, dx_);
   if (p.has_t_catch) {
-    // The T_catch row as a border, not eliminated: with dst = (-rct - st dzt) / zt,
-    //   M dx + g dzt = rhs,   g^T dx - (st / zt) dzt = -rpt + rct / zt,
-    // so dzt = (g^T M^-1 rhs - r2) / (g^T M^-1 g + st / zt), dx = M^-1 rhs - dzt M^-1 g.
-    // (Eliminating dzt instead adds (zt / st) g g^T, whose weight grows
-    // without bound as st -> 0, and Sherman-Morrison then cancels digits.)
+    // The T_catch border (file comment), with dst = (-rct - st dzt) / zt:
+    // dzt = (g^T M^-1 rhs - r2) / (g^T M^-1 g + st / zt), dx = M^-1 rhs - dzt M^-1 g.
     const double r2 = -rpt_ + rct_ / zt_;
     dzt_ = (grad_t_.dot(dx_) - r2) / (v_dot_g_ + st_ / zt_);
     dx_ -= dzt_ * v_;

@@ -1,7 +1,8 @@
 #pragma once
-// The reduced backend's internals: the programme in b alone read from the
-// conic view (reduced_program.cpp), the per-interval terms with their exact
-// derivatives, and the interior-point method (reduced_algorithm.cpp).
+// The reduced backend's internals: the per-interval terms with their exact
+// derivatives (reduced_terms.cpp), the programme in b alone read from a
+// problem's numbers (reduced_reader.cpp), and the interior-point method
+// (reduced_algorithm.cpp, reduced_iteration.cpp).
 
 #include <Eigen/Core>
 #include <vector>
@@ -89,7 +90,13 @@ class ReducedReader {
   void intervalPlanes(const PathParameterData& data, int i);
   /// Which of planes_ support interval i's polygon (all if it is empty or
   /// unbounded), into supporting_.
-  void supportingPlanes(const double lo[2], const double hi[2], const bool artificial[2]);
+  void supportingPlanes(int i, const double lo[2], const double hi[2], const bool artificial[2]);
+  /// Clips polygon_ by plane; false if nothing is left.
+  bool clip(const HalfPlane& plane);
+  double polygonExtent() const;
+  std::size_t sides() const { return static_cast<std::size_t>(2 * rows_per_interval_); }
+  /// supporting_ as interval i's flags in supported_ (the next refill's first group).
+  void rememberSupport(int i);
   /// The supporting planes as rows or bounds of the free ends.
   void emitPlanes(int i, const Interval& interval, ReducedProgram& out);
   void energyTerms(const PathParameterData& data, int i, Interval& interval) const;
@@ -100,7 +107,8 @@ class ReducedReader {
   std::vector<IntervalRow> interval_rows_;
   std::vector<HalfPlane> planes_;
   std::vector<Vertex> polygon_, clipped_;
-  std::vector<int> supporting_;
+  std::vector<int> supporting_, undecided_;
+  std::vector<char> supported_;  ///< per interval and side: supported the last polygon
   mutable Eigen::MatrixXd tau_coef_;
   mutable Eigen::VectorXd tau_offset_;
 };

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "reduced_internal.hpp"
 
@@ -116,7 +114,6 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     const double scale = std::max(std::abs(f_), 1e-12);
     const double dual = rd_.lpNorm<Eigen::Infinity>() * std::max(1.0, x_.lpNorm<Eigen::Infinity>()) / scale;
     solution_ = {ReducedStatus::kIterationLimit, iteration, f_, gap, primal, dual};
-    if (std::getenv("REDUCED_DEBUG")) std::fprintf(stderr, "it %d f %.12g gap %.3e primal %.3e dual %.3e\n", iteration, f_, gap, primal, dual);
     if (primal <= options_.feasibility_tolerance && dual <= options_.feasibility_tolerance &&
         gap <= options_.relative_tolerance * std::max(std::abs(f_), 1e-2)) {
       solution_.status = ReducedStatus::kOptimal;

@@ -29,7 +29,7 @@ const OptionTable<ReducedOptions>& ReducedOptions::table() {
 void registerReducedBackend(SolverRegistry& registry) {
   registry.add<ReducedSolver>(
       "own primal-dual interior point in b alone (T and E as convex functions of b), tridiagonal Newton matrix "
-      "plus rank-one T_catch; conic fallback for infeasible problems");
+      "bordered by T_catch; conic fallback for infeasible problems");
 }
 
 }  // namespace catchopt

@@ -39,6 +39,8 @@ void ReducedReader::build(const PathParameterData& data, const PathObjectiveSpec
   polygon_.reserve(2 * sides + 8);
   clipped_.reserve(2 * sides + 8);
   supporting_.reserve(sides);
+  undecided_.reserve(sides);
+  supported_.assign(sides * static_cast<std::size_t>(std::max(num_points_ - 1, 0)), 0);
   out.point.clear();
   for (int i = 1; i < num_points_; ++i) {
     if (i < num_points_ - 1 || !data.b_end) out.point.push_back(i);
@@ -94,7 +96,8 @@ bool ReducedReader::refill(const PathParameterData& data, ReducedProgram& out) {
     }
     if (out.beta > 0.0) energyTerms(data, i, interval);
     intervalPlanes(data, i);
-    supportingPlanes(lo, hi, artificial);
+    supportingPlanes(i, lo, hi, artificial);
+    rememberSupport(i);
     emitPlanes(i, interval, out);
   }
   for (int j = 0; j < out.n; ++j) out.crossed = out.crossed || out.lower[j] > out.upper[j];
@@ -120,51 +123,83 @@ void ReducedReader::intervalPlanes(const PathParameterData& data, int i) {
   }
 }
 
-void ReducedReader::supportingPlanes(const double lo[2], const double hi[2], const bool artificial[2]) {
+void ReducedReader::supportingPlanes(int i, const double lo[2], const double hi[2], const bool artificial[2]) {
   supporting_.clear();
   const int count = static_cast<int>(planes_.size());
+  const std::span<char> previous(supported_.data() + static_cast<std::size_t>(i) * sides(), sides());
   const auto keepAll = [&] {
     for (int r = 0; r < count; ++r) supporting_.push_back(r);
   };
   if (!(lo[0] <= hi[0]) || !(lo[1] <= hi[1])) return keepAll();
-  // Sutherland-Hodgman: the box clipped by every half-plane that cuts it.
+  // Sutherland-Hodgman: the box clipped by every half-plane that cuts it,
+  // those that supported the last sample's polygon first (the polygon then
+  // shrinks to nearly its final shape at once). A plane strictly slack, with
+  // the margin below, at every vertex of a polygon that contains the final
+  // one is dropped at once; only the others are tested at the end.
   polygon_.clear();
   for (const Vertex v : {Vertex{lo[0], lo[1]}, Vertex{hi[0], lo[1]}, Vertex{hi[0], hi[1]}, Vertex{lo[0], hi[1]}}) {
     polygon_.push_back(v);
   }
-  for (const HalfPlane& plane : planes_) {
-    const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
-    if (std::all_of(polygon_.begin(), polygon_.end(), [&](const Vertex& v) { return excess(v) <= 0.0; })) continue;
-    clipped_.clear();
-    const std::size_t n = polygon_.size();
-    for (std::size_t v = 0; v < n; ++v) {
-      const Vertex& p = polygon_[v];
-      const Vertex& q = polygon_[(v + 1) % n];
-      const double dp = excess(p), dq = excess(q);
-      if (dp <= 0.0) clipped_.push_back(p);
-      if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
-        const double t = dp / (dp - dq);
-        clipped_.push_back({p.x0 + t * (q.x0 - p.x0), p.x1 + t * (q.x1 - p.x1)});
-      }
+  undecided_.clear();
+  double extent = kInf;  // of the polygon after the first group: >= the final one's
+  for (const bool first : {true, false}) {
+    for (int r = 0; r < count; ++r) {
+      if ((previous[static_cast<std::size_t>(r)] != 0) != first) continue;
+      const HalfPlane& plane = planes_[static_cast<std::size_t>(r)];
+      const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
+      double worst = -kInf;
+      for (const Vertex& v : polygon_) worst = std::max(worst, excess(v));
+      if (worst < -1e-9 * (extent + std::abs(plane.rhs))) continue;  // slack on the final polygon too
+      undecided_.push_back(r);
+      if (worst > 0.0 && !clip(plane)) return keepAll();  // empty: infeasible here, every row
     }
-    std::swap(polygon_, clipped_);
-    if (polygon_.empty()) return keepAll();  // infeasible here: every row
+    if (first) extent = polygonExtent();
   }
-  double extent = 1.0;
   for (const Vertex& v : polygon_) {
     if ((artificial[0] && v.x0 >= 0.5 * kArtificialBound) || (artificial[1] && v.x1 >= 0.5 * kArtificialBound)) {
       return keepAll();
     }
-    extent = std::max({extent, std::abs(v.x0), std::abs(v.x1)});
   }
+  extent = polygonExtent();
   // Kept unless strictly slack at every vertex, with the view's margin.
-  for (int r = 0; r < count; ++r) {
+  for (const int r : undecided_) {
     const HalfPlane& plane = planes_[static_cast<std::size_t>(r)];
     const double margin = 1e-9 * (extent + std::abs(plane.rhs));
     double worst = -kInf;
     for (const Vertex& v : polygon_) worst = std::max(worst, plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs);
     if (worst >= -margin) supporting_.push_back(r);
   }
+  std::sort(supporting_.begin(), supporting_.end());
+}
+
+bool ReducedReader::clip(const HalfPlane& plane) {
+  const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
+  clipped_.clear();
+  const std::size_t n = polygon_.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    const Vertex& p = polygon_[v];
+    const Vertex& q = polygon_[(v + 1) % n];
+    const double dp = excess(p), dq = excess(q);
+    if (dp <= 0.0) clipped_.push_back(p);
+    if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
+      const double t = dp / (dp - dq);
+      clipped_.push_back({p.x0 + t * (q.x0 - p.x0), p.x1 + t * (q.x1 - p.x1)});
+    }
+  }
+  std::swap(polygon_, clipped_);
+  return !polygon_.empty();
+}
+
+double ReducedReader::polygonExtent() const {
+  double extent = 1.0;
+  for (const Vertex& v : polygon_) extent = std::max({extent, std::abs(v.x0), std::abs(v.x1)});
+  return extent;
+}
+
+void ReducedReader::rememberSupport(int i) {
+  const std::span<char> flags(supported_.data() + static_cast<std::size_t>(i) * sides(), sides());
+  std::fill(flags.begin(), flags.end(), 0);
+  for (const int r : supporting_) flags[static_cast<std::size_t>(r)] = 1;
 }
 
 void ReducedReader::emitPlanes(int i, const Interval& interval, ReducedProgram& out) {

@@ -15,17 +15,21 @@
 //        lower <= b <= upper,   T(b) <= T_catch (one convex coupling row)
 // is a smooth convex programme in N unknowns. A primal-dual interior-point
 // method (Mehrotra predictor-corrector, fraction to the boundary) on it has
-// a tridiagonal Newton matrix, plus the rank-one term of T_catch handled by
-// Sherman-Morrison: O(N) per iteration with a small constant, against the
-// conic view's rows and cones (docs/backends.md, "Reduced").
+// a tridiagonal Newton matrix (each term and each row couples b_i, b_{i+1}
+// only), bordered by the one dense row of T_catch: O(N) per iteration with
+// a small constant, against the conic view's rows and cones
+// (docs/backends.md, "Reduced").
 //
-// The rows and the energy torque are read from the conic view
-// (PathConicView: the canonical interval rows, pruned to those that can be
-// active), so both backends solve the same programme. An iteration that does
-// not end optimal (iteration limit, numerical failure, or an infeasible
-// problem, which never converges) hands the problem to the conic backend and
-// returns its status (infeasible with its checked Farkas certificate);
-// crossed bounds on one b_i are a certificate of their own and return
+// The rows are the canonical interval rows of the problem's constraint
+// kinds (constraint.hpp) with a_i substituted, pruned to those that can be
+// active exactly as the conic view prunes them (conic_program.hpp), and the
+// energy torque is the NLP and conic views' (the midpoint torque, or with
+// viscous data its tangent at the reference), so the three views state one
+// programme. An iteration that does not end optimal (iteration limit,
+// numerical failure, or an infeasible problem, which never converges) hands
+// the problem to the conic backend and returns its status (infeasible with
+// its checked Farkas certificate); rows that bound one b_i from below above
+// their bound from above are a certificate of their own and return
 // infeasible at once.
 
 #include <array>
@@ -42,7 +46,7 @@ struct ReducedOptions : TableOptions<ReducedOptions> {
   double feasibility_tolerance = 1e-9;
   /// "reltol": largest complementarity sum(s z) relative to max(1e-2, |f|), > 0.
   double relative_tolerance = 1e-11;
-  /// "max_iter", >= 0.
+  /// "max_iter": iteration limit (then the conic fallback, if on), >= 0.
   int max_iterations = 60;
   /// "step_fraction": fraction of the step to the boundary, in (0, 1).
   double step_fraction = 0.99;
@@ -52,8 +56,9 @@ struct ReducedOptions : TableOptions<ReducedOptions> {
   /// "warm_start": start a session's solve from the previous optimum (or
   /// the profile given with setWarmStart()).
   bool warm_start = true;
-  /// "warm_start_push": a warm start's slacks and multipliers are raised to
-  /// at least this times their mean (so that the start is well inside), > 0.
+  /// "warm_start_push": a warm start's complementarity products are raised
+  /// to at least this times |f| over their number (the start then lies
+  /// inside, near the central path of a small barrier parameter), > 0.
   double warm_start_push = 1e-3;
   /// "conic_fallback": a solve that does not end optimal is handed to the
   /// conic backend, whose status (and infeasibility certificate) is returned.
