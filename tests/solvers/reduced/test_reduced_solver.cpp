@@ -232,6 +232,30 @@ TEST(ReducedSolver, InfeasibleWhereTheOracleSaysSo) {
   }
 }
 
+// An initial speed the robot cannot brake from (no speed limit, so no point
+// bound rejects it beforehand): infeasible as the reachability oracle says,
+// never optimal, at every objective; the rows of b_1 alone contradict each
+// other here, the crossed-bounds certificate, with no iteration.
+TEST(ReducedSolver, UnbrakeableInitialSpeedIsInfeasible) {
+  for (const Discretization discretization : {Discretization::kMidpoint, Discretization::kSafe}) {
+    PathParameterSettings settings = settingsOf(false, discretization);
+    settings.b_init = 1e4;
+    for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
+      const PathParameterData data = testing::referenceData(objective, 20, settings);
+      auto reachability = makeSolver("reachability");
+      ASSERT_EQ(reachability->solve(*makePathParameterProblem(data, {PathObjective::kTime})).status,
+                SolveStatus::kInfeasible);
+      auto problem = makePathParameterProblem(data, {objective});
+      ReducedSolver reduced;
+      const SolveResult result = reduced.solve(*problem);
+      EXPECT_EQ(result.status, SolveStatus::kInfeasible) << result.message;
+      EXPECT_EQ(result.solver_status, "crossed_bounds");
+      reduced.setOption("conic_fallback", "false");
+      EXPECT_NE(reduced.solve(*problem).status, SolveStatus::kOptimal);
+    }
+  }
+}
+
 TEST(ReducedSolver, WarmStartOnTheShiftedGridGivesTheSameOptimumInFewerIterations) {
   for (const bool report : {true, false}) {
     for (const PathObjective objective : {PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
