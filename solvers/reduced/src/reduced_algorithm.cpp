@@ -178,28 +178,28 @@ void ReducedInteriorPoint::direction(const ReducedProgram& p) {
   if (p.has_t_catch) dst_ = -rpt_ - grad_t_.dot(dx_);
 }
 
-double ReducedInteriorPoint::stepToBoundary(const ReducedProgram& p) const {
-  double step = 1.0;
-  const auto limit = [&step](double value, double change) {
+ReducedInteriorPoint::Steps ReducedInteriorPoint::stepToBoundary(const ReducedProgram& p) const {
+  Steps steps;
+  const auto limit = [](double& step, double value, double change) {
     if (change < 0.0) step = std::min(step, -value / change);
   };
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(p.rows.size()); ++k) {
-    limit(s_[k], ds_[k]);
-    limit(z_[k], dz_[k]);
+    limit(steps.primal, s_[k], ds_[k]);
+    limit(steps.dual, z_[k], dz_[k]);
   }
   for (int j = 0; j < p.n; ++j) {
-    limit(x_[j] - p.lower[j], dx_[j]);
-    limit(zl_[j], dzl_[j]);
+    limit(steps.primal, x_[j] - p.lower[j], dx_[j]);
+    limit(steps.dual, zl_[j], dzl_[j]);
     if (p.upper[j] < kInf) {
-      limit(p.upper[j] - x_[j], -dx_[j]);
-      limit(zu_[j], dzu_[j]);
+      limit(steps.primal, p.upper[j] - x_[j], -dx_[j]);
+      limit(steps.dual, zu_[j], dzu_[j]);
     }
   }
   if (p.has_t_catch) {
-    limit(st_, dst_);
-    limit(zt_, dzt_);
+    limit(steps.primal, st_, dst_);
+    limit(steps.dual, zt_, dzt_);
   }
-  return step;
+  return steps;
 }
 
 }  // namespace catchopt::detail::reduced

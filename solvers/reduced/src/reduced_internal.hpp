@@ -150,7 +150,12 @@ class ReducedInteriorPoint {
   bool factor(const ReducedProgram& p);
   /// The Newton step for the complementarity targets rc_* (in d*).
   void direction(const ReducedProgram& p);
-  double stepToBoundary(const ReducedProgram& p) const;
+  /// The largest steps along the direction that keep the primal (x, s, st)
+  /// and the dual (z, zl, zu, zt) point inside, each at most 1.
+  struct Steps {
+    double primal = 1.0, dual = 1.0;
+  };
+  Steps stepToBoundary(const ReducedProgram& p) const;
   void tridiagonalSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) const;
   /// The optimum's row multipliers by row identity (interval, side), for
   /// the next warm start, whose pruned rows may differ.

@@ -132,11 +132,13 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     for (int j = 0; j < p.n; ++j) rcu_[j] = p.upper[j] < kInf ? (p.upper[j] - x_[j]) * zu_[j] : 0.0;
     rct_ = st_ * zt_;
     direction(p);
-    const double affine = stepToBoundary(p);
-    double gap_affine = (s_.head(m) + affine * ds_.head(m)).dot(z_.head(m) + affine * dz_.head(m)) + (p.has_t_catch ? (st_ + affine * dst_) * (zt_ + affine * dzt_) : 0.0);
+    const Steps affine = stepToBoundary(p);
+    const double ap = affine.primal, ad = affine.dual;
+    double gap_affine = (s_.head(m) + ap * ds_.head(m)).dot(z_.head(m) + ad * dz_.head(m)) +
+                        (p.has_t_catch ? (st_ + ap * dst_) * (zt_ + ad * dzt_) : 0.0);
     for (int j = 0; j < p.n; ++j) {
-      gap_affine += (x_[j] - p.lower[j] + affine * dx_[j]) * (zl_[j] + affine * dzl_[j]);
-      if (p.upper[j] < kInf) gap_affine += (p.upper[j] - x_[j] - affine * dx_[j]) * (zu_[j] + affine * dzu_[j]);
+      gap_affine += (x_[j] - p.lower[j] + ap * dx_[j]) * (zl_[j] + ad * dzl_[j]);
+      if (p.upper[j] < kInf) gap_affine += (p.upper[j] - x_[j] - ap * dx_[j]) * (zu_[j] + ad * dzu_[j]);
     }
     const double sigma = std::pow(std::clamp(gap_affine / gap, 0.0, 1.0), 3);
     // Corrector: centring sigma mu and the second-order term.
@@ -148,14 +150,19 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     }
     rct_ += dst_ * dzt_ - target;
     direction(p);
-    const double step = std::min(1.0, options_.step_fraction * stepToBoundary(p));
-    x_ += step * dx_;
-    s_.head(m) += step * ds_.head(m);
-    z_.head(m) += step * dz_.head(m);
-    zl_ += step * dzl_;
-    zu_ += step * dzu_;
-    st_ += step * dst_;
-    zt_ += step * dzt_;
+    // Separate primal and dual step lengths (as Ipopt's for the bound
+    // multipliers): f and T are nonlinear in x only, and the dual residual
+    // is recomputed at the new x with the new multipliers.
+    const Steps boundary = stepToBoundary(p);
+    const double primal_step = std::min(1.0, options_.step_fraction * boundary.primal);
+    const double dual_step = std::min(1.0, options_.step_fraction * boundary.dual);
+    x_ += primal_step * dx_;
+    s_.head(m) += primal_step * ds_.head(m);
+    st_ += primal_step * dst_;
+    z_.head(m) += dual_step * dz_.head(m);
+    zl_ += dual_step * dzl_;
+    zu_ += dual_step * dzu_;
+    zt_ += dual_step * dzt_;
   }
 }
 
