@@ -20,8 +20,9 @@
 // problems with an active T_catch ran to the iteration limit). Mehrotra's
 // predictor-corrector (Mehrotra, SIAM J. Optim. 1992) picks the centring
 // sigma = (mu_aff / mu)^3 and adds the second-order term ds_aff dz_aff; one
-// factorization, two solves per iteration; one step length for the primal
-// and the dual point, step_fraction of the way to the boundary.
+// factorization, two solves per iteration (three with T_catch); separate
+// step lengths for the primal and the dual point, each step_fraction of the
+// way to the boundary (reduced_iteration.cpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
