@@ -11,6 +11,8 @@ namespace catchopt::detail::reduced {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// mu this many times the cold or warm start's: the iteration diverges.
+constexpr double kDivergence = 1e8;
 
 int complementarityCount(const ReducedProgram& p) {
   int count = static_cast<int>(p.rows.size()) + p.n + (p.has_t_catch ? 1 : 0);
@@ -101,6 +103,7 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
   has_duals_ = false;
   const int count = complementarityCount(p);
   const auto m = static_cast<Eigen::Index>(p.rows.size());
+  double mu_start = 0.0;
   for (int iteration = 0;; ++iteration) {
     evaluate(p, x_, true);
     residuals(p);
@@ -122,6 +125,15 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
       return solution_;
     }
     if (iteration >= options_.max_iterations) return solution_;
+    // An infeasible problem has no central path: its multipliers and mu grow
+    // geometrically (T_catch below the time optimum: mu x 1e2-1e6 per
+    // iteration from the fifth on), where a feasible one's mu falls. Stop
+    // there rather than at max_iter; the conic fallback decides.
+    if (iteration == 0) mu_start = mu;
+    if (!(mu <= kDivergence * mu_start)) {
+      solution_.status = ReducedStatus::kDiverging;
+      return solution_;
+    }
     if (!factor(p)) {
       solution_.status = ReducedStatus::kNumericalError;
       return solution_;

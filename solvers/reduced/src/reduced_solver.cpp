@@ -140,11 +140,13 @@ void ReducedSession::fillResult(const ReducedSolution& solution, bool warm) {
   static const std::string kWarm = "reduced.warm_start", kGap = "reduced.complementarity",
                            kPres = "reduced.primal_residual", kDres = "reduced.dual_residual",
                            kFallback = "reduced.conic_fallback", kObjective = "reduced.objective";
-  static const std::string kMessages[] = {"converged", "iteration limit",
-                                          "numerical failure (a pivot of the Newton matrix not positive)",
-                                          "infeasible: crossed bounds"};
+  static const std::string kMessages[] = {
+      "converged", "iteration limit", "numerical failure (a pivot of the Newton matrix not positive)",
+      "infeasible: crossed bounds",
+      "diverging: mu grew 1e8-fold, as on an infeasible problem (no certificate; conic_fallback gives one)"};
   static constexpr SolveStatus kStatus[] = {SolveStatus::kOptimal, SolveStatus::kIterationLimit,
-                                            SolveStatus::kSolverError, SolveStatus::kInfeasible};
+                                            SolveStatus::kSolverError, SolveStatus::kInfeasible,
+                                            SolveStatus::kSolverError};
   const int code = static_cast<int>(solution.status);
   result_.status = kStatus[code];
   result_.solver_status = toString(solution.status);

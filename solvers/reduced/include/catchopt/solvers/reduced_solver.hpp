@@ -73,14 +73,16 @@ enum class ReducedStatus {
   kIterationLimit,
   kNumericalError,
   kCrossedBounds,  ///< lower > upper at one b_i from its own rows: infeasible
+  kDiverging,      ///< mu grew 1e8-fold: the mark of an infeasible problem, no certificate
 };
 
 /// The names of ReducedStatus in results (solver_status).
-constexpr std::array<EnumName<ReducedStatus>, 4> enumNames(ReducedStatus) {
+constexpr std::array<EnumName<ReducedStatus>, 5> enumNames(ReducedStatus) {
   return {{{ReducedStatus::kOptimal, "optimal"},
            {ReducedStatus::kIterationLimit, "iteration_limit"},
            {ReducedStatus::kNumericalError, "numerical_error"},
-           {ReducedStatus::kCrossedBounds, "crossed_bounds"}}};
+           {ReducedStatus::kCrossedBounds, "crossed_bounds"},
+           {ReducedStatus::kDiverging, "diverging"}}};
 }
 
 class ReducedSolver : public SolverWithOptions<ReducedOptions> {
