@@ -171,7 +171,9 @@ ClosedLoopResult runCatch(const CatchSimulationConfig& config, Solver* solver) {
       if (!estimate.valid) return std::nullopt;
       const CatchPlan plan = planCatch(model, data, *ik, estimate.trajectory, t, config.q_init, config.catch_point);
       if (!plan.catchable) return std::nullopt;
-      return toTarget(plan);
+      CatchTarget target = toTarget(plan);
+      target.flight = estimate.trajectory;
+      return target;
     };
   }
   return runClosedLoop(setup, *solver, config.loop);

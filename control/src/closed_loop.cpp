@@ -54,6 +54,31 @@ Eigen::VectorXd pathPoint(const GeometricPath& path, double s) {
   return q;
 }
 
+// The time in [lo, hi] at which flight passes nearest point, by golden-section
+// search (the distance is unimodal over the short window about a catch).
+double nearestPassage(const BallTrajectory& flight, const Eigen::Vector3d& point, double lo, double hi) {
+  constexpr double kInvPhi = 0.6180339887498949;
+  const auto distance = [&](double t) { return (flight.position(t) - point).squaredNorm(); };
+  double a = hi - kInvPhi * (hi - lo), b = lo + kInvPhi * (hi - lo);
+  double fa = distance(a), fb = distance(b);
+  while (hi - lo > 1e-7) {
+    if (fa < fb) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - kInvPhi * (hi - lo);
+      fa = distance(a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + kInvPhi * (hi - lo);
+      fb = distance(b);
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
 // The plant loop: time, camera frames, the controller's command applied to
 // the plant, the records of every sample, and the run's summary.
 class PlantLoop {
@@ -72,6 +97,7 @@ class PlantLoop {
 
  private:
   void onCameraFrame(double t, const Eigen::VectorXd& qm);
+  void retime(double t, const CatchTarget& estimate);
   CatchTarget pathEndTarget(double t_catch) const;
   void record(ClosedLoopSample& sample, const PlantCommand& command);
   void summarize();
@@ -113,8 +139,22 @@ void PlantLoop::onCameraFrame(double t, const Eigen::VectorXd& qm) {
     if (moved()) controller_.regenerate(*target);
   } else if (mode == ControllerMode::kTrack && moved()) {
     controller_.regenerate(*target);
+  } else if (options_.retime_target) {
+    retime(t, *target);
   }
   t_end_ = controller_.target().t_catch + options_.time_after_catch;
+}
+
+// T_catch on the newest estimate (ClosedLoopOptions::retime_target): when
+// its flight passes nearest the catch point the path ends at. Not within a
+// sample of the catch, which the catch check may be judging.
+void PlantLoop::retime(double t, const CatchTarget& estimate) {
+  const double ts = options_.sample_time;
+  const double t_catch = controller_.target().t_catch;
+  if (!estimate.flight || t_catch <= t + 2.0 * ts) return;
+  const double lo = std::max(t + 2.0 * ts, t_catch - options_.retime_window);
+  const double hi = t_catch + options_.retime_window;
+  controller_.retime(nearestPassage(*estimate.flight, controller_.target().position, lo, hi));
 }
 
 // The first path's end as a target: q(1), the tool there, at t_catch.

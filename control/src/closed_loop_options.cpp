@@ -20,6 +20,7 @@ bool ClosedLoopOptions::IsValid(std::string* error) const {
   }
   if (!nonNegative(gamma)) return fail("gamma must be >= 0");
   if (first_b_init && !nonNegative(*first_b_init)) return fail("first_b_init must be >= 0");
+  if (!(nonNegative(arrival_margin) && arrival_margin <= 10.0)) return fail("arrival_margin must be in [0, 10] s");
   if (!positive(termination_tolerance)) return fail("termination_tolerance must be > 0");
   if (!nonNegative(b_init_speed_slack)) return fail("b_init_speed_slack must be >= 0");
   std::string inner;
@@ -36,6 +37,7 @@ bool ClosedLoopOptions::IsValid(std::string* error) const {
   if (!positive(rest_speed)) return fail("rest_speed must be > 0");
   if (!nonNegative(tool_offset)) return fail("tool_offset must be >= 0");
   if (!positive(regeneration_tolerance)) return fail("regeneration_tolerance must be > 0");
+  if (!(positive(retime_window) && retime_window <= 1.0)) return fail("retime_window must be in (0, 1] s");
   if (!nonNegative(regeneration_min_time)) return fail("regeneration_min_time must be >= 0");
   if (!(camera_period >= caps::kMinCameraPeriod && camera_period <= caps::kMaxCameraPeriod)) {
     return fail("camera_period must be in [1e-4, 10] s (the caps on the camera period)");

@@ -225,7 +225,10 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.dense_samples = options_.discretization == Discretization::kSafe ? PathParameterSettings{}.dense_samples : 0;
   settings_.velocity_limits = options_.velocity_limits;
   settings_.b_init_speed_slack = options_.b_init_speed_slack;
-  const double remaining = target_.t_catch - t;
+  // The deadline, arrival_margin before T_catch (capped at half the time
+  // left, closed_loop.hpp).
+  const double left = target_.t_catch - t;
+  const double remaining = left - std::min(options_.arrival_margin, 0.5 * std::max(left, 0.0));
   settings_.t_catch.reset();
   if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;
   const PathParameterData& built = builder_.build(model_, data_, *path_, settings_);

@@ -73,6 +73,8 @@ void readMoving(const YamlReader& mv, CatchSimulationConfig& c) {
   if (c.min_observations < 3) mv.fail("min_observations", "must be >= 3");
   c.loop.regeneration_tolerance = mv.optionalDouble("regeneration_tolerance").value_or(c.loop.regeneration_tolerance);
   c.loop.regeneration_min_time = mv.optionalDouble("regeneration_min_time").value_or(c.loop.regeneration_min_time);
+  c.loop.retime_target = mv.optionalBool("retime_target").value_or(c.loop.retime_target);
+  c.loop.retime_window = mv.optionalDouble("retime_window").value_or(c.loop.retime_window);
   c.loop.camera_period = 1.0 / c.observations.rate;
 }
 
@@ -191,6 +193,7 @@ void readLoop(const YamlReader& node, CatchSimulationConfig& c) {
   o.least_time_fallback = node.optionalBool("least_time_fallback").value_or(o.least_time_fallback);
   o.actuation_delay_samples = node.optionalInt("actuation_delay_samples").value_or(o.actuation_delay_samples);
   readEnum(node, "predictor", o.predictor);
+  o.arrival_margin = node.optionalDouble("arrival_margin").value_or(o.arrival_margin);
   o.time_after_catch = node.optionalDouble("time_after_catch").value_or(o.time_after_catch);
   o.catch_radius = node.optionalDouble("catch_radius").value_or(o.catch_radius);
   o.rest_speed = node.optionalDouble("rest_speed").value_or(o.rest_speed);
@@ -276,6 +279,8 @@ const std::vector<ConfigKey>& loopConfigKeys() {
        "from the measurement a command is computed from to the drives applying it"},
       {"loop.predictor", "string", "model", "",
        "delay compensation: model (the controller's model over the delay), linear (constant velocity) or none"},
+      {"loop.arrival_margin", "number", "0", "s",
+       "every solve plans to reach the catch configuration this long before T_catch (at most half the time left)"},
       {"loop.time_after_catch", "number", "0.2", "s", "simulated time after T_catch"},
       {"loop.catch_radius", "number", "0.02", "m", "a catch: the tool within this distance of the ball"},
       {"loop.rest_speed", "number", "0.1", "m/s", "a catch: the tool slower than this"},
@@ -304,6 +309,10 @@ const std::vector<ConfigKey>& loopConfigKeys() {
       {"loop.moving_catch_point.regeneration_tolerance", "number", "0.01", "m",
        "a catch-point move beyond this regenerates the path"},
       {"loop.moving_catch_point.regeneration_min_time", "number", "0.05", "s", "no regeneration this close to T_catch"},
+      {"loop.moving_catch_point.retime_target", "boolean", "false", "",
+       "between regenerations T_catch follows each estimate: when its flight passes nearest the path's catch point"},
+      {"loop.moving_catch_point.retime_window", "number", "0.05", "s",
+       "half-width of that search about the last T_catch"},
   };
   return keys;
 }

@@ -90,6 +90,14 @@ struct ClosedLoopOptions {
   double gamma = 1.0;
   /// Impose T <= T_catch - t in every solve (dropped once T_catch has passed).
   bool time_constraint = true;
+  /// Plan to reach the catch configuration this long before T_catch [s],
+  /// >= 0: every solve imposes T <= T_catch - t - min(arrival_margin,
+  /// (T_catch - t) / 2) (the cap keeps a positive deadline up to T_catch).
+  /// The energy optimum uses all the time it is given, so with 0 it has no
+  /// reserve when the next estimate moves the catch point; with a margin the
+  /// regenerated path can still be met, and the arm arrives and settles at
+  /// rest before the ball. 0: the report's T <= T_catch - t.
+  double arrival_margin = 0.0;
   /// Impose the joint speed limits of the model on the whole motion in every
   /// solve (PathParameterSettings::velocity_limits); false: the report's
   /// torque-only problem.
@@ -153,6 +161,17 @@ struct ClosedLoopOptions {
   double regeneration_tolerance = 0.01;
   /// No regeneration with less than this time left before T_catch [s], >= 0.
   double regeneration_min_time = 0.05;
+  /// Between regenerations, keep T_catch on the newest estimate: at every
+  /// camera frame whose target stays within regeneration_tolerance (or comes
+  /// after regeneration_min_time), T_catch becomes the time the new estimated
+  /// flight (CatchTarget::flight) passes nearest the catch point the path
+  /// already ends at, searched within retime_window of the old T_catch.
+  /// Without it T_catch keeps the estimate of the last regeneration, whose
+  /// timing error (a few ms at 4 m/s: centimetres along the flight) the
+  /// path never learns of. false: the report's loop.
+  bool retime_target = false;
+  /// Half-width of that search about the old T_catch [s], > 0.
+  double retime_window = 0.05;
   /// Camera frame period for the target provider [s], > 0 (100 Hz).
   double camera_period = 0.01;
 
@@ -164,6 +183,9 @@ struct CatchTarget {
   Eigen::VectorXd q_catch;  ///< dim nq
   double t_catch = 0.0;     ///< absolute [s]
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< catch point [m]
+  /// The estimated flight the target was planned on, if the provider gives
+  /// it: ClosedLoopOptions::retime_target times the committed catch point by it.
+  std::optional<BallTrajectory> flight;
 };
 
 /// Asked at every camera frame with the time and the measured q: a new

@@ -58,6 +58,10 @@ class ShrinkingHorizonController {
   /// report's quartic), the stored solution mapped onto it.
   void regenerate(const CatchTarget& target);
 
+  /// The target's arrival time moved to t_catch (absolute [s]), the path
+  /// and its end kept (ClosedLoopOptions::retime_target).
+  void retime(double t_catch) { target_.t_catch = t_catch; }
+
   /// One sample at time t from the measured q, qd (dim nq): estimate s_now,
   /// re-solve when due, and the command to send. Fills the controller's
   /// fields of sample (s_estimated, b_inter, first_interval_dt, solve_ms,
