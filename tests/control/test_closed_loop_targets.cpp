@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "catchopt/control/catch_simulation.hpp"
 #include "catchopt/control/closed_loop.hpp"
@@ -65,6 +66,31 @@ TEST(ClosedLoopTargets, BadMarginAndWindowAreRefused) {
   EXPECT_FALSE(options.IsValid(&error));
   options.retime_window = 0.05;
   EXPECT_TRUE(options.IsValid(&error)) << error;
+}
+
+// The keys of a closed-loop file reach the options; bad values are refused.
+TEST(ClosedLoopTargets, ConfigKeysReachTheOptions) {
+  const std::string moving = R"(
+path: {q_init: [0.0, 0.0, 0.0, 0.0, 0.5, 0.0], tangent_factors: [1, 1]}
+problem: {N: 10, objective: energy}
+ball: {position: [2.0, 0.0, 0.0], velocity: [-3.15, 0.0, 2.86]}
+solver: conic
+loop:
+  arrival_margin: MARGIN
+  moving_catch_point: {retime_target: true, retime_window: 0.03}
+)";
+  const auto withMargin = [&](const std::string& margin) {
+    std::string text = moving;
+    text.replace(text.find("MARGIN"), 6, margin);
+    return text;
+  };
+  const CatchSimulationConfig config = parseCatchSimulationConfig(withMargin("0.02"), "moving");
+  EXPECT_DOUBLE_EQ(config.loop.arrival_margin, 0.02);
+  EXPECT_TRUE(config.loop.retime_target);
+  EXPECT_DOUBLE_EQ(config.loop.retime_window, 0.03);
+  EXPECT_FALSE(ClosedLoopOptions{}.retime_target);
+  EXPECT_EQ(ClosedLoopOptions{}.arrival_margin, 0.0);
+  EXPECT_THROW(parseCatchSimulationConfig(withMargin("-1"), "moving"), InputError);
 }
 
 // The report's catch from q_init on the true flight, as a target whose time
