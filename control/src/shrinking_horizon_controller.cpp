@@ -83,7 +83,9 @@ void ShrinkingHorizonController::startPath(const CatchTarget& target, std::share
 
 void ShrinkingHorizonController::regenerate(const CatchTarget& target) {
   const double s_now = std::min(s_old_, 1.0 - 1e-6);
-  path_ = std::make_shared<QuarticPath>(QuarticPath::regenerate(*path_, s_now, target.q_catch));
+  path_ = std::make_shared<QuarticPath>(options_.regeneration_reference == RegenerationReference::kChord
+                                            ? QuarticPath::regenerateTowardsChord(*path_, s_now, target.q_catch)
+                                            : QuarticPath::regenerate(*path_, s_now, target.q_catch));
   if (options_.estimator.kind == PathEstimatorKind::kDiscrete)
     discrete_ = samplePath(*path_, options_.estimator.discrete_samples);
   if (stored_.valid) stored_.mapOntoRegeneratedPath(s_now);

@@ -74,6 +74,24 @@ QuarticPath QuarticPath::regenerate(const GeometricPath& old_path, double s_now,
   return fit(q_start, dq_start, q_end, Eigen::VectorXd::Zero(n), reference);
 }
 
+QuarticPath QuarticPath::regenerateTowardsChord(const GeometricPath& old_path, double s_now,
+                                                const Eigen::VectorXd& q_end, int num_samples) {
+  if (!std::isfinite(s_now) || s_now < 0.0 || s_now >= 1.0) {
+    throw InputError("QuarticPath::regenerateTowardsChord: s_now must be in [0, 1)");
+  }
+  if (num_samples < 3) throw InputError("QuarticPath::regenerateTowardsChord: num_samples must be >= 3");
+  const int n = old_path.dof();
+  if (q_end.size() != n) throw InputError("QuarticPath::regenerateTowardsChord: q_end must have the old path's dim");
+  Eigen::VectorXd q(n), dq(n), ddq(n);
+  old_path.evaluate(s_now, q, dq, ddq);
+  Eigen::MatrixXd reference(num_samples, n);
+  for (int i = 0; i < num_samples; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(num_samples - 1);
+    reference.row(i) = (q + s * (q_end - q)).transpose();
+  }
+  return fit(q, (1.0 - s_now) * dq, q_end, Eigen::VectorXd::Zero(n), reference);
+}
+
 void QuarticPath::evaluateImpl(double s, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> dq,
                                Eigen::Ref<Eigen::VectorXd> ddq) const {
   const auto& c = coefficients_;

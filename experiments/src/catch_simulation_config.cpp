@@ -58,6 +58,15 @@ void readPlant(const YamlReader& node, CatchSimulationConfig& c) {
   checkValid(node, "integration_step", p);
 }
 
+template <class E>
+void readEnum(const YamlReader& node, const std::string& key, E& value) {
+  if (auto name = node.optionalString(key)) {
+    const auto parsed = parseEnum<E>(*name);
+    if (!parsed) node.fail(key, "expected " + enumNameList<E>() + ", got '" + *name + "'");
+    value = *parsed;
+  }
+}
+
 void readMoving(const YamlReader& mv, CatchSimulationConfig& c) {
   mv.rejectUnknownKeys(experiments::keyNames(experiments::loopConfigKeys(), "loop.moving_catch_point"));
   c.moving = true;
@@ -73,6 +82,7 @@ void readMoving(const YamlReader& mv, CatchSimulationConfig& c) {
   if (c.min_observations < 3) mv.fail("min_observations", "must be >= 3");
   c.loop.regeneration_tolerance = mv.optionalDouble("regeneration_tolerance").value_or(c.loop.regeneration_tolerance);
   c.loop.regeneration_min_time = mv.optionalDouble("regeneration_min_time").value_or(c.loop.regeneration_min_time);
+  readEnum(mv, "regeneration_reference", c.loop.regeneration_reference);
   c.loop.retime_target = mv.optionalBool("retime_target").value_or(c.loop.retime_target);
   c.loop.retime_window = mv.optionalDouble("retime_window").value_or(c.loop.retime_window);
   c.loop.camera_period = 1.0 / c.observations.rate;
@@ -159,15 +169,6 @@ void readPathAndBall(const ConfigDocument& document, const RobotDescription& rob
   experiments::PathConfig with_catch = path;
   with_catch.q_catch = ball.plan.q_catch;
   std::tie(c.dq_start, c.dq_end) = with_catch.cubicTangents();
-}
-
-template <class E>
-void readEnum(const YamlReader& node, const std::string& key, E& value) {
-  if (auto name = node.optionalString(key)) {
-    const auto parsed = parseEnum<E>(*name);
-    if (!parsed) node.fail(key, "expected " + enumNameList<E>() + ", got '" + *name + "'");
-    value = *parsed;
-  }
 }
 
 void readLoop(const YamlReader& node, CatchSimulationConfig& c) {
@@ -309,6 +310,8 @@ const std::vector<ConfigKey>& loopConfigKeys() {
       {"loop.moving_catch_point.regeneration_tolerance", "number", "0.01", "m",
        "a catch-point move beyond this regenerates the path"},
       {"loop.moving_catch_point.regeneration_min_time", "number", "0.05", "s", "no regeneration this close to T_catch"},
+      {"loop.moving_catch_point.regeneration_reference", "string", "old_path", "",
+       "a regenerated quartic stays near: old_path (the old path's remainder, the report's) or chord (the straight line to the new catch configuration)"},
       {"loop.moving_catch_point.retime_target", "boolean", "false", "",
        "between regenerations T_catch follows each estimate: when its flight passes nearest the path's catch point"},
       {"loop.moving_catch_point.retime_window", "number", "0.05", "s",

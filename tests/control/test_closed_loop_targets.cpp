@@ -77,14 +77,18 @@ ball: {position: [2.0, 0.0, 0.0], velocity: [-3.15, 0.0, 2.86]}
 solver: conic
 loop:
   arrival_margin: MARGIN
-  moving_catch_point: {retime_target: true, retime_window: 0.03}
+  moving_catch_point: {retime_target: true, retime_window: 0.03, regeneration_reference: REFERENCE}
 )";
-  const auto withMargin = [&](const std::string& margin) {
+  const auto withMargin = [&](const std::string& margin, const std::string& reference = "chord") {
     std::string text = moving;
     text.replace(text.find("MARGIN"), 6, margin);
+    text.replace(text.find("REFERENCE"), 9, reference);
     return text;
   };
   const CatchSimulationConfig config = parseCatchSimulationConfig(withMargin("0.02"), "moving");
+  EXPECT_EQ(config.loop.regeneration_reference, RegenerationReference::kChord);
+  EXPECT_EQ(ClosedLoopOptions{}.regeneration_reference, RegenerationReference::kOldPath);
+  EXPECT_THROW(parseCatchSimulationConfig(withMargin("0.02", "straight"), "moving"), InputError);
   EXPECT_DOUBLE_EQ(config.loop.arrival_margin, 0.02);
   EXPECT_TRUE(config.loop.retime_target);
   EXPECT_DOUBLE_EQ(config.loop.retime_window, 0.03);

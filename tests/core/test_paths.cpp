@@ -83,6 +83,43 @@ TEST(QuarticPath, FifthCoefficientMinimisesTheChange) {
   EXPECT_LT(change(0.0), change(-1e-3));
 }
 
+// The chord variant: the same four conditions, the free direction fitted to
+// the straight line to the new end; after an old path aimed far off it is
+// nearer that line (shorter) than the report's regeneration.
+TEST(QuarticPath, TowardsChordMeetsTheConditionsAndMinimisesTheChangeFromTheLine) {
+  const CubicPath old_path(vec({0.0, 0.0}), vec({3.0, -2.0}), vec({3.0, -2.0}), vec({3.0, -2.0}));
+  const Eigen::VectorXd q_new = vec({0.4, 0.5});
+  const double s_now = 0.02;
+  const QuarticPath path = QuarticPath::regenerateTowardsChord(old_path, s_now, q_new, 30);
+  const Sample start = at(path, 0.0), end = at(path, 1.0), old_now = at(old_path, s_now);
+  EXPECT_LT((start.q - old_now.q).norm(), 1e-13);
+  EXPECT_LT((start.dq - (1.0 - s_now) * old_now.dq).norm(), 1e-13);
+  EXPECT_LT((end.q - q_new).norm(), 1e-13);
+  EXPECT_LT(end.dq.norm(), 1e-13);
+  const auto change = [&](const QuarticPath& p, double epsilon) {
+    double sum = 0.0;
+    for (int i = 0; i < 30; ++i) {
+      const double s = i / 29.0, h = s * s * (1 - s) * (1 - s);
+      const Eigen::VectorXd line = old_now.q + s * (q_new - old_now.q);
+      sum += (at(p, s).q + epsilon * Eigen::VectorXd::Constant(2, h) - line).squaredNorm();
+    }
+    return sum;
+  };
+  EXPECT_LT(change(path, 0.0), change(path, 1e-3));
+  EXPECT_LT(change(path, 0.0), change(path, -1e-3));
+  // Joint-space length: the report's regeneration follows the old path
+  // towards (3, -2) before it turns; the chord variant turns sooner.
+  const QuarticPath report = QuarticPath::regenerate(old_path, s_now, q_new, 30);
+  const auto length = [&](const QuarticPath& p) {
+    double sum = 0.0;
+    for (int i = 0; i < 200; ++i) sum += (at(p, (i + 1) / 200.0).q - at(p, i / 200.0).q).norm();
+    return sum;
+  };
+  EXPECT_LT(length(path), 0.8 * length(report));
+  EXPECT_THROW(QuarticPath::regenerateTowardsChord(old_path, 1.0, q_new), InputError);
+  EXPECT_THROW(QuarticPath::regenerateTowardsChord(old_path, 0.5, vec({1.0})), InputError);
+}
+
 TEST(SplinePath, InterpolatesWithContinuousSecondDerivative) {
   std::mt19937_64 random(3);
   std::normal_distribution<double> normal;

@@ -80,6 +80,15 @@ constexpr std::array<EnumName<ResolvePolicy>, 2> enumNames(ResolvePolicy) {
   return {{{ResolvePolicy::kEverySample, "every_sample"}, {ResolvePolicy::kPerInterval, "per_interval"}}};
 }
 
+/// What a regenerated quartic's free coefficient is fitted to (QuarticPath).
+enum class RegenerationReference {
+  kOldPath,  ///< the old path's remainder (the report's)
+  kChord,    ///< the straight joint-space line to the new catch configuration
+};
+constexpr std::array<EnumName<RegenerationReference>, 2> enumNames(RegenerationReference) {
+  return {{{RegenerationReference::kOldPath, "old_path"}, {RegenerationReference::kChord, "chord"}}};
+}
+
 struct ClosedLoopOptions {
   /// Controller sample time Ts [s], > 0 (250 Hz).
   double sample_time = 4e-3;
@@ -161,6 +170,13 @@ struct ClosedLoopOptions {
   double regeneration_tolerance = 0.01;
   /// No regeneration with less than this time left before T_catch [s], >= 0.
   double regeneration_min_time = 0.05;
+  /// The regenerated quartic's fifth coefficient: kOldPath (the report's)
+  /// keeps the new path near the old one's remainder, which after an early
+  /// estimate far off runs towards a configuration no longer wanted; kChord
+  /// keeps it near the straight line to the new q_catch
+  /// (QuarticPath::regenerateTowardsChord). Both keep q and the joint
+  /// velocity where the arm is.
+  RegenerationReference regeneration_reference = RegenerationReference::kOldPath;
   /// Between regenerations, keep T_catch on the newest estimate: at every
   /// camera frame whose target stays within regeneration_tolerance (or comes
   /// after regeneration_min_time), T_catch becomes the time the new estimated

@@ -45,6 +45,14 @@ class QuarticPath : public GeometricPath {
   /// new q_end (dim n, q'(1) = 0), with num_samples grid points (>= 3).
   static QuarticPath regenerate(const GeometricPath& old_path, double s_now, const Eigen::VectorXd& q_end,
                                 int num_samples = 50);
+  /// The same four conditions, the fifth coefficient fitted to the straight
+  /// joint-space line from q_old(s_now) to q_end instead of the old path's
+  /// remainder. After a first estimate far off (an early, noisy catch
+  /// point), the old path runs towards a configuration the arm no longer
+  /// needs, and a path kept close to it is long; the line keeps the new path
+  /// as short as the carried-over slope allows.
+  static QuarticPath regenerateTowardsChord(const GeometricPath& old_path, double s_now, const Eigen::VectorXd& q_end,
+                                            int num_samples = 50);
 
   int dof() const override { return static_cast<int>(coefficients_.rows()); }
   /// n x 5, column k multiplies s^k.
