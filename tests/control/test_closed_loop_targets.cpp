@@ -149,6 +149,43 @@ TEST(ClosedLoopTargets, RetimedTargetFollowsTheFlightsPassage) {
   }
 }
 
+// A first estimate far off (q_catch 0.6 rad away in every joint), then the
+// true one from t = 0.05 s. The report's regeneration keeps the new path
+// near the old one towards the far configuration: most solves under T_catch
+// fail and the arm ends 0.19 m from the ball. Regenerated towards the chord,
+// the path is short enough: fewer failed solves, less energy, a catch.
+TEST(ClosedLoopTargets, ChordRegenerationRecoversFromAFarFirstEstimate) {
+  const ShiftedTarget scene(0.0);
+  CatchTarget far = scene.target;
+  far.q_catch += Eigen::VectorXd::Constant(6, 0.6);
+  far.position += Eigen::Vector3d(0.0, 0.2, 0.0);
+  ClosedLoopSummary runs[2];
+  for (const RegenerationReference reference : {RegenerationReference::kOldPath, RegenerationReference::kChord}) {
+    PlantSimulator plant(scene.model, PlantOptions{});
+    const auto solver = makeSolver("conic");
+    ClosedLoopSetup setup;
+    setup.controller_model = &scene.model;
+    setup.plant = &plant;
+    setup.q_init = scene.q_init;
+    setup.ball = scene.flight;
+    setup.provider = [&](double t, const Eigen::VectorXd&) -> std::optional<CatchTarget> {
+      return t < 0.05 ? far : scene.target;
+    };
+    ClosedLoopOptions options;
+    options.num_points = 10;
+    options.time_after_catch = 0.02;
+    options.regeneration_reference = reference;
+    const ClosedLoopResult result = runClosedLoop(setup, *solver, options);
+    EXPECT_EQ(result.summary.regenerations, 1);
+    runs[reference == RegenerationReference::kChord ? 1 : 0] = result.summary;
+  }
+  const ClosedLoopSummary &report = runs[0], &chord = runs[1];
+  EXPECT_TRUE(chord.caught) << chord.catch_position_error_m << " m, " << chord.catch_velocity_error << " m/s";
+  EXPECT_LT(chord.catch_position_error_m, report.catch_position_error_m);
+  EXPECT_LT(chord.failed_solves, report.failed_solves);
+  EXPECT_LT(chord.energy, report.energy);
+}
+
 // A target without its flight cannot be retimed: its time is kept.
 TEST(ClosedLoopTargets, TargetWithoutAFlightKeepsItsTime) {
   ShiftedTarget scene(0.008);
