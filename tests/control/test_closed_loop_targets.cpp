@@ -113,7 +113,8 @@ struct ShiftedTarget {
     ball.position = Eigen::Vector3d(2.0, 0.0, 0.0);
     ball.velocity = Eigen::Vector3d(-3.15, 0.0, 2.86);
     flight = BallTrajectory(ball, BallParameters{});
-    const CatchPlan plan = planCatch(model, data, *ik, flight, 0.0, q_init, catchopt::testing::irb120CatchPointOptions());
+    const CatchPlan plan =
+        planCatch(model, data, *ik, flight, 0.0, q_init, catchopt::testing::irb120CatchPointOptions());
     t_true = plan.point.t_catch;
     target.q_catch = plan.q_catch;
     target.t_catch = t_true + late;
