@@ -83,7 +83,9 @@ void ShrinkingHorizonController::startPath(const CatchTarget& target, std::share
 
 void ShrinkingHorizonController::regenerate(const CatchTarget& target) {
   const double s_now = std::min(s_old_, 1.0 - 1e-6);
-  path_ = std::make_shared<QuarticPath>(QuarticPath::regenerate(*path_, s_now, target.q_catch));
+  path_ = std::make_shared<QuarticPath>(options_.regeneration_reference == RegenerationReference::kChord
+                                            ? QuarticPath::regenerateTowardsChord(*path_, s_now, target.q_catch)
+                                            : QuarticPath::regenerate(*path_, s_now, target.q_catch));
   if (options_.estimator.kind == PathEstimatorKind::kDiscrete)
     discrete_ = samplePath(*path_, options_.estimator.discrete_samples);
   if (stored_.valid) stored_.mapOntoRegeneratedPath(s_now);
@@ -225,7 +227,10 @@ void ShrinkingHorizonController::updateProblem(double s_now, double b_init, doub
   settings_.dense_samples = options_.discretization == Discretization::kSafe ? PathParameterSettings{}.dense_samples : 0;
   settings_.velocity_limits = options_.velocity_limits;
   settings_.b_init_speed_slack = options_.b_init_speed_slack;
-  const double remaining = target_.t_catch - t;
+  // The deadline, arrival_margin before T_catch (capped at half the time
+  // left, closed_loop.hpp).
+  const double left = target_.t_catch - t;
+  const double remaining = left - std::min(options_.arrival_margin, 0.5 * std::max(left, 0.0));
   settings_.t_catch.reset();
   if (options_.time_constraint && remaining > 1e-3) settings_.t_catch = remaining;
   const PathParameterData& built = builder_.build(model_, data_, *path_, settings_);
