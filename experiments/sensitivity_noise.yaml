@@ -29,9 +29,9 @@ loop:
     camera_rate: 100.0
     noise_std: 0.005                         # [m] per axis (each cell sets it)
     seed: 1
-    min_observations: 5
+    min_observations: 3
     regeneration_tolerance: 0.01
-    regeneration_min_time: 0.05
+    regeneration_min_time: 0.1
 solver: conic
 sweep:
   combine: product

@@ -77,22 +77,24 @@ ball: {position: [2.0, 0.0, 0.0], velocity: [-3.15, 0.0, 2.86]}
 solver: conic
 loop:
   arrival_margin: MARGIN
-  moving_catch_point: {retime_target: true, retime_window: 0.03, regeneration_reference: REFERENCE}
+  moving_catch_point: {retime_target: false, retime_window: 0.03, regeneration_reference: REFERENCE}
 )";
-  const auto withMargin = [&](const std::string& margin, const std::string& reference = "chord") {
+  // Each key set against its default (chord, retime_target true), so that
+  // a key that did not reach the options fails.
+  const auto withMargin = [&](const std::string& margin, const std::string& reference = "old_path") {
     std::string text = moving;
     text.replace(text.find("MARGIN"), 6, margin);
     text.replace(text.find("REFERENCE"), 9, reference);
     return text;
   };
   const CatchSimulationConfig config = parseCatchSimulationConfig(withMargin("0.02"), "moving");
-  EXPECT_EQ(config.loop.regeneration_reference, RegenerationReference::kChord);
-  EXPECT_EQ(ClosedLoopOptions{}.regeneration_reference, RegenerationReference::kOldPath);
+  EXPECT_EQ(config.loop.regeneration_reference, RegenerationReference::kOldPath);
+  EXPECT_EQ(ClosedLoopOptions{}.regeneration_reference, RegenerationReference::kChord);
   EXPECT_THROW(parseCatchSimulationConfig(withMargin("0.02", "straight"), "moving"), InputError);
   EXPECT_DOUBLE_EQ(config.loop.arrival_margin, 0.02);
-  EXPECT_TRUE(config.loop.retime_target);
+  EXPECT_FALSE(config.loop.retime_target);
   EXPECT_DOUBLE_EQ(config.loop.retime_window, 0.03);
-  EXPECT_FALSE(ClosedLoopOptions{}.retime_target);
+  EXPECT_TRUE(ClosedLoopOptions{}.retime_target);
   EXPECT_EQ(ClosedLoopOptions{}.arrival_margin, 0.0);
   EXPECT_THROW(parseCatchSimulationConfig(withMargin("-1"), "moving"), InputError);
 }

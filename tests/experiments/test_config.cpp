@@ -18,6 +18,7 @@
 #include "catchopt/experiments/config.hpp"
 #include "catchopt/experiments/path_config.hpp"
 #include "catchopt/experiments/calibration_study.hpp"
+#include "catchopt/experiments/catch_study_variants.hpp"
 #include "catchopt/experiments/pareto_study.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "catchopt/experiments/scenario.hpp"
@@ -54,6 +55,10 @@ std::vector<std::string> acceptingReaders(const fs::path& file) {
   if (root.has("calibration")) {
     (void)loadCalibrationSpec(file.string());
     return {"calibration study"};
+  }
+  if (root.has("catch_study")) {
+    (void)loadCatchComparisonSpec(file.string());
+    return {"catch study"};
   }
   const ConfigDocument document = loadConfig(file.string());
   std::vector<std::string> readers;

@@ -35,7 +35,7 @@ struct CatchSimulationConfig {
   bool moving = false;
   BallObservationOptions observations;
   BallEstimatorOptions ball_estimator;
-  int min_observations = 5;  ///< before the first plan (>= 2)
+  int min_observations = 3;  ///< camera frames before the first plan (>= 3)
   ModelScaling plant_scaling;
   PlantOptions plant;
   ClosedLoopOptions loop;

@@ -169,14 +169,19 @@ struct ClosedLoopOptions {
   /// Regenerate the path when the catch point moves by more than this [m], > 0.
   double regeneration_tolerance = 0.01;
   /// No regeneration with less than this time left before T_catch [s], >= 0.
-  double regeneration_min_time = 0.05;
+  /// 0.1 s: a path changed later leaves the arm too little time to brake
+  /// onto the new catch point (docs/closed_loop.md, "Raising the catch rate";
+  /// the report's loop regenerated until 0.05 s before T_catch).
+  double regeneration_min_time = 0.1;
   /// The regenerated quartic's fifth coefficient: kOldPath (the report's)
   /// keeps the new path near the old one's remainder, which after an early
   /// estimate far off runs towards a configuration no longer wanted; kChord
   /// keeps it near the straight line to the new q_catch
   /// (QuarticPath::regenerateTowardsChord). Both keep q and the joint
-  /// velocity where the arm is.
-  RegenerationReference regeneration_reference = RegenerationReference::kOldPath;
+  /// velocity where the arm is. kChord by default: with the first plan made
+  /// after three camera frames, the first estimate is centimetres off, and
+  /// kOldPath then loses the throws that kChord catches (docs/closed_loop.md).
+  RegenerationReference regeneration_reference = RegenerationReference::kChord;
   /// Between regenerations, keep T_catch on the newest estimate: at every
   /// camera frame whose target stays within regeneration_tolerance (or comes
   /// after regeneration_min_time), T_catch becomes the time the new estimated
@@ -185,7 +190,7 @@ struct ClosedLoopOptions {
   /// Without it T_catch keeps the estimate of the last regeneration, whose
   /// timing error (a few ms at 4 m/s: centimetres along the flight) the
   /// path never learns of. false: the report's loop.
-  bool retime_target = false;
+  bool retime_target = true;
   /// Half-width of that search about the old T_catch [s], > 0.
   double retime_window = 0.05;
   /// Camera frame period for the target provider [s], > 0 (100 Hz).
