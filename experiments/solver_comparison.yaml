@@ -9,7 +9,7 @@ sweep:
   parameters:
     torque_limits: [peak, holding]
     objective: [time, energy]
-    solver: [ipopt, nlopt, ceres, reachability, ipm, conic]
+    solver: [ipopt, nlopt, ceres, reachability, ipm, conic, reduced]
     N: [15, 30, 50]
     b_init: {logspace: [1e-4, 10, 6]}
   exclude:
