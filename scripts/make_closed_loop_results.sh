@@ -39,16 +39,20 @@ run moving --config "$moving"
 run time_optimal --config "$cfg" --objective time --solver reachability
 run energy_optimal --config "$cfg" --objective energy
 # Backends in the loop (the report's termination tolerance, 1, in a second set).
-for s in conic ipm ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
+for s in conic reduced ipm ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
 sed 's/termination_tolerance: 0.25/termination_tolerance: 1.0/' "$cfg" > "$out/report_termination.yaml"
 run report_termination --config "$out/report_termination.yaml" --N 15 --ts 0.004
 
-# First-step velocity error of joint 5 per b_init: |qd_err5| of the first sample.
+# First-step velocity error of joint 5 per b_init: |qd_err5| of the first
+# sample the first computed command acts on. closed_loop.yaml takes the
+# default one-sample actuation delay, so that is the second sample (the drives
+# hold q_init in the first, whatever b_init is).
+delay=1
 {
   echo "b_init first_step_qd_err5 max_abs_qd_err5"
   for b in 0 0.5 1 1.5 2 2.5 3 4 6 10; do
-    awk -F, -v b="$b" 'NR==1{for(i=1;i<=NF;i++) if($i=="qd_err5") c=i; next}
-      NR==2{first=$c} {v=$c<0?-$c:$c; if(v>m) m=v} END{printf "%s %g %g\n", b, (first<0?-first:first), m}' \
+    awk -F, -v b="$b" -v row=$((2 + delay)) 'NR==1{for(i=1;i<=NF;i++) if($i=="qd_err5") c=i; next}
+      NR==row{first=$c} {v=$c<0?-$c:$c; if(v>m) m=v} END{printf "%s %g %g\n", b, (first<0?-first:first), m}' \
       "$out/binit_$b/closed_loop.csv"
   done
 } > "$out/binit_sweep.dat"
