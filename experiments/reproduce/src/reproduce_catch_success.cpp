@@ -187,9 +187,6 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
           "(one row per variant and throw), [summary.json](summary.json), [results.sqlite](results.sqlite) (every "
           "cell with its full record, docs/database.md), rates.dat, errors.dat and the gnuplot scripts "
           "catch_rates.gp, catch_errors.gp.\n\n## Not included\n\n"
-          "- Raising the rate: changes to the library's regeneration policy, warm start across a regenerated path, "
-          "termination phase and estimator, and the rate before and after each on the same throws, then a fresh seed. "
-          "These runs are the code as it is, the measurement before any such change.\n"
           "- Ts = 1 ms: every variant runs at the file's 4 ms sample time.\n"
           "- An inverse-kinematics miss cause: an online estimate whose catch point has no IK solution gives the loop "
           "no new target (it keeps the last one), which the loop does not count; " + std::to_string(no_plan) +
@@ -238,8 +235,11 @@ std::vector<Finding> catchSuccess(const Context& context) {
       fixed(100 * spec.settings.mismatch, 0) + " % seeded mismatch of masses, inertias and friction) and noise. A "
       "failed re-solve's cause is the exact oracle's: time (feasible, but not by T_catch), speed, torque, solver. "
       "Every cell is stored as it finishes (results.sqlite); `catchopt catch-study --study experiments/" + study_file +
-      " --out DIR --resume` continues a killed run. Not included: the raised catch rate (the library's changes to the "
-      "regeneration, warm start, termination and estimator), which these runs measure before.";
+      " --out DIR --resume` continues a killed run. The loop is the raised one of docs/closed_loop.md (first plan "
+      "after three frames, regenerated quartics near the chord, T_catch re-timed between regenerations, none in the "
+      "last 0.1 s); a variant that sets the report's regeneration loop (energy_report_loop in experiments/"
+      "catch_success.yaml) measures the rate before that change on the same throws, and docs/closed_loop.md has the "
+      "rate before and after each change.";
   if (context.quick())
     f.quick_note = "--quick runs experiments/catch_success_quick.yaml: " + std::to_string(spec.settings.throws) +
                    " throws instead of the full study's.";
