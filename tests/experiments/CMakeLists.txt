@@ -27,7 +27,8 @@ catchopt_add_test(test_experiments_paths
 if(TARGET catchopt::solver_conic)
   catchopt_add_test(test_random_throw_iterations
     SOURCES test_random_throw_iterations.cpp
-    LIBS catchopt::experiments catchopt::solver_conic catchopt::solvers catchopt::problems catchopt::core)
+    LIBS catchopt::experiments catchopt::solver_reduced catchopt::solver_conic catchopt::solvers catchopt::problems
+         catchopt::core)
 endif()
 # The studies beyond the report (experiments/studies/): root finder, the
 # quick Pareto front and the quick calibration (seconds).
