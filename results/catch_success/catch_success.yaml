@@ -21,3 +21,13 @@ catch_study:
     - {name: time_energy_0.5, set: {objective: time-energy, gamma: 0.5}}
     - {name: time_energy_3, set: {objective: time-energy, gamma: 3}}
     - {name: time_energy_20, set: {objective: time-energy, gamma: 20}}
+    # Energy-optimal under the moving-catch-point loop as it was before the
+    # catch rate was raised (docs/closed_loop.md): the report's regeneration
+    # (quartic near the old path), first plan after five frames, regeneration
+    # until 0.05 s before T_catch, T_catch kept between regenerations.
+    - name: energy_report_loop
+      set:
+        loop.moving_catch_point.min_observations: 5
+        loop.moving_catch_point.regeneration_min_time: 0.05
+        loop.moving_catch_point.regeneration_reference: old_path
+        loop.moving_catch_point.retime_target: false

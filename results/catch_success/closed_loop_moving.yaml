@@ -39,9 +39,11 @@ loop:
     camera_rate: 100.0                       # [Hz]
     noise_std: 0.005                         # [m] per axis
     seed: 7
-    min_observations: 5                      # before the first plan
+    min_observations: 3                      # before the first plan (docs/closed_loop.md: 5 lost the throws with little time to spare)
     regeneration_tolerance: 0.01             # [m] catch-point move that regenerates the path
-    regeneration_min_time: 0.05              # [s] no regeneration this close to T_catch
+    regeneration_min_time: 0.1               # [s] no regeneration this close to T_catch (the report's loop: 0.05)
+    regeneration_reference: chord            # old_path: the report's quartic, near the old path's remainder
+    retime_target: true                      # false: T_catch kept from the last regeneration (the report's loop)
   plant:                                     # the simulated robot
     mass_scale: 1.05                         # link masses +5 % against the controller's model
     inertia_scale: 1.05
