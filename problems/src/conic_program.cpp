@@ -237,18 +237,7 @@ void PathConicView::supportingRows(const PathParameterData& data, int i, const s
     const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
     // Most rows do not cut the polygon: then it stays as it is.
     if (std::all_of(polygon_.begin(), polygon_.end(), [&](const Vertex& v) { return excess(v) <= 0.0; })) continue;
-    clipped_.clear();
-    const std::size_t n = polygon_.size();
-    for (std::size_t v = 0; v < n; ++v) {
-      const Vertex& p = polygon_[v];
-      const Vertex& q = polygon_[(v + 1) % n];
-      const double dp = excess(p), dq = excess(q);
-      if (dp <= 0.0) clipped_.push_back(p);
-      if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
-        const double t = dp / (dp - dq);
-        clipped_.push_back({p.x0 + t * (q.x0 - p.x0), p.x1 + t * (q.x1 - p.x1)});
-      }
-    }
+    clipByHalfPlane(polygon_, plane.c0, plane.c1, plane.rhs, clipped_);
     std::swap(polygon_, clipped_);
     if (polygon_.empty()) return keepAll();  // infeasible here: every row, for the certificate
   }

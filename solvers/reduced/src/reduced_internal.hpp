@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "catchopt/problems/constraint.hpp"
+#include "catchopt/problems/half_plane_polygon.hpp"
 #include "catchopt/problems/path_objective.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 #include "catchopt/solvers/reduced_solver.hpp"
@@ -83,9 +84,7 @@ class ReducedReader {
   struct HalfPlane {
     double c0 = 0.0, c1 = 0.0, rhs = 0.0;
   };
-  struct Vertex {
-    double x0 = 0.0, x1 = 0.0;
-  };
+  using Vertex = PlaneVertex;
   /// Interval i's present row sides into planes_ (unit norm).
   void intervalPlanes(const PathParameterData& data, int i);
   /// Which of planes_ support interval i's polygon (all if it is empty or

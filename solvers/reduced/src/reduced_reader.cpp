@@ -173,19 +173,7 @@ void ReducedReader::supportingPlanes(int i, const double lo[2], const double hi[
 }
 
 bool ReducedReader::clip(const HalfPlane& plane) {
-  const auto excess = [&](const Vertex& v) { return plane.c0 * v.x0 + plane.c1 * v.x1 - plane.rhs; };
-  clipped_.clear();
-  const std::size_t n = polygon_.size();
-  for (std::size_t v = 0; v < n; ++v) {
-    const Vertex& p = polygon_[v];
-    const Vertex& q = polygon_[(v + 1) % n];
-    const double dp = excess(p), dq = excess(q);
-    if (dp <= 0.0) clipped_.push_back(p);
-    if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
-      const double t = dp / (dp - dq);
-      clipped_.push_back({p.x0 + t * (q.x0 - p.x0), p.x1 + t * (q.x1 - p.x1)});
-    }
-  }
+  clipByHalfPlane(polygon_, plane.c0, plane.c1, plane.rhs, clipped_);
   std::swap(polygon_, clipped_);
   return !polygon_.empty();
 }

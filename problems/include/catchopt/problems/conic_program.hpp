@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "catchopt/problems/constraint.hpp"
+#include "catchopt/problems/half_plane_polygon.hpp"
 #include "catchopt/problems/path_objective.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
 
@@ -126,9 +127,7 @@ class PathConicView {
   struct HalfPlane {
     double c0 = 0.0, c1 = 0.0, rhs = 0.0;
   };
-  struct Vertex {
-    double x0 = 0.0, x1 = 0.0;
-  };
+  using Vertex = PlaneVertex;
   /// Which rows exist: the structure update() must find unchanged.
   struct Layout {
     int num_points = 0, num_joints = 0;
