@@ -1,0 +1,57 @@
+#pragma once
+// A backend's session allocates nothing after prepare() and its first solve:
+// updated numbers, warm and cold solves of a shrinking horizon's samples
+// (s_begin, b_init and T_catch moved), for the three objectives. Shared by
+// the allocation tests of the path-parameter backends (conic, reduced).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "catchopt/problems/path_parameter_problems.hpp"
+#include "catchopt/solvers/solver.hpp"
+#include "catchopt/solvers/solver_session.hpp"
+#include "catchopt/test_support/allocation_counter.hpp"
+#include "catchopt/test_support/reference_problems.hpp"
+
+namespace catchopt::testing {
+
+/// report_problem: the report's torque-only problem with T_catch = 0.2 s for
+/// energy and time-energy; otherwise the default problem (speed limits, the
+/// safe scheme, the first convex step of viscous friction), no T_catch.
+inline void expectSessionSolvesAllocateNothing(Solver& solver, bool report_problem) {
+  for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
+    SCOPED_TRACE(std::string(toString(objective)) + (report_problem ? ", report's problem" : ", default problem"));
+    PathParameterSettings settings = report_problem ? torqueOnlySettings() : PathParameterSettings{};
+    if (report_problem && objective != PathObjective::kTime) settings.t_catch = 0.2;
+    auto problem = makePathParameterProblem(referenceData(objective, 30, settings), {objective});
+    std::vector<PathParameterData> samples;
+    for (int k = 1; k <= 3; ++k) {
+      PathParameterSettings next = settings;
+      next.s_begin = 0.01 * k;
+      next.b_init = 0.5 * k;
+      if (next.t_catch) *next.t_catch -= 0.003 * k;
+      samples.push_back(referenceData(objective, 30, next));
+    }
+    auto session = solver.prepare(*problem);
+    SolveResult previous = session->solve();  // sizes the result
+    ASSERT_EQ(previous.status, SolveStatus::kOptimal) << previous.message;
+    for (const PathParameterData& data : samples) {
+      const long before = test::allocationCount();
+      ASSERT_TRUE(problem->update(data));
+      session->setWarmStart(previous);
+      const SolveResult& result = session->solve();
+      const long allocations = test::allocationCount() - before;
+      ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
+      EXPECT_EQ(allocations, 0);
+      session->clearWarmStart();
+      const long before_cold = test::allocationCount();
+      const SolveResult& cold = session->solve();
+      EXPECT_EQ(test::allocationCount() - before_cold, 0);
+      ASSERT_EQ(cold.status, SolveStatus::kOptimal);
+      previous = cold;
+    }
+  }
+}
+
+}  // namespace catchopt::testing
