@@ -153,6 +153,7 @@ ClosedLoopResult runCatch(const CatchSimulationConfig& config, Solver* solver) {
 
   std::unique_ptr<BallObservationGenerator> camera;
   std::unique_ptr<BallTrajectoryEstimator> estimator;
+  int estimates_without_ik = 0;
   if (!config.moving && config.first_path && config.path_fixes_end) {
     setup.target = pathEndTarget(model, *config.first_path, truth, config, setup.message);
   } else if (!config.moving) {
@@ -165,18 +166,25 @@ ClosedLoopResult runCatch(const CatchSimulationConfig& config, Solver* solver) {
     camera = std::make_unique<BallObservationGenerator>(truth, config.observations);
     estimator = std::make_unique<BallTrajectoryEstimator>(estimator_options);
     setup.provider = [&](double t, const Eigen::VectorXd&) -> std::optional<CatchTarget> {
+      // An estimate with a catch point but no IK solution there (ik.reason set
+      // by planCatch) is counted: a miss without a plan is then put down to IK.
       for (const BallObservation& obs : camera->until(t)) estimator->addObservation(obs);
       if (estimator->numObservations() < config.min_observations) return std::nullopt;
       const BallEstimate estimate = estimator->estimate();
       if (!estimate.valid) return std::nullopt;
       const CatchPlan plan = planCatch(model, data, *ik, estimate.trajectory, t, config.q_init, config.catch_point);
-      if (!plan.catchable) return std::nullopt;
+      if (!plan.catchable) {
+        if (plan.point.catchable) ++estimates_without_ik;
+        return std::nullopt;
+      }
       CatchTarget target = toTarget(plan);
       target.flight = estimate.trajectory;
       return target;
     };
   }
-  return runClosedLoop(setup, *solver, config.loop);
+  ClosedLoopResult result = runClosedLoop(setup, *solver, config.loop);
+  result.summary.estimates_without_ik = estimates_without_ik;
+  return result;
 }
 }  // namespace
 

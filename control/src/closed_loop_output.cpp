@@ -54,6 +54,7 @@ std::string closedLoopSummaryJson(const ClosedLoopSummary& s, int indent) {
       j["first_failure"]["b_init_excess"] = s.first_failure_b_init_excess;
   }
   j["solves"] = s.solves;
+  if (s.estimates_without_ik > 0) j["estimates_without_ik"] = s.estimates_without_ik;
   j["regenerations"] = s.regenerations;
   j["t_catch"] = s.t_catch;
   j["final_joint_error_rad"] = s.final_joint_error;

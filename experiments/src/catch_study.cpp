@@ -54,13 +54,17 @@ CatchSimulationConfig throwRun(const CatchSimulationConfig& base, const CatchStu
   return run;
 }
 
-std::string missCause(const ClosedLoopSummary& s, double catch_radius) {
-  if (s.solves == 0) return "estimate_too_late";
+}  // namespace
+
+std::string catchMissCause(const ClosedLoopSummary& s, double catch_radius) {
+  if (s.solves == 0) return s.estimates_without_ik > 0 ? "inverse_kinematics" : "estimate_too_late";
   if (2 * s.failed_solves > s.solves) return "infeasible";
   if (s.catch_position_error_m <= catch_radius) return "arrival_speed";
   if (s.terminated) return "termination";
   return "tracking";
 }
+
+namespace {
 
 void summarize(CatchStudyResult& result, std::vector<double>& step_cpu, double sample_time) {
   result.rate = wilsonInterval(result.caught, result.catchable);
@@ -103,7 +107,7 @@ CatchStudyRecord runCatchStudyThrow(const CatchSimulationConfig& base, const Cat
     if (step_cpu) step_cpu->push_back(sample.step_cpu_ms);
     if (sample.status.rfind("fallback:", 0) == 0) ++record.fallbacks[sample.status.substr(9)];
   }
-  if (!loop.summary.caught) record.miss_cause = missCause(loop.summary, run.loop.catch_radius);
+  if (!loop.summary.caught) record.miss_cause = catchMissCause(loop.summary, run.loop.catch_radius);
   return record;
 }
 

@@ -18,8 +18,8 @@ const std::vector<std::string>& failureCauses() {
   return causes;
 }
 const std::vector<std::string>& missCauses() {
-  static const std::vector<std::string> causes = {"estimate_too_late", "infeasible", "arrival_speed", "termination",
-                                                  "tracking"};
+  static const std::vector<std::string> causes = {"inverse_kinematics", "estimate_too_late", "infeasible",
+                                                  "arrival_speed",      "termination",       "tracking"};
   return causes;
 }
 
@@ -175,8 +175,8 @@ std::string feasibilityTable(const CatchComparison& c) {
 }
 
 std::string missTable(const CatchComparison& c) {
-  std::string t = "| variant | misses | estimate_too_late | infeasible | arrival_speed | termination | tracking | "
-                  "worker errors |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string t = "| variant | misses | inverse_kinematics | estimate_too_late | infeasible | arrival_speed | "
+                  "termination | tracking | worker errors |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const CatchVariantSummary& v : c.variants) {
     t += "| " + v.name + " | " + std::to_string(v.catchable - v.caught);
     for (const std::string& cause : missCauses()) t += " | " + std::to_string(countOf(v.miss_causes, cause));

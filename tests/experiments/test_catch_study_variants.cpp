@@ -10,6 +10,7 @@
 
 #include "../cli/program_run.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/catch_study.hpp"
 #include "catchopt/experiments/catch_study_variants.hpp"
 
 namespace catchopt::experiments {
@@ -79,6 +80,30 @@ TEST(CatchStudyVariants, PairsOnlyThrowsBothVariantsRan) {
   // Nearest rank over 0.01 x 4 and 0.05: median 0.01, p90 the fifth value.
   EXPECT_DOUBLE_EQ(energy.position_median, 0.01);
   EXPECT_DOUBLE_EQ(energy.position_p90, 0.05);
+}
+
+// A miss is put down to one cause, in the order of catch_study.hpp: no plan
+// with an estimate out of IK's reach is "inverse_kinematics", no plan
+// otherwise "estimate_too_late", then most solves failed, arrival speed,
+// termination, tracking.
+TEST(CatchStudyVariants, MissCausesFollowTheirOrder) {
+  ClosedLoopSummary s;
+  s.estimates_without_ik = 2;
+  EXPECT_EQ(catchMissCause(s, 0.02), "inverse_kinematics");
+  s.estimates_without_ik = 0;
+  EXPECT_EQ(catchMissCause(s, 0.02), "estimate_too_late");
+  s.solves = 10;
+  s.failed_solves = 6;
+  s.estimates_without_ik = 3;  // a plan was made: IK lost later is not the cause
+  EXPECT_EQ(catchMissCause(s, 0.02), "infeasible");
+  s.failed_solves = 5;
+  s.catch_position_error_m = 0.015;
+  EXPECT_EQ(catchMissCause(s, 0.02), "arrival_speed");
+  s.catch_position_error_m = 0.03;
+  s.terminated = true;
+  EXPECT_EQ(catchMissCause(s, 0.02), "termination");
+  s.terminated = false;
+  EXPECT_EQ(catchMissCause(s, 0.02), "tracking");
 }
 
 TEST(CatchStudyVariants, BadStudyFilesAreOneLineErrors) {

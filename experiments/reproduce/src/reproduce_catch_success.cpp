@@ -155,9 +155,6 @@ std::string loadAverage() {
 void writeReadme(const Context& context, const fs::path& folder, const Finding& f,
                  const experiments::CatchComparisonSpec& spec, const experiments::CatchComparisonRun& run,
                  const std::string& study_file) {
-  int no_plan = 0;
-  for (const CatchVariantSummary& v : run.comparison.variants)
-    no_plan += v.miss_causes.count("estimate_too_late") ? v.miss_causes.at("estimate_too_late") : 0;
   const double per_cell = run.sweep.ran > 0 ? run.sweep.worker_s / static_cast<double>(run.sweep.ran) : NAN;
   std::string text =
       "# " + f.title + "\n\nMade by `scripts/make_catch_success_results.sh` (`catchopt reproduce " +
@@ -178,9 +175,8 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
           std::string(toString(f.verdict)) + "** (rule: " + f.rule + ")\n";
   if (!f.quick_note.empty()) text += "- **Quick run:** " + f.quick_note + "\n";
   text += "\n" + f.explanation + "\n\n## Tables\n\n" + f.details.front() +
-          "\nMiss causes (experiments/catch_study.hpp): estimate_too_late, no plan before the ball came (an online "
-          "estimate whose catch point has no inverse-kinematics solution yields no plan and lands here too: the loop "
-          "does not report it apart); infeasible, most re-solves failed; arrival_speed, within the 20 mm radius but "
+          "\nMiss causes (experiments/catch_study.hpp): inverse_kinematics, no plan, and some online estimate's catch "
+          "point had no inverse-kinematics solution; estimate_too_late, no plan before the ball came; infeasible, most re-solves failed; arrival_speed, within the 20 mm radius but "
           "faster than 0.1 m/s; termination, the termination phase ended off the ball; tracking, otherwise.\n\n"
           "![catch rates](catch_rates.png)\n\n![position errors](catch_errors.png)\n\nFiles: "
           "[variants.md](variants.md), [variants.csv](variants.csv) (one row per variant), [records.csv](records.csv) "
@@ -188,9 +184,6 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
           "cell with its full record, docs/database.md), rates.dat, errors.dat and the gnuplot scripts "
           "catch_rates.gp, catch_errors.gp.\n\n## Not included\n\n"
           "- Ts = 1 ms: every variant runs at the file's 4 ms sample time.\n"
-          "- An inverse-kinematics miss cause: an online estimate whose catch point has no IK solution gives the loop "
-          "no new target (it keeps the last one), which the loop does not count; " + std::to_string(no_plan) +
-          " runs over all variants had no plan at all (estimate_too_late), where such a loss would show.\n"
           "- The drives' torque limits are not varied with the plant (masses, inertias and friction are).\n";
   writeText(folder / "README.md", text);
   fs::copy_file(context.experiment(study_file), folder / study_file, fs::copy_options::overwrite_existing);

@@ -289,6 +289,10 @@ struct ClosedLoopSummary {
   int steps_over_sample_time = 0;
   int solves = 0;
   int failed_solves = 0;
+  /// Camera estimates (moving catch point) whose catch point had no inverse
+  /// kinematics solution: each left the target as it was (filled by
+  /// simulateCatch; in the JSON summary only when non-zero).
+  int estimates_without_ik = 0;
   /// Failed solves replaced by the least-time motion (least_time_fallback).
   int least_time_fallbacks = 0;
   /// Failed solves by cause (ClosedLoopSample::failure_cause), zero counts left out.

@@ -14,6 +14,8 @@
 // own measurement and camera noise seeds.
 //
 // A miss is put down to one cause, in this order:
+//   inverse_kinematics the loop never solved, and some estimate's catch point
+//                      had no inverse-kinematics solution;
 //   estimate_too_late  the loop never solved (no plan before the ball came);
 //   infeasible         most solves of the run failed (fallbacks);
 //   arrival_speed      the tool was within the catch radius, but too fast;
@@ -82,6 +84,9 @@ Throw studyThrow(const CatchStudySettings& settings, int index);
 /// runCatchStudy makes for that throw.
 CatchStudyRecord runCatchStudyThrow(const CatchSimulationConfig& base, const CatchStudySettings& settings, int index,
                                     const Throw& ball, std::vector<double>* step_cpu = nullptr);
+
+/// The cause of a missed catch, by the order above.
+std::string catchMissCause(const ClosedLoopSummary& summary, double catch_radius);
 
 /// Runs the study on base (its ball is replaced throw by throw). progress,
 /// if given, is called after every throw. Throws InputError on invalid
