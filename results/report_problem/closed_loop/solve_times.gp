@@ -11,6 +11,7 @@ plot 'backend_ceres/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column(
      'backend_ipm/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'backend_ipm (ipm)', \
      'backend_ipopt/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'backend_ipopt (ipopt)', \
      'backend_nlopt/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'backend_nlopt (nlopt)', \
+     'backend_reduced/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'backend_reduced (reduced)', \
      'binit_2.5/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'binit_2.5 (conic)', \
      'binit_3/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'binit_3 (conic)', \
      'moving/closed_loop.csv' using 't':(column('solve_ms') > 0 ? column('solve_cpu_ms') : NaN) with points pt 7 ps 0.4 title 'moving (conic)', \
