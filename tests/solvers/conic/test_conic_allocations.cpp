@@ -10,7 +10,7 @@ namespace {
 
 TEST(ConicAllocations, SessionSolvesAllocateNothing) {
   ConicSolver conic;
-  testing::expectSessionSolvesAllocateNothing(conic, /*report_problem=*/true);
+  EXPECT_EQ(testing::sessionSolveAllocations(conic, /*report_problem=*/true), 0);
 }
 
 }  // namespace

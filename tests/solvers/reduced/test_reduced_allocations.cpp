@@ -13,7 +13,7 @@ namespace {
 TEST(ReducedAllocations, SessionSolvesAllocateNothing) {
   for (const bool report_problem : {true, false}) {
     ReducedSolver reduced;
-    testing::expectSessionSolvesAllocateNothing(reduced, report_problem);
+    EXPECT_EQ(testing::sessionSolveAllocations(reduced, report_problem), 0) << (report_problem ? "report's problem" : "default problem");
   }
 }
 

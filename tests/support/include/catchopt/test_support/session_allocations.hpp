@@ -1,5 +1,5 @@
 #pragma once
-// A backend's session allocates nothing after prepare() and its first solve:
+// Whether a backend's session allocates nothing after prepare() and its first solve:
 // updated numbers, warm and cold solves of a shrinking horizon's samples
 // (s_begin, b_init and T_catch moved), for the three objectives. Shared by
 // the allocation tests of the path-parameter backends (conic, reduced).
@@ -16,10 +16,13 @@
 
 namespace catchopt::testing {
 
+/// The allocations made by the updates and solves after each objective's
+/// first solve, summed (a failed solve is a test failure of its own).
 /// report_problem: the report's torque-only problem with T_catch = 0.2 s for
 /// energy and time-energy; otherwise the default problem (speed limits, the
 /// safe scheme, the first convex step of viscous friction), no T_catch.
-inline void expectSessionSolvesAllocateNothing(Solver& solver, bool report_problem) {
+inline long sessionSolveAllocations(Solver& solver, bool report_problem) {
+  long total = 0;
   for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
     SCOPED_TRACE(std::string(toString(objective)) + (report_problem ? ", report's problem" : ", default problem"));
     PathParameterSettings settings = report_problem ? torqueOnlySettings() : PathParameterSettings{};
@@ -35,23 +38,23 @@ inline void expectSessionSolvesAllocateNothing(Solver& solver, bool report_probl
     }
     auto session = solver.prepare(*problem);
     SolveResult previous = session->solve();  // sizes the result
-    ASSERT_EQ(previous.status, SolveStatus::kOptimal) << previous.message;
+    EXPECT_EQ(previous.status, SolveStatus::kOptimal) << previous.message;
     for (const PathParameterData& data : samples) {
       const long before = test::allocationCount();
-      ASSERT_TRUE(problem->update(data));
+      EXPECT_TRUE(problem->update(data));
       session->setWarmStart(previous);
       const SolveResult& result = session->solve();
-      const long allocations = test::allocationCount() - before;
-      ASSERT_EQ(result.status, SolveStatus::kOptimal) << result.message;
-      EXPECT_EQ(allocations, 0);
+      total += test::allocationCount() - before;
+      EXPECT_EQ(result.status, SolveStatus::kOptimal) << result.message;
       session->clearWarmStart();
       const long before_cold = test::allocationCount();
       const SolveResult& cold = session->solve();
-      EXPECT_EQ(test::allocationCount() - before_cold, 0);
-      ASSERT_EQ(cold.status, SolveStatus::kOptimal);
+      total += test::allocationCount() - before_cold;
+      EXPECT_EQ(cold.status, SolveStatus::kOptimal) << cold.message;
       previous = cold;
     }
   }
+  return total;
 }
 
 }  // namespace catchopt::testing
