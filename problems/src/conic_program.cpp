@@ -118,21 +118,27 @@ void PathConicView::placeVariables() {
   pack_tau_.resize(nq);
 }
 
-void PathConicView::energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const {
+void intervalEnergyTorque(const PathParameterData& data, int i, Eigen::Ref<Eigen::MatrixXd> coef,
+                          Eigen::Ref<Eigen::VectorXd> offset) {
   // tau = m a + c (b_i + b_{i+1}) / 2 + g, a = (b_{i+1} - b_i) / (2 ds): the
-  // NLP view's energy torque (path_parameter_nlp.cpp, fillInterval).
-  const double ds = data_.ds;
-  coef.col(0) = -data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
-  coef.col(1) = data_.m_mid.col(i) / (2.0 * ds) + 0.5 * data_.c_mid.col(i);
-  offset = data_.g_mid.col(i);
-  if (data_.hasViscousFriction()) {
-    const double x_ref = 0.5 * (data_.viscous_reference[i] + data_.viscous_reference[i + 1]);
-    const double x_hi = 0.5 * (data_.viscous_trust_upper[i] + data_.viscous_trust_upper[i + 1]);
+  // NLP view's energy torque (path_parameter_nlp.cpp, fillInterval), plus
+  // fv sqrt(b_mid) by its tangent at the midpoint reference.
+  const double ds = data.ds;
+  coef.col(0) = -data.m_mid.col(i) / (2.0 * ds) + 0.5 * data.c_mid.col(i);
+  coef.col(1) = data.m_mid.col(i) / (2.0 * ds) + 0.5 * data.c_mid.col(i);
+  offset = data.g_mid.col(i);
+  if (data.hasViscousFriction()) {
+    const double x_ref = 0.5 * (data.viscous_reference[i] + data.viscous_reference[i + 1]);
+    const double x_hi = 0.5 * (data.viscous_trust_upper[i] + data.viscous_trust_upper[i + 1]);
     const ViscousBound tangent = viscousBound(1.0, true, x_ref, x_hi);
-    coef.col(0) += 0.5 * tangent.pieces[0].slope * data_.fv_mid.col(i);
-    coef.col(1) += 0.5 * tangent.pieces[0].slope * data_.fv_mid.col(i);
-    offset += tangent.pieces[0].offset * data_.fv_mid.col(i);
+    coef.col(0) += 0.5 * tangent.pieces[0].slope * data.fv_mid.col(i);
+    coef.col(1) += 0.5 * tangent.pieces[0].slope * data.fv_mid.col(i);
+    offset += tangent.pieces[0].offset * data.fv_mid.col(i);
   }
+}
+
+void PathConicView::energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const {
+  intervalEnergyTorque(data_, i, coef, offset);
 }
 
 // Writes the rows of G and h: while sizing, collects triplets and h; while

@@ -125,6 +125,24 @@ struct ShiftedTarget {
   }
 };
 
+// The loop on scene's constant target (conic, N = 10), with or without
+// retiming, the true flight given to the loop or not.
+ClosedLoopResult runShiftedTarget(const ShiftedTarget& scene, bool retime, bool with_ball) {
+  PlantSimulator plant(scene.model, PlantOptions{});
+  const auto solver = makeSolver("conic");
+  ClosedLoopSetup setup;
+  setup.controller_model = &scene.model;
+  setup.plant = &plant;
+  setup.q_init = scene.q_init;
+  if (with_ball) setup.ball = scene.flight;
+  setup.provider = [&](double, const Eigen::VectorXd&) -> std::optional<CatchTarget> { return scene.target; };
+  ClosedLoopOptions options;
+  options.num_points = 10;
+  options.time_after_catch = 0.02;
+  options.retime_target = retime;
+  return runClosedLoop(setup, *solver, options);
+}
+
 // A provider that repeats one target (never moved: no regeneration). With
 // retime_target the loop's T_catch becomes the time the flight passes the
 // catch point (the catch point lies on the flight: the heuristic's own
@@ -132,19 +150,7 @@ struct ShiftedTarget {
 TEST(ClosedLoopTargets, RetimedTargetFollowsTheFlightsPassage) {
   for (const bool retime : {false, true}) {
     const ShiftedTarget scene(0.008);
-    PlantSimulator plant(scene.model, PlantOptions{});
-    const auto solver = makeSolver("conic");
-    ClosedLoopSetup setup;
-    setup.controller_model = &scene.model;
-    setup.plant = &plant;
-    setup.q_init = scene.q_init;
-    setup.ball = scene.flight;
-    setup.provider = [&](double, const Eigen::VectorXd&) -> std::optional<CatchTarget> { return scene.target; };
-    ClosedLoopOptions options;
-    options.num_points = 10;
-    options.time_after_catch = 0.02;
-    options.retime_target = retime;
-    const ClosedLoopResult result = runClosedLoop(setup, *solver, options);
+    const ClosedLoopResult result = runShiftedTarget(scene, retime, /*with_ball=*/true);
     EXPECT_EQ(result.summary.regenerations, 0);
     const double expected = retime ? scene.t_true : scene.t_true + 0.008;
     EXPECT_NEAR(result.final_target.t_catch, expected, 1e-6) << "retime " << retime;
@@ -193,18 +199,7 @@ TEST(ClosedLoopTargets, ChordRegenerationRecoversFromAFarFirstEstimate) {
 TEST(ClosedLoopTargets, TargetWithoutAFlightKeepsItsTime) {
   ShiftedTarget scene(0.008);
   scene.target.flight.reset();
-  PlantSimulator plant(scene.model, PlantOptions{});
-  const auto solver = makeSolver("conic");
-  ClosedLoopSetup setup;
-  setup.controller_model = &scene.model;
-  setup.plant = &plant;
-  setup.q_init = scene.q_init;
-  setup.provider = [&](double, const Eigen::VectorXd&) -> std::optional<CatchTarget> { return scene.target; };
-  ClosedLoopOptions options;
-  options.num_points = 10;
-  options.time_after_catch = 0.02;
-  options.retime_target = true;
-  const ClosedLoopResult result = runClosedLoop(setup, *solver, options);
+  const ClosedLoopResult result = runShiftedTarget(scene, /*retime=*/true, /*with_ball=*/false);
   EXPECT_NEAR(result.final_target.t_catch, scene.t_true + 0.008, 1e-12);
 }
 

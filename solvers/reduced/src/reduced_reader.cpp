@@ -15,7 +15,7 @@
 #include <limits>
 #include <span>
 
-#include "catchopt/problems/viscous_friction.hpp"
+#include "catchopt/problems/conic_program.hpp"
 #include "reduced_internal.hpp"
 
 namespace catchopt::detail::reduced {
@@ -221,22 +221,8 @@ void ReducedReader::emitPlanes(int i, const Interval& interval, ReducedProgram& 
 }
 
 void ReducedReader::energyTerms(const PathParameterData& data, int i, Interval& interval) const {
-  // The NLP view's energy torque (path_parameter_nlp.cpp, fillInterval; the
-  // conic view's energyTorque): tau = m a + c (b_i + b_{i+1}) / 2 + g with
-  // a = (b_{i+1} - b_i) / (2 ds), plus fv sqrt(b_mid) by its tangent at the
-  // midpoint reference with viscous data.
-  const double ds = data.ds;
-  tau_coef_.col(0) = -data.m_mid.col(i) / (2.0 * ds) + 0.5 * data.c_mid.col(i);
-  tau_coef_.col(1) = data.m_mid.col(i) / (2.0 * ds) + 0.5 * data.c_mid.col(i);
-  tau_offset_ = data.g_mid.col(i);
-  if (data.hasViscousFriction()) {
-    const double x_ref = 0.5 * (data.viscous_reference[i] + data.viscous_reference[i + 1]);
-    const double x_hi = 0.5 * (data.viscous_trust_upper[i] + data.viscous_trust_upper[i + 1]);
-    const ViscousBound tangent = viscousBound(1.0, true, x_ref, x_hi);
-    tau_coef_.col(0) += 0.5 * tangent.pieces[0].slope * data.fv_mid.col(i);
-    tau_coef_.col(1) += 0.5 * tangent.pieces[0].slope * data.fv_mid.col(i);
-    tau_offset_ += tangent.pieces[0].offset * data.fv_mid.col(i);
-  }
+  // The energy's torque, affine in (b_i, b_{i+1}), as the conic view states it.
+  intervalEnergyTorque(data, i, tau_coef_, tau_offset_);
   // v = tau / tau_max = o + g0 u0 + g1 u1 (constant ends folded into o):
   // q = ||v||^2 = q0 + 2 l^T u + u^T Q u.
   for (int j = 0; j < num_joints_; ++j) {

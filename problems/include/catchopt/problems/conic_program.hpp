@@ -84,6 +84,14 @@ struct ConicProgram {
   std::string invalidReason() const;
 };
 
+/// The energy's torque on interval i as an affine map of (b_i, b_{i+1}):
+/// tau = coef.col(0) b_i + coef.col(1) b_{i+1} + offset (the NLP view's
+/// midpoint torque, path_parameter_nlp.cpp; with viscous data its tangent at
+/// the midpoint reference). coef: nq x 2, offset: nq. The one statement of it
+/// for every view and backend that writes the energy in b.
+void intervalEnergyTorque(const PathParameterData& data, int i, Eigen::Ref<Eigen::MatrixXd> coef,
+                          Eigen::Ref<Eigen::VectorXd> offset);
+
 /// The conic view of one path-parameter problem: built once for a
 /// structure, its numbers replaced by update() without allocating.
 class PathConicView {
