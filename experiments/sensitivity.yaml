@@ -1,7 +1,7 @@
 description: >
   Sensitivity of the energy-optimal catch (beyond the report, which names
   model-plant mismatch as a reason for its online feedback): the closed
-  loop of experiments/closed_loop.yaml under the toolkit's defaults (conic
+  loop of experiments/closed_loop.yaml under the toolkit's defaults (reduced
   backend, N = 15, Ts = 4 ms, speed limits, safe discretization, viscous
   friction in the optimizer) catches the report's ball and 10 seeded random
   throws while the simulated robot differs from the controller's model by
@@ -32,7 +32,9 @@ loop:
   catch_radius: 0.02
   rest_speed: 0.1
   plant: {}                                  # the controller's own model (each cell sets it)
-solver: conic
+solver: reduced                              # interior point in b alone, tridiagonal Newton matrix (docs/backends.md)
+reduced:
+  conic_fallback: false                      # a failed re-solve ends in the verified least-time motion: no certificate needed
 sweep:
   combine: product
   parameters:

@@ -32,7 +32,9 @@ loop:
     min_observations: 3
     regeneration_tolerance: 0.01
     regeneration_min_time: 0.1
-solver: conic
+solver: reduced                              # interior point in b alone, tridiagonal Newton matrix (docs/backends.md)
+reduced:
+  conic_fallback: false                      # a failed re-solve ends in the verified least-time motion: no certificate needed
 sweep:
   combine: product
   parameters:

@@ -189,6 +189,7 @@ ClosedLoopResult PlantLoop::run() {
   const double ts = options_.sample_time;
   plant_.reset(setup_.q_init, Eigen::VectorXd::Zero(n_), 0.0);
   controller_.hold(setup_.q_init);
+  controller_.prepareSession(setup_.q_init);  // set-up before the run, not in a sample
   if (setup_.target) {
     if (setup_.first_path) {
       controller_.startPath(*setup_.target, setup_.first_path);

@@ -81,6 +81,31 @@ void ShrinkingHorizonController::startPath(const CatchTarget& target, std::share
   mode_ = ControllerMode::kTrack;
 }
 
+void ShrinkingHorizonController::prepareSession(const Eigen::VectorXd& q_from) {
+  // The stand-in: a short cubic with a deadline it meets, so that the
+  // problem has the structure of the run's first plan (T_catch included).
+  const Eigen::VectorXd q_to = q_from.array() + 0.1;
+  path_ = std::make_shared<CubicPath>(q_from, q_to, q_to - q_from, q_to - q_from);
+  target_ = CatchTarget{};
+  target_.t_catch = 1.0;
+  try {
+    updateProblem(0.0, 0.0, 0.0);
+    session_->clearWarmStart();
+    const SolveResult& result = session_->solve();
+    if (result.hasSolution() && result.x.size() == problem_->numVariables()) {
+      // The verifier's storage too (the first plan verifies its optimum).
+      problem_->unpack(result.x, solution_a_, solution_b_);
+      verifyPathSolution(problem_->pathConstraints(), problem_->data(), problem_->objectiveSpec(), solution_a_,
+                         solution_b_, VerificationTolerances{}, verification_);
+    }
+  } catch (const InputError&) {
+    problem_.reset();  // the first plan sets up instead
+    session_.reset();
+  }
+  path_.reset();
+  target_ = CatchTarget{};
+}
+
 void ShrinkingHorizonController::regenerate(const CatchTarget& target) {
   const double s_now = std::min(s_old_, 1.0 - 1e-6);
   path_ = std::make_shared<QuarticPath>(options_.regeneration_reference == RegenerationReference::kChord
@@ -258,14 +283,17 @@ void ShrinkingHorizonController::linearizeViscousFriction(const PathParameterDat
     // onto the new grid as the warm start is.
     for (int i = 0; i < N; ++i) viscous_reference_[i] = std::max(0.0, stored_.bAt(built.gridPoint(i)));
   } else {
-    // No solution yet: the least-time profile of the exact problem (the
-    // reachability analysis re-linearized at its own profile, O(N) per
-    // pass) is the first reference. Every optimum of the path lies below
-    // it, so within the chords' trust region, and one convex solve around
-    // it is conservative; the later samples move the reference to the
-    // solution, one linearization each. The full offline programme (several
-    // cold solves) is the fallback where the analysis finds nothing.
-    const TimeOptimalProfile least_time = computeRelinearizedTimeOptimalProfile(built);
+    // No solution yet: the least-time profile (the reachability analysis
+    // re-linearized at its own profile, O(N) per pass) is the first
+    // reference. Every optimum lies below it, well within the chords' trust
+    // region (4 b_ref), and one convex solve around any reference is
+    // conservative; the later samples move the reference to the solution,
+    // one linearization each. Two linearizations, not the analysis' own
+    // convergence (four on the shipped throws): this runs inside the sample
+    // of the first plan, and the reference only places the bound. The full
+    // offline programme (several cold solves) is the fallback where the
+    // analysis finds nothing.
+    const TimeOptimalProfile least_time = computeRelinearizedTimeOptimalProfile(built, {}, 2, 1e-6);
     if (least_time.report.feasible && least_time.b.size() == N) {
       viscous_reference_ = least_time.b;
     } else {
@@ -318,6 +346,12 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   SolveStatus status = SolveStatus::kInvalidProblem;
   try {
     updateProblem(s_now, b_init, t);
+    if (late_last_step_ && options_.least_time_fallback && leastTimeIfLate(s_now, t, sample)) {
+      sample.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+      sample.solve_cpu_ms = 1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+      if (sample.solve_ms > 1e3 * options_.sample_time) ++solves_over_sample_time_;
+      return true;
+    }
     prepareWarmStart();
     static const Eigen::VectorXd kProblemsOwnStart;
     result = &session_->solve(use_x0_ ? x0_ : kProblemsOwnStart);
@@ -343,10 +377,12 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
   sample.solve_cpu_ms = 1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   ++solves_;
   if (sample.solve_ms > 1e3 * options_.sample_time) ++solves_over_sample_time_;
+  late_last_step_ = false;
   if (status != SolveStatus::kOptimal || !verified) {
     ++failed_solves_;
     sample.status = "fallback:" + std::string(toString(status));
     diagnoseFailure(s_now, t, sample);
+    late_last_step_ = sample.failure_cause == toString(FailureCause::kTime);
     if (options_.least_time_fallback && problem_ && problem_->data().t_catch && solveLeastTime(sample)) {
       sample.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
       sample.solve_cpu_ms = 1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -366,16 +402,32 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
 void ShrinkingHorizonController::diagnoseFailure(double s_now, double t, ClosedLoopSample& sample) {
   // Before the fallback: the cause is about the problem the backend failed
   // on, whatever replaces its answer. O(N J^2), on failures only.
+  // The least-time profile serves both the diagnosis and the fallback.
   FailureDiagnosis diagnosis;
-  if (problem_) diagnosis = diagnoseFailedSolve(problem_->pathConstraints(), problem_->data(), relaxed_data_);
-  sample.failure_cause = problem_ ? std::string(toString(diagnosis.cause)) : "unposed";
-  sample.failure_b_init_excess = diagnosis.b_init_excess;
-  ++failure_causes_[static_cast<std::size_t>(diagnosis.cause)];
+  least_time_a_.resize(0);
+  least_time_b_.resize(0);
+  if (problem_) {
+    const TimeOptimalProfile least_time = computeTimeOptimalProfile(problem_->pathConstraints(), problem_->data());
+    diagnosis = diagnoseFailedSolve(least_time, problem_->pathConstraints(), problem_->data(), relaxed_data_);
+    if (least_time.report.feasible && std::isfinite(least_time.duration)) {
+      least_time_a_ = least_time.a;
+      least_time_b_ = least_time.b;
+    }
+  }
+  countFailure(static_cast<std::size_t>(diagnosis.cause), problem_ ? std::string(toString(diagnosis.cause)) : "unposed",
+               diagnosis.b_init_excess, s_now, t, sample);
+}
+
+void ShrinkingHorizonController::countFailure(std::size_t cause, const std::string& name, double b_init_excess,
+                                              double s_now, double t, ClosedLoopSample& sample) {
+  sample.failure_cause = name;
+  sample.failure_b_init_excess = b_init_excess;
+  ++failure_causes_[cause];
   if (first_failure_cause_.empty()) {
     first_failure_t_ = t;
     first_failure_s_ = s_now;
-    first_failure_excess_ = diagnosis.b_init_excess;
-    first_failure_cause_ = sample.failure_cause;
+    first_failure_excess_ = b_init_excess;
+    first_failure_cause_ = name;
   }
 }
 
@@ -394,12 +446,40 @@ bool ShrinkingHorizonController::solveLeastTime(ClosedLoopSample& sample) {
   // The least-time profile under the very rows the failed solve had (the
   // reachability analysis is exact on them), checked by the verifier on the
   // same data without T_catch: every torque and speed limit must hold.
-  const TimeOptimalProfile profile = computeTimeOptimalProfile(problem_->pathConstraints(), problem_->data());
-  if (!profile.report.feasible || !std::isfinite(profile.duration)) return false;
+  // The profile diagnoseFailure computed on this very problem.
+  if (least_time_b_.size() == 0) return false;
+  solution_a_ = least_time_a_;
+  solution_b_ = least_time_b_;
+  return acceptLeastTime(sample);
+}
+
+bool ShrinkingHorizonController::leastTimeIfLate(double s_now, double t, ClosedLoopSample& sample) {
+  // The reachability analysis is exact on the problem's rows: a least time
+  // above T_catch proves the problem infeasible (the same verdict, and the
+  // same fallback, a backend's failure would end in), at the cost of the
+  // fallback alone. Followed along, the least-time motion usually stays late
+  // until the catch; a plan that is on time again is solved as usual.
+  const TimeOptimalProfile least_time = computeTimeOptimalProfile(problem_->pathConstraints(), problem_->data());
+  if (!least_time.report.feasible || !least_time.optimality_certified || !least_time.exceeds_t_catch) return false;
+  solution_a_ = least_time.a;
+  solution_b_ = least_time.b;
+  // Not the backend's "infeasible": the oracle's proof, without a solve.
+  sample.status = "fallback:exceeds_t_catch";
+  if (!acceptLeastTime(sample)) {
+    sample.status.clear();
+    late_last_step_ = false;  // nothing stored: this step and the next solve as usual
+    return false;
+  }
+  ++solves_;
+  ++failed_solves_;
+  countFailure(static_cast<std::size_t>(FailureCause::kTime), std::string(toString(FailureCause::kTime)),
+               std::numeric_limits<double>::quiet_NaN(), s_now, t, sample);
+  return true;
+}
+
+bool ShrinkingHorizonController::acceptLeastTime(ClosedLoopSample& sample) {
   relaxed_data_ = problem_->data();
   relaxed_data_.t_catch.reset();
-  solution_a_ = profile.a;
-  solution_b_ = profile.b;
   verifyPathSolution(problem_->pathConstraints(), relaxed_data_, problem_->objectiveSpec(), solution_a_, solution_b_,
                      VerificationTolerances{}, verification_);
   if (!verification_.passed) return false;

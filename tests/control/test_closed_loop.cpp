@@ -118,10 +118,12 @@ class FailingSolver : public Solver {
 };
 
 TEST(ClosedLoop, SurvivesForcedSolverFailures) {
-  FailingSolver solver(10, 19);
+  // Call 0 is the stand-in solve before the run (prepareSession), which
+  // the loop does not count: calls 11-20 are the loop's 11th to 20th solves.
+  FailingSolver solver(11, 20);
   const ClosedLoopResult result = simulateCatch(perfect(), &solver);
   EXPECT_EQ(result.summary.failed_solves, 10);
-  EXPECT_EQ(result.summary.solves, solver.calls());
+  EXPECT_EQ(result.summary.solves + 1, solver.calls());
   int fallbacks = 0;
   for (const auto& sample : result.samples) fallbacks += sample.status.rfind("fallback:", 0) == 0;
   EXPECT_EQ(fallbacks, 10);
@@ -161,6 +163,28 @@ TEST(ClosedLoop, TheLeastTimeFallbackReplacesEveryFailedSolve) {
   EXPECT_EQ(result.summary.failed_solves, result.summary.solves);
   EXPECT_EQ(result.summary.least_time_fallbacks, result.summary.failed_solves);
   EXPECT_LT(result.summary.final_joint_error, 0.05);
+}
+
+TEST(ClosedLoop, ALateProblemIsSettledByTheOracleWithoutTheBackend) {
+  // A deadline of half the time left (arrival_margin above it is capped
+  // there), which the arm mostly cannot meet: after a solve failed by time,
+  // a step whose least time (the exact oracle) exceeds T_catch is settled by
+  // the least-time motion without a call of the backend; the steps on time
+  // again are solved. Call 0 is the stand-in solve before the run.
+  CatchSimulationConfig config = perfect();
+  config.loop.arrival_margin = 10.0;
+  FailingSolver counting(-1, -1);
+  const ClosedLoopResult result = simulateCatch(config, &counting);
+  int settled_by_oracle = 0;
+  for (const auto& sample : result.samples) {
+    if (sample.status != "fallback:exceeds_t_catch+least_time") continue;
+    ++settled_by_oracle;
+    EXPECT_EQ(sample.failure_cause, "time");
+  }
+  EXPECT_GT(settled_by_oracle, result.summary.solves / 2);
+  EXPECT_EQ(counting.calls(), 1 + result.summary.solves - settled_by_oracle);
+  EXPECT_EQ(result.summary.failure_causes, (std::map<std::string, int>{{"time", result.summary.failed_solves}}));
+  EXPECT_EQ(result.summary.least_time_fallbacks, result.summary.failed_solves);
 }
 
 void expectRefused(const std::string& yaml, const std::string& fragment) {

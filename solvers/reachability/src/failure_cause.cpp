@@ -7,10 +7,14 @@ namespace catchopt {
 
 FailureDiagnosis diagnoseFailedSolve(const PathConstraintSet& constraints, const PathParameterData& data,
                                      PathParameterData& scratch) {
+  return diagnoseFailedSolve(computeTimeOptimalProfile(constraints, data), constraints, data, scratch);
+}
+
+FailureDiagnosis diagnoseFailedSolve(const TimeOptimalProfile& least_time, const PathConstraintSet& constraints,
+                                     const PathParameterData& data, PathParameterData& scratch) {
   // The greedy pass gives the least time of the problem's limits (T_catch is
   // not among the reachability rows); it is certified optimal on the
   // problems the builder makes, so T above T_catch means no motion meets it.
-  const TimeOptimalProfile least_time = computeTimeOptimalProfile(constraints, data);
   FailureDiagnosis diagnosis;
   if (least_time.report.feasible) {
     diagnosis.cause = least_time.exceeds_t_catch ? FailureCause::kTime : FailureCause::kSolver;

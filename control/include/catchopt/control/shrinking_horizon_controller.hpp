@@ -54,6 +54,12 @@ class ShrinkingHorizonController {
   /// Tracks path (dim nq, not null) towards target (target.q_catch = q(1));
   /// forgets the stored solution.
   void startPath(const CatchTarget& target, std::shared_ptr<const GeometricPath> path);
+  /// Makes the problem and session of the loop's structure (N, objective,
+  /// constraints, T_catch) on a stand-in path from q_from (dim nq) and
+  /// solves it once, so that the first plan only refills them: the set-up
+  /// (about 0.5 ms at N = 15) is done before the run, not inside the sample
+  /// the first target arrives in. Nothing of it is kept but the storage.
+  void prepareSession(const Eigen::VectorXd& q_from);
   /// The path regenerated from the current s towards a moved target (the
   /// report's quartic), the stored solution mapped onto it.
   void regenerate(const CatchTarget& target);
@@ -126,9 +132,18 @@ class ShrinkingHorizonController {
   void linearizeViscousFriction(const PathParameterData& built);
   /// The failed solve's cause into sample.failure_cause and the counts.
   void diagnoseFailure(double s_now, double t, ClosedLoopSample& sample);
+  /// A failed solve counted under cause (index: FailureCause; named name).
+  void countFailure(std::size_t cause, const std::string& name, double b_init_excess, double s_now, double t,
+                    ClosedLoopSample& sample);
   bool acceptSolution(const SolveResult& result, ClosedLoopSample& sample);
   /// The least-time fallback of a solve that cannot meet T_catch.
   bool solveLeastTime(ClosedLoopSample& sample);
+  /// After a step whose failure was T_catch: the exact oracle first. If the
+  /// least time of the problem exceeds T_catch (then no backend can meet it)
+  /// its profile is the step's, without a solve; false: solve as usual.
+  bool leastTimeIfLate(double s_now, double t, ClosedLoopSample& sample);
+  /// The verified least-time profile (solution_a_, solution_b_ set) stored.
+  bool acceptLeastTime(ClosedLoopSample& sample);
   /// Stores (solution_a_, solution_b_) with verification_'s figures.
   void storeSolution();
   void interpolate(double s_now, const Eigen::VectorXd& qm, const Eigen::VectorXd& qdm, bool solved_now,
@@ -151,6 +166,7 @@ class ShrinkingHorizonController {
   std::size_t termination_index_ = 0;
   double s_old_ = 0.0, s_true_old_ = 0.0, b_ref_ = 0.0;
   bool first_solve_ = true, terminated_ = false, holding_ = false, tau_nlp_set_ = false, use_x0_ = false;
+  bool late_last_step_ = false;  ///< the last solve failed by T_catch (FailureCause::kTime)
   int samples_left_ = 0, regenerations_ = 0;
   int solves_ = 0, failed_solves_ = 0, solves_over_sample_time_ = 0, least_time_fallbacks_ = 0;
   std::array<int, 5> failure_causes_{};
@@ -159,6 +175,9 @@ class ShrinkingHorizonController {
   double first_failure_excess_ = std::numeric_limits<double>::quiet_NaN();
   std::string first_failure_cause_;
   PathParameterData relaxed_data_;  ///< the problem's data without T_catch, for the fallback's check
+  /// The least-time profile of the last failed (or late) problem, which its
+  /// diagnosis found and its fallback uses (empty: none).
+  Eigen::VectorXd least_time_a_, least_time_b_;
 
   // The problem and its session, kept from sample to sample.
   PathParameterSettings settings_;

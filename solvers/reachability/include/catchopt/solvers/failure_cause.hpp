@@ -23,6 +23,7 @@
 #include "catchopt/core/enum_text.hpp"
 #include "catchopt/problems/constraint.hpp"
 #include "catchopt/problems/path_parameter_data.hpp"
+#include "catchopt/solvers/reachability_analysis.hpp"
 
 namespace catchopt {
 
@@ -52,5 +53,9 @@ struct FailureDiagnosis {
 /// anything). Throws InputError on malformed data.
 FailureDiagnosis diagnoseFailedSolve(const PathConstraintSet& constraints, const PathParameterData& data,
                                      PathParameterData& scratch);
+/// The same from least_time = computeTimeOptimalProfile(constraints, data),
+/// computed by the caller (whose fallback is that profile).
+FailureDiagnosis diagnoseFailedSolve(const TimeOptimalProfile& least_time, const PathConstraintSet& constraints,
+                                     const PathParameterData& data, PathParameterData& scratch);
 
 }  // namespace catchopt
