@@ -31,3 +31,7 @@ catch_study:
         loop.moving_catch_point.regeneration_min_time: 0.05
         loop.moving_catch_point.regeneration_reference: old_path
         loop.moving_catch_point.retime_target: false
+    # The same at 1 kHz (Ts = 1 ms; the grid, camera and plant unchanged):
+    # every controller step must fit its millisecond of CPU.
+    - {name: energy_1khz, set: {objective: energy, loop.sample_time: 0.001}}
+    - {name: time_1khz, set: {objective: time, loop.sample_time: 0.001}}

@@ -13,3 +13,4 @@ catch_study:
     - {name: time_energy_0.5, set: {objective: time-energy, gamma: 0.5}}
     - {name: time_energy_3, set: {objective: time-energy, gamma: 3}}
     - {name: time_energy_20, set: {objective: time-energy, gamma: 20}}
+    - {name: energy_1khz, set: {objective: energy, loop.sample_time: 0.001}}

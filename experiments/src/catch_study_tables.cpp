@@ -2,6 +2,7 @@
 // tables (catch_study_variants.hpp).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -37,11 +38,30 @@ std::string joined(const std::vector<std::string>& parts, const std::string& sep
   return text;
 }
 
+// The p99.9 (nearest rank) over every step of the runs from their largest
+// steps: the k = S - ceil(0.999 S) + 1 largest of all S steps are each among
+// their own run's k largest, so the union of the kept lists holds them
+// while k <= kLargestStepsKept. NaN otherwise, or if a run kept none.
+double tailRank(const std::vector<const CatchRunRecord*>& runs, long steps, double q) {
+  if (steps <= 0) return std::nan("");
+  std::vector<double> largest;
+  for (const CatchRunRecord* r : runs) {
+    if (!r->largest_steps_stored) return std::nan("");
+    largest.insert(largest.end(), r->largest_step_cpu_ms.begin(), r->largest_step_cpu_ms.end());
+  }
+  const long rank = std::max(1L, static_cast<long>(std::ceil(q * static_cast<double>(steps))));
+  const auto k = static_cast<std::size_t>(steps - rank + 1);
+  if (k > kLargestStepsKept || k > largest.size()) return std::nan("");
+  std::nth_element(largest.begin(), largest.begin() + static_cast<long>(k - 1), largest.end(), std::greater<>());
+  return largest[k - 1];
+}
+
 CatchVariantSummary summarizeVariant(const CatchStudyVariant& variant, const std::vector<CatchRunRecord>& records) {
   CatchVariantSummary v;
   v.name = variant.name;
   v.settings = joined(variant.settings, " ");
   std::vector<double> position, velocity, energy;
+  std::vector<const CatchRunRecord*> runs;
   for (const CatchRunRecord& r : records) {
     if (r.variant != variant.name) continue;
     if (r.status == "solver_error") {
@@ -68,7 +88,9 @@ CatchVariantSummary summarizeVariant(const CatchStudyVariant& variant, const std
     v.steps += r.steps;
     v.steps_over_sample_time += r.steps_over_sample_time;
     v.max_step_cpu_ms = std::max(v.max_step_cpu_ms, r.max_step_cpu_ms);
+    runs.push_back(&r);
   }
+  v.p999_step_cpu_ms = tailRank(runs, v.steps, 0.999);
   v.rate = wilsonInterval(v.caught, v.catchable);
   v.loss_rate = wilsonInterval(v.runs_with_loss, v.catchable);
   v.position_median = rankOf(position, 0.5);
@@ -158,8 +180,8 @@ std::string rateTable(const CatchComparison& c) {
 
 std::string feasibilityTable(const CatchComparison& c) {
   std::string t = "| variant | runs with a failed solve (Wilson 95 %) | first failure: time / speed / torque / solver | "
-                  "failed / solves | failed by cause | least-time fallbacks | steps over Ts / steps | largest step CPU "
-                  "[ms] |\n|---|---|---|---|---|---:|---|---:|\n";
+                  "failed / solves | failed by cause | least-time fallbacks | steps over Ts / steps | step CPU p99.9 / "
+                  "largest [ms] |\n|---|---|---|---|---|---:|---|---:|\n";
   for (const CatchVariantSummary& v : c.variants) {
     t += "| " + v.name + " | " + std::to_string(v.runs_with_loss) + " of " + std::to_string(v.catchable) + " (" +
          percent(v.loss_rate.lower) + " - " + percent(v.loss_rate.upper) + " %) | " +
@@ -169,7 +191,7 @@ std::string feasibilityTable(const CatchComparison& c) {
          std::to_string(countOf(v.first_failure_causes, "solver")) + " | " + std::to_string(v.failed_solves) + " / " +
          std::to_string(v.solves) + " | " + counts(v.failure_causes, failureCauses()) + " | " +
          std::to_string(v.least_time_fallbacks) + " | " + std::to_string(v.steps_over_sample_time) + " / " +
-         std::to_string(v.steps) + " | " + num(v.max_step_cpu_ms, 2) + " |\n";
+         std::to_string(v.steps) + " | " + num(v.p999_step_cpu_ms, 2) + " / " + num(v.max_step_cpu_ms, 2) + " |\n";
   }
   return t;
 }
@@ -234,6 +256,7 @@ std::string catchComparisonJson(const CatchComparisonSpec& spec, const CatchComp
     o["steps"] = v.steps;
     o["steps_over_sample_time"] = v.steps_over_sample_time;
     o["max_step_cpu_ms"] = v.max_step_cpu_ms;
+    if (std::isfinite(v.p999_step_cpu_ms)) o["p999_step_cpu_ms"] = v.p999_step_cpu_ms;
     j["variants"].push_back(o);
   }
   const auto test = [](const McNemarResult& m) {
@@ -254,7 +277,7 @@ void writeVariantsCsv(const CatchComparison& c, std::ostream& out) {
   for (const std::string& cause : failureCauses()) out << ",first_failure_" << cause;
   for (const std::string& cause : failureCauses()) out << ",failed_" << cause;
   for (const std::string& cause : missCauses()) out << ",miss_" << cause;
-  out << ",worker_errors,steps,steps_over_sample_time,max_step_cpu_ms\n" << std::setprecision(10);
+  out << ",worker_errors,steps,steps_over_sample_time,p999_step_cpu_ms,max_step_cpu_ms\n" << std::setprecision(10);
   for (const CatchVariantSummary& v : c.variants) {
     out << v.name << ",\"" << v.settings << "\"," << v.objective << "," << v.gamma << "," << v.catchable << ","
         << v.caught << "," << v.rate.estimate << "," << v.rate.lower << "," << v.rate.upper << "," << v.position_median
@@ -264,7 +287,8 @@ void writeVariantsCsv(const CatchComparison& c, std::ostream& out) {
     for (const std::string& cause : failureCauses()) out << "," << countOf(v.first_failure_causes, cause);
     for (const std::string& cause : failureCauses()) out << "," << countOf(v.failure_causes, cause);
     for (const std::string& cause : missCauses()) out << "," << countOf(v.miss_causes, cause);
-    out << "," << v.errors << "," << v.steps << "," << v.steps_over_sample_time << "," << v.max_step_cpu_ms << "\n";
+    out << "," << v.errors << "," << v.steps << "," << v.steps_over_sample_time << "," << v.p999_step_cpu_ms << ","
+        << v.max_step_cpu_ms << "\n";
   }
 }
 

@@ -2,7 +2,9 @@
 // (catch_study_variants.hpp): the study file, the cells, the records.
 #include "catchopt/experiments/catch_study_variants.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 
 #include "catchopt/core/checked_output.hpp"
 #include "catchopt/core/enum_text.hpp"
@@ -133,7 +135,8 @@ nlohmann::json CatchRunRecord::toJson() const {
           {"miss_cause", miss_cause},
           {"steps", steps},
           {"steps_over_sample_time", steps_over_sample_time},
-          {"max_step_cpu_ms", max_step_cpu_ms}};
+          {"max_step_cpu_ms", max_step_cpu_ms},
+          {"largest_step_cpu_ms", largest_step_cpu_ms}};
 }
 
 CatchRunRecord CatchRunRecord::fromJson(const nlohmann::json& j) {
@@ -161,11 +164,15 @@ CatchRunRecord CatchRunRecord::fromJson(const nlohmann::json& j) {
   r.steps = j.value("steps", 0L);
   r.steps_over_sample_time = j.value("steps_over_sample_time", 0);
   r.max_step_cpu_ms = j.value("max_step_cpu_ms", 0.0);
+  if (j.contains("largest_step_cpu_ms") && j["largest_step_cpu_ms"].is_array()) {
+    r.largest_step_cpu_ms = j["largest_step_cpu_ms"].get<std::vector<double>>();
+    r.largest_steps_stored = true;
+  }
   return r;
 }
 
 CatchRunRecord catchRunRecord(const std::string& variant, const CatchSimulationConfig& config,
-                              const CatchStudyRecord& record) {
+                              const CatchStudyRecord& record, std::vector<double> step_cpu_ms) {
   const ClosedLoopSummary& s = record.summary;
   CatchRunRecord r;
   r.variant = variant;
@@ -191,6 +198,11 @@ CatchRunRecord catchRunRecord(const std::string& variant, const CatchSimulationC
   r.steps = record.steps;
   r.steps_over_sample_time = s.steps_over_sample_time;
   r.max_step_cpu_ms = s.max_step_cpu_ms;
+  const std::size_t kept = std::min(step_cpu_ms.size(), kLargestStepsKept);
+  std::partial_sort(step_cpu_ms.begin(), step_cpu_ms.begin() + static_cast<long>(kept), step_cpu_ms.end(),
+                    std::greater<>());
+  r.largest_step_cpu_ms.assign(step_cpu_ms.begin(), step_cpu_ms.begin() + static_cast<long>(kept));
+  r.largest_steps_stored = true;
   return r;
 }
 
@@ -245,9 +257,10 @@ CatchComparisonRun runCatchComparison(const CatchComparisonSpec& spec, const Cat
   const CellRunner run_cell = [&](const Cell& cell) {
     const CellOf of = cellOf(cell);
     const CatchSimulationConfig& config = configs.at(of.variant);
+    std::vector<double> step_cpu_ms;
     const CatchStudyRecord record =
-        runCatchStudyThrow(config, spec.settings, of.index, studyThrow(spec.settings, of.index));
-    return catchRunRecord(of.variant, config, record).toJson().dump();
+        runCatchStudyThrow(config, spec.settings, of.index, studyThrow(spec.settings, of.index), &step_cpu_ms);
+    return catchRunRecord(of.variant, config, record, std::move(step_cpu_ms)).toJson().dump();
   };
   SweepOptions sweep_options;
   sweep_options.out_dir = options.out_dir;

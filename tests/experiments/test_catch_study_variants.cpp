@@ -5,11 +5,14 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "../cli/program_run.hpp"
 #include "catchopt/core/error.hpp"
+#include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/experiments/catch_study.hpp"
 #include "catchopt/experiments/catch_study_variants.hpp"
 
@@ -82,6 +85,39 @@ TEST(CatchStudyVariants, PairsOnlyThrowsBothVariantsRan) {
   EXPECT_DOUBLE_EQ(energy.position_p90, 0.05);
 }
 
+// The p99.9 step time over every step of a variant's runs, from each run's
+// kept largest steps, equals the nearest rank over all the steps themselves.
+TEST(CatchStudyVariants, StepTimeTailEqualsTheRankOverAllSteps) {
+  const CatchComparisonSpec spec = parseCatchComparisonSpec(studyText(3), "hand.yaml");
+  const CatchSimulationConfig config = parseCatchSimulationConfig(
+      "path: {q_init: [0, 0, 0, 0, 0.5, 0]}\nproblem: {N: 10}\nball: {position: [2, 0, 0], velocity: [-3, 0, 3]}\nloop: {}\n",
+      "loop.yaml");
+  std::vector<double> all;
+  std::vector<CatchRunRecord> records;
+  for (int run = 0; run < 3; ++run) {
+    // 1000 steps per run, run 1's slowest: the 3 largest of 3000 are its.
+    std::vector<double> steps;
+    for (int k = 0; k < 1000; ++k) steps.push_back(0.1 + 1e-4 * ((k * 7919 + run * 104729) % 1000) + (run == 1) * 0.5);
+    all.insert(all.end(), steps.begin(), steps.end());
+    CatchStudyRecord record;
+    record.index = run;
+    record.ran = true;
+    record.catchability.catchable = true;
+    record.steps = 1000;
+    CatchRunRecord r = catchRunRecord("energy", config, record, steps);
+    ASSERT_EQ(r.largest_step_cpu_ms.size(), kLargestStepsKept);
+    EXPECT_TRUE(std::is_sorted(r.largest_step_cpu_ms.rbegin(), r.largest_step_cpu_ms.rend()));
+    records.push_back(CatchRunRecord::fromJson(r.toJson()));  // through the stored form
+  }
+  std::sort(all.begin(), all.end());
+  const double expected = all[static_cast<std::size_t>(std::ceil(0.999 * 3000)) - 1];
+  const CatchComparison c = compareCatchVariants(spec, records);
+  EXPECT_DOUBLE_EQ(c.variants[1].p999_step_cpu_ms, expected);
+  // A record stored without its largest steps leaves the tail unknown.
+  records[0].largest_steps_stored = false;
+  EXPECT_TRUE(std::isnan(compareCatchVariants(spec, records).variants[1].p999_step_cpu_ms));
+}
+
 // A miss is put down to one cause, in the order of catch_study.hpp: no plan
 // with an estimate out of IK's reach is "inverse_kinematics", no plan
 // otherwise "estimate_too_late", then most solves failed, arrival speed,
@@ -145,6 +181,7 @@ nlohmann::json deterministic(const CatchRunRecord& r) {
   nlohmann::json j = r.toJson();
   j.erase("max_step_cpu_ms");
   j.erase("steps_over_sample_time");
+  j.erase("largest_step_cpu_ms");
   return j;
 }
 

@@ -136,6 +136,18 @@ std::vector<Link> drawPlots(const Context& context, const fs::path& folder, cons
           drawPlot(context, folder, "catch_errors", errors, folder / "errors.dat")};
 }
 
+// Real time: the steps over their sample time in CPU, per variant, with the
+// p99.9 and the largest step.
+std::string realTimeSentence(const CatchComparison& c) {
+  std::string text = " Real time (CPU time per controller step: estimate, regeneration, update, solve, interpolation; "
+                     "steps over the sample time of all steps, p99.9, largest):";
+  for (const CatchVariantSummary& v : c.variants)
+    text += " " + v.name + " " + std::to_string(v.steps_over_sample_time) + " of " + std::to_string(v.steps) + ", " +
+            fixed(v.p999_step_cpu_ms, 3) + " ms, " + fixed(v.max_step_cpu_ms, 3) + " ms;";
+  text.back() = '.';
+  return text;
+}
+
 std::string ratesLine(const CatchComparison& c) {
   std::string line;
   for (const CatchVariantSummary& v : c.variants) line += (line.empty() ? "" : "; ") + v.name + " " + rateText(v);
@@ -183,7 +195,7 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
           "(one row per variant and throw), [summary.json](summary.json), [results.sqlite](results.sqlite) (every "
           "cell with its full record, docs/database.md), rates.dat, errors.dat and the gnuplot scripts "
           "catch_rates.gp, catch_errors.gp.\n\n## Not included\n\n"
-          "- Ts = 1 ms: every variant runs at the file's 4 ms sample time.\n"
+          "- CPU times are the simulation's own process on a shared machine, not a real-time kernel's.\n"
           "- The drives' torque limits are not varied with the plant (masses, inertias and friction are).\n";
   writeText(folder / "README.md", text);
   fs::copy_file(context.experiment(study_file), folder / study_file, fs::copy_options::overwrite_existing);
@@ -232,7 +244,8 @@ std::vector<Finding> catchSuccess(const Context& context) {
       "after three frames, regenerated quartics near the chord, T_catch re-timed between regenerations, none in the "
       "last 0.1 s); a variant that sets the report's regeneration loop (energy_report_loop in experiments/"
       "catch_success.yaml) measures the rate before that change on the same throws, and docs/closed_loop.md has the "
-      "rate before and after each change.";
+      "rate before and after each change." +
+      realTimeSentence(c);
   if (context.quick())
     f.quick_note = "--quick runs experiments/catch_success_quick.yaml: " + std::to_string(spec.settings.throws) +
                    " throws instead of the full study's.";

@@ -86,13 +86,22 @@ struct CatchRunRecord {
   long steps = 0;
   int steps_over_sample_time = 0;
   double max_step_cpu_ms = 0.0;
+  /// The run's largest CPU times per step [ms], descending, at most
+  /// kLargestStepsKept: the variant's p99.9 over all its steps is exact from
+  /// them while 0.1 % of those steps is at most that many. Empty for a
+  /// record stored without them (largest_steps_stored false).
+  std::vector<double> largest_step_cpu_ms;
+  bool largest_steps_stored = false;
 
   nlohmann::json toJson() const;
   static CatchRunRecord fromJson(const nlohmann::json& result);
 };
 
+inline constexpr std::size_t kLargestStepsKept = 128;
+
+/// step_cpu_ms: the run's CPU time per controller step [ms], any order.
 CatchRunRecord catchRunRecord(const std::string& variant, const CatchSimulationConfig& config,
-                              const CatchStudyRecord& record);
+                              const CatchStudyRecord& record, std::vector<double> step_cpu_ms);
 
 /// One variant over the throws (catchable ones only, except `errors`).
 struct CatchVariantSummary {
@@ -109,6 +118,9 @@ struct CatchVariantSummary {
   std::map<std::string, int> failure_causes, first_failure_causes, miss_causes;
   long steps = 0, steps_over_sample_time = 0;
   double max_step_cpu_ms = 0.0;
+  /// Nearest rank over every step of every run; NaN where the stored
+  /// largest steps do not determine it (CatchRunRecord::largest_step_cpu_ms).
+  double p999_step_cpu_ms = 0.0;
 };
 
 struct CatchComparison {
