@@ -283,17 +283,19 @@ void ShrinkingHorizonController::linearizeViscousFriction(const PathParameterDat
     // onto the new grid as the warm start is.
     for (int i = 0; i < N; ++i) viscous_reference_[i] = std::max(0.0, stored_.bAt(built.gridPoint(i)));
   } else {
-    // No solution yet: the least-time profile (the reachability analysis
-    // re-linearized at its own profile, O(N) per pass) is the first
-    // reference. Every optimum lies below it, well within the chords' trust
-    // region (4 b_ref), and one convex solve around any reference is
-    // conservative; the later samples move the reference to the solution,
-    // one linearization each. Two linearizations, not the analysis' own
-    // convergence (four on the shipped throws): this runs inside the sample
-    // of the first plan, and the reference only places the bound. The full
-    // offline programme (several cold solves) is the fallback where the
-    // analysis finds nothing.
-    const TimeOptimalProfile least_time = computeRelinearizedTimeOptimalProfile(built, {}, 2, 1e-6);
+    // No solution yet: the least-time profile of the Coulomb-only problem
+    // (one reachability pass, O(N)) is the first reference, as the offline
+    // sequential convex programme starts from the Coulomb-only optimum
+    // (docs/formulation.md). One convex solve around any reference is
+    // conservative, the trust region (4 b_ref) holds the optima, and the
+    // later samples move the reference to the solution, one linearization
+    // each. This runs inside the sample of the first plan: re-linearizing the
+    // analysis to convergence took four more passes of 0.13 ms each at
+    // N = 15. The full offline programme (several cold solves) is the
+    // fallback where the analysis finds nothing.
+    relaxed_data_ = built;
+    relaxed_data_.friction = Friction::kCoulomb;
+    const TimeOptimalProfile least_time = computeTimeOptimalProfile(relaxed_data_);
     if (least_time.report.feasible && least_time.b.size() == N) {
       viscous_reference_ = least_time.b;
     } else {

@@ -174,7 +174,9 @@ class ShrinkingHorizonController {
   double first_failure_s_ = std::numeric_limits<double>::quiet_NaN();
   double first_failure_excess_ = std::numeric_limits<double>::quiet_NaN();
   std::string first_failure_cause_;
-  PathParameterData relaxed_data_;  ///< the problem's data without T_catch, for the fallback's check
+  /// Scratch data: the problem's without T_catch for the fallback's check,
+  /// Coulomb-only for the first viscous reference (storage reused).
+  PathParameterData relaxed_data_;
   /// The least-time profile of the last failed (or late) problem, which its
   /// diagnosis found and its fallback uses (empty: none).
   Eigen::VectorXd least_time_a_, least_time_b_;
