@@ -16,7 +16,7 @@ sweep:
     armature: [none]
     torque_limits: [peak, holding]
     objective: [time, energy]
-    solver: [ipopt, nlopt, ceres, reachability, ipm]
+    solver: [ipopt, nlopt, ceres, reachability, ipm, conic, reduced]
     N: [5, 10, 15, 20, 30, 40, 50, 75, 100, 150, 200]
   exclude:
     - {solver: reachability, objective: energy}
