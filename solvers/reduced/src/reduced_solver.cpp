@@ -75,11 +75,22 @@ class ReducedSession final : public SolverSession {
     if (!reader_.refill(path.data(), reduced_)) setUp();  // a new structure: set up again (allocates)
     const bool warm = options_.warm_start && has_warm_ && method_.hasDuals();
     if (reduced_.crossed) return crossedBounds(begin);
-    const ReducedSolution& solution = warm ? method_.solveWarm(reduced_, warm_x_) : method_.solve(reduced_);
-    if (solution.status != ReducedStatus::kOptimal && options_.conic_fallback) return fallBack(solution, begin);
+    const ReducedSolution* solution = &(warm ? method_.solveWarm(reduced_, warm_x_) : method_.solve(reduced_));
+    cold_retry_ = false;
+    warm_iterations_ = 0;
+    if (warm && solution->status != ReducedStatus::kOptimal) {
+      // A warm start far from the new optimum (a regenerated path, a jump
+      // in b_init) starts with a small mu off the central path, where the
+      // divergence test or the iteration limit can end a feasible problem:
+      // the cold start decides.
+      warm_iterations_ = solution->iterations;
+      solution = &method_.solve(reduced_);
+      cold_retry_ = true;
+    }
+    if (solution->status != ReducedStatus::kOptimal && options_.conic_fallback) return fallBack(*solution, begin);
     result_.solve_ms = millisecondsSince(begin);
-    fillResult(solution, warm);
-    if (solution.status == ReducedStatus::kOptimal) {
+    fillResult(*solution, warm);
+    if (solution->status == ReducedStatus::kOptimal) {
       warm_x_ = method_.x();
       has_warm_ = true;
     }
@@ -128,7 +139,8 @@ class ReducedSession final : public SolverSession {
   ReducedReader reader_;
   ReducedProgram reduced_;
   Eigen::VectorXd warm_x_, a_, b_;
-  bool has_warm_ = false;
+  bool has_warm_ = false, cold_retry_ = false;
+  int warm_iterations_ = 0;  ///< of a warm start retried cold (counted in the result's)
   SolveResult result_;
   // The conic backend for what the iteration cannot settle (made on first use).
   ConicSolver conic_;
@@ -139,7 +151,8 @@ void ReducedSession::fillResult(const ReducedSolution& solution, bool warm) {
   // Keys made once: a map lookup with a long literal would allocate each solve.
   static const std::string kWarm = "reduced.warm_start", kGap = "reduced.complementarity",
                            kPres = "reduced.primal_residual", kDres = "reduced.dual_residual",
-                           kFallback = "reduced.conic_fallback", kObjective = "reduced.objective";
+                           kFallback = "reduced.conic_fallback", kObjective = "reduced.objective",
+                           kRetry = "reduced.cold_retry";
   static const std::string kMessages[] = {
       "converged", "iteration limit", "numerical failure (a pivot of the Newton matrix not positive)",
       "infeasible: crossed bounds",
@@ -152,7 +165,7 @@ void ReducedSession::fillResult(const ReducedSolution& solution, bool warm) {
   result_.solver_status = toString(solution.status);
   result_.solver_status_code = code;
   result_.message = kMessages[code];
-  result_.iterations = solution.iterations;
+  result_.iterations = warm_iterations_ + solution.iterations;
   result_.setup_ms = 0.0;
   if (solution.status == ReducedStatus::kOptimal || solution.status == ReducedStatus::kIterationLimit) {
     profileFromIterate();
@@ -167,6 +180,7 @@ void ReducedSession::fillResult(const ReducedSolution& solution, bool warm) {
   result_.diagnostics[kPres] = solution.primal_residual;
   result_.diagnostics[kDres] = solution.dual_residual;
   result_.diagnostics[kFallback] = 0.0;
+  result_.diagnostics[kRetry] = cold_retry_ ? 1.0 : 0.0;
   result_.diagnostics[kObjective] = solution.objective;
 }
 
@@ -194,7 +208,7 @@ const SolveResult& ReducedSession::fallBack(const ReducedSolution& solution,
   result_.status = conic.status;
   result_.x = conic.x;
   result_.objective_value = conic.objective_value;
-  result_.iterations = solution.iterations + conic.iterations;
+  result_.iterations = warm_iterations_ + solution.iterations + conic.iterations;
   result_.solver_status = "conic_" + conic.solver_status;
   result_.solver_status_code = conic.solver_status_code;
   result_.message = std::string("reduced iteration ended ") + std::string(toString(solution.status)) +

@@ -278,12 +278,39 @@ TEST(ReducedSolver, WarmStartOnTheShiftedGridGivesTheSameOptimumInFewerIteration
       const SolveResult warm = session->solve();
       expectOwnOptimum(warm);
       EXPECT_EQ(warm.diagnostics.at("reduced.warm_start"), 1.0);
+      EXPECT_EQ(warm.diagnostics.at("reduced.cold_retry"), 0.0);
       const SolveResult cold = reduced.solve(*makePathParameterProblem(data, {objective}));
       expectOwnOptimum(cold);
       EXPECT_NEAR(warm.objective_value, cold.objective_value, 1e-8 * cold.objective_value);
       EXPECT_LT(warm.iterations, cold.iterations) << (report ? "report " : "default ") << toString(objective);
     }
   }
+}
+
+TEST(ReducedSolver, AFailedWarmStartIsRetriedCold) {
+  // A warm start far off (b 50 times the optimum's) with its complementarity
+  // pushed to almost nothing: its mu starts far below the central path's and
+  // the iteration ends without the optimum; the cold start it is retried
+  // with finds the cold optimum, and the result counts both iterations.
+  const PathObjective energy = PathObjective::kEnergy;
+  auto problem = makePathParameterProblem(testing::referenceData(energy, 30, {}), {energy});
+  ReducedSolver reduced;
+  const SolveResult cold = reduced.solve(*problem);
+  expectOwnOptimum(cold);
+  reduced.setOption("warm_start_push", "1e-14");
+  auto session = reduced.prepare(*problem);
+  expectOwnOptimum(session->solve());
+  Eigen::VectorXd a, b;
+  problem->unpack(cold.x, a, b);
+  Eigen::VectorXd far(problem->numVariables());
+  problem->packInto(50.0 * a, 50.0 * b, far);
+  session->setWarmStart(far, cold);
+  const SolveResult retried = session->solve();
+  expectOwnOptimum(retried);
+  EXPECT_EQ(retried.diagnostics.at("reduced.warm_start"), 1.0);
+  EXPECT_EQ(retried.diagnostics.at("reduced.cold_retry"), 1.0);
+  EXPECT_NEAR(retried.objective_value, cold.objective_value, 1e-9 * cold.objective_value);
+  EXPECT_GT(retried.iterations, cold.iterations);
 }
 
 TEST(ReducedSolver, ViscousFrictionBySequentialConvexProgrammingAgreesWithConic) {

@@ -97,7 +97,7 @@ struct CatchRunRecord {
   static CatchRunRecord fromJson(const nlohmann::json& result);
 };
 
-inline constexpr std::size_t kLargestStepsKept = 128;
+inline constexpr std::size_t kLargestStepsKept = 512;
 
 /// step_cpu_ms: the run's CPU time per controller step [ms], any order.
 CatchRunRecord catchRunRecord(const std::string& variant, const CatchSimulationConfig& config,
