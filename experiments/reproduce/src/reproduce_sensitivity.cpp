@@ -261,6 +261,12 @@ std::string noiseScript() {
          "     '' using 1:3:4:5 axes x1y2 with yerrorlines pt 5 title 'E: median and range'\n";
 }
 
+// The backend the study's loop names (experiments/sensitivity.yaml).
+std::string loopBackend(const Context& context) {
+  const experiments::ConfigDocument loop = experiments::loadConfig(context.experiment("sensitivity.yaml").string());
+  return loop.root().optionalString("solver").value_or("ipopt");
+}
+
 }  // namespace
 
 std::vector<Finding> sensitivity(const Context& context) {
@@ -306,7 +312,8 @@ std::vector<Finding> sensitivity(const Context& context) {
            (largest ? largest->factor + " x " + fixed(largest->scale, 2) + ": " + percent(median(largest->change)) : "n/a") +
            "; +0 % against nominal: |dE| <= " + number(m.zero_change) + " s; caught against the camera noise: " + noise_text;
   f.explanation =
-      "Each run is the online loop of experiments/closed_loop.yaml under the defaults (conic, N = 15, Ts = 4 ms, the "
+      "Each run is the online loop of experiments/closed_loop.yaml under the defaults (the " + loopBackend(context) +
+      " backend, N = 15, Ts = 4 ms, the "
       "safe discretization, speed limits, viscous friction in the optimizer), energy-optimal, whose controller keeps "
       "the URDF's model while the simulated plant is changed. E is the plant's own thermal energy, the applied "
       "torque over the URDF's limits squared and integrated from the start to the ball's arrival (one window for "
