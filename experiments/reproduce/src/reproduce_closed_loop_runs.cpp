@@ -24,9 +24,10 @@ std::vector<ClosedLoopRunSpec> closedLoopRunSpecs(bool quick) {
   runs.push_back({"time_optimal", "closed_loop.yaml", 0, 0.0, -1.0, "reachability", "time",
                   "time-optimal loop, exact reachability backend"});
   if (!quick) {
-    // The other NLP backends in the same loop, for the solve-time table.
-    runs.push_back({"backend_reduced", "closed_loop.yaml", 0, 0.0, -1.0, "reduced", "",
-                    "energy-optimal loop, reduced (interior point in b alone)"});
+    // The other backends in the same loop (the file names reduced), for
+    // the solve-time table.
+    runs.push_back({"backend_conic", "closed_loop.yaml", 0, 0.0, -1.0, "conic", "",
+                    "energy-optimal loop, conic (second-order cone interior point)"});
     runs.push_back({"backend_ipm", "closed_loop.yaml", 0, 0.0, -1.0, "ipm", "", "energy-optimal loop, ipm"});
     runs.push_back({"backend_ipopt", "closed_loop.yaml", 0, 0.0, -1.0, "ipopt", "", "energy-optimal loop, Ipopt"});
     runs.push_back({"backend_ceres", "closed_loop.yaml", 0, 0.0, -1.0, "ceres", "", "energy-optimal loop, Ceres"});
