@@ -249,8 +249,15 @@ CatchComparisonRun runCatchComparison(const CatchComparisonSpec& spec, const Cat
   const CellInputs inputs = [&](const Cell& cell) {
     const CellOf of = cellOf(cell);
     const CatchStudyVariant* v = findVariant(spec, of.variant);
-    return nlohmann::json{{"catch_study", study_hash}, {"closed_loop", loop_hash}, {"format", kResultFormatVersion},
-                          {"variant", of.variant}, {"settings", v ? v->settings : std::vector<std::string>{}},
+    // The robot's files too: an edited URDF under the same name must not
+    // reuse a stored run.
+    const auto config = configs.find(of.variant);
+    return nlohmann::json{{"catch_study", study_hash},
+                          {"closed_loop", loop_hash},
+                          {"format", kResultFormatVersion},
+                          {"variant", of.variant},
+                          {"settings", v ? v->settings : std::vector<std::string>{}},
+                          {"robot", config == configs.end() ? nlohmann::json() : robotIdentityJson(config->second.robot)},
                           {"throw", of.index}}
         .dump();
   };

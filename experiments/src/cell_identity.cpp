@@ -58,19 +58,6 @@ json yamlJson(const YAML::Node& node) {
 // name: an edited file under the same name must give new keys).
 std::string fileDigest(const std::string& path) { return sha256Hex(readTextFile(path)); }
 
-json robotJson(const RobotDescription& robot) {
-  json out = {{"name", robot.name},
-              {"urdf_sha256", fileDigest(robot.urdf_path)},
-              {"holding_torque_limits", optionalVector(robot.holding_torque_limits)},
-              {"armature", optionalVector(robot.armature)},
-              {"tool_link", robot.tool_link}};
-  if (robot.workspace_sphere) {
-    out["workspace_sphere"] = {{"centre", vectorJson(robot.workspace_sphere->centre)},
-                               {"radius", robot.workspace_sphere->radius}};
-  }
-  return out;
-}
-
 json pathJson(const PathConfig& path) {
   return {{"kind", path.kind},
           {"q_init", optionalVector(path.q_init)},
@@ -107,6 +94,19 @@ json settingsJson(const PathParameterSettings& s) {
 
 }  // namespace
 
+json robotIdentityJson(const RobotDescription& robot) {
+  json out = {{"name", robot.name},
+              {"urdf_sha256", fileDigest(robot.urdf_path)},
+              {"holding_torque_limits", optionalVector(robot.holding_torque_limits)},
+              {"armature", optionalVector(robot.armature)},
+              {"tool_link", robot.tool_link}};
+  if (robot.workspace_sphere) {
+    out["workspace_sphere"] = {{"centre", vectorJson(robot.workspace_sphere->centre)},
+                               {"radius", robot.workspace_sphere->radius}};
+  }
+  return out;
+}
+
 std::string sha256Hex(std::string_view bytes) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
   unsigned int length = 0;
@@ -128,7 +128,7 @@ std::string cellKeyOf(const std::string& canonical_inputs) {
 }
 
 json resolvedScenarioJson(const Scenario& scenario) {
-  json out = {{"robot", robotJson(scenario.robot)},
+  json out = {{"robot", robotIdentityJson(scenario.robot)},
               {"path", pathJson(scenario.path)},
               {"q_init", vectorJson(scenario.q_init)},
               {"q_catch", vectorJson(scenario.q_catch)},

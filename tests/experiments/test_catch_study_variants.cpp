@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -213,6 +214,33 @@ TEST(CatchStudyVariants, AResumedRunEqualsTheUninterruptedOne) {
   // Another study file's bytes make other keys: nothing is reused.
   const CatchComparisonRun changed = runInto(text + "# another file\n", root / "cut", true);
   EXPECT_EQ(changed.sweep.skipped, 0);
+  if (!HasFailure()) fs::remove_all(root);
+}
+
+TEST(CatchStudyVariants, AnEditedUrdfUnderTheSameNameIsNotReused) {
+  // The robot folder copied, so that its URDF can be edited in place: the
+  // same study and loop files, the robot by the same name.
+  const fs::path root = fs::temp_directory_path() / ("catchopt_catch_urdf_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "robots");
+  fs::copy(CATCHOPT_SOURCE_DIR "/robots/irb120", root / "robots" / "irb120", fs::copy_options::recursive);
+  const char* previous = std::getenv("CATCHOPT_ROBOTS");
+  const std::string saved = previous ? previous : "";
+  ::setenv("CATCHOPT_ROBOTS", (root / "robots").c_str(), 1);
+  const std::string text = studyText(1);
+  const CatchComparisonRun first = runInto(text, root / "out", false);
+  const CatchComparisonRun same = runInto(text, root / "out", true);
+  std::ofstream(root / "robots" / "irb120" / "irb120.urdf", std::ios::app) << "\n<!-- edited -->\n";
+  const CatchComparisonRun edited = runInto(text, root / "out", true);
+  if (previous) {
+    ::setenv("CATCHOPT_ROBOTS", saved.c_str(), 1);
+  } else {
+    ::unsetenv("CATCHOPT_ROBOTS");
+  }
+  EXPECT_EQ(first.sweep.ran, 2);
+  EXPECT_EQ(same.sweep.skipped, 2);  // nothing changed: every cell reused
+  EXPECT_EQ(edited.sweep.skipped, 0);
+  EXPECT_EQ(edited.sweep.ran, 2);
   if (!HasFailure()) fs::remove_all(root);
 }
 

@@ -173,7 +173,8 @@ void writeReadme(const Context& context, const fs::path& folder, const Finding& 
       std::string(context.quick() ? "--quick " : "") + "--only catch_success`, the finding `catch_success` of "
       "results/report/REPORT.md), the same as `catchopt catch-study --study experiments/" + study_file +
       " --out DIR` (add `--resume` to continue a killed run: every (variant, throw) is stored as it finishes, keyed by "
-      "the study file's and the closed-loop file's bytes and the result format). Experiment files: [experiments/" +
+      "the study file's and the closed-loop file's bytes, the robot's URDF and the result format). Experiment files: "
+      "[experiments/" +
       study_file + "](../../experiments/" + study_file + ") (copy: [" + study_file + "](" + study_file +
       ")) and [experiments/closed_loop_moving.yaml](../../experiments/closed_loop_moving.yaml) (copy: "
       "[closed_loop_moving.yaml](closed_loop_moving.yaml)). Seed " + std::to_string(spec.settings.seed) + ", " +

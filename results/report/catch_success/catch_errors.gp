@@ -12,4 +12,6 @@ plot 'errors.dat' index 0 using 1:2 with steps lw 2 title 'time', \
      'errors.dat' index 2 using 1:2 with steps lw 2 title 'time_energy_0.5', \
      'errors.dat' index 3 using 1:2 with steps lw 2 title 'time_energy_3', \
      'errors.dat' index 4 using 1:2 with steps lw 2 title 'time_energy_20', \
-     'errors.dat' index 5 using 1:2 with steps lw 2 title 'energy_report_loop'
+     'errors.dat' index 5 using 1:2 with steps lw 2 title 'energy_report_loop', \
+     'errors.dat' index 6 using 1:2 with steps lw 2 title 'energy_1khz', \
+     'errors.dat' index 7 using 1:2 with steps lw 2 title 'time_1khz'

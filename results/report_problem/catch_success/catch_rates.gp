@@ -3,7 +3,7 @@ set output 'catch_rates.png'
 set multiplot layout 1,2
 set grid ytics
 set xtics rotate by -20 noenhanced
-set xrange [-0.5:6-0.5]
+set xrange [-0.5:8-0.5]
 set yrange [0:100]
 set key off
 set ylabel '[%]'

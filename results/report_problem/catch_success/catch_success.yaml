@@ -5,7 +5,7 @@ description: >
   the energy optimum) compared on the same throws through the whole online
   chain of closed_loop_moving.yaml (100 Hz camera with 5 mm noise, ball
   estimator, moving catch point with path regeneration, one-sample
-  actuation delay with the model predictor, conic, N = 15, Ts = 4 ms), each
+  actuation delay with the model predictor, reduced backend, N = 15, Ts = 4 ms), each
   throw with its own plant (masses, inertias, viscous and Coulomb friction
   scaled by seeded factors in +-10 %). `catchopt catch-study --study
   experiments/catch_success.yaml --out DIR`; results/catch_success.
@@ -31,3 +31,7 @@ catch_study:
         loop.moving_catch_point.regeneration_min_time: 0.05
         loop.moving_catch_point.regeneration_reference: old_path
         loop.moving_catch_point.retime_target: false
+    # The same at 1 kHz (Ts = 1 ms; the grid, camera and plant unchanged):
+    # every controller step must fit its millisecond of CPU.
+    - {name: energy_1khz, set: {objective: energy, loop.sample_time: 0.001}}
+    - {name: time_1khz, set: {objective: time, loop.sample_time: 0.001}}

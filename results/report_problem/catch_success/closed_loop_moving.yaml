@@ -54,4 +54,6 @@ loop:
     position_noise_std: 0.0                  # [rad]
     velocity_noise_std: 0.0                  # [rad/s]
     seed: 1
-solver: conic                                # second-order cone interior point, banded KKT (docs/backends.md)
+solver: reduced                              # interior point in b alone, tridiagonal Newton matrix (docs/backends.md)
+reduced:
+  conic_fallback: false                      # a failed re-solve ends in the verified least-time motion: no certificate needed

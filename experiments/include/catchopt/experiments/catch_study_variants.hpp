@@ -22,7 +22,8 @@
 // (variant, throw) is a cell of the sweep runner (sweep_runner.hpp): run in
 // a worker process and stored in DIR/results.sqlite as it finishes, keyed by
 // the SHA-256 of the study file's bytes, the closed-loop file's bytes, the
-// result format version (cell_identity.hpp), the variant and the throw, so
+// result format version (cell_identity.hpp), the variant, its robot
+// (robotIdentityJson: the URDF's bytes among them) and the throw, so
 // a record of other inputs is never reused; --resume runs only the missing
 // cells. Every figure of the tables comes from the stored records.
 //

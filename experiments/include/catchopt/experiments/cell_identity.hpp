@@ -34,6 +34,10 @@ std::string sha256Hex(std::string_view bytes);
 /// The cell key of already-canonical inputs (the formula above).
 std::string cellKeyOf(const std::string& canonical_inputs);
 
+/// A robot's identity: its name, the SHA-256 of its URDF's bytes, its
+/// holding torque limits, armature, tool link and workspace sphere.
+nlohmann::json robotIdentityJson(const RobotDescription& robot);
+
 /// The resolved values of a scenario as JSON (see the header comment).
 nlohmann::json resolvedScenarioJson(const Scenario& scenario);
 
