@@ -125,9 +125,18 @@ struct ShiftedTarget {
   }
 };
 
-// The loop on scene's constant target (conic, N = 10), with or without
-// retiming, the true flight given to the loop or not.
-ClosedLoopResult runShiftedTarget(const ShiftedTarget& scene, bool retime, bool with_ball) {
+// Options of the scene's loop: N = 10, a short hold after the catch.
+ClosedLoopOptions sceneOptions() {
+  ClosedLoopOptions options;
+  options.num_points = 10;
+  options.time_after_catch = 0.02;
+  return options;
+}
+
+// The loop on scene's model and start with the given provider (conic), the
+// true flight given to the loop or not.
+ClosedLoopResult runScene(const ShiftedTarget& scene, const TargetProvider& provider, const ClosedLoopOptions& options,
+                          bool with_ball) {
   PlantSimulator plant(scene.model, PlantOptions{});
   const auto solver = makeSolver("conic");
   ClosedLoopSetup setup;
@@ -135,12 +144,17 @@ ClosedLoopResult runShiftedTarget(const ShiftedTarget& scene, bool retime, bool 
   setup.plant = &plant;
   setup.q_init = scene.q_init;
   if (with_ball) setup.ball = scene.flight;
-  setup.provider = [&](double, const Eigen::VectorXd&) -> std::optional<CatchTarget> { return scene.target; };
-  ClosedLoopOptions options;
-  options.num_points = 10;
-  options.time_after_catch = 0.02;
-  options.retime_target = retime;
+  setup.provider = provider;
   return runClosedLoop(setup, *solver, options);
+}
+
+// The loop on scene's constant target, with or without retiming.
+ClosedLoopResult runShiftedTarget(const ShiftedTarget& scene, bool retime, bool with_ball) {
+  ClosedLoopOptions options = sceneOptions();
+  options.retime_target = retime;
+  return runScene(
+      scene, [&](double, const Eigen::VectorXd&) -> std::optional<CatchTarget> { return scene.target; }, options,
+      with_ball);
 }
 
 // A provider that repeats one target (never moved: no regeneration). With
@@ -170,21 +184,12 @@ TEST(ClosedLoopTargets, ChordRegenerationRecoversFromAFarFirstEstimate) {
   far.position += Eigen::Vector3d(0.0, 0.2, 0.0);
   ClosedLoopSummary runs[2];
   for (const RegenerationReference reference : {RegenerationReference::kOldPath, RegenerationReference::kChord}) {
-    PlantSimulator plant(scene.model, PlantOptions{});
-    const auto solver = makeSolver("conic");
-    ClosedLoopSetup setup;
-    setup.controller_model = &scene.model;
-    setup.plant = &plant;
-    setup.q_init = scene.q_init;
-    setup.ball = scene.flight;
-    setup.provider = [&](double t, const Eigen::VectorXd&) -> std::optional<CatchTarget> {
+    ClosedLoopOptions options = sceneOptions();
+    options.regeneration_reference = reference;
+    const auto far_first = [&](double t, const Eigen::VectorXd&) -> std::optional<CatchTarget> {
       return t < 0.05 ? far : scene.target;
     };
-    ClosedLoopOptions options;
-    options.num_points = 10;
-    options.time_after_catch = 0.02;
-    options.regeneration_reference = reference;
-    const ClosedLoopResult result = runClosedLoop(setup, *solver, options);
+    const ClosedLoopResult result = runScene(scene, far_first, options, /*with_ball=*/true);
     EXPECT_EQ(result.summary.regenerations, 1);
     runs[reference == RegenerationReference::kChord ? 1 : 0] = result.summary;
   }
