@@ -29,6 +29,11 @@ TEST(FeasibilityInOperation, EveryFailedReSolveHasACauseAndTheFirstIsLocated) {
     int by_cause = 0;
     for (const auto& [cause, count] : s.failure_causes) by_cause += count;
     EXPECT_EQ(by_cause, s.failed_solves) << "throw " << r.index;
+    // The loop's reduced backend solves every re-solve the oracle finds
+    // feasible: throw 5's first re-solve (the speed bounds alone, T nearly
+    // flat there) cycled to the iteration limit before the corrector's
+    // second-order term was scaled (docs/backends.md, Reduced).
+    EXPECT_EQ(s.failure_causes.count("solver"), 0u) << "throw " << r.index;
     if (s.failed_solves == 0) {
       EXPECT_TRUE(s.first_failure_cause.empty());
       EXPECT_TRUE(std::isnan(s.first_failure_t));

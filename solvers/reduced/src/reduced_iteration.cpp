@@ -153,14 +153,22 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
       if (p.upper[j] < kInf) gap_affine += (p.upper[j] - x_[j] - ap * dx_[j]) * (zu_[j] + ad * dzu_[j]);
     }
     const double sigma = std::pow(std::clamp(gap_affine / gap, 0.0, 1.0), 3);
-    // Corrector: centring sigma mu and the second-order term.
+    // Corrector: centring sigma mu and the second-order term, scaled by the
+    // affine step lengths: the product the affine step would really leave
+    // (cf. Salahi, Peng and Terlaky, SIAM J. Optim. 18, 2007, on
+    // safeguarding Mehrotra's corrector). The unscaled term reads the full
+    // affine direction; where that direction is long and its step short (a
+    // b far from its bounds with little curvature of T), the term pushed b
+    // by hundreds the other way, and a bound-only time-optimal problem
+    // cycled for 60 iterations (it converges in 15 with the scaling).
     const double target = sigma * mu;
-    rc_.head(m) += ds_.head(m).cwiseProduct(dz_.head(m)) - Eigen::VectorXd::Constant(m, target);
+    const double second = ap * ad;
+    rc_.head(m) += second * ds_.head(m).cwiseProduct(dz_.head(m)) - Eigen::VectorXd::Constant(m, target);
     for (int j = 0; j < p.n; ++j) {
-      rcl_[j] += dx_[j] * dzl_[j] - target;
-      if (p.upper[j] < kInf) rcu_[j] += -dx_[j] * dzu_[j] - target;
+      rcl_[j] += second * dx_[j] * dzl_[j] - target;
+      if (p.upper[j] < kInf) rcu_[j] += -second * dx_[j] * dzu_[j] - target;
     }
-    rct_ += dst_ * dzt_ - target;
+    rct_ += second * dst_ * dzt_ - target;
     direction(p);
     // Separate primal and dual step lengths (as Ipopt's for the bound
     // multipliers): f and T are nonlinear in x only, and the dual residual

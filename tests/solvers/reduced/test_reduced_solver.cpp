@@ -288,29 +288,31 @@ TEST(ReducedSolver, WarmStartOnTheShiftedGridGivesTheSameOptimumInFewerIteration
 }
 
 TEST(ReducedSolver, AFailedWarmStartIsRetriedCold) {
-  // A warm start far off (b 50 times the optimum's) with its complementarity
-  // pushed to almost nothing: its mu starts far below the central path's and
-  // the iteration ends without the optimum; the cold start it is retried
-  // with finds the cold optimum, and the result counts both iterations.
+  // A warm start far off (b a thousandth of the optimum's) with its
+  // complementarity pushed to almost nothing needs more iterations than a
+  // cold start; with the iteration limit two above the cold start's count
+  // it ends without the optimum, and the cold start it is retried with
+  // finds the cold optimum; the result counts both iterations.
   const PathObjective energy = PathObjective::kEnergy;
   auto problem = makePathParameterProblem(testing::referenceData(energy, 30, {}), {energy});
   ReducedSolver reduced;
   const SolveResult cold = reduced.solve(*problem);
   expectOwnOptimum(cold);
   reduced.setOption("warm_start_push", "1e-14");
+  reduced.setOption("max_iter", std::to_string(cold.iterations + 2));
   auto session = reduced.prepare(*problem);
   expectOwnOptimum(session->solve());
   Eigen::VectorXd a, b;
   problem->unpack(cold.x, a, b);
   Eigen::VectorXd far(problem->numVariables());
-  problem->packInto(50.0 * a, 50.0 * b, far);
+  problem->packInto(1e-3 * a, 1e-3 * b, far);
   session->setWarmStart(far, cold);
   const SolveResult retried = session->solve();
   expectOwnOptimum(retried);
   EXPECT_EQ(retried.diagnostics.at("reduced.warm_start"), 1.0);
   EXPECT_EQ(retried.diagnostics.at("reduced.cold_retry"), 1.0);
   EXPECT_NEAR(retried.objective_value, cold.objective_value, 1e-9 * cold.objective_value);
-  EXPECT_GT(retried.iterations, cold.iterations);
+  EXPECT_EQ(retried.iterations, cold.iterations + 2 + cold.iterations);
 }
 
 TEST(ReducedSolver, ViscousFrictionBySequentialConvexProgrammingAgreesWithConic) {
