@@ -274,6 +274,7 @@ CatchComparisonRun runCatchComparison(const CatchComparisonSpec& spec, const Cat
   sweep_options.jobs = options.jobs;
   sweep_options.resume = options.resume;
   sweep_options.progress = options.progress;
+  sweep_options.result_statuses = {"caught", "missed", "not_catchable"};
   sweep_options.meta = {{"study", "catch_study"}, {"closed_loop_text", readTextFile(spec.closed_loop)}};
   CatchComparisonRun run;
   run.sweep = runSweep(sweep, sweep_options, run_cell, inputs);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -347,7 +348,8 @@ class Scheduler {
     summary_.worker_s += worker_ms / 1e3;
     ++summary_.ran;
     ++done_;
-    if (row.status != "optimal") {
+    if (std::find(options_.result_statuses.begin(), options_.result_statuses.end(), row.status) ==
+        options_.result_statuses.end()) {
       ++summary_.failed;
       ++failures_;
     }
@@ -401,6 +403,7 @@ bool SweepOptions::IsValid(std::string* error) const {
   if (!(cell_timeout_s > 0.0)) return fail("cell_timeout_s must be > 0");
   if (!(progress_interval_s > 0.0)) return fail("progress_interval_s must be > 0");
   if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) return fail("shard must satisfy 1 <= i <= n");
+  if (result_statuses.empty()) return fail("result_statuses must name at least one status");
   return true;
 }
 

@@ -1,8 +1,10 @@
 // The catchopt program's model and dynamics commands, run as a user would.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 #include "catchopt/core/dynamics.hpp"
 #include "catchopt/core/urdf.hpp"
@@ -71,6 +73,35 @@ TEST(CliModel, InfoJsonListsJointsAndMasses) {
   EXPECT_NE(table.out.find("joint_6"), std::string::npos);
 }
 
+TEST(CliModel, InfoShowsTheModelTheProblemsUseWithItsDescription) {
+  // The default robot is the description of robots/irb120: its rotor
+  // inertia is in the model, its holding set and workspace beside it.
+  const ProgramRun run = runCatchopt("model info --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["description"], "irb120");
+  EXPECT_DOUBLE_EQ(out["joints"][0]["armature"].get<double>(), 0.432);
+  EXPECT_DOUBLE_EQ(out["joints"][1]["holding_effort"].get<double>(), 42.5);
+  EXPECT_DOUBLE_EQ(out["holding_torque_limits"][5].get<double>(), 1.26);
+  EXPECT_DOUBLE_EQ(out["workspace_sphere"]["radius"].get<double>(), 0.58);
+  // The same URDF alone (no robot YAML beside it): the bare model.
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("catchopt_model_info_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(CATCHOPT_SOURCE_DIR "/robots/irb120/irb120.urdf", folder / "bare.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  const ProgramRun bare = runCatchopt("model info --json --urdf " + (folder / "bare.urdf").string());
+  ASSERT_EQ(bare.status, 0) << bare.out;
+  const nlohmann::json plain = nlohmann::json::parse(bare.out);
+  EXPECT_DOUBLE_EQ(plain["joints"][0]["armature"].get<double>(), 0.0);
+  EXPECT_TRUE(plain["joints"][1]["holding_effort"].is_null());
+  EXPECT_TRUE(plain["workspace_sphere"].is_null());
+  EXPECT_DOUBLE_EQ(plain["total_moving_mass"].get<double>(), out["total_moving_mass"].get<double>());
+  const ProgramRun table = runCatchopt("model info --urdf " + (folder / "bare.urdf").string());
+  EXPECT_NE(table.out.find("the bare URDF"), std::string::npos) << table.out;
+  std::filesystem::remove_all(folder);
+}
+
 TEST(CliDynamics, BadInputExitsNonZeroWithOneLine) {
   const char* cases[] = {
       "dynamics --q 0,0,0,0,0 --json",                  // wrong size
@@ -85,6 +116,8 @@ TEST(CliDynamics, BadInputExitsNonZeroWithOneLine) {
       "dynamics --urdf /nonexistent.urdf --q 0,0,0,0,0,0",  // missing file
       "model info --urdf /nonexistent.urdf",
       "model info --bogus",
+      "model info --robot no_such_robot",
+      "model info --robot irb120 --urdf robots/irb120/irb120.urdf",  // one or the other
   };
   for (const char* arguments : cases) {
     SCOPED_TRACE(arguments);

@@ -193,6 +193,7 @@ TEST(CatchStudyVariants, AResumedRunEqualsTheUninterruptedOne) {
   const std::string text = studyText(2);
   const CatchComparisonRun whole = runInto(text, root / "whole", false);
   ASSERT_EQ(whole.records.size(), 4u);
+  EXPECT_EQ(whole.sweep.failed, 0);  // caught, missed, not catchable: each a result
   EXPECT_THROW(runInto(text, root / "whole", false), InputError);  // stored results need --resume
 
   // The same run with two of its cells lost, as a kill would lose them.

@@ -48,6 +48,22 @@ TEST(SweepRunner, RunsEveryCellAndStoresItsResult) {
   EXPECT_NE(rows.at("a=2;b=3").find("\"objective_value\":2003"), std::string::npos) << rows.at("a=2;b=3");
 }
 
+TEST(SweepRunner, TheStatusesThatAreResultsAreNotCountedAsFailures) {
+  // A study whose cells end in statuses of their own (a catch study's
+  // caught / missed) names them: only the others count as failed.
+  const auto folder = testing::scratchFolder("result_statuses");
+  SweepOptions options = quietOptions(folder);
+  options.result_statuses = {"optimal", "infeasible"};
+  const auto summary =
+      runSweep(testing::syntheticSpec(8, 3), options, [](const Cell& c) { return testing::syntheticResult(c); });
+  EXPECT_EQ(summary.ran, 24);
+  EXPECT_EQ(summary.failed, 0);
+  options.result_statuses.clear();
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("result_statuses"), std::string::npos) << error;
+}
+
 TEST(SweepRunner, ResumeOfAFinishedSweepDoesNothingAndRerunWithoutResumeIsRefused) {
   const auto folder = testing::scratchFolder("resume_done");
   const SweepSpec spec = testing::syntheticSpec(3, 3);

@@ -54,6 +54,11 @@ struct SweepOptions {
   std::vector<std::pair<std::string, std::string>> meta;
   /// Seconds between plain progress lines.
   double progress_interval_s = 10.0;
+  /// The cell statuses that are a result: the progress line's "failures"
+  /// and SweepSummary::failed count the others. Default: a solve's
+  /// optimum; a catch study's cells are each a result (caught, missed,
+  /// not_catchable), so only a cell whose worker failed counts there.
+  std::vector<std::string> result_statuses = {"optimal"};
 
   bool IsValid(std::string* error) const;
 };
@@ -81,7 +86,7 @@ struct SweepSummary {
   long long pruned = 0;
   long long retried = 0;  ///< killed or timed-out cells run again
   long long ran = 0;      ///< run now
-  long long failed = 0;   ///< run now with a status other than optimal
+  long long failed = 0;   ///< run now with a status not in SweepOptions::result_statuses
   long long worker_deaths = 0;
   double wall_s = 0.0;
   /// Sum over the cells run now of their time in the worker (solve, verifier,
