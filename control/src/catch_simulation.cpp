@@ -97,7 +97,10 @@ ClosedLoopResult uncatchable(const std::string& reason, CatchabilityStage stage)
 
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver) {
   // The reader found no catch on the true flight: classify it for its stage.
-  const Catchability catchability = classifyCatchability(config);
+  return simulateCatch(config, classifyCatchability(config), solver);
+}
+
+ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, const Catchability& catchability, Solver* solver) {
   // A path that fixes its own end is run even when the ball passes it by
   // (pathEndTarget says how far): the run is what the caller asked for.
   const bool fixed_path_end = config.first_path && config.path_fixes_end && !config.moving;

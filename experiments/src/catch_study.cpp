@@ -99,7 +99,7 @@ CatchStudyRecord runCatchStudyThrow(const CatchSimulationConfig& base, const Cat
   const CatchSimulationConfig run = throwRun(base, settings, record);
   record.catchability = classifyCatchability(run, settings.catchability);
   if (!record.catchability.catchable) return record;
-  const ClosedLoopResult loop = simulateCatch(run);
+  const ClosedLoopResult loop = simulateCatch(run, record.catchability);
   record.ran = true;
   record.summary = loop.summary;
   record.steps = static_cast<long>(loop.samples.size());

@@ -63,6 +63,32 @@ TEST(Catchability, SimulateReturnsAnUncatchableThrowAsAResult) {
   EXPECT_EQ(result.summary.solves, 0);
 }
 
+TEST(Catchability, AGivenClassificationIsTheRunsAndNotMadeAgain) {
+  // A catch study classifies each throw once: the run takes its verdict.
+  // The report's throw, told "no catch point", is returned as that result
+  // without a loop; told "infeasible" it runs, and says so, where its own
+  // classification says catchable.
+  const CatchSimulationConfig config = throwConfig("[2, 0, 0]", "[-3.15, 0, 2.86]");
+  Catchability told = classifyCatchability(config);
+  ASSERT_TRUE(told.catchable);
+  told.catchable = false;
+  told.stage = CatchabilityStage::kNoCatchPoint;
+  told.reason = "as told";
+  const ClosedLoopResult skipped = simulateCatch(config, told);
+  EXPECT_EQ(skipped.summary.catchability, "no_catch_point");
+  EXPECT_EQ(skipped.summary.solves, 0);
+  EXPECT_NE(skipped.summary.message.find("as told"), std::string::npos) << skipped.summary.message;
+  told.stage = CatchabilityStage::kInfeasible;
+  const ClosedLoopResult ran = simulateCatch(config, told);
+  EXPECT_EQ(ran.summary.catchability, "infeasible");
+  ASSERT_TRUE(ran.summary.catchable.has_value());
+  EXPECT_FALSE(*ran.summary.catchable);
+  EXPECT_GT(ran.summary.solves, 0);
+  const ClosedLoopResult own = simulateCatch(config);
+  EXPECT_EQ(own.summary.catchability, "catchable");
+  EXPECT_EQ(own.summary.solves, ran.summary.solves);  // the same loop either way
+}
+
 PlantCommand holdCommand(const Model& model, const Eigen::VectorXd& q) {
   Data data(model);
   computeGravity(model, data, q);

@@ -90,4 +90,11 @@ PathEndCatch pathEndCatch(const Model& model, const Eigen::VectorXd& q_end, cons
 /// Throws InputError only on a malformed config.
 ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, Solver* solver = nullptr);
 
+struct Catchability;
+/// The same with the throw already classified (classifyCatchability on
+/// config): a catch study classifies each throw once, with its own options,
+/// and the run's summary then says what its record says.
+ClosedLoopResult simulateCatch(const CatchSimulationConfig& config, const Catchability& catchability,
+                               Solver* solver = nullptr);
+
 }  // namespace catchopt
