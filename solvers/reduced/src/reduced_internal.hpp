@@ -155,6 +155,11 @@ class ReducedInteriorPoint {
     double primal = 1.0, dual = 1.0;
   };
   Steps stepToBoundary(const ReducedProgram& p) const;
+  /// The sum of the complementarity products after the affine step.
+  double affineGap(const ReducedProgram& p, const Steps& affine) const;
+  /// The corrector's right-hand side: target (sigma mu) and the affine
+  /// direction's second-order term times second (reduced_iteration.cpp).
+  void correctorTargets(const ReducedProgram& p, double target, double second);
   void tridiagonalSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) const;
   /// The optimum's row multipliers by row identity (interval, side), for
   /// the next warm start, whose pruned rows may differ.

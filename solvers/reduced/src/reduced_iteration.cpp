@@ -98,6 +98,38 @@ const ReducedSolution& ReducedInteriorPoint::solveWarm(const ReducedProgram& p, 
   return iterate(p);
 }
 
+double ReducedInteriorPoint::affineGap(const ReducedProgram& p, const Steps& affine) const {
+  // The complementarity the affine step would leave (Mehrotra's sigma).
+  const auto m = static_cast<Eigen::Index>(p.rows.size());
+  const double ap = affine.primal, ad = affine.dual;
+  double gap = (s_.head(m) + ap * ds_.head(m)).dot(z_.head(m) + ad * dz_.head(m)) +
+               (p.has_t_catch ? (st_ + ap * dst_) * (zt_ + ad * dzt_) : 0.0);
+  for (int j = 0; j < p.n; ++j) {
+    gap += (x_[j] - p.lower[j] + ap * dx_[j]) * (zl_[j] + ad * dzl_[j]);
+    if (p.upper[j] < kInf) gap += (p.upper[j] - x_[j] - ap * dx_[j]) * (zu_[j] + ad * dzu_[j]);
+  }
+  return gap;
+}
+
+void ReducedInteriorPoint::correctorTargets(const ReducedProgram& p, double target, double second) {
+  // Adds to the predictor's targets (rc_, rcl_, rcu_, rct_) the centring
+  // target and the second-order term, scaled by second = the affine step
+  // lengths' product: the product the affine step would really
+  // leave (cf. Salahi, Peng and Terlaky, SIAM J. Optim. 18, 2007, on
+  // safeguarding Mehrotra's corrector). The unscaled term reads the full
+  // affine direction; where that direction is long and its step short (a
+  // b far from its bounds with little curvature of T), the term pushed b
+  // by hundreds the other way, and a bound-only time-optimal problem
+  // cycled for 60 iterations (it converges in 15 with the scaling).
+  const auto m = static_cast<Eigen::Index>(p.rows.size());
+  rc_.head(m) += second * ds_.head(m).cwiseProduct(dz_.head(m)) - Eigen::VectorXd::Constant(m, target);
+  for (int j = 0; j < p.n; ++j) {
+    rcl_[j] += second * dx_[j] * dzl_[j] - target;
+    if (p.upper[j] < kInf) rcu_[j] += -second * dx_[j] * dzu_[j] - target;
+  }
+  rct_ += second * dst_ * dzt_ - target;
+}
+
 const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
   solution_ = ReducedSolution{};
   has_duals_ = false;
@@ -146,29 +178,9 @@ const ReducedSolution& ReducedInteriorPoint::iterate(const ReducedProgram& p) {
     direction(p);
     const Steps affine = stepToBoundary(p);
     const double ap = affine.primal, ad = affine.dual;
-    double gap_affine = (s_.head(m) + ap * ds_.head(m)).dot(z_.head(m) + ad * dz_.head(m)) +
-                        (p.has_t_catch ? (st_ + ap * dst_) * (zt_ + ad * dzt_) : 0.0);
-    for (int j = 0; j < p.n; ++j) {
-      gap_affine += (x_[j] - p.lower[j] + ap * dx_[j]) * (zl_[j] + ad * dzl_[j]);
-      if (p.upper[j] < kInf) gap_affine += (p.upper[j] - x_[j] - ap * dx_[j]) * (zu_[j] + ad * dzu_[j]);
-    }
-    const double sigma = std::pow(std::clamp(gap_affine / gap, 0.0, 1.0), 3);
-    // Corrector: centring sigma mu and the second-order term, scaled by the
-    // affine step lengths: the product the affine step would really leave
-    // (cf. Salahi, Peng and Terlaky, SIAM J. Optim. 18, 2007, on
-    // safeguarding Mehrotra's corrector). The unscaled term reads the full
-    // affine direction; where that direction is long and its step short (a
-    // b far from its bounds with little curvature of T), the term pushed b
-    // by hundreds the other way, and a bound-only time-optimal problem
-    // cycled for 60 iterations (it converges in 15 with the scaling).
-    const double target = sigma * mu;
-    const double second = ap * ad;
-    rc_.head(m) += second * ds_.head(m).cwiseProduct(dz_.head(m)) - Eigen::VectorXd::Constant(m, target);
-    for (int j = 0; j < p.n; ++j) {
-      rcl_[j] += second * dx_[j] * dzl_[j] - target;
-      if (p.upper[j] < kInf) rcu_[j] += -second * dx_[j] * dzu_[j] - target;
-    }
-    rct_ += second * dst_ * dzt_ - target;
+    const double sigma = std::pow(std::clamp(affineGap(p, affine) / gap, 0.0, 1.0), 3);
+    // Corrector: centring sigma mu and the second-order term (correctorTargets).
+    correctorTargets(p, sigma * mu, ap * ad);
     direction(p);
     // Separate primal and dual step lengths (as Ipopt's for the bound
     // multipliers): f and T are nonlinear in x only, and the dual residual
