@@ -12,7 +12,6 @@
 
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/robot_description.hpp"
-#include "catchopt/core/urdf.hpp"
 #include "catchopt/experiments/robot_description.hpp"
 #include "command.hpp"
 #include "command_support.hpp"
