@@ -8,7 +8,6 @@
 #include <memory>
 #include <optional>
 #include <nlohmann/json.hpp>
-#include <vector>
 
 #include "catchopt/core/model.hpp"
 #include "catchopt/core/robot_description.hpp"
@@ -25,9 +24,8 @@ struct ModelInfoArguments {
   bool json = false;
 };
 
-nlohmann::json vectorJson(const std::optional<Eigen::VectorXd>& v) {
-  if (!v) return nullptr;
-  return std::vector<double>(v->data(), v->data() + v->size());
+nlohmann::json optionalVectorJson(const std::optional<Eigen::VectorXd>& v) {
+  return v ? vectorJson(*v) : nlohmann::json();
 }
 
 nlohmann::json modelJson(const RobotDescription& robot, const Model& model) {
@@ -65,7 +63,7 @@ nlohmann::json modelJson(const RobotDescription& robot, const Model& model) {
           {"links", links},
           {"total_moving_mass", model.movingMass()},
           {"tool_link", model.tool_link},
-          {"holding_torque_limits", vectorJson(robot.holding_torque_limits)},
+          {"holding_torque_limits", optionalVectorJson(robot.holding_torque_limits)},
           {"workspace_sphere", sphere}};
 }
 
