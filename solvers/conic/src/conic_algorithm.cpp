@@ -26,13 +26,12 @@ namespace catchopt {
 
 using detail::conic::BandedKkt;
 using detail::conic::ConeScaling;
-using detail::conic::multiplyG;
-using detail::conic::TransposedG;
+using detail::conic::ConstraintMatrix;
 
 struct ConicInteriorPoint::Workspace {
   ConeScaling cones;
   BandedKkt kkt;
-  TransposedG gt;
+  ConstraintMatrix g;
   int n = 0, m = 0;
   std::vector<int> outer, inner, cone_dims;  ///< the structure prepare() saw
   int num_linear = 0;
@@ -58,19 +57,18 @@ struct ConicInteriorPoint::Workspace {
   int warmIterate(const ConicProgram& program, double ratio);
 
   /// [[0, G^T], [G, -W^T W]] (dx, dz) = (rx, rz), returning dx and W dz.
-  void solveKkt(const ConicProgram& program, const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement,
-                Eigen::VectorXd& out_x, Eigen::VectorXd& out_wz);
+  void solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement, Eigen::VectorXd& out_x,
+                Eigen::VectorXd& out_wz);
 };
 
-void ConicInteriorPoint::Workspace::solveKkt(const ConicProgram& program, const Eigen::VectorXd& rx,
-                                             const Eigen::VectorXd& rz, int refinement, Eigen::VectorXd& out_x,
-                                             Eigen::VectorXd& out_wz) {
+void ConicInteriorPoint::Workspace::solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement,
+                                             Eigen::VectorXd& out_x, Eigen::VectorXd& out_wz) {
   // M dx = rx + G^T W^-1 W^-1 rz,  W dz = W^-1 (G dx - rz)  (W symmetric).
   cones.applyHinv(rz, tmp_m);
-  gt.multiply(tmp_m, rhs_n);
+  g.multiplyTransposed(tmp_m, rhs_n);
   rhs_n += rx;
-  kkt.solve(program, cones, rhs_n, refinement, out_x);
-  multiplyG(program, out_x, tmp_m);
+  kkt.solve(g, cones, rhs_n, refinement, out_x);
+  g.multiply(out_x, tmp_m);
   tmp_m -= rz;
   cones.applyWinv(tmp_m, out_wz);
 }
@@ -88,10 +86,10 @@ void ConicInteriorPoint::Workspace::remember(int k, double residual) {
 double ConicInteriorPoint::Workspace::residualOn(const ConicProgram& program, int k) {
   const auto slot = static_cast<std::size_t>(k) % ring_x.size();
   const double t = ring_tau[slot];
-  multiplyG(program, ring_x[slot], tmp_m);
+  g.multiply(ring_x[slot], tmp_m);
   tmp_m = t * program.h - tmp_m - ring_s[slot];
   const double pres = tmp_m.norm() / t / std::max(1.0, program.h.norm());
-  gt.multiply(ring_z[slot], rhs_n);
+  g.multiplyTransposed(ring_z[slot], rhs_n);
   rhs_n += t * program.c;
   const double dres = rhs_n.norm() / t / std::max(1.0, program.c.norm());
   return std::max(pres, dres);
@@ -133,7 +131,7 @@ void ConicInteriorPoint::prepare(const ConicProgram& program) {
   w.num_linear = program.num_linear;
   w.cones.setup(program);
   w.kkt.setup(program, w.cones);
-  w.gt.setup(program);
+  w.g.setup(program);
   for (Eigen::VectorXd* v : {&w.x, &w.dx, &w.x1, &w.x2, &w.rhs_n, &w.r1, &w.solution.x}) v->setZero(w.n);
   for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc, &w.rz, &w.tmp_m,
                              &w.tmp_m2, &w.wds, &w.wdz, &w.solution.s, &w.solution.z}) {
@@ -202,7 +200,7 @@ void Iteration::direction(double sigma, double r4, double r_kappa, double& dtau,
   w.cones.applyW(w.wds, w.rz);
   w.rz = (1.0 - sigma) * w.r3 - w.rz;
   w.dx = -(1.0 - sigma) * w.r1;
-  w.solveKkt(p_, w.dx, w.rz, o_.refinement_steps, w.x1, w.wz1);
+  w.solveKkt(w.dx, w.rz, o_.refinement_steps, w.x1, w.wz1);
   // h^T z1 = x2^T rx - (W z2)^T (W z1), from h = G x2 - W^T W z2 and
   // G^T z1 = rx: no W^-1, whose condition near the optimum would swamp it.
   const double h_z1 = w.x2.dot(w.dx) - w.wz2.dot(w.wz1);
@@ -226,11 +224,11 @@ void Iteration::correctDualRow(double sigma, double alpha, double dtau) {
   const double allowed = kCorrectionAccuracy * std::max((1.0 - alpha * (1.0 - sigma)) * w.r1.norm(),
                                                         o_.feasibility_tolerance * w.tau * c_norm_);
   for (int pass = 0; pass < kDualCorrections; ++pass) {
-    w.gt.multiply(w.dz, w.rhs_n);
+    w.g.multiplyTransposed(w.dz, w.rhs_n);
     w.rhs_n = -(1.0 - sigma) * w.r1 - dtau * p_.c - w.rhs_n;
     if (alpha * w.rhs_n.norm() <= allowed) break;
-    w.kkt.solve(p_, w.cones, w.rhs_n, 0, w.x1);
-    multiplyG(p_, w.x1, w.tmp_m);
+    w.kkt.solve(w.g, w.cones, w.rhs_n, 0, w.x1);
+    w.g.multiply(w.x1, w.tmp_m);
     w.cones.applyHinv(w.tmp_m, w.tmp_m2);
     w.dz += w.tmp_m2;
   }
@@ -268,7 +266,7 @@ bool Iteration::converged(ConicStatus& status) {
   // Farkas: z in K, G^T z = 0, h^T z < 0 (the embedding drives tau to 0).
   const double hz = p_.h.dot(w.z);
   if (hz < 0.0 && w.kappa > w.tau) {
-    w.gt.multiply(w.z, w.rhs_n);
+    w.g.multiplyTransposed(w.z, w.rhs_n);
     if (w.rhs_n.norm() / -hz < o_.feasibility_tolerance) {
       status = ConicStatus::kPrimalInfeasible;
       return true;
@@ -276,7 +274,7 @@ bool Iteration::converged(ConicStatus& status) {
   }
   const double cx = p_.c.dot(w.x);
   if (cx < 0.0 && w.kappa > w.tau) {
-    multiplyG(p_, w.x, w.tmp_m);
+    w.g.multiply(w.x, w.tmp_m);
     w.tmp_m += w.s;
     if (w.tmp_m.norm() / -cx < o_.feasibility_tolerance) {
       status = ConicStatus::kDualInfeasible;
@@ -309,14 +307,14 @@ void Iteration::finish(ConicStatus status, int iterations) {
     out.z = (-1.0 / p_.h.dot(w.z)) * w.z;
     out.x.setZero();
     out.s.setZero();
-    w.gt.multiply(out.z, w.rhs_n);
+    w.g.multiplyTransposed(out.z, w.rhs_n);
     out.certificate_residual = w.rhs_n.norm();
   } else if (status == ConicStatus::kDualInfeasible) {
     const double scale = -1.0 / p_.c.dot(w.x);
     out.x = scale * w.x;
     out.s = scale * w.s;
     out.z.setZero();
-    multiplyG(p_, out.x, w.tmp_m);
+    w.g.multiply(out.x, w.tmp_m);
     w.tmp_m += out.s;
     out.certificate_residual = w.tmp_m.norm();
   } else {
@@ -330,9 +328,9 @@ void Iteration::run() {
   Workspace& w = w_;
   const int degree = w.cones.degree();
   for (int iteration = 0;; ++iteration) {
-    w.gt.multiply(w.z, w.r1);
+    w.g.multiplyTransposed(w.z, w.r1);
     w.r1 += w.tau * p_.c;
-    multiplyG(p_, w.x, w.tmp_m);
+    w.g.multiply(w.x, w.tmp_m);
     w.r3 = w.tau * p_.h - w.tmp_m - w.s;
     const double r4 = -p_.c.dot(w.x) - p_.h.dot(w.z) - w.kappa;
     ConicStatus status = ConicStatus::kNumericalError;
@@ -344,7 +342,7 @@ void Iteration::run() {
     }
     // (x2, W z2) for (-c, h): shared by the predictor and the corrector.
     w.dx = -p_.c;
-    w.solveKkt(p_, w.dx, p_.h, o_.refinement_steps, w.x2, w.wz2);
+    w.solveKkt(w.dx, p_.h, o_.refinement_steps, w.x2, w.wz2);
     // Predictor (affine scaling): rc = -lambda o lambda, r_k = -tau kappa.
     w.cones.product(w.lambda, w.lambda, w.rc);
     w.rc = -w.rc;
@@ -368,7 +366,7 @@ void Iteration::run() {
     // of carrying W's rounding into it.
     w.cones.applyWinv(w.wdz, w.dz);
     correctDualRow(sigma, alpha, dtau);
-    multiplyG(p_, w.dx, w.tmp_m);
+    w.g.multiply(w.dx, w.tmp_m);
     w.ds = dtau * p_.h - w.tmp_m + (1.0 - sigma) * w.r3;
     // ds and dz are not W^T (W^-T ds) and W^-1 (W dz) to the last digit
     // (the rows restored above): the step that kept the scaled pair inside
@@ -388,7 +386,7 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program) {
   if (!prepared(program)) prepare(program);
   Workspace& w = *workspace_;
   w.kkt.refresh(program);
-  w.gt.refresh(program);
+  w.g.refresh(program);
   // The cold start of CVXOPT's conelp (sec. 6.1): with W = I,
   //   x = argmin ||G x - h||, s = h - G x;   z = G x with G^T G x = -c;
   // each shifted into its cone by (1 + t) e if not interior.
@@ -399,12 +397,12 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program) {
     return w.solution;
   }
   w.dx.setZero();
-  w.solveKkt(program, w.dx, program.h, options_.refinement_steps, w.x, w.wz1);
+  w.solveKkt(w.dx, program.h, options_.refinement_steps, w.x, w.wz1);
   w.s = -w.wz1;  // W = I
   w.dx = -program.c;
   w.tmp_m2.setZero();
   w.rz.setZero();
-  w.solveKkt(program, w.dx, w.rz, options_.refinement_steps, w.x1, w.z);
+  w.solveKkt(w.dx, w.rz, options_.refinement_steps, w.x1, w.z);
   for (Eigen::VectorXd* u : {&w.s, &w.z}) {
     const double shift = w.cones.boundaryShift(*u);
     if (shift >= -1e-8) w.cones.addIdentity(1.0 + std::max(shift, 0.0), *u);
@@ -420,9 +418,9 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program, cons
   Workspace& w = *workspace_;
   if (x.size() != w.n || z.size() != w.m || !x.allFinite() || !z.allFinite()) return solve(program);
   w.kkt.refresh(program);
-  w.gt.refresh(program);
+  w.g.refresh(program);
   w.x = x;
-  multiplyG(program, w.x, w.tmp_m);
+  w.g.multiply(w.x, w.tmp_m);
   w.s = program.h - w.tmp_m;
   w.z = z;
   w.cones.pushInside(options_.warm_start_push, w.s);
@@ -439,7 +437,7 @@ const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, 
   if (!prepared(program) || !workspace_->has_warm) return solve(program);
   Workspace& w = *workspace_;
   w.kkt.refresh(program);
-  w.gt.refresh(program);
+  w.g.refresh(program);
   // An iterate of the last solve, short of its optimum, on the new numbers
   // (Yildirim and Wright, SIAM J. Optim. 12, 2002; Gondzio and Grothey
   // 2003): close to the central path, it keeps its centrality, and the

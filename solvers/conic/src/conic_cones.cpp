@@ -11,6 +11,32 @@ namespace catchopt::detail::conic {
 namespace {
 // ||u_1||^2 of the cone at [begin, begin + q).
 double tailSquared(const Eigen::VectorXd& u, int begin, int q) { return u.segment(begin + 1, q - 1).squaredNorm(); }
+
+// The largest alpha with u + alpha du in Q^q (infinity if every alpha): the
+// first positive root of (u0 + a du0)^2 - ||u1 + a du1||^2, and u0 + a du0 >= 0.
+template <int Q>
+double coneMaxStep(int q_runtime, const double* up, const double* dp) {
+  const int q = Q > 0 ? Q : q_runtime;
+  double alpha = std::numeric_limits<double>::infinity();
+  double du_tail = 0.0, u_tail = 0.0, cross = 0.0;
+  for (int j = 1; j < q; ++j) {
+    du_tail += dp[j] * dp[j];
+    u_tail += up[j] * up[j];
+    cross += up[j] * dp[j];
+  }
+  u_tail = std::sqrt(u_tail);
+  const double qa = dp[0] * dp[0] - du_tail;
+  const double qb = up[0] * dp[0] - cross;
+  const double qc = std::max((up[0] - u_tail) * (up[0] + u_tail), 0.0);
+  if (dp[0] < 0.0) alpha = -up[0] / dp[0];
+  const double disc = qb * qb - qa * qc;
+  if (disc < 0.0) return alpha;
+  const double root = qb >= 0.0 ? -(qb + std::sqrt(disc)) : -(qb - std::sqrt(disc));
+  for (const double candidate : {qa != 0.0 ? root / qa : -1.0, root != 0.0 ? qc / root : -1.0}) {
+    if (candidate > 0.0) alpha = std::min(alpha, candidate);
+  }
+  return alpha;
+}
 }  // namespace
 
 void ConeScaling::setup(const ConicProgram& program) {
@@ -42,6 +68,41 @@ void ConeScaling::setIdentity() {
   }
 }
 
+// One cone's scaling (CVXOPT sec. 4.2): false if (s, z) is not interior.
+template <int Q>
+bool ConeScaling::scaleCone(int k, const double* sp, const double* zp) {
+  const int b = begin_[static_cast<std::size_t>(k)], q = Q > 0 ? Q : dims_[static_cast<std::size_t>(k)];
+  double* wbar = wbar_.data();
+  const double* sk = sp + b;
+  const double* zk = zp + b;
+  double s_tail = 0.0, z_tail = 0.0, dot = sk[0] * zk[0];
+  for (int j = 1; j < q; ++j) {
+    s_tail += sk[j] * sk[j];
+    z_tail += zk[j] * zk[j];
+    dot += sk[j] * zk[j];
+  }
+  // u0^2 - ||u1||^2 as (u0 - ||u1||)(u0 + ||u1||): fewer digits lost near the boundary.
+  s_tail = std::sqrt(s_tail);
+  z_tail = std::sqrt(z_tail);
+  const double s_res = (sk[0] - s_tail) * (sk[0] + s_tail), z_res = (zk[0] - z_tail) * (zk[0] + z_tail);
+  if (!(sk[0] > 0.0 && zk[0] > 0.0 && s_res > 0.0 && z_res > 0.0)) return false;
+  const double s_norm = std::sqrt(s_res), z_norm = std::sqrt(z_res);
+  const double gamma = std::sqrt(0.5 * (1.0 + dot / (s_norm * z_norm)));
+  const double cs = 1.0 / (2.0 * gamma * s_norm), cz = 1.0 / (2.0 * gamma * z_norm);
+  double tail = 0.0;
+  for (int j = 1; j < q; ++j) {
+    wbar[b + j] = cs * sk[j] - cz * zk[j];
+    tail += wbar[b + j] * wbar[b + j];
+  }
+  // wbar^T J wbar = 1 holds only to rounding after the division; wbar0
+  // from the tail makes it exact, so that W and W^-1 = J Wbar J / eta
+  // describe one matrix.
+  wbar[b] = std::sqrt(1.0 + tail);
+  eta_[static_cast<std::size_t>(k)] = std::sqrt(s_norm / z_norm);
+  eta_inv_[static_cast<std::size_t>(k)] = 1.0 / eta_[static_cast<std::size_t>(k)];
+  return true;
+}
+
 bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Eigen::VectorXd& lambda) {
   const double* sp = s.data();
   const double* zp = z.data();
@@ -50,37 +111,11 @@ bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Ei
     w_linear_[i] = std::sqrt(sp[i] / zp[i]);
     winv_linear_[i] = 1.0 / w_linear_[i];
   }
-  double* wbar = wbar_.data();
-  for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    const double* sk = sp + b;
-    const double* zk = zp + b;
-    double s_tail = 0.0, z_tail = 0.0, dot = sk[0] * zk[0];
-    for (int j = 1; j < q; ++j) {
-      s_tail += sk[j] * sk[j];
-      z_tail += zk[j] * zk[j];
-      dot += sk[j] * zk[j];
-    }
-    // u0^2 - ||u1||^2 as (u0 - ||u1||)(u0 + ||u1||): fewer digits lost near the boundary.
-    s_tail = std::sqrt(s_tail);
-    z_tail = std::sqrt(z_tail);
-    const double s_res = (sk[0] - s_tail) * (sk[0] + s_tail), z_res = (zk[0] - z_tail) * (zk[0] + z_tail);
-    if (!(sk[0] > 0.0 && zk[0] > 0.0 && s_res > 0.0 && z_res > 0.0)) return false;
-    const double s_norm = std::sqrt(s_res), z_norm = std::sqrt(z_res);
-    const double gamma = std::sqrt(0.5 * (1.0 + dot / (s_norm * z_norm)));
-    const double cs = 1.0 / (2.0 * gamma * s_norm), cz = 1.0 / (2.0 * gamma * z_norm);
-    double tail = 0.0;
-    for (int j = 1; j < q; ++j) {
-      wbar[b + j] = cs * sk[j] - cz * zk[j];
-      tail += wbar[b + j] * wbar[b + j];
-    }
-    // wbar^T J wbar = 1 holds only to rounding after the division; wbar0
-    // from the tail makes it exact, so that W and W^-1 = J Wbar J / eta
-    // describe one matrix.
-    wbar[b] = std::sqrt(1.0 + tail);
-    eta_[static_cast<std::size_t>(k)] = std::sqrt(s_norm / z_norm);
-    eta_inv_[static_cast<std::size_t>(k)] = 1.0 / eta_[static_cast<std::size_t>(k)];
+  bool interior = true;
+  for (int k = 0; k < numCones() && interior; ++k) {
+    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) { interior = scaleCone<decltype(fixed)::value>(k, sp, zp); });
   }
+  if (!interior) return false;
   applyW(z, lambda);
   return lambda.allFinite();
 }
@@ -90,16 +125,19 @@ void ConeScaling::applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = w_linear_[i] * up[i];
   for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    const double eta = eta_[static_cast<std::size_t>(k)];
-    const double* w = wbar_.data() + b;
-    const double* uk = up + b;
-    double* ok = op + b;
-    double t = 0.0;
-    for (int j = 1; j < q; ++j) t += w[j] * uk[j];
-    const double c = uk[0] + t / (1.0 + w[0]);
-    ok[0] = eta * (w[0] * uk[0] + t);
-    for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
+    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
+      const int b = begin_[static_cast<std::size_t>(k)];
+      const int q = decltype(fixed)::value > 0 ? decltype(fixed)::value : dims_[static_cast<std::size_t>(k)];
+      const double eta = eta_[static_cast<std::size_t>(k)];
+      const double* w = wbar_.data() + b;
+      const double* uk = up + b;
+      double* ok = op + b;
+      double t = 0.0;
+      for (int j = 1; j < q; ++j) t += w[j] * uk[j];
+      const double c = uk[0] + t / (1.0 + w[0]);
+      ok[0] = eta * (w[0] * uk[0] + t);
+      for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
+    });
   }
 }
 
@@ -107,7 +145,10 @@ void ConeScaling::applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) cons
   const double* up = u.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * up[i];
-  for (int k = 0; k < numCones(); ++k) applyConeWinv(k, up + begin_[static_cast<std::size_t>(k)], op + begin_[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < numCones(); ++k) {
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    withConeDimension(q, [&](auto fixed) { coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b); });
+  }
 }
 
 void ConeScaling::applyHinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
@@ -115,9 +156,11 @@ void ConeScaling::applyHinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) cons
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * (winv_linear_[i] * up[i]);
   for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)];
-    applyConeWinv(k, up + b, op + b);
-    applyConeWinv(k, op + b, op + b);
+    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+    withConeDimension(q, [&](auto fixed) {
+      coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b);
+      coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, op + b, op + b);
+    });
   }
 }
 
@@ -127,12 +170,15 @@ void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Ei
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = up[i] * vp[i];
   for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    const double u0 = up[b], v0 = vp[b];
-    double dot = u0 * v0;
-    for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
-    for (int j = 1; j < q; ++j) op[b + j] = u0 * vp[b + j] + v0 * up[b + j];
-    op[b] = dot;
+    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
+      const int b = begin_[static_cast<std::size_t>(k)];
+      const int q = decltype(fixed)::value > 0 ? decltype(fixed)::value : dims_[static_cast<std::size_t>(k)];
+      const double u0 = up[b], v0 = vp[b];
+      double dot = u0 * v0;
+      for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
+      for (int j = 1; j < q; ++j) op[b + j] = u0 * vp[b + j] + v0 * up[b + j];
+      op[b] = dot;
+    });
   }
 }
 
@@ -144,16 +190,19 @@ void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r
   for (int k = 0; k < numCones(); ++k) {
     // Arrow(lambda) out = r: out0 = (l0 r0 - l1^T r1) / (l0^2 - ||l1||^2),
     // out1 = (r1 - out0 l1) / l0.
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    const double l0 = lp[b];
-    double tail = 0.0, dot = 0.0;
-    for (int j = 1; j < q; ++j) {
-      tail += lp[b + j] * lp[b + j];
-      dot += lp[b + j] * rp[b + j];
-    }
-    const double x0 = (l0 * rp[b] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
-    for (int j = 1; j < q; ++j) op[b + j] = (rp[b + j] - x0 * lp[b + j]) * inv_l0;
-    op[b] = x0;
+    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
+      const int b = begin_[static_cast<std::size_t>(k)];
+      const int q = decltype(fixed)::value > 0 ? decltype(fixed)::value : dims_[static_cast<std::size_t>(k)];
+      const double l0 = lp[b];
+      double tail = 0.0, dot = 0.0;
+      for (int j = 1; j < q; ++j) {
+        tail += lp[b + j] * lp[b + j];
+        dot += lp[b + j] * rp[b + j];
+      }
+      const double x0 = (l0 * rp[b] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
+      for (int j = 1; j < q; ++j) op[b + j] = (rp[b + j] - x0 * lp[b + j]) * inv_l0;
+      op[b] = x0;
+    });
   }
 }
 
@@ -170,25 +219,8 @@ double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du)
     if (dp[i] < 0.0) alpha = std::min(alpha, -up[i] / dp[i]);
   }
   for (int k = 0; k < numCones(); ++k) {
-    // The first positive root of (u0 + a du0)^2 - ||u1 + a du1||^2.
     const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    double du_tail = 0.0, u_tail = 0.0, cross = 0.0;
-    for (int j = 1; j < q; ++j) {
-      du_tail += dp[b + j] * dp[b + j];
-      u_tail += up[b + j] * up[b + j];
-      cross += up[b + j] * dp[b + j];
-    }
-    u_tail = std::sqrt(u_tail);
-    const double qa = dp[b] * dp[b] - du_tail;
-    const double qb = up[b] * dp[b] - cross;
-    const double qc = std::max((up[b] - u_tail) * (up[b] + u_tail), 0.0);
-    if (dp[b] < 0.0) alpha = std::min(alpha, -up[b] / dp[b]);
-    const double disc = qb * qb - qa * qc;
-    if (disc < 0.0) continue;
-    const double root = qb >= 0.0 ? -(qb + std::sqrt(disc)) : -(qb - std::sqrt(disc));
-    for (const double candidate : {qa != 0.0 ? root / qa : -1.0, root != 0.0 ? qc / root : -1.0}) {
-      if (candidate > 0.0) alpha = std::min(alpha, candidate);
-    }
+    withConeDimension(q, [&](auto fixed) { alpha = std::min(alpha, coneMaxStep<decltype(fixed)::value>(q, up + b, dp + b)); });
   }
   return alpha;
 }

@@ -6,11 +6,48 @@
 // e = (1, 0, ..., 0); for the orthant u o v = u .* v, e = 1.
 
 #include <Eigen/Core>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "catchopt/problems/conic_program.hpp"
 
 namespace catchopt::detail::conic {
+
+/// Calls f(std::integral_constant<int, value>{}) if First <= value <= Last,
+/// else f(std::integral_constant<int, 0>{}) (the size read at run time).
+/// A kernel written for a size Q > 0 has fixed trip counts, which the
+/// compiler unrolls (most of the path programs' loops run 2-8 times, and a
+/// run-time loop's set-up costs more than its body); the operations and
+/// their order are those of the run-time loop, so no result changes by a bit.
+template <int First, int Last, class F>
+inline void withFixedSize(int value, F&& f) {
+  if constexpr (First > Last) {
+    f(std::integral_constant<int, 0>{});
+  } else {
+    if (value == First) return f(std::integral_constant<int, First>{});
+    withFixedSize<First + 1, Last>(value, std::forward<F>(f));
+  }
+}
+
+/// withFixedSize for a cone's dimension: 3 (the speed and time cones) to
+/// 10 (the energy cone, nq + 2, of up to 8 joints).
+template <class F>
+inline void withConeDimension(int q, F&& f) {
+  withFixedSize<3, 10>(q, std::forward<F>(f));
+}
+
+/// out = W^-1 u on one cone of dimension q (Q: q if fixed, else 0), with
+/// its scaling point w and 1 / eta; u and out may alias. Wbar^-1 = J Wbar J.
+template <int Q>
+inline void coneWinv(const double* w, double eta_inv, int q_runtime, const double* u, double* out) {
+  const int q = Q > 0 ? Q : q_runtime;
+  double t = 0.0;
+  for (int k = 1; k < q; ++k) t += w[k] * u[k];
+  const double u0 = u[0], c = u0 - t / (1.0 + w[0]);
+  out[0] = (w[0] * u0 - t) * eta_inv;
+  for (int k = 1; k < q; ++k) out[k] = (u[k] - c * w[k]) * eta_inv;
+}
 
 /// The cone K = R^l_+ x Q^{q_1} x ... and its Nesterov-Todd scaling W at (s, z):
 /// W z = W^-T s = lambda. For the orthant W = diag(sqrt(s / z)); for a
@@ -33,18 +70,9 @@ class ConeScaling {
   void applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
   /// out = H^-1 u = W^-1 W^-1 u in one pass (out must not alias u).
   void applyHinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const;
-  /// out = W^-1 u on one cone's q entries (u, out of dim q, may alias).
-  void applyConeWinv(int cone, const double* u, double* out) const {
-    // Wbar^-1 = J Wbar J; inline: the band's assembly calls it per column.
-    const int b = begin_[static_cast<std::size_t>(cone)], q = dims_[static_cast<std::size_t>(cone)];
-    const double eta_inv = eta_inv_[static_cast<std::size_t>(cone)];
-    const double* w = wbar_.data() + b;
-    double t = 0.0;
-    for (int k = 1; k < q; ++k) t += w[k] * u[k];
-    const double u0 = u[0], c = u0 - t / (1.0 + w[0]);
-    out[0] = (w[0] * u0 - t) * eta_inv;
-    for (int k = 1; k < q; ++k) out[k] = (u[k] - c * w[k]) * eta_inv;
-  }
+  /// The scaling point wbar of a cone (at its rows) and its 1 / eta.
+  const double* coneWbar(int cone) const { return wbar_.data() + begin_[static_cast<std::size_t>(cone)]; }
+  double coneEtaInv(int cone) const { return eta_inv_[static_cast<std::size_t>(cone)]; }
   /// W_ii of an orthant row.
   double orthantW(int row) const { return w_linear_[row]; }
 
@@ -70,11 +98,43 @@ class ConeScaling {
   bool contains(const Eigen::VectorXd& u, double tolerance) const;
 
  private:
+  template <int Q>
+  bool scaleCone(int cone, const double* s, const double* z);
+
   int m_ = 0, l_ = 0;
   std::vector<int> dims_, begin_;
   Eigen::VectorXd w_linear_, winv_linear_;  ///< orthant: W_ii and 1 / W_ii
   std::vector<double> eta_, eta_inv_;       ///< per cone
   Eigen::VectorXd wbar_;                    ///< per cone, at the cone's rows
+};
+
+/// G in the two layouts the iteration multiplies with. For G x: every row
+/// of at most kRowWidth entries padded to that width (zero values on the
+/// row's first column), so that a row is one fixed sum and not a loop of
+/// one to three trips (the path programs' rows: 1-3 entries); the longer
+/// rows (T_catch) in a CSR of their own. For G^T z: G^T row-major
+/// (G column by column), so that each y_j is one gathered sum. The sums run
+/// in G's order of entries either way (a padded entry adds 0).
+class ConstraintMatrix {
+ public:
+  static constexpr int kRowWidth = 3;
+  /// The layouts of program's G (allocates), then refresh().
+  void setup(const ConicProgram& program);
+  /// Re-reads the values of G (same pattern).
+  void refresh(const ConicProgram& program);
+  /// y = G x.
+  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  /// y = G^T z.
+  void multiplyTransposed(const Eigen::VectorXd& z, Eigen::VectorXd& y) const;
+
+ private:
+  std::vector<int> padded_col_, padded_source_;  ///< per row kRowWidth: column, index in G (-1: padding)
+  std::vector<double> padded_value_;
+  std::vector<int> long_rows_;                         ///< rows of more than kRowWidth entries
+  std::vector<int> long_outer_, long_col_, long_source_;  ///< their entries (CSR) and indices in G
+  std::vector<double> long_value_;
+  std::vector<int> outer_, row_, source_;  ///< G^T: per column its rows and each entry's index in G
+  std::vector<double> value_;
 };
 
 /// The reduced KKT matrix M = (W^-1 G)^T (W^-1 G) + delta I in the variable order:
@@ -92,7 +152,7 @@ class BandedKkt {
   bool factorize(const ConicProgram& program, const ConeScaling& cones, double regularization);
   /// dx = M^-1 r (with refinement_steps of iterative refinement against
   /// the unregularized M). dx must not alias r.
-  void solve(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& r, int refinement_steps,
+  void solve(const ConstraintMatrix& g, const ConeScaling& cones, const Eigen::VectorXd& r, int refinement_steps,
              Eigen::VectorXd& dx);
 
  private:
@@ -109,11 +169,21 @@ class BandedKkt {
   double& band(int i, int j) { return band_[static_cast<std::size_t>(i * (p_ + 1) + (i - j))]; }
   double band(int i, int j) const { return band_[static_cast<std::size_t>(i * (p_ + 1) + (i - j))]; }
   void bandSolve(Eigen::VectorXd& x) const;
+  /// The largest bandwidth with a kernel of its own (withFixedSize).
+  static constexpr int kFixedBandwidths = 8;
+  template <int P>
+  bool factorBand();
+  template <int P>
+  void bandSolveFixed(double* x) const;
   /// Assembles the band of M from the blocks (the scaled blocks W^-1 G_b).
   void assembleBand(const ConeScaling& cones);
+  /// A cone block's (W^-1 G_b)^T (W^-1 G_b) added into the band (Q: its
+  /// dimension if fixed, withConeDimension).
+  template <int Q>
+  void addScaledConeBlock(const ConeScaling& cones, const Block& block, double* band);
   /// The coupling rows' factor after the band's: false if not positive definite.
   bool factorizeCoupling(const ConeScaling& cones);
-  void applyM(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& x, Eigen::VectorXd& out);
+  void applyM(const ConstraintMatrix& g, const ConeScaling& cones, const Eigen::VectorXd& x, Eigen::VectorXd& out);
 
   int n_ = 0, p_ = 0;
   std::vector<Block> blocks_;
@@ -126,25 +196,5 @@ class BandedKkt {
   Eigen::MatrixXd capacitance_;        ///< k x k: Omega^-1 + U^T M_band^-1 U, Cholesky factor
   Eigen::VectorXd coupling_work_, gx_, scaled_, residual_, correction_;
 };
-
-/// G^T stored row-major (G column by column), so that y = G^T z gathers
-/// each y_j in one sum instead of scattering into y row by row.
-class TransposedG {
- public:
-  /// The pattern of program's G (allocates), then refresh().
-  void setup(const ConicProgram& program);
-  /// Re-reads the values of G (same pattern).
-  void refresh(const ConicProgram& program);
-  /// y = G^T z.
-  void multiply(const Eigen::VectorXd& z, Eigen::VectorXd& y) const;
-
- private:
-  std::vector<int> outer_, row_, source_;  ///< per column: rows, and each entry's index in G
-  std::vector<double> value_;
-};
-
-/// y = G x and y = G^T z by walking the row-major G (no temporaries).
-void multiplyG(const ConicProgram& program, const Eigen::VectorXd& x, Eigen::VectorXd& y);
-void multiplyGt(const ConicProgram& program, const Eigen::VectorXd& z, Eigen::VectorXd& y);
 
 }  // namespace catchopt::detail::conic

@@ -15,42 +15,48 @@ namespace {
 constexpr double kPivotFloor = 1e-14;
 }  // namespace
 
-void multiplyG(const ConicProgram& program, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+void ConstraintMatrix::setup(const ConicProgram& program) {
   const auto& G = program.G;
+  const int m = static_cast<int>(G.rows()), n = static_cast<int>(G.cols()), nnz = static_cast<int>(G.nonZeros());
   const int* outer = G.outerIndexPtr();
   const int* inner = G.innerIndexPtr();
-  const double* value = G.valuePtr();
-  for (int r = 0; r < G.rows(); ++r) {
-    double sum = 0.0;
-    for (int e = outer[r]; e < outer[r + 1]; ++e) sum += value[e] * x[inner[e]];
-    y[r] = sum;
+  const auto width = static_cast<std::size_t>(kRowWidth);
+  padded_col_.assign(static_cast<std::size_t>(m) * width, 0);
+  padded_source_.assign(static_cast<std::size_t>(m) * width, -1);
+  padded_value_.assign(static_cast<std::size_t>(m) * width, 0.0);
+  long_rows_.clear();
+  long_outer_.assign(1, 0);
+  long_col_.clear();
+  long_source_.clear();
+  for (int r = 0; r < m; ++r) {
+    const int count = outer[r + 1] - outer[r];
+    if (count > kRowWidth) {
+      long_rows_.push_back(r);
+      for (int e = outer[r]; e < outer[r + 1]; ++e) {
+        long_col_.push_back(inner[e]);
+        long_source_.push_back(e);
+      }
+      long_outer_.push_back(static_cast<int>(long_col_.size()));
+      continue;
+    }
+    const std::size_t first = static_cast<std::size_t>(r) * width;
+    for (int k = 0; k < kRowWidth; ++k) {
+      const bool present = k < count;
+      padded_col_[first + static_cast<std::size_t>(k)] = count > 0 ? inner[outer[r] + (present ? k : 0)] : 0;
+      padded_source_[first + static_cast<std::size_t>(k)] = present ? outer[r] + k : -1;
+    }
   }
-}
-
-void multiplyGt(const ConicProgram& program, const Eigen::VectorXd& z, Eigen::VectorXd& y) {
-  const auto& G = program.G;
-  const int* outer = G.outerIndexPtr();
-  const int* inner = G.innerIndexPtr();
-  const double* value = G.valuePtr();
-  y.setZero();
-  for (int r = 0; r < G.rows(); ++r) {
-    for (int e = outer[r]; e < outer[r + 1]; ++e) y[inner[e]] += value[e] * z[r];
-  }
-}
-
-void TransposedG::setup(const ConicProgram& program) {
-  const auto& G = program.G;
-  const int n = static_cast<int>(G.cols()), nnz = static_cast<int>(G.nonZeros());
+  long_value_.assign(long_source_.size(), 0.0);
   outer_.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (int e = 0; e < nnz; ++e) ++outer_[static_cast<std::size_t>(G.innerIndexPtr()[e]) + 1];
+  for (int e = 0; e < nnz; ++e) ++outer_[static_cast<std::size_t>(inner[e]) + 1];
   for (int j = 0; j < n; ++j) outer_[static_cast<std::size_t>(j) + 1] += outer_[static_cast<std::size_t>(j)];
   row_.assign(static_cast<std::size_t>(nnz), 0);
   source_.assign(static_cast<std::size_t>(nnz), 0);
   value_.assign(static_cast<std::size_t>(nnz), 0.0);
   std::vector<int> next(outer_.begin(), outer_.end() - 1);
-  for (int r = 0; r < G.rows(); ++r) {
-    for (int e = G.outerIndexPtr()[r]; e < G.outerIndexPtr()[r + 1]; ++e) {
-      const auto slot = static_cast<std::size_t>(next[static_cast<std::size_t>(G.innerIndexPtr()[e])]++);
+  for (int r = 0; r < m; ++r) {
+    for (int e = outer[r]; e < outer[r + 1]; ++e) {
+      const auto slot = static_cast<std::size_t>(next[static_cast<std::size_t>(inner[e])]++);
       row_[slot] = r;
       source_[slot] = e;
     }
@@ -58,12 +64,35 @@ void TransposedG::setup(const ConicProgram& program) {
   refresh(program);
 }
 
-void TransposedG::refresh(const ConicProgram& program) {
+void ConstraintMatrix::refresh(const ConicProgram& program) {
   const double* value = program.G.valuePtr();
+  for (std::size_t e = 0; e < padded_value_.size(); ++e) {
+    padded_value_[e] = padded_source_[e] >= 0 ? value[padded_source_[e]] : 0.0;
+  }
+  for (std::size_t e = 0; e < long_value_.size(); ++e) long_value_[e] = value[long_source_[e]];
   for (std::size_t e = 0; e < value_.size(); ++e) value_[e] = value[source_[e]];
 }
 
-void TransposedG::multiply(const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
+void ConstraintMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  const double* xp = x.data();
+  const int* col = padded_col_.data();
+  const double* value = padded_value_.data();
+  const auto m = static_cast<int>(y.size());
+  for (int r = 0; r < m; ++r, col += kRowWidth, value += kRowWidth) {
+    double sum = 0.0;
+    for (int k = 0; k < kRowWidth; ++k) sum += value[k] * xp[col[k]];
+    y[r] = sum;
+  }
+  for (std::size_t k = 0; k < long_rows_.size(); ++k) {
+    double sum = 0.0;
+    for (int e = long_outer_[k]; e < long_outer_[k + 1]; ++e) {
+      sum += long_value_[static_cast<std::size_t>(e)] * xp[long_col_[static_cast<std::size_t>(e)]];
+    }
+    y[long_rows_[k]] = sum;
+  }
+}
+
+void ConstraintMatrix::multiplyTransposed(const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
   const double* zp = z.data();
   const int n = static_cast<int>(outer_.size()) - 1;
   for (int j = 0; j < n; ++j) {
@@ -160,17 +189,40 @@ void BandedKkt::refresh(const ConicProgram& program) {
   }
 }
 
+template <int Q>
+void BandedKkt::addScaledConeBlock(const ConeScaling& cones, const Block& block, double* band) {
+  const int nc = block.num_cols, q = Q > 0 ? Q : block.num_rows;
+  const double* g = g_.data() + block.g_begin;
+  const int* slot = pair_slot_.data() + block.pair_begin;
+  const double* wbar = cones.coneWbar(block.cone);
+  const double eta_inv = cones.coneEtaInv(block.cone);
+  // Column c of the scaled block, W^-1 G_b[:, c], into t (q x nc, column-major).
+  double* t = local_.data();
+  double* column = t + static_cast<std::ptrdiff_t>(q) * nc;
+  for (int c = 0; c < nc; ++c) {
+    for (int r = 0; r < q; ++r) column[r] = g[r * nc + c];
+    coneWinv<Q>(wbar, eta_inv, q, column, t + static_cast<std::ptrdiff_t>(c) * q);
+  }
+  for (int a = 0; a < nc; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      double sum = 0.0;
+      for (int r = 0; r < q; ++r) sum += t[a * q + r] * t[b * q + r];
+      band[*slot++] += sum;
+    }
+  }
+}
+
 void BandedKkt::assembleBand(const ConeScaling& cones) {
   // M = sum over blocks of (W^-1 G_b)^T (W^-1 G_b): the scaled block is
   // formed first (CVXOPT sec. 5.1), so that W's condition is not squared.
   std::fill(band_.begin(), band_.end(), 0.0);
   double* band = band_.data();
   for (const Block& block : blocks_) {
-    const int nc = block.num_cols, q = block.num_rows;
+    const int nc = block.num_cols;
     if (nc == 0) continue;
-    const double* g = g_.data() + block.g_begin;
-    const int* slot = pair_slot_.data() + block.pair_begin;
     if (block.cone < 0) {
+      const double* g = g_.data() + block.g_begin;
+      const int* slot = pair_slot_.data() + block.pair_begin;
       const double w = cones.orthantW(block.first_row), omega = 1.0 / (w * w);
       for (int a = 0; a < nc; ++a) {
         const double ga = omega * g[a];
@@ -178,21 +230,63 @@ void BandedKkt::assembleBand(const ConeScaling& cones) {
       }
       continue;
     }
-    // Column c of the scaled block, W^-1 G_b[:, c], into t (q x nc, column-major).
-    double* t = local_.data();
-    double* column = t + static_cast<std::ptrdiff_t>(q) * nc;
-    for (int c = 0; c < nc; ++c) {
-      for (int r = 0; r < q; ++r) column[r] = g[r * nc + c];
-      cones.applyConeWinv(block.cone, column, t + static_cast<std::ptrdiff_t>(c) * q);
-    }
-    for (int a = 0; a < nc; ++a) {
-      for (int b = 0; b <= a; ++b) {
-        double sum = 0.0;
-        for (int r = 0; r < q; ++r) sum += t[a * q + r] * t[b * q + r];
-        band[*slot++] += sum;
+    withConeDimension(block.num_rows, [&](auto fixed) { addScaledConeBlock<decltype(fixed)::value>(cones, block, band); });
+  }
+}
+
+// Banded Cholesky M = L L^T in place (Golub and Van Loan, alg. 4.3.5),
+// keeping 1 / L_jj for the solves. P: the bandwidth if fixed (withFixedSize),
+// so that away from the ends (p <= j < n - p) every loop has a fixed trip
+// count; the operations and their order are those of the run-time loops.
+template <int P>
+bool BandedKkt::factorBand() {
+  const int p = P > 0 ? P : p_;
+  // L(j, j) from the pivot's sum. Dynamic regularization (ECOS sec. 5.2): a
+  // pivot lost to cancellation is replaced by a small positive one; the
+  // refinement against the true system removes the perturbation.
+  const auto pivot = [&](int j, double sum) {
+    if (!std::isfinite(sum)) return false;
+    const double floor = kPivotFloor * std::max(diagonal_[static_cast<std::size_t>(j)], 1e-12);
+    band(j, j) = std::sqrt(std::max(sum, floor));
+    pivot_inverse_[static_cast<std::size_t>(j)] = 1.0 / band(j, j);
+    return true;
+  };
+  // L(i, j) = (band(i, j) - sum_k L(i, k) L(j, k)) / L(j, j), k from max(0, i - p).
+  const auto entry = [&](int i, int j) {
+    double sum = band(i, j);
+    for (int k = std::max(0, i - p); k < j; ++k) sum -= band(i, k) * band(j, k);
+    return sum;
+  };
+  const auto column = [&](int j) {
+    if (!pivot(j, entry(j, j))) return false;
+    const int last = std::min(n_ - 1, j + p);
+    for (int i = j + 1; i <= last; ++i) band(i, j) = entry(i, j) * pivot_inverse_[static_cast<std::size_t>(j)];
+    return true;
+  };
+  const int steady_begin = std::min(p, n_), steady_end = std::max(steady_begin, n_ - p);
+  for (int j = 0; j < steady_begin; ++j) {
+    if (!column(j)) return false;
+  }
+  for (int j = steady_begin; j < steady_end; ++j) {
+    if constexpr (P > 0) {
+      // Rows j .. j + P, each sum over k = i - P .. j - 1: fixed trip counts.
+      double sum = band(j, j);
+      for (int k = j - P; k < j; ++k) sum -= band(j, k) * band(j, k);
+      if (!pivot(j, sum)) return false;
+      const double inverse = pivot_inverse_[static_cast<std::size_t>(j)];
+      for (int d = 1; d <= P; ++d) {
+        double off = band(j + d, j);
+        for (int k = j + d - P; k < j; ++k) off -= band(j + d, k) * band(j, k);
+        band(j + d, j) = off * inverse;
       }
+    } else {
+      if (!column(j)) return false;
     }
   }
+  for (int j = steady_end; j < n_; ++j) {
+    if (!column(j)) return false;
+  }
+  return true;
 }
 
 bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones, double regularization) {
@@ -206,26 +300,9 @@ bool BandedKkt::factorize(const ConicProgram& program, const ConeScaling& cones,
     diagonal_[static_cast<std::size_t>(i)] = band(i, i);
     band(i, i) += regularization * std::max(band(i, i), 1e-12);
   }
-  // Banded Cholesky M = L L^T in place (Golub and Van Loan, alg. 4.3.5),
-  // keeping 1 / L_jj for the solves.
-  for (int j = 0; j < n_; ++j) {
-    const int last = std::min(n_ - 1, j + p_);
-    for (int i = j; i <= last; ++i) {
-      double sum = band(i, j);
-      for (int k = std::max(0, i - p_); k < j; ++k) sum -= band(i, k) * band(j, k);
-      if (i == j) {
-        // Dynamic regularization (ECOS sec. 5.2): a pivot lost to
-        // cancellation is replaced by a small positive one; the refinement
-        // against the true system removes the perturbation.
-        if (!std::isfinite(sum)) return false;
-        const double floor = kPivotFloor * std::max(diagonal_[static_cast<std::size_t>(j)], 1e-12);
-        band(j, j) = std::sqrt(std::max(sum, floor));
-        pivot_inverse_[static_cast<std::size_t>(j)] = 1.0 / band(j, j);
-      } else {
-        band(i, j) = sum * pivot_inverse_[static_cast<std::size_t>(j)];
-      }
-    }
-  }
+  bool finite = true;
+  withFixedSize<1, kFixedBandwidths>(p_, [&](auto fixed) { finite = factorBand<decltype(fixed)::value>(); });
+  if (!finite) return false;
   return factorizeCoupling(cones);
 }
 
@@ -260,36 +337,45 @@ bool BandedKkt::factorizeCoupling(const ConeScaling& cones) {
   return true;
 }
 
-void BandedKkt::bandSolve(Eigen::VectorXd& vector) const {
-  double* x = vector.data();
+// L L^T x = b in place. P: the bandwidth if fixed (withFixedSize), so that
+// away from the ends every row's sum has p terms, a fixed trip count.
+template <int P>
+void BandedKkt::bandSolveFixed(double* x) const {
   const double* inverse = pivot_inverse_.data();
-  const int p = p_;
+  const int p = P > 0 ? P : p_, n = n_;
   // L y = x: row i of L is band_[i (p + 1) + d] = L(i, i - d), contiguous.
-  for (int i = 0; i < n_; ++i) {
+  const auto forward = [&](int i, int terms) {
     const double* row = band_.data() + static_cast<std::ptrdiff_t>(i) * (p + 1);
     double sum = x[i];
-    for (int d = std::min(i, p); d >= 1; --d) sum -= row[d] * x[i - d];
+    for (int d = terms; d >= 1; --d) sum -= row[d] * x[i - d];
     x[i] = sum * inverse[i];
-  }
+  };
   // L^T x = y: column i of L below the diagonal is L(i + d, i), a stride p apart.
-  for (int i = n_ - 1; i >= 0; --i) {
+  const auto backward = [&](int i, int terms) {
     double sum = x[i];
-    const int last = std::min(n_ - 1 - i, p);
     const double* column = band_.data() + static_cast<std::ptrdiff_t>(i) * (p + 1);
-    for (int d = 1; d <= last; ++d) sum -= column[static_cast<std::ptrdiff_t>(d) * (p + 1) + d] * x[i + d];
+    for (int d = 1; d <= terms; ++d) sum -= column[static_cast<std::ptrdiff_t>(d) * (p + 1) + d] * x[i + d];
     x[i] = sum * inverse[i];
-  }
+  };
+  const int head = std::min(p, n), tail = std::max(n - p, 0);
+  for (int i = 0; i < head; ++i) forward(i, i);
+  for (int i = head; i < n; ++i) forward(i, p);
+  for (int i = n - 1; i >= tail; --i) backward(i, n - 1 - i);
+  for (int i = tail - 1; i >= 0; --i) backward(i, p);
 }
 
-void BandedKkt::applyM(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& x,
+void BandedKkt::bandSolve(Eigen::VectorXd& vector) const {
+  withFixedSize<1, kFixedBandwidths>(p_, [&](auto fixed) { bandSolveFixed<decltype(fixed)::value>(vector.data()); });
+}
+
+void BandedKkt::applyM(const ConstraintMatrix& g, const ConeScaling& cones, const Eigen::VectorXd& x,
                        Eigen::VectorXd& out) {
-  multiplyG(program, x, gx_);
-  cones.applyWinv(gx_, scaled_);
-  cones.applyWinv(scaled_, gx_);
-  multiplyGt(program, gx_, out);
+  g.multiply(x, gx_);
+  cones.applyHinv(gx_, scaled_);
+  g.multiplyTransposed(scaled_, out);
 }
 
-void BandedKkt::solve(const ConicProgram& program, const ConeScaling& cones, const Eigen::VectorXd& r,
+void BandedKkt::solve(const ConstraintMatrix& g, const ConeScaling& cones, const Eigen::VectorXd& r,
                       int refinement_steps, Eigen::VectorXd& dx) {
   const auto k = static_cast<Eigen::Index>(coupling_.size());
   // x = M^-1 rhs by Sherman-Morrison-Woodbury on the band's factor.
@@ -312,7 +398,7 @@ void BandedKkt::solve(const ConicProgram& program, const ConeScaling& cones, con
   dx = r;
   inverse(dx);
   for (int step = 0; step < refinement_steps; ++step) {
-    applyM(program, cones, dx, residual_);
+    applyM(g, cones, dx, residual_);
     residual_ = r - residual_;
     correction_ = residual_;
     inverse(correction_);

@@ -2,7 +2,10 @@
 // the Jordan product and its inverse, the step to the boundary.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/SparseCore>
 #include <random>
+#include <vector>
 
 #include "catchopt/solvers/conic_solver.hpp"
 #include "conic_internal.hpp"
@@ -10,14 +13,16 @@
 namespace catchopt::detail::conic {
 namespace {
 
-// R^2_+ x Q^3 x Q^5 with random interior points.
+// R^2_+ x Q^3 x Q^5 x Q^12 with random interior points: cones of the
+// fixed-size kernels (3, 5) and one of the run-time kernel (12).
+constexpr int kRows = 22;
 ConicProgram threeCones() {
   ConicProgram p;
   p.num_linear = 2;
-  p.cone_dims = {3, 5};
-  p.h.setZero(10);
+  p.cone_dims = {3, 5, 12};
+  p.h.setZero(kRows);
   p.c.setZero(1);
-  p.G.resize(10, 1);
+  p.G.resize(kRows, 1);
   p.variable_stage = {0};
   return p;
 }
@@ -40,7 +45,7 @@ TEST(ConicCones, NesterovToddScalingMapsSAndZToOnePoint) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd s = interior(cones, rng), z = interior(cones, rng);
-    Eigen::VectorXd lambda(10), winv_s(10), back(10), hinv_s(10);
+    Eigen::VectorXd lambda(kRows), winv_s(kRows), back(kRows), hinv_s(kRows), hinv_direct(kRows);
     ASSERT_TRUE(cones.compute(s, z, lambda));
     cones.applyWinv(s, winv_s);
     EXPECT_LT((lambda - winv_s).norm(), 1e-12 * lambda.norm());  // W z = W^-T s
@@ -49,12 +54,15 @@ TEST(ConicCones, NesterovToddScalingMapsSAndZToOnePoint) {
     // H^-1 s = z, H = W^T W: W^-1 W^-1 s = W^-1 lambda = z.
     cones.applyWinv(winv_s, hinv_s);
     EXPECT_LT((hinv_s - z).norm(), 1e-10 * z.norm());
-    // W^-1 on one cone's entries is the whole W^-1's block.
+    cones.applyHinv(s, hinv_direct);
+    EXPECT_EQ(hinv_direct, hinv_s);  // one pass, the same operations
+    // W^-1 on one cone's entries by the run-time kernel is the whole W^-1's
+    // block (fixed-size kernels for q = 3, 5) to the last bit.
     for (int k = 0; k < cones.numCones(); ++k) {
       const int b = cones.coneBegin(k), q = cones.coneDim(k);
       Eigen::VectorXd block(q);
-      cones.applyConeWinv(k, s.data() + b, block.data());
-      EXPECT_LT((block - winv_s.segment(b, q)).norm(), 1e-14 * block.norm());
+      coneWinv<0>(cones.coneWbar(k), cones.coneEtaInv(k), q, s.data() + b, block.data());
+      EXPECT_EQ(block, winv_s.segment(b, q)) << "cone " << k;
     }
   }
 }
@@ -64,7 +72,7 @@ TEST(ConicCones, DivisionInvertsTheJordanProduct) {
   cones.setup(threeCones());
   std::mt19937 rng(5);
   const Eigen::VectorXd lambda = interior(cones, rng), r = interior(cones, rng);
-  Eigen::VectorXd x(10), back(10);
+  Eigen::VectorXd x(kRows), back(kRows);
   cones.divide(lambda, r, x);
   cones.product(lambda, x, back);
   EXPECT_LT((back - r).norm(), 1e-12 * r.norm());
@@ -76,11 +84,82 @@ TEST(ConicCones, StepToTheBoundaryLandsOnIt) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd u = interior(cones, rng);
-    const Eigen::VectorXd du = -3.0 * interior(cones, rng) + Eigen::VectorXd::Random(10);
+    const Eigen::VectorXd du = -3.0 * interior(cones, rng) + Eigen::VectorXd::Random(kRows);
     const double alpha = cones.maxStep(u, du);
     ASSERT_TRUE(std::isfinite(alpha));
     EXPECT_TRUE(cones.contains(u + 0.999 * alpha * du, 0.0));
     EXPECT_FALSE(cones.contains(u + 1.001 * alpha * du, 0.0));
+  }
+}
+
+// A program of n variables whose rows span `bandwidth` + 1 neighbours: one
+// linear row per variable (x_i), one per window x_i .. x_i+p (longer than
+// the padded rows of ConstraintMatrix for p >= 3), a Q^3 cone per pair.
+ConicProgram bandedProgram(int n, int bandwidth, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> g;
+  int row = 0;
+  for (int i = 0; i < n; ++i) g.emplace_back(row++, i, 1.0 + 0.5 * u(rng));
+  for (int i = 0; i + bandwidth < n; ++i, ++row) {
+    for (int j = i; j <= i + bandwidth; ++j) g.emplace_back(row, j, u(rng));
+  }
+  ConicProgram p;
+  p.num_linear = row;
+  for (int i = 0; i + 1 < n; ++i) {
+    g.emplace_back(row++, i, u(rng));
+    g.emplace_back(row++, i, u(rng));
+    g.emplace_back(row++, i + 1, u(rng));
+    p.cone_dims.push_back(3);
+  }
+  p.h = Eigen::VectorXd::Zero(row);
+  p.c = Eigen::VectorXd::Zero(n);
+  p.G.resize(row, n);
+  p.G.setFromTriplets(g.begin(), g.end());
+  p.variable_stage.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) p.variable_stage[static_cast<std::size_t>(i)] = i;
+  return p;
+}
+
+TEST(ConicKkt, BandedSolveIsTheDenseSolveAtEveryBandwidth) {
+  // Bandwidths with kernels of their own (1, 3, 8) and one read at run
+  // time (11); n = 12 puts every column of the last two at a band's end.
+  std::mt19937 rng(5);
+  for (const int n : {12, 40}) {
+    for (const int bandwidth : {1, 3, 8, 11}) {
+      if (bandwidth >= n) continue;
+      const ConicProgram p = bandedProgram(n, bandwidth, rng);
+      ConeScaling cones;
+      cones.setup(p);
+      const Eigen::VectorXd s = interior(cones, rng), z = interior(cones, rng);
+      Eigen::VectorXd lambda(p.numRows());
+      ASSERT_TRUE(cones.compute(s, z, lambda));
+      ConstraintMatrix g;
+      g.setup(p);
+      const Eigen::VectorXd x = Eigen::VectorXd::Random(n);
+      Eigen::VectorXd gx(p.numRows()), gtz(n);
+      g.multiply(x, gx);
+      EXPECT_LT((gx - p.G * x).norm(), 1e-14 * gx.norm()) << n << " " << bandwidth;
+      g.multiplyTransposed(z, gtz);
+      EXPECT_LT((gtz - p.G.transpose() * z).norm(), 1e-14 * gtz.norm());
+      BandedKkt kkt;
+      kkt.setup(p, cones);
+      EXPECT_EQ(kkt.bandwidth(), bandwidth);
+      ASSERT_TRUE(kkt.factorize(p, cones, 1e-12));
+      // M = G^T H^-1 G, column by column through H^-1 = W^-1 W^-1.
+      Eigen::MatrixXd M(n, n);
+      Eigen::VectorXd unit(n), column(p.numRows()), scaled(p.numRows());
+      for (int j = 0; j < n; ++j) {
+        unit = Eigen::VectorXd::Unit(n, j);
+        g.multiply(unit, column);
+        cones.applyHinv(column, scaled);
+        M.col(j) = p.G.transpose() * scaled;
+      }
+      const Eigen::VectorXd r = Eigen::VectorXd::Random(n);
+      Eigen::VectorXd dx(n);
+      kkt.solve(g, cones, r, 2, dx);
+      const Eigen::VectorXd dense = M.ldlt().solve(r);
+      EXPECT_LT((dx - dense).norm(), 1e-9 * dense.norm()) << n << " " << bandwidth;
+    }
   }
 }
 
