@@ -40,6 +40,9 @@ run time_optimal --config "$cfg" --objective time --solver reachability
 run energy_optimal --config "$cfg" --objective energy
 # Backends in the loop (the report's termination tolerance, 1, in a second set).
 for s in conic reduced ipm ipopt nlopt ceres; do run "backend_$s" --config "$cfg" --solver "$s"; done
+# The conic backend in the 1 kHz loop (N = 15 and 30), beside the shipped reduced one (n15_ts1, n30_ts1).
+run conic_n15_ts1 --config "$cfg" --N 15 --ts 0.001 --solver conic
+run conic_n30_ts1 --config "$cfg" --N 30 --ts 0.001 --solver conic
 sed 's/termination_tolerance: 0.25/termination_tolerance: 1.0/' "$cfg" > "$out/report_termination.yaml"
 run report_termination --config "$out/report_termination.yaml" --N 15 --ts 0.004
 

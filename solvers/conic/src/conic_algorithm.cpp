@@ -53,7 +53,7 @@ struct ConicInteriorPoint::Workspace {
   /// The residual of the ring's iterate k on program's numbers, relative as in converged().
   double residualOn(const ConicProgram& program, int k);
   /// The latest kept iterate whose residual on program is at most ratio
-  /// times its own (the data's change does not dominate it), or the earliest.
+  /// times its own (the data's change does not dominate it); -1 if none is.
   int warmIterate(const ConicProgram& program, double ratio);
 
   /// [[0, G^T], [G, -W^T W]] (dx, dz) = (rx, rz), returning dx and W dz.
@@ -103,7 +103,7 @@ int ConicInteriorPoint::Workspace::warmIterate(const ConicProgram& program, doub
     const double own = ring_residual[static_cast<std::size_t>(k) % ring_x.size()];
     return residualOn(program, k) <= ratio * std::max(own, 1e-300);
   };
-  if (!fits(good)) return good;
+  if (!fits(good)) return -1;
   while (bad - good > 1) {
     const int middle = (good + bad) / 2;
     (fits(middle) ? good : bad) = middle;
@@ -385,6 +385,7 @@ void Iteration::run() {
 const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program) {
   if (!prepared(program)) prepare(program);
   Workspace& w = *workspace_;
+  w.solution.warm_started = false;
   w.kkt.refresh(program);
   w.g.refresh(program);
   // The cold start of CVXOPT's conelp (sec. 6.1): with W = I,
@@ -427,6 +428,7 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program, cons
   w.cones.pushInside(options_.warm_start_push, w.z);
   w.tau = 1.0;
   w.kappa = w.s.dot(w.z) / w.cones.degree();
+  w.solution.warm_started = true;
   Iteration(program, options_, w).run();
   return w.solution;
 }
@@ -445,7 +447,14 @@ const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, 
   // iterate is the latest whose residual the change does not dominate: an
   // optimum's, at mu ~ 1e-10, would be swamped by a change of 1e-2 and take
   // more steps than a cold start.
+  // None fits when the data moved far (a path regeneration, or row slots
+  // of the view that now hold other half-planes): the kept iterates all
+  // have mu near the optimum's, and from one whose residual is 1e2 the
+  // iteration crawled (steps of 1e-3 for a dozen iterations) to the
+  // precision floor of the cones before the residual was met (N = 30 at
+  // 1 kHz in the closed loop: 29 iterations, then a numerical failure).
   const int k = w.warmIterate(program, options_.warm_start_ratio);
+  if (k < 0) return solve(program);
   const auto slot = static_cast<std::size_t>(k) % w.ring_x.size();
   const double scale = 1.0 / w.ring_tau[slot];
   if (x != nullptr && x->size() == w.n && x->allFinite()) {
@@ -457,6 +466,7 @@ const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, 
   w.z = scale * w.ring_z[slot];
   w.tau = 1.0;
   w.kappa = scale * w.ring_kappa[slot];
+  w.solution.warm_started = true;
   Iteration(program, options_, w).run();
   return w.solution;
 }

@@ -23,7 +23,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point begin) {
 
 // The conic solution as a SolveResult in the problem's layout. a, b: scratch.
 void fillResult(const PathConicView& view, const ConicSolution& solution, const PathParameterProblem& problem,
-                bool warm, Eigen::VectorXd& a, Eigen::VectorXd& b, SolveResult& result) {
+                Eigen::VectorXd& a, Eigen::VectorXd& b, SolveResult& result) {
   // Keys made once: a map lookup with a long literal would allocate each solve.
   static const std::string kWarm = "conic.warm_start", kGap = "conic.gap", kPres = "conic.primal_residual",
                            kDres = "conic.dual_residual", kCertificate = "conic.certificate_residual";
@@ -50,7 +50,7 @@ void fillResult(const PathConicView& view, const ConicSolution& solution, const 
   } else {
     result.x.resize(0);
   }
-  result.diagnostics[kWarm] = warm ? 1.0 : 0.0;
+  result.diagnostics[kWarm] = solution.warm_started ? 1.0 : 0.0;
   result.diagnostics[kGap] = solution.gap;
   result.diagnostics[kPres] = solution.primal_residual;
   result.diagnostics[kDres] = solution.dual_residual;
@@ -75,7 +75,7 @@ SolveResult ConicSolver::solveImpl(const NonlinearProgram& problem, const Eigen:
   const ConicSolution& solution = method.solve(view.program());
   result.solve_ms = millisecondsSince(solve_begin);
   Eigen::VectorXd a, b;
-  fillResult(view, solution, path, false, a, b, result);
+  fillResult(view, solution, path, a, b, result);
   result.options = options();
   return result;
 }
@@ -131,7 +131,7 @@ class ConicSession final : public SolverSession {
                                                              : method_.solve(view_->program(), warm_x_, last_z_);
     result_.solve_ms = millisecondsSince(begin);
     result_.setup_ms = 0.0;
-    fillResult(*view_, solution, path, warm, a_, b_, result_);
+    fillResult(*view_, solution, path, a_, b_, result_);
     if (result_.hasSolution()) result_.objective_value = program().objective(result_.x);
     if (solution.status == ConicStatus::kOptimal) {
       warm_x_ = solution.x;

@@ -232,6 +232,41 @@ TEST(ConicSolver, WarmStartOnTheShiftedGridGivesTheSameOptimumInFewerIterations)
   }
 }
 
+TEST(ConicSolver, AWarmStartNoKeptIterateFitsIsTheColdSolve) {
+  // The previous solve's iterates are candidates only while their residual
+  // on the new numbers is at most warm_start_ratio times their own; with a
+  // ratio no iterate can meet after a change, solveWarm is the cold solve,
+  // to the bit, and says so.
+  const int N = 30;
+  PathParameterSettings settings = testing::torqueOnlySettings();
+  PathConicView view(testing::referenceData(PathObjective::kEnergy, N, settings), {PathObjective::kEnergy});
+  PathParameterSettings next = settings;
+  next.s_begin = 0.1 / (N - 1);
+  const PathParameterData next_data = testing::referenceData(PathObjective::kEnergy, N, next);
+  for (const double ratio : {200.0, 1e-6}) {
+    ConicOptions options;
+    options.warm_start_ratio = ratio;
+    ConicInteriorPoint method(options);
+    ASSERT_TRUE(view.update(testing::referenceData(PathObjective::kEnergy, N, settings)));
+    ASSERT_EQ(method.solve(view.program()).status, ConicStatus::kOptimal);
+    ASSERT_TRUE(view.update(next_data));
+    const ConicSolution warm = method.solveWarm(view.program());
+    ASSERT_EQ(warm.status, ConicStatus::kOptimal);
+    ConicInteriorPoint fresh(options);
+    const ConicSolution cold = fresh.solve(view.program());
+    ASSERT_EQ(cold.status, ConicStatus::kOptimal);
+    EXPECT_FALSE(cold.warm_started);
+    if (ratio > 1.0) {
+      EXPECT_TRUE(warm.warm_started);
+      EXPECT_LT(warm.iterations, cold.iterations);
+    } else {
+      EXPECT_FALSE(warm.warm_started);
+      EXPECT_EQ(warm.iterations, cold.iterations);
+      EXPECT_EQ(warm.x, cold.x);
+    }
+  }
+}
+
 TEST(ConicSolver, ViscousFrictionBySequentialConvexProgrammingAgreesWithIpm) {
   for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
     PathParameterSettings settings;  // the defaults: speed limits, safe, coulomb_viscous

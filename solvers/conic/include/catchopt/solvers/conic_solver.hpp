@@ -111,6 +111,9 @@ struct ConicSolution {
   /// Infeasible: ||G^T z|| of the normalized certificate (||G x + s|| of
   /// the ray); 0 otherwise.
   double certificate_residual = 0.0;
+  /// True if the solve started from a warm point (a kept iterate or a given
+  /// (x, z)), false if cold.
+  bool warm_started = false;
 };
 
 /// The interior-point method on a ConicProgram; prepare() once per
@@ -139,7 +142,10 @@ class ConicInteriorPoint {
   /// last solve (warm_start_ratio): its (s, z, kappa) as they are, its x
   /// or, if given (dim n), x. The embedding takes the point's residuals on
   /// program's numbers as they are (a start need not be feasible), so
-  /// nothing is pushed. Cold if there is no kept iterate. Allocates nothing.
+  /// nothing is pushed. Cold if there is no kept iterate, or if none fits
+  /// (on program's numbers even the earliest has more than warm_start_ratio
+  /// times its own residual: the data changed too much for any of them).
+  /// Allocates nothing.
   const ConicSolution& solveWarm(const ConicProgram& program, const Eigen::VectorXd* x = nullptr);
 
   const ConicOptions& options() const { return options_; }
