@@ -16,7 +16,7 @@ double tailSquared(const Eigen::VectorXd& u, int begin, int q) { return u.segmen
 // first positive root of (u0 + a du0)^2 - ||u1 + a du1||^2, and u0 + a du0 >= 0.
 template <int Q>
 double coneMaxStep(int q_runtime, const double* up, const double* dp) {
-  const int q = Q > 0 ? Q : q_runtime;
+  const int q = fixedOr<Q>(q_runtime);
   double alpha = std::numeric_limits<double>::infinity();
   double du_tail = 0.0, u_tail = 0.0, cross = 0.0;
   for (int j = 1; j < q; ++j) {
@@ -71,7 +71,7 @@ void ConeScaling::setIdentity() {
 // One cone's scaling (CVXOPT sec. 4.2): false if (s, z) is not interior.
 template <int Q>
 bool ConeScaling::scaleCone(int k, const double* sp, const double* zp) {
-  const int b = begin_[static_cast<std::size_t>(k)], q = Q > 0 ? Q : dims_[static_cast<std::size_t>(k)];
+  const int b = begin_[static_cast<std::size_t>(k)], q = fixedOr<Q>(dims_[static_cast<std::size_t>(k)]);
   double* wbar = wbar_.data();
   const double* sk = sp + b;
   const double* zk = zp + b;
@@ -113,7 +113,8 @@ bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Ei
   }
   bool interior = true;
   for (int k = 0; k < numCones() && interior; ++k) {
-    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) { interior = scaleCone<decltype(fixed)::value>(k, sp, zp); });
+    withConeDimension(dims_[static_cast<std::size_t>(k)],
+                      [&](auto fixed) { interior = scaleCone<decltype(fixed)::value>(k, sp, zp); });
   }
   if (!interior) return false;
   applyW(z, lambda);
@@ -127,7 +128,7 @@ void ConeScaling::applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   for (int k = 0; k < numCones(); ++k) {
     withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
       const int b = begin_[static_cast<std::size_t>(k)];
-      const int q = decltype(fixed)::value > 0 ? decltype(fixed)::value : dims_[static_cast<std::size_t>(k)];
+      const int q = fixedOr<decltype(fixed)::value>(dims_[static_cast<std::size_t>(k)]);
       const double eta = eta_[static_cast<std::size_t>(k)];
       const double* w = wbar_.data() + b;
       const double* uk = up + b;
@@ -147,7 +148,8 @@ void ConeScaling::applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) cons
   for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * up[i];
   for (int k = 0; k < numCones(); ++k) {
     const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    withConeDimension(q, [&](auto fixed) { coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b); });
+    withConeDimension(
+        q, [&](auto fixed) { coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b); });
   }
 }
 
@@ -172,7 +174,7 @@ void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Ei
   for (int k = 0; k < numCones(); ++k) {
     withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
       const int b = begin_[static_cast<std::size_t>(k)];
-      const int q = decltype(fixed)::value > 0 ? decltype(fixed)::value : dims_[static_cast<std::size_t>(k)];
+      const int q = fixedOr<decltype(fixed)::value>(dims_[static_cast<std::size_t>(k)]);
       const double u0 = up[b], v0 = vp[b];
       double dot = u0 * v0;
       for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
@@ -192,7 +194,7 @@ void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r
     // out1 = (r1 - out0 l1) / l0.
     withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
       const int b = begin_[static_cast<std::size_t>(k)];
-      const int q = decltype(fixed)::value > 0 ? decltype(fixed)::value : dims_[static_cast<std::size_t>(k)];
+      const int q = fixedOr<decltype(fixed)::value>(dims_[static_cast<std::size_t>(k)]);
       const double l0 = lp[b];
       double tail = 0.0, dot = 0.0;
       for (int j = 1; j < q; ++j) {
@@ -220,7 +222,8 @@ double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du)
   }
   for (int k = 0; k < numCones(); ++k) {
     const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    withConeDimension(q, [&](auto fixed) { alpha = std::min(alpha, coneMaxStep<decltype(fixed)::value>(q, up + b, dp + b)); });
+    withConeDimension(
+        q, [&](auto fixed) { alpha = std::min(alpha, coneMaxStep<decltype(fixed)::value>(q, up + b, dp + b)); });
   }
   return alpha;
 }

@@ -30,6 +30,12 @@ inline void withFixedSize(int value, F&& f) {
   }
 }
 
+/// A kernel's trip count: Size if fixed (withFixedSize), else the run-time one.
+template <int Size>
+constexpr int fixedOr(int runtime) {
+  return Size > 0 ? Size : runtime;
+}
+
 /// withFixedSize for a cone's dimension: 3 (the speed and time cones) to
 /// 10 (the energy cone, nq + 2, of up to 8 joints).
 template <class F>
@@ -41,7 +47,7 @@ inline void withConeDimension(int q, F&& f) {
 /// its scaling point w and 1 / eta; u and out may alias. Wbar^-1 = J Wbar J.
 template <int Q>
 inline void coneWinv(const double* w, double eta_inv, int q_runtime, const double* u, double* out) {
-  const int q = Q > 0 ? Q : q_runtime;
+  const int q = fixedOr<Q>(q_runtime);
   double t = 0.0;
   for (int k = 1; k < q; ++k) t += w[k] * u[k];
   const double u0 = u[0], c = u0 - t / (1.0 + w[0]);

@@ -191,7 +191,7 @@ void BandedKkt::refresh(const ConicProgram& program) {
 
 template <int Q>
 void BandedKkt::addScaledConeBlock(const ConeScaling& cones, const Block& block, double* band) {
-  const int nc = block.num_cols, q = Q > 0 ? Q : block.num_rows;
+  const int nc = block.num_cols, q = fixedOr<Q>(block.num_rows);
   const double* g = g_.data() + block.g_begin;
   const int* slot = pair_slot_.data() + block.pair_begin;
   const double* wbar = cones.coneWbar(block.cone);
@@ -230,7 +230,8 @@ void BandedKkt::assembleBand(const ConeScaling& cones) {
       }
       continue;
     }
-    withConeDimension(block.num_rows, [&](auto fixed) { addScaledConeBlock<decltype(fixed)::value>(cones, block, band); });
+    withConeDimension(block.num_rows,
+                      [&](auto fixed) { addScaledConeBlock<decltype(fixed)::value>(cones, block, band); });
   }
 }
 
@@ -240,7 +241,7 @@ void BandedKkt::assembleBand(const ConeScaling& cones) {
 // count; the operations and their order are those of the run-time loops.
 template <int P>
 bool BandedKkt::factorBand() {
-  const int p = P > 0 ? P : p_;
+  const int p = fixedOr<P>(p_);
   // L(j, j) from the pivot's sum. Dynamic regularization (ECOS sec. 5.2): a
   // pivot lost to cancellation is replaced by a small positive one; the
   // refinement against the true system removes the perturbation.
@@ -342,7 +343,7 @@ bool BandedKkt::factorizeCoupling(const ConeScaling& cones) {
 template <int P>
 void BandedKkt::bandSolveFixed(double* x) const {
   const double* inverse = pivot_inverse_.data();
-  const int p = P > 0 ? P : p_, n = n_;
+  const int p = fixedOr<P>(p_), n = n_;
   // L y = x: row i of L is band_[i (p + 1) + d] = L(i, i - d), contiguous.
   const auto forward = [&](int i, int terms) {
     const double* row = band_.data() + static_cast<std::ptrdiff_t>(i) * (p + 1);
