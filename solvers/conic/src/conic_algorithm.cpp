@@ -447,12 +447,12 @@ const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, 
   // iterate is the latest whose residual the change does not dominate: an
   // optimum's, at mu ~ 1e-10, would be swamped by a change of 1e-2 and take
   // more steps than a cold start.
-  // None fits when the data moved far (a path regeneration, or row slots
-  // of the view that now hold other half-planes): the kept iterates all
-  // have mu near the optimum's, and from one whose residual is 1e2 the
-  // iteration crawled (steps of 1e-3 for a dozen iterations) to the
-  // precision floor of the cones before the residual was met (N = 30 at
-  // 1 kHz in the closed loop: 29 iterations, then a numerical failure).
+  // None fits when the numbers moved far for every kept iterate; after a
+  // run of warm solves they all have mu near the optimum's, and from the
+  // earliest, whose residual was 1e2 on the new numbers, the iteration
+  // crawled (steps of 1e-3 for a dozen iterations) to the precision floor
+  // of the cones before the residual was met (a sample of the 1 kHz
+  // closed loop at N = 30: 29 iterations, then a numerical failure).
   const int k = w.warmIterate(program, options_.warm_start_ratio);
   if (k < 0) return solve(program);
   const auto slot = static_cast<std::size_t>(k) % w.ring_x.size();
