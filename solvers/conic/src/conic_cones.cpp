@@ -112,10 +112,9 @@ bool ConeScaling::compute(const Eigen::VectorXd& s, const Eigen::VectorXd& z, Ei
     winv_linear_[i] = 1.0 / w_linear_[i];
   }
   bool interior = true;
-  for (int k = 0; k < numCones() && interior; ++k) {
-    withConeDimension(dims_[static_cast<std::size_t>(k)],
-                      [&](auto fixed) { interior = scaleCone<decltype(fixed)::value>(k, sp, zp); });
-  }
+  forEachCone([&](int k, int, int, auto fixed) {
+    if (interior) interior = scaleCone<decltype(fixed)::value>(k, sp, zp);
+  });
   if (!interior) return false;
   applyW(z, lambda);
   return lambda.allFinite();
@@ -125,45 +124,36 @@ void ConeScaling::applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   const double* up = u.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = w_linear_[i] * up[i];
-  for (int k = 0; k < numCones(); ++k) {
-    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
-      const int b = begin_[static_cast<std::size_t>(k)];
-      const int q = fixedOr<decltype(fixed)::value>(dims_[static_cast<std::size_t>(k)]);
-      const double eta = eta_[static_cast<std::size_t>(k)];
-      const double* w = wbar_.data() + b;
-      const double* uk = up + b;
-      double* ok = op + b;
-      double t = 0.0;
-      for (int j = 1; j < q; ++j) t += w[j] * uk[j];
-      const double c = uk[0] + t / (1.0 + w[0]);
-      ok[0] = eta * (w[0] * uk[0] + t);
-      for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
-    });
-  }
+  forEachCone([&](int k, int b, int q, auto) {
+    const double eta = eta_[static_cast<std::size_t>(k)];
+    const double* w = wbar_.data() + b;
+    const double* uk = up + b;
+    double* ok = op + b;
+    double t = 0.0;
+    for (int j = 1; j < q; ++j) t += w[j] * uk[j];
+    const double c = uk[0] + t / (1.0 + w[0]);
+    ok[0] = eta * (w[0] * uk[0] + t);
+    for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
+  });
 }
 
 void ConeScaling::applyWinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   const double* up = u.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * up[i];
-  for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    withConeDimension(
-        q, [&](auto fixed) { coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b); });
-  }
+  forEachCone([&](int k, int b, int q, auto fixed) {
+    coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b);
+  });
 }
 
 void ConeScaling::applyHinv(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   const double* up = u.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * (winv_linear_[i] * up[i]);
-  for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    withConeDimension(q, [&](auto fixed) {
-      coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b);
-      coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, op + b, op + b);
-    });
-  }
+  forEachCone([&](int k, int b, int q, auto fixed) {
+    coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, up + b, op + b);
+    coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, op + b, op + b);
+  });
 }
 
 void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
@@ -171,17 +161,13 @@ void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Ei
   const double* vp = v.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = up[i] * vp[i];
-  for (int k = 0; k < numCones(); ++k) {
-    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
-      const int b = begin_[static_cast<std::size_t>(k)];
-      const int q = fixedOr<decltype(fixed)::value>(dims_[static_cast<std::size_t>(k)]);
-      const double u0 = up[b], v0 = vp[b];
-      double dot = u0 * v0;
-      for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
-      for (int j = 1; j < q; ++j) op[b + j] = u0 * vp[b + j] + v0 * up[b + j];
-      op[b] = dot;
-    });
-  }
+  forEachCone([&](int, int b, int q, auto) {
+    const double u0 = up[b], v0 = vp[b];
+    double dot = u0 * v0;
+    for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
+    for (int j = 1; j < q; ++j) op[b + j] = u0 * vp[b + j] + v0 * up[b + j];
+    op[b] = dot;
+  });
 }
 
 void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r, Eigen::VectorXd& out) const {
@@ -189,23 +175,19 @@ void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r
   const double* rp = r.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = rp[i] / lp[i];
-  for (int k = 0; k < numCones(); ++k) {
-    // Arrow(lambda) out = r: out0 = (l0 r0 - l1^T r1) / (l0^2 - ||l1||^2),
-    // out1 = (r1 - out0 l1) / l0.
-    withConeDimension(dims_[static_cast<std::size_t>(k)], [&](auto fixed) {
-      const int b = begin_[static_cast<std::size_t>(k)];
-      const int q = fixedOr<decltype(fixed)::value>(dims_[static_cast<std::size_t>(k)]);
-      const double l0 = lp[b];
-      double tail = 0.0, dot = 0.0;
-      for (int j = 1; j < q; ++j) {
-        tail += lp[b + j] * lp[b + j];
-        dot += lp[b + j] * rp[b + j];
-      }
-      const double x0 = (l0 * rp[b] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
-      for (int j = 1; j < q; ++j) op[b + j] = (rp[b + j] - x0 * lp[b + j]) * inv_l0;
-      op[b] = x0;
-    });
-  }
+  // Arrow(lambda) out = r: out0 = (l0 r0 - l1^T r1) / (l0^2 - ||l1||^2),
+  // out1 = (r1 - out0 l1) / l0.
+  forEachCone([&](int, int b, int q, auto) {
+    const double l0 = lp[b];
+    double tail = 0.0, dot = 0.0;
+    for (int j = 1; j < q; ++j) {
+      tail += lp[b + j] * lp[b + j];
+      dot += lp[b + j] * rp[b + j];
+    }
+    const double x0 = (l0 * rp[b] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
+    for (int j = 1; j < q; ++j) op[b + j] = (rp[b + j] - x0 * lp[b + j]) * inv_l0;
+    op[b] = x0;
+  });
 }
 
 void ConeScaling::addIdentity(double t, Eigen::VectorXd& out) const {
@@ -220,11 +202,9 @@ double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du)
   for (int i = 0; i < l_; ++i) {
     if (dp[i] < 0.0) alpha = std::min(alpha, -up[i] / dp[i]);
   }
-  for (int k = 0; k < numCones(); ++k) {
-    const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
-    withConeDimension(
-        q, [&](auto fixed) { alpha = std::min(alpha, coneMaxStep<decltype(fixed)::value>(q, up + b, dp + b)); });
-  }
+  forEachCone([&](int, int b, int q, auto fixed) {
+    alpha = std::min(alpha, coneMaxStep<decltype(fixed)::value>(q, up + b, dp + b));
+  });
   return alpha;
 }
 

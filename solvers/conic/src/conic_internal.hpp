@@ -106,6 +106,16 @@ class ConeScaling {
  private:
   template <int Q>
   bool scaleCone(int cone, const double* s, const double* z);
+  /// f(k, b, q, fixed) for every cone k, at rows [b, b + q); fixed is its
+  /// dimension as a compile-time constant (withConeDimension), or 0 and q
+  /// the run-time one. The one loop over the cones of every kernel below.
+  template <class F>
+  void forEachCone(F&& f) const {
+    for (int k = 0; k < numCones(); ++k) {
+      const int b = begin_[static_cast<std::size_t>(k)], q = dims_[static_cast<std::size_t>(k)];
+      withConeDimension(q, [&](auto fixed) { f(k, b, fixedOr<decltype(fixed)::value>(q), fixed); });
+    }
+  }
 
   int m_ = 0, l_ = 0;
   std::vector<int> dims_, begin_;
