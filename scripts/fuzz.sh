@@ -52,7 +52,10 @@ for target in "${targets[@]}"; do
   log="$build_dir/findings/$target.log"
   if ! "$build_dir/fuzz/$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$build_dir/findings/$target-" "$corpus" >"$log" 2>&1; then
-    tail -40 "$log"
+    # The sanitizer's or libFuzzer's report up to its SUMMARY line (the stack
+    # trace; the shadow-byte map stays in the log), then the crashing input.
+    sed -n '/==[0-9]*== *ERROR\|runtime error:\|deadly signal/,/^SUMMARY/p' "$log" | head -80
+    grep -E '^(MS: |artifact_prefix|Base64: )' "$log" || tail -40 "$log"
     echo "fuzz: $target found a failing input; see $build_dir/findings/" >&2
     exit 1
   fi

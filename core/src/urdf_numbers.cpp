@@ -90,6 +90,7 @@ std::vector<JointLinks> jointLinks(const TiXmlElement& robot) {
 }  // namespace
 
 void checkUrdfNumbers(const std::string& xml, const std::string& source_name) {
+  checkUrdfText(xml, source_name);
   checkXmlDepth(xml, source_name);
   TiXmlDocument document;
   document.Parse(xml.c_str());

@@ -1,5 +1,7 @@
 #include "urdf_structure.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -47,7 +49,63 @@ std::size_t tagEnd(const std::string& xml, std::size_t i) {
   return std::string::npos;
 }
 
+// Length of the well-formed UTF-8 sequence at text[i], 0 when there is none
+// (RFC 3629, section 4: the second byte's range depends on the lead byte so
+// that overlong forms, surrogates and code points above U+10FFFF are out).
+// Written here rather than taken from a library: none of the project's
+// dependencies validates UTF-8, and the table is the standard's.
+std::size_t utf8SequenceLength(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char second_low = 0x80, second_high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) second_low = 0xA0;   // overlong below U+0800
+    if (lead == 0xED) second_high = 0x9F;  // surrogates U+D800..U+DFFF
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) second_low = 0x90;   // overlong below U+10000
+    if (lead == 0xF4) second_high = 0x8F;  // above U+10FFFF
+  } else {
+    return 0;  // a continuation byte, C0/C1 (overlong ASCII) or F5..FF
+  }
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < second_low || byte(i + 1) > second_high) return 0;
+  for (std::size_t k = i + 2; k < i + length; ++k) {
+    if (byte(k) < 0x80 || byte(k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+std::string lineAndColumn(const std::string& text, std::size_t i) {
+  const auto before = text.begin() + static_cast<std::ptrdiff_t>(i);
+  const auto line = 1 + std::count(text.begin(), before, '\n');
+  const std::size_t line_start = i == 0 ? std::string::npos : text.rfind('\n', i - 1);
+  const std::size_t column = line_start == std::string::npos ? i + 1 : i - line_start;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 }  // namespace
+
+void checkUrdfText(const std::string& xml, const std::string& source_name) {
+  for (std::size_t i = 0; i < xml.size();) {
+    if (xml[i] == '\0') {
+      throw ModelError(source_name + ": not a text file: a NUL byte at " + lineAndColumn(xml, i));
+    }
+    const std::size_t length = utf8SequenceLength(xml, i);
+    if (length == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(xml[i])));
+      throw ModelError(source_name + ": not UTF-8 text: byte " + hex + " at " + lineAndColumn(xml, i) +
+                       " does not begin a well-formed UTF-8 character (a URDF is read as UTF-8)");
+    }
+    i += length;
+  }
+}
 
 void checkXmlDepth(const std::string& xml, const std::string& source_name) {
   int depth = 0;

@@ -1,6 +1,8 @@
 #pragma once
 // Bounds on a URDF checked before any parser or walk recurses or loops:
-// the XML nesting depth (TinyXML recurses once per level, so a document
+// the text's encoding (TinyXML steps over a UTF-8 sequence by its lead
+// byte's length, so a sequence cut short by the end of the text makes it
+// read past the terminator), the XML nesting depth (TinyXML recurses once per level, so a document
 // nested 20,000 deep would overflow the stack) on the raw text, and the
 // kinematic tree (one parent per link, no cycle, a bounded chain) on the
 // joints' parent/child names, before urdfdom's tree is walked.
@@ -17,6 +19,12 @@ inline constexpr int kMaxUrdfXmlDepth = 64;
 inline constexpr int kMaxUrdfJoints = 256;
 /// Largest URDF file accepted, in bytes.
 inline constexpr std::size_t kMaxUrdfBytes = 16u << 20;
+
+/// Throws ModelError when xml holds a NUL byte (the parsers would stop
+/// there and read a shortened file) or is not well-formed UTF-8 (RFC 3629:
+/// no truncated, overlong or surrogate sequence, nothing above U+10FFFF),
+/// naming the first offending byte's line and column.
+void checkUrdfText(const std::string& xml, const std::string& source_name);
 
 /// Throws ModelError when the elements of xml nest deeper than kMaxUrdfXmlDepth.
 void checkXmlDepth(const std::string& xml, const std::string& source_name);

@@ -1,10 +1,12 @@
-// URDF structure checked before any walk: cycles, a second parent, a link
-// its own parent, nesting depth, joint count (core/src/urdf_structure.hpp).
+// URDF structure checked before any walk: the text's encoding, cycles, a
+// second parent, a link its own parent, nesting depth, joint count
+// (core/src/urdf_structure.hpp).
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "catchopt/core/error.hpp"
+#include "catchopt/core/message_text.hpp"
 #include "catchopt/core/urdf.hpp"
 
 namespace catchopt {
@@ -65,6 +67,48 @@ TEST(UrdfStructure, DeepNestingIsRefusedWithoutRecursion) {
   for (int i = 0; i < 200; ++i) flat += "<x/>";
   flat += link("base") + "</robot>";
   EXPECT_EQ(errorOf(flat).find("nested"), std::string::npos) << errorOf(flat);
+}
+
+TEST(UrdfStructure, WellFormedUtf8NamesOfEveryLengthLoad) {
+  // Two-, three- and four-byte characters, the last one U+10FFFF and the
+  // edges of the ranges RFC 3629 excludes (U+0800 after E0, U+D7FF before
+  // the surrogates, U+10000 after F0).
+  const std::string names[] = {"gelenk_\xC3\xBC", "\xE0\xA0\x80_\xED\x9F\xBF", "\xF0\x90\x80\x80_\xF4\x8F\xBF\xBF"};
+  for (const std::string& name : names) {
+    const Model model = parseUrdf(robot(link(name) + joint("j1", "base", name)), "r");
+    EXPECT_EQ(model.nq, 1) << escapedText(name);
+  }
+}
+
+TEST(UrdfStructure, TextThatIsNotUtf8IsRefusedAtItsByte) {
+  // The first is what a fuzzer found: a two-byte lead (D7) as the last byte
+  // of an unterminated attribute, over which TinyXML stepped past the end.
+  const std::string fuzz_finding = "<?xml version=\"1.0\"be\"></lin\xFF?k><Link name=\"1a1#&;rial$<masst>\n\xD7";
+  EXPECT_NE(errorOf(fuzz_finding).find("not UTF-8 text: byte 0xFF at line 1, column 29"), std::string::npos)
+      << errorOf(fuzz_finding);
+  const std::string valid = robot(link("a") + joint("j1", "base", "a"));
+  const std::string cut_sequences[] = {"\xD7", "\xE2\x82", "\xF0\x9F\x98"};
+  for (const std::string& cut : cut_sequences) {
+    EXPECT_NE(errorOf(valid + "\n" + cut).find("at line 2, column 1"), std::string::npos) << errorOf(valid + "\n" + cut);
+  }
+  const std::string malformed[] = {
+      "\x80",              // a continuation byte with no lead
+      "\xC0\xAF",          // overlong '/'
+      "\xE0\x9F\xBF",      // overlong below U+0800
+      "\xED\xA0\x80",      // a surrogate, U+D800
+      "\xF4\x90\x80\x80",  // above U+10FFFF
+      "\xF5\x80\x80\x80",  // a lead byte RFC 3629 does not allow
+      "\xC3\x28",          // a lead followed by ASCII
+  };
+  for (const std::string& bytes : malformed) {
+    const std::string xml = robot("<link name=\"x" + bytes + "\"/>");
+    const std::string error = errorOf(xml);
+    EXPECT_NE(error.find("not UTF-8 text"), std::string::npos) << escapedText(bytes) << ": " << error;
+    EXPECT_NE(error.find("column 49"), std::string::npos) << escapedText(bytes) << ": " << error;
+  }
+  std::string with_nul = valid;
+  with_nul.insert(10, 1, '\0');
+  EXPECT_NE(errorOf(with_nul).find("a NUL byte at line 1, column 11"), std::string::npos) << errorOf(with_nul);
 }
 
 TEST(UrdfStructure, TooManyJointsAreRefused) {

@@ -134,7 +134,11 @@ Mismatch readMismatch(const SweepRun& run) {
     m.nominal_peak.push_back(cell.peak);
   }
   for (const SweepCell& cell : run.cells) {
-    const auto [factor, scale] = plantFactor(cell.parameters.value("loop.plant", ""));
+    // Named copies, not a structured binding: the lambda below captures
+    // them, which clang before 16 refuses for bindings.
+    const auto plant = plantFactor(cell.parameters.value("loop.plant", ""));
+    const std::string factor = plant.first;
+    const double scale = plant.second;
     if (factor == "nominal") continue;
     const std::string throw_label = throwLabel(cell.parameters.value("ball", ""));
     auto row = std::find_if(m.rows.begin(), m.rows.end(),
