@@ -33,9 +33,10 @@ std::string ConicProgram::invalidReason() const {
 }
 
 PathConicView::PathConicView(const PathParameterData& data, const PathObjectiveSpec& objective,
-                             PathConstraintSet constraints)
-    : data_(data), objective_(objective), constraints_(std::move(constraints)) {
+                             PathConstraintSet constraints, int spare_row_slots)
+    : data_(data), objective_(objective), constraints_(std::move(constraints)), spare_row_slots_(spare_row_slots) {
   if (std::string error; !objective_.IsValid(&error)) throw InputError("objective: " + error);
+  if (spare_row_slots_ < 0) throw InputError("spare_row_slots must be >= 0");
   validatePathParameterData(data_);
   layoutOf(data_, layout_);
   placeVariables();
@@ -45,8 +46,8 @@ PathConicView::PathConicView(const PathParameterData& data, const PathObjectiveS
   emitRows(true);
 }
 
-PathConicView::PathConicView(const PathParameterProblem& problem)
-    : PathConicView(problem.data(), problem.objectiveSpec(), problem.pathConstraints()) {}
+PathConicView::PathConicView(const PathParameterProblem& problem, int spare_row_slots)
+    : PathConicView(problem.data(), problem.objectiveSpec(), problem.pathConstraints(), spare_row_slots) {}
 
 void PathConicView::layoutOf(const PathParameterData& data, Layout& layout) {
   layout.row_lower.clear();
@@ -285,7 +286,7 @@ bool PathConicView::selectRows(const PathParameterData& data, bool sizing, std::
     }
     supportingRows(data, i, planes, begin, end);
     const int kept = static_cast<int>(supporting_.size());
-    if (sizing) slot_count_[static_cast<std::size_t>(i)] = std::min(end - begin, kept + kRowSlack);
+    if (sizing) slot_count_[static_cast<std::size_t>(i)] = kept + std::min(end - begin - kept, spare_row_slots_);
     const int slots = slot_count_[static_cast<std::size_t>(i)];
     if (kept > slots) return false;
     for (int s = 0; s < slots; ++s) {

@@ -46,11 +46,16 @@ double threadCpuSeconds() {
 // the profile), cold, or warm as in the closed loop: the session has just
 // solved the previous sample's problem (untimed, cold) and is given that
 // optimum's profile, so that the warm start carries what one step leaves.
-void solveBenchmark(benchmark::State& state, const char* backend, PathObjective objective, Kind kind, bool warm) {
+// A cold conic solve is the one-off solve's (Solver::solve, the CLI's
+// solve_ms: a view without spare row slots) unless loop_session: the
+// session as the closed loop prepares it (spare_rows at its default).
+void solveBenchmark(benchmark::State& state, const char* backend, PathObjective objective, Kind kind, bool warm,
+                    bool loop_session = false) {
   const int N = static_cast<int>(state.range(0));
   const PathParameterData first = testing::referenceData(objective, N, settingsOf(kind, 0.0, 0.0));
   auto problem = makePathParameterProblem(first, {objective});
   auto solver = makeSolver(backend);
+  if (!warm && !loop_session && std::string(backend) == "conic") solver->setOption("spare_rows", "0");
   auto session = solver->prepare(*problem);
   const SolveResult start = session->solve();
   if (!start.isOptimal()) {
@@ -108,6 +113,11 @@ CATCHOPT_BACKEND_BENCHMARKS(Ipopt, "ipopt")
   BENCHMARK(BM_##Name##_TimeCold) CATCHOPT_AT_50;
 CATCHOPT_REGISTER(Reduced)
 CATCHOPT_REGISTER(Conic)
+// The closed loop's first solve: cold, in a session with spare row slots.
+void BM_Conic_EnergyColdLoopSession(benchmark::State& s) {
+  solveBenchmark(s, "conic", PathObjective::kEnergy, Kind::kDefault, false, true);
+}
+BENCHMARK(BM_Conic_EnergyColdLoopSession) CATCHOPT_AT_50;
 CATCHOPT_REGISTER(Ipm)
 CATCHOPT_REGISTER(Ipopt)
 

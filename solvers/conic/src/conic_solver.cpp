@@ -66,7 +66,8 @@ const PathParameterProblem& pathProblem(const NonlinearProgram& program) {
 SolveResult ConicSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& /*x0*/) {
   const PathParameterProblem& path = pathProblem(problem);
   const auto begin = std::chrono::steady_clock::now();
-  PathConicView view(path);
+  // Solved once: no spare row slots (every pass of the solve would walk them).
+  PathConicView view(path, 0);
   ConicInteriorPoint method(options_);
   method.prepare(view.program());
   SolveResult result;
@@ -144,7 +145,7 @@ class ConicSession final : public SolverSession {
 
  private:
   void setUp() {
-    view_ = std::make_unique<PathConicView>(pathProblem(program()));
+    view_ = std::make_unique<PathConicView>(pathProblem(program()), options_.spare_row_slots);
     method_.prepare(view_->program());
     warm_x_.setZero(view_->program().numVariables());
     last_z_.setZero(view_->program().numRows());

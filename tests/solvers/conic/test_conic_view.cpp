@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "catchopt/core/error.hpp"
 #include "catchopt/problems/conic_program.hpp"
 #include "catchopt/problems/path_parameter_problems.hpp"
 #include "catchopt/problems/path_verifier.hpp"
@@ -80,6 +81,60 @@ TEST(ConicView, UpdateKeepsTheStructureAndRefusesAnother) {
   EXPECT_NEAR(updated.primal_objective, reference.primal_objective, 1e-9 * std::abs(reference.primal_objective));
   EXPECT_EQ(view.program().c, fresh.program().c);
   EXPECT_FALSE(view.update(testing::referenceData(PathObjective::kEnergy, 21, settings)));
+}
+
+TEST(ConicView, SpareRowSlotsRepeatKeptRowsAndLeaveTheOptimum) {
+  // A view solved once has no spare slots; one that is updated has
+  // spare_row_slots per interval (or every row of the interval, if fewer),
+  // each a repeat of a kept row: the same feasible set, so the same optimum.
+  for (const Discretization scheme : {Discretization::kSafe, Discretization::kMidpoint}) {
+    PathParameterSettings settings;
+    settings.discretization = scheme;
+    const PathParameterData data = testing::referenceData(PathObjective::kEnergy, 30, settings);
+    const PathConicView tight(data, {PathObjective::kEnergy}, defaultPathConstraints(), 0);
+    const PathConicView spare(data, {PathObjective::kEnergy});
+    ASSERT_EQ(spare.spareRowSlots(), PathConicView::kDefaultSpareRowSlots);
+    const int intervals = data.numIntervals();
+    EXPECT_GT(spare.program().num_linear, tight.program().num_linear);
+    EXPECT_LE(spare.program().num_linear - tight.program().num_linear,
+              PathConicView::kDefaultSpareRowSlots * intervals);
+    EXPECT_EQ(spare.program().numRows() - spare.program().num_linear,
+              tight.program().numRows() - tight.program().num_linear);  // the cones are the same
+    ConicInteriorPoint tight_method, spare_method;
+    const ConicSolution& a = tight_method.solve(tight.program());
+    const ConicSolution& b = spare_method.solve(spare.program());
+    ASSERT_EQ(a.status, ConicStatus::kOptimal);
+    ASSERT_EQ(b.status, ConicStatus::kOptimal);
+    EXPECT_NEAR(a.primal_objective, b.primal_objective, 1e-9 * std::abs(b.primal_objective));
+    // Every linear row of the spare view is one of the tight view's (as a
+    // set of half-planes, compared row by row on the dense rows).
+    const Eigen::MatrixXd tight_rows = Eigen::MatrixXd(tight.program().G).topRows(tight.program().num_linear);
+    const Eigen::MatrixXd spare_rows = Eigen::MatrixXd(spare.program().G).topRows(spare.program().num_linear);
+    for (int r = 0; r < spare.program().num_linear; ++r) {
+      bool found = false;
+      for (int t = 0; t < tight.program().num_linear && !found; ++t) {
+        found = (spare_rows.row(r) - tight_rows.row(t)).norm() == 0.0 &&
+                spare.program().h[r] == tight.program().h[t];
+      }
+      EXPECT_TRUE(found) << "spare view row " << r << " is not a row of the tight view";
+    }
+  }
+  const PathParameterData data = testing::referenceData(PathObjective::kEnergy, 10);
+  EXPECT_THROW(PathConicView(data, {PathObjective::kEnergy}, defaultPathConstraints(), -1), InputError);
+}
+
+TEST(ConicView, AOneOffSolveAndASessionEndAtOneOptimum) {
+  // Solver::solve states the view without spare slots, a session with them.
+  const PathParameterData data = testing::referenceData(PathObjective::kEnergy, 40);
+  auto problem = makePathParameterProblem(data, {PathObjective::kEnergy});
+  ConicSolver conic;
+  const SolveResult one_off = conic.solve(*problem);
+  auto session = conic.prepare(*problem);
+  const SolveResult& in_session = session->solve();
+  ASSERT_EQ(one_off.status, SolveStatus::kOptimal) << one_off.message;
+  ASSERT_EQ(in_session.status, SolveStatus::kOptimal) << in_session.message;
+  EXPECT_NEAR(one_off.objective_value, in_session.objective_value, 1e-9 * in_session.objective_value);
+  EXPECT_LT((one_off.x - in_session.x).lpNorm<Eigen::Infinity>(), 1e-5 * in_session.x.lpNorm<Eigen::Infinity>());
 }
 
 }  // namespace

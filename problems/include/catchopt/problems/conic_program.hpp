@@ -43,10 +43,14 @@
 // continuity and convexity): the program's feasible set and optimum are the
 // same. An empty P, or one that reaches the artificial box of an absent
 // upper bound, keeps every row. Each interval holds a fixed number of row
-// slots (the supporting rows at construction plus kRowSlack); a slot not
-// needed repeats a kept row (the same half-plane twice), so G's pattern
+// slots (the supporting rows at construction plus spare_row_slots); a slot
+// not needed repeats a kept row (the same half-plane twice), so G's pattern
 // does not change with the numbers, and update() reports a new structure
-// only if an interval needs more slots than it has.
+// only if an interval needs more slots than it has. Spare slots are for a
+// view that is updated (a session's re-solves, whose supporting rows change
+// with the grid); every pass of a solve walks them, so a view solved once
+// is built without (spare_row_slots 0: about a fifth fewer instructions per
+// cold solve of the reference problem at N = 50, docs/backends.md).
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -96,11 +100,16 @@ void intervalEnergyTorque(const PathParameterData& data, int i, Eigen::Ref<Eigen
 /// structure, its numbers replaced by update() without allocating.
 class PathConicView {
  public:
-  /// Throws InputError for data that validatePathParameterData rejects.
+  /// Spare row slots per interval of a view that is updated (the file comment).
+  static constexpr int kDefaultSpareRowSlots = 4;
+
+  /// Throws InputError for data that validatePathParameterData rejects or
+  /// a negative spare_row_slots.
   PathConicView(const PathParameterData& data, const PathObjectiveSpec& objective,
-                PathConstraintSet constraints = defaultPathConstraints());
+                PathConstraintSet constraints = defaultPathConstraints(),
+                int spare_row_slots = kDefaultSpareRowSlots);
   /// The view of problem's data, objective and constraint kinds.
-  explicit PathConicView(const PathParameterProblem& problem);
+  explicit PathConicView(const PathParameterProblem& problem, int spare_row_slots = kDefaultSpareRowSlots);
 
   /// Replaces every number with data's. Returns false (the view unchanged)
   /// if the structure differs: N, nq, which rows and bounds exist. Allocates
@@ -128,7 +137,7 @@ class PathConicView {
 
   /// Spare row slots per interval beyond the supporting rows found at
   /// construction (the file comment).
-  static constexpr int kRowSlack = 4;
+  int spareRowSlots() const { return spare_row_slots_; }
 
  private:
   /// One present side of an interval row: c0 b_i + c1 b_{i+1} <= rhs, unit norm.
@@ -175,6 +184,7 @@ class PathConicView {
   PathParameterData data_;
   PathObjectiveSpec objective_;
   PathConstraintSet constraints_;
+  int spare_row_slots_ = kDefaultSpareRowSlots;
   Layout layout_, next_layout_;
   ConicProgram program_;
   std::vector<int> b_index_, e_index_, dt_index_, w_index_;

@@ -72,6 +72,12 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// whose residual on the new numbers is at most this many times its own
   /// (the data's change does not dominate it), > 0.
   double warm_start_ratio = 200.0;
+  /// "spare_rows": spare linear-row slots per interval of a session's conic
+  /// view beyond the supporting rows of its first problem (conic_program.hpp),
+  /// so that a re-solve whose supporting rows grow by up to this many keeps
+  /// its structure and its warm start; a one-off solve (Solver::solve) walks
+  /// none, >= 0.
+  int spare_row_slots = PathConicView::kDefaultSpareRowSlots;
 
   /// Key, field, range and doc of every option (conic_options.cpp).
   static const OptionTable<ConicOptions>& table();
