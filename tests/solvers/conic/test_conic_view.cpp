@@ -16,6 +16,16 @@
 namespace catchopt {
 namespace {
 
+// Both programs solved to optimal, at one optimum (to 1e-9 relative).
+void expectOneOptimum(const ConicProgram& first, const ConicProgram& second) {
+  ConicInteriorPoint first_method, second_method;
+  const ConicSolution& a = first_method.solve(first);
+  const ConicSolution& b = second_method.solve(second);
+  ASSERT_EQ(a.status, ConicStatus::kOptimal);
+  ASSERT_EQ(b.status, ConicStatus::kOptimal);
+  EXPECT_NEAR(a.primal_objective, b.primal_objective, 1e-9 * std::abs(b.primal_objective));
+}
+
 TEST(ConicView, ObjectiveAtAProfileIsTheNlpViews) {
   for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy, PathObjective::kTimeEnergy}) {
     const PathParameterData data = testing::referenceData(objective, 25);
@@ -73,12 +83,7 @@ TEST(ConicView, UpdateKeepsTheStructureAndRefusesAnother) {
   // The updated view keeps its row slots (a fresh one may drop more
   // redundant rows): the same program up to redundant rows, so the same optimum.
   const PathConicView fresh(next, {PathObjective::kEnergy});
-  ConicInteriorPoint updated_method, fresh_method;
-  const ConicSolution& updated = updated_method.solve(view.program());
-  const ConicSolution& reference = fresh_method.solve(fresh.program());
-  ASSERT_EQ(updated.status, ConicStatus::kOptimal);
-  ASSERT_EQ(reference.status, ConicStatus::kOptimal);
-  EXPECT_NEAR(updated.primal_objective, reference.primal_objective, 1e-9 * std::abs(reference.primal_objective));
+  expectOneOptimum(view.program(), fresh.program());
   EXPECT_EQ(view.program().c, fresh.program().c);
   EXPECT_FALSE(view.update(testing::referenceData(PathObjective::kEnergy, 21, settings)));
 }
@@ -100,12 +105,7 @@ TEST(ConicView, SpareRowSlotsRepeatKeptRowsAndLeaveTheOptimum) {
               PathConicView::kDefaultSpareRowSlots * intervals);
     EXPECT_EQ(spare.program().numRows() - spare.program().num_linear,
               tight.program().numRows() - tight.program().num_linear);  // the cones are the same
-    ConicInteriorPoint tight_method, spare_method;
-    const ConicSolution& a = tight_method.solve(tight.program());
-    const ConicSolution& b = spare_method.solve(spare.program());
-    ASSERT_EQ(a.status, ConicStatus::kOptimal);
-    ASSERT_EQ(b.status, ConicStatus::kOptimal);
-    EXPECT_NEAR(a.primal_objective, b.primal_objective, 1e-9 * std::abs(b.primal_objective));
+    expectOneOptimum(tight.program(), spare.program());
     // Every linear row of the spare view is one of the tight view's (as a
     // set of half-planes, compared row by row on the dense rows).
     const Eigen::MatrixXd tight_rows = Eigen::MatrixXd(tight.program().G).topRows(tight.program().num_linear);
