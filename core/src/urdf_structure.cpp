@@ -52,8 +52,9 @@ std::size_t tagEnd(const std::string& xml, std::size_t i) {
 // Length of the well-formed UTF-8 sequence at text[i], 0 when there is none
 // (RFC 3629, section 4: the second byte's range depends on the lead byte so
 // that overlong forms, surrogates and code points above U+10FFFF are out).
-// Written here rather than taken from a library: none of the project's
-// dependencies validates UTF-8, and the table is the standard's.
+// Written here rather than taken from a library: no dependency of the
+// project offers a UTF-8 check that names the offending byte (nlohmann-json
+// only throws while serializing), and the table is the standard's.
 std::size_t utf8SequenceLength(const std::string& text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
