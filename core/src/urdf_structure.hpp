@@ -1,11 +1,11 @@
 #pragma once
 // Bounds on a URDF checked before any parser or walk recurses or loops:
-// the text's encoding (TinyXML steps over a UTF-8 sequence by its lead
-// byte's length, so a sequence cut short by the end of the text makes it
-// read past the terminator), the XML nesting depth (TinyXML recurses once per level, so a document
-// nested 20,000 deep would overflow the stack) on the raw text, and the
-// kinematic tree (one parent per link, no cycle, a bounded chain) on the
-// joints' parent/child names, before urdfdom's tree is walked.
+// on the raw text, its encoding (TinyXML steps over a UTF-8 sequence by its
+// lead byte's length, so a sequence cut short by the end of the text makes
+// it read past the terminator) and the XML nesting depth (TinyXML recurses
+// once per level, so a document nested 20,000 deep would overflow the
+// stack); and the kinematic tree (one parent per link, no cycle, a bounded
+// chain) on the joints' parent/child names, before urdfdom's tree is walked.
 
 #include <string>
 #include <utility>
