@@ -417,6 +417,12 @@ void PathConicView::compressRows(int m, const std::vector<double>& h_sized) {
 
 bool PathConicView::update(const PathParameterData& data) {
   validatePathParameterData(data);
+  return updateValidated(data);
+}
+
+bool PathConicView::update(const PathParameterProblem& problem) { return updateValidated(problem.data()); }
+
+bool PathConicView::updateValidated(const PathParameterData& data) {
   layoutOf(data, next_layout_);
   if (next_layout_ != layout_) return false;
   if (!selectRows(data, false, next_planes_, next_selection_)) return false;

@@ -237,7 +237,7 @@ void Iteration::correctDualRow(double sigma, double alpha, double dtau) {
 double Iteration::stepLength(double dtau, double dkappa) const {
   // In the scaled space: s + a ds in K iff lambda + a W^-T ds in K (W^-T is
   // an automorphism of K), and likewise for z.
-  double alpha = std::min(w_.cones.maxStep(w_.lambda, w_.wds), w_.cones.maxStep(w_.lambda, w_.wdz));
+  double alpha = w_.cones.maxStep(w_.lambda, w_.wds, w_.wdz);
   if (dtau < 0.0) alpha = std::min(alpha, -w_.tau / dtau);
   if (dkappa < 0.0) alpha = std::min(alpha, -w_.kappa / dkappa);
   return alpha;
@@ -298,7 +298,7 @@ void Iteration::finish(ConicStatus status, int iterations) {
   out.status = status;
   out.iterations = iterations;
   out.certificate_residual = 0.0;
-  w.has_warm = status == ConicStatus::kOptimal;
+  w.has_warm = o_.warm_start && status == ConicStatus::kOptimal;
   if (w.has_warm) {
     w.remember(iterations, std::max(out.primal_residual, out.dual_residual));
     w.kept_iterates = iterations + 1;
@@ -335,7 +335,7 @@ void Iteration::run() {
     const double r4 = -p_.c.dot(w.x) - p_.h.dot(w.z) - w.kappa;
     ConicStatus status = ConicStatus::kNumericalError;
     if (converged(status)) return finish(status, iteration);
-    w.remember(iteration, std::max(w.solution.primal_residual, w.solution.dual_residual));
+    if (o_.warm_start) w.remember(iteration, std::max(w.solution.primal_residual, w.solution.dual_residual));
     if (iteration >= o_.max_iterations) return finish(ConicStatus::kIterationLimit, iteration);
     if (!w.cones.compute(w.s, w.z, w.lambda) || !w.kkt.factorize(p_, w.cones, o_.regularization)) {
       return finish(stalled(), iteration);

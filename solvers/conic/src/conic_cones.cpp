@@ -12,22 +12,31 @@ namespace {
 // ||u_1||^2 of the cone at [begin, begin + q).
 double tailSquared(const Eigen::VectorXd& u, int begin, int q) { return u.segment(begin + 1, q - 1).squaredNorm(); }
 
+// (u0 - ||u1||)(u0 + ||u1||), at least 0, of one cone: what the step to its
+// boundary needs of u alone, shared by the directions from u.
+template <int Q>
+double coneResidual(int q_runtime, const double* up) {
+  const int q = fixedOr<Q>(q_runtime);
+  double u_tail = 0.0;
+  for (int j = 1; j < q; ++j) u_tail += up[j] * up[j];
+  u_tail = std::sqrt(u_tail);
+  return std::max((up[0] - u_tail) * (up[0] + u_tail), 0.0);
+}
+
 // The largest alpha with u + alpha du in Q^q (infinity if every alpha): the
 // first positive root of (u0 + a du0)^2 - ||u1 + a du1||^2, and u0 + a du0 >= 0.
+// qc: u's coneResidual.
 template <int Q>
-double coneMaxStep(int q_runtime, const double* up, const double* dp) {
+double coneMaxStep(int q_runtime, const double* up, double qc, const double* dp) {
   const int q = fixedOr<Q>(q_runtime);
   double alpha = std::numeric_limits<double>::infinity();
-  double du_tail = 0.0, u_tail = 0.0, cross = 0.0;
+  double du_tail = 0.0, cross = 0.0;
   for (int j = 1; j < q; ++j) {
     du_tail += dp[j] * dp[j];
-    u_tail += up[j] * up[j];
     cross += up[j] * dp[j];
   }
-  u_tail = std::sqrt(u_tail);
   const double qa = dp[0] * dp[0] - du_tail;
   const double qb = up[0] * dp[0] - cross;
-  const double qc = std::max((up[0] - u_tail) * (up[0] + u_tail), 0.0);
   if (dp[0] < 0.0) alpha = -up[0] / dp[0];
   const double disc = qb * qb - qa * qc;
   if (disc < 0.0) return alpha;
@@ -203,7 +212,28 @@ double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du)
     if (dp[i] < 0.0) alpha = std::min(alpha, -up[i] / dp[i]);
   }
   forEachCone([&](int, int b, int q, auto fixed) {
-    alpha = std::min(alpha, coneMaxStep<decltype(fixed)::value>(q, up + b, dp + b));
+    constexpr int kQ = decltype(fixed)::value;
+    const double u_residual = coneResidual<kQ>(q, up + b);
+    alpha = std::min(alpha, coneMaxStep<kQ>(q, up + b, u_residual, dp + b));
+  });
+  return alpha;
+}
+
+double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du, const Eigen::VectorXd& dv) const {
+  // min is exact: the same number as the two one-direction passes.
+  double alpha = std::numeric_limits<double>::infinity();
+  const double* up = u.data();
+  const double* dp = du.data();
+  const double* vp = dv.data();
+  for (int i = 0; i < l_; ++i) {
+    if (dp[i] < 0.0) alpha = std::min(alpha, -up[i] / dp[i]);
+    if (vp[i] < 0.0) alpha = std::min(alpha, -up[i] / vp[i]);
+  }
+  forEachCone([&](int, int b, int q, auto fixed) {
+    constexpr int kQ = decltype(fixed)::value;
+    const double u_residual = coneResidual<kQ>(q, up + b);
+    alpha = std::min({alpha, coneMaxStep<kQ>(q, up + b, u_residual, dp + b),
+                      coneMaxStep<kQ>(q, up + b, u_residual, vp + b)});
   });
   return alpha;
 }

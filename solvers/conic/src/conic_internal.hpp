@@ -95,6 +95,8 @@ class ConeScaling {
   void addIdentity(double t, Eigen::VectorXd& out) const;
   /// The largest alpha with u + alpha du in K (infinity if every alpha).
   double maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du) const;
+  /// min(maxStep(u, du), maxStep(u, dv)) in one pass (u's cone norms once).
+  double maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du, const Eigen::VectorXd& dv) const;
   /// The least t with u + t e in K (negative: u interior).
   double boundaryShift(const Eigen::VectorXd& u) const;
   /// Pushes u to at least `margin` inside every cone (u0 >= ||u1|| + margin,

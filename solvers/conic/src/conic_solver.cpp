@@ -66,9 +66,12 @@ const PathParameterProblem& pathProblem(const NonlinearProgram& program) {
 SolveResult ConicSolver::solveImpl(const NonlinearProgram& problem, const Eigen::VectorXd& /*x0*/) {
   const PathParameterProblem& path = pathProblem(problem);
   const auto begin = std::chrono::steady_clock::now();
-  // Solved once: no spare row slots (every pass of the solve would walk them).
+  // Solved once: no spare row slots (every pass of the solve would walk
+  // them) and no iterates kept for a warm start that will not come.
   PathConicView view(path, 0);
-  ConicInteriorPoint method(options_);
+  ConicOptions one_off = options_;
+  one_off.warm_start = false;
+  ConicInteriorPoint method(one_off);
   method.prepare(view.program());
   SolveResult result;
   result.setup_ms = millisecondsSince(begin);
@@ -124,7 +127,7 @@ class ConicSession final : public SolverSession {
       return fail(SolveStatus::kInfeasible, reason);
     }
     const auto begin = std::chrono::steady_clock::now();
-    if (!view_->update(path.data())) setUp();  // a new structure: set up again (allocates)
+    if (!view_->update(path)) setUp();  // a new structure: set up again (allocates)
     const bool warm = options_.warm_start && has_warm_;
     if (warm && warm_from_b_) view_->pack(warm_b_, warm_x_);
     const ConicSolution& solution = !warm                   ? method_.solve(view_->program())

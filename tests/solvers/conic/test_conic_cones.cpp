@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/SparseCore>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -90,6 +91,25 @@ TEST(ConicCones, StepToTheBoundaryLandsOnIt) {
     EXPECT_TRUE(cones.contains(u + 0.999 * alpha * du, 0.0));
     EXPECT_FALSE(cones.contains(u + 1.001 * alpha * du, 0.0));
   }
+}
+
+TEST(ConicCones, StepOfTwoDirectionsIsTheLesserStepToTheBit) {
+  // The iteration's step length reads both scaled directions in one pass;
+  // it must be exactly the lesser of the two one-direction steps (min is
+  // exact), whichever direction blocks and wherever.
+  ConeScaling cones;
+  cones.setup(threeCones());
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::VectorXd u = interior(cones, rng);
+    const Eigen::VectorXd du = -3.0 * interior(cones, rng) + Eigen::VectorXd::Random(kRows);
+    const Eigen::VectorXd dv = (trial % 2 == 0 ? -0.5 : -5.0) * interior(cones, rng) + Eigen::VectorXd::Random(kRows);
+    const double one = cones.maxStep(u, du), other = cones.maxStep(u, dv);
+    EXPECT_EQ(cones.maxStep(u, du, dv), std::min(one, other));
+    EXPECT_EQ(cones.maxStep(u, dv, du), std::min(one, other));
+  }
+  const Eigen::VectorXd u = interior(cones, rng);
+  EXPECT_EQ(cones.maxStep(u, u, u), std::numeric_limits<double>::infinity());  // never leaves the cone
 }
 
 // A program of n variables whose rows span `bandwidth` + 1 neighbours: one

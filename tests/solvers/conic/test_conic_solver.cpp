@@ -267,6 +267,34 @@ TEST(ConicSolver, AWarmStartNoKeptIterateFitsIsTheColdSolve) {
   }
 }
 
+TEST(ConicSolver, WithoutWarmStartsNoIterateIsKeptAndEverySolveIsCold) {
+  // warm_start off (a one-off solve runs so): the iterates are not kept,
+  // solveWarm is the cold solve to the bit, and the optimum is the one a
+  // method that keeps them finds.
+  const int N = 30;
+  PathParameterSettings settings = testing::torqueOnlySettings();
+  PathConicView view(testing::referenceData(PathObjective::kEnergy, N, settings), {PathObjective::kEnergy});
+  ConicOptions off;
+  off.warm_start = false;
+  ConicInteriorPoint method(off), keeping;
+  const ConicSolution first = method.solve(view.program());
+  ASSERT_EQ(first.status, ConicStatus::kOptimal);
+  EXPECT_FALSE(method.hasWarmPoint());
+  const ConicSolution kept = keeping.solve(view.program());
+  EXPECT_TRUE(keeping.hasWarmPoint());
+  EXPECT_EQ(first.x, kept.x);
+  EXPECT_EQ(first.iterations, kept.iterations);
+  PathParameterSettings next = settings;
+  next.s_begin = 0.1 / (N - 1);
+  ASSERT_TRUE(view.update(testing::referenceData(PathObjective::kEnergy, N, next)));
+  const ConicSolution again = method.solveWarm(view.program());
+  EXPECT_FALSE(again.warm_started);
+  ConicInteriorPoint fresh(off);
+  const ConicSolution cold = fresh.solve(view.program());
+  EXPECT_EQ(again.iterations, cold.iterations);
+  EXPECT_EQ(again.x, cold.x);
+}
+
 TEST(ConicSolver, ViscousFrictionBySequentialConvexProgrammingAgreesWithIpm) {
   for (const PathObjective objective : {PathObjective::kTime, PathObjective::kEnergy}) {
     PathParameterSettings settings;  // the defaults: speed limits, safe, coulomb_viscous

@@ -3,6 +3,7 @@
 // problems and on random paths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "catchopt/core/error.hpp"
@@ -86,6 +87,30 @@ TEST(ConicView, UpdateKeepsTheStructureAndRefusesAnother) {
   expectOneOptimum(view.program(), fresh.program());
   EXPECT_EQ(view.program().c, fresh.program().c);
   EXPECT_FALSE(view.update(testing::referenceData(PathObjective::kEnergy, 21, settings)));
+}
+
+TEST(ConicView, UpdateFromTheProblemIsUpdateFromItsData) {
+  // A session updates its view from the problem, whose data the problem
+  // has validated: the same program to the bit as update(data), and the
+  // same refusal of another structure.
+  PathParameterSettings settings;  // the defaults: speed limits, safe scheme
+  auto problem = makePathParameterProblem(testing::referenceData(PathObjective::kEnergy, 20, settings),
+                                          {PathObjective::kEnergy});
+  PathConicView from_problem(*problem), from_data(*problem);
+  settings.s_begin = 0.05;
+  settings.b_init = 1.5;
+  ASSERT_TRUE(problem->update(testing::referenceData(PathObjective::kEnergy, 20, settings)));
+  ASSERT_TRUE(from_problem.update(*problem));
+  ASSERT_TRUE(from_data.update(problem->data()));
+  EXPECT_EQ(from_problem.program().h, from_data.program().h);
+  EXPECT_EQ(from_problem.program().c, from_data.program().c);
+  const auto& g = from_problem.program().G;
+  const auto& other = from_data.program().G;
+  ASSERT_EQ(g.nonZeros(), other.nonZeros());
+  EXPECT_TRUE(std::equal(g.valuePtr(), g.valuePtr() + g.nonZeros(), other.valuePtr()));
+  auto longer = makePathParameterProblem(testing::referenceData(PathObjective::kEnergy, 21, settings),
+                                         {PathObjective::kEnergy});
+  EXPECT_FALSE(from_problem.update(*longer));
 }
 
 TEST(ConicView, SpareRowSlotsRepeatKeptRowsAndLeaveTheOptimum) {

@@ -115,6 +115,10 @@ class PathConicView {
   /// if the structure differs: N, nq, which rows and bounds exist. Allocates
   /// nothing.
   bool update(const PathParameterData& data);
+  /// update(problem.data()) without validating the data again: a
+  /// PathParameterProblem validates its data when built and on each update
+  /// (a session's re-solve would otherwise check every number twice).
+  bool update(const PathParameterProblem& problem);
 
   const ConicProgram& program() const { return program_; }
   const PathParameterData& data() const { return data_; }
@@ -140,6 +144,8 @@ class PathConicView {
   int spareRowSlots() const { return spare_row_slots_; }
 
  private:
+  /// update() on data already validated.
+  bool updateValidated(const PathParameterData& data);
   /// One present side of an interval row: c0 b_i + c1 b_{i+1} <= rhs, unit norm.
   struct HalfPlane {
     double c0 = 0.0, c1 = 0.0, rhs = 0.0;

@@ -60,7 +60,8 @@ struct ConicOptions : TableOptions<ConicOptions> {
   double regularization = 1e-13;
   /// "warm_start": start a session's solve from an iterate of the previous
   /// optimal solve (warm_start_ratio; x from the profile given with
-  /// setWarmStart() if there is one).
+  /// setWarmStart() if there is one). Off, a solve keeps no iterates
+  /// (hasWarmPoint() is false); a one-off solve (Solver::solve) runs so.
   bool warm_start = true;
   /// "warm_start_push": how far inside its cones a warm start given as a
   /// point (x, z) is pushed (absolute, in the units of s and z), > 0.
