@@ -56,6 +56,8 @@ struct ConicInteriorPoint::Workspace {
   /// times its own (the data's change does not dominate it); -1 if none is.
   int warmIterate(const ConicProgram& program, double ratio);
 
+  /// A warm start's badly centred pairs lifted onto theta mu (theta 0: none).
+  void liftWarmPairs(double theta);
   /// [[0, G^T], [G, -W^T W]] (dx, dz) = (rx, rz), returning dx and W dz.
   void solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement, Eigen::VectorXd& out_x,
                 Eigen::VectorXd& out_wz);
@@ -71,6 +73,21 @@ void ConicInteriorPoint::Workspace::solveKkt(const Eigen::VectorXd& rx, const Ei
   g.multiply(out_x, tmp_m);
   tmp_m -= rz;
   cones.applyWinv(tmp_m, out_wz);
+}
+
+void ConicInteriorPoint::Workspace::liftWarmPairs(double theta) {
+  // A warm start is close to the new optimum but not centred for the new
+  // numbers: a pair whose complementarity is far below mu (a row or cone
+  // that the changed data make active) lets the first step reach its
+  // boundary, and Mehrotra's steps then stay at 1e-4 to 1e-2 of the way for
+  // up to ten iterations (the 1 kHz closed loop, docs/backends.md). Lifting
+  // such a pair onto theta mu keeps the start inside the cones and every
+  // other pair as it is (cf. Gondzio and Grothey, "Reoptimization with the
+  // primal-dual interior point method", SIAM J. Optim. 13, 2003, on
+  // re-centring a warm start's complementarity products).
+  if (theta <= 0.0) return;
+  const double mu = (s.dot(z) + tau * kappa) / (cones.degree() + 1);
+  cones.liftPairs(theta, mu, s, z);
 }
 
 void ConicInteriorPoint::Workspace::remember(int k, double residual) {
@@ -428,6 +445,7 @@ const ConicSolution& ConicInteriorPoint::solve(const ConicProgram& program, cons
   w.cones.pushInside(options_.warm_start_push, w.z);
   w.tau = 1.0;
   w.kappa = w.s.dot(w.z) / w.cones.degree();
+  w.liftWarmPairs(options_.warm_start_centring);
   w.solution.warm_started = true;
   Iteration(program, options_, w).run();
   return w.solution;
@@ -466,6 +484,7 @@ const ConicSolution& ConicInteriorPoint::solveWarm(const ConicProgram& program, 
   w.z = scale * w.ring_z[slot];
   w.tau = 1.0;
   w.kappa = scale * w.ring_kappa[slot];
+  w.liftWarmPairs(options_.warm_start_centring);
   w.solution.warm_started = true;
   Iteration(program, options_, w).run();
   return w.solution;

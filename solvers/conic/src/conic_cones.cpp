@@ -256,6 +256,29 @@ void ConeScaling::pushInside(double margin, Eigen::VectorXd& u) const {
   }
 }
 
+int ConeScaling::liftPairs(double theta, double mu, Eigen::VectorXd& s, Eigen::VectorXd& z) const {
+  const double target = theta * mu;
+  int lifted = 0;
+  // factor^2 * product = target; a pair on the boundary (product 0) has no
+  // factor and stays (a warm start is interior: pushed, or an iterate).
+  const auto lift = [&](double product, double* sk, double* zk, int q) {
+    if (!(product > 0.0 && product < target)) return;
+    const double factor = std::sqrt(target / product);
+    for (int j = 0; j < q; ++j) {
+      sk[j] *= factor;
+      zk[j] *= factor;
+    }
+    ++lifted;
+  };
+  for (int i = 0; i < l_; ++i) lift(s[i] * z[i], &s[i], &z[i], 1);
+  forEachCone([&](int, int b, int q, auto fixed) {
+    constexpr int kQ = decltype(fixed)::value;
+    const double product = std::sqrt(coneResidual<kQ>(q, s.data() + b)) * std::sqrt(coneResidual<kQ>(q, z.data() + b));
+    lift(product, s.data() + b, z.data() + b, q);
+  });
+  return lifted;
+}
+
 bool ConeScaling::contains(const Eigen::VectorXd& u, double tolerance) const {
   const double slack = tolerance * std::max(1.0, u.norm());
   for (int i = 0; i < l_; ++i) {

@@ -102,6 +102,11 @@ class ConeScaling {
   /// Pushes u to at least `margin` inside every cone (u0 >= ||u1|| + margin,
   /// u_i >= margin): the warm start's repair.
   void pushInside(double margin, Eigen::VectorXd& u) const;
+  /// Lifts every pair (s_k, z_k) of a cone or an orthant row whose
+  /// complementarity ||s_k||_J ||z_k||_J (s_i z_i on the orthant) is below
+  /// theta mu by one common factor onto theta mu; the other pairs are left
+  /// as they are. Both stay inside their cones. Returns how many moved.
+  int liftPairs(double theta, double mu, Eigen::VectorXd& s, Eigen::VectorXd& z) const;
   /// True if u in K up to tolerance (relative to ||u||).
   bool contains(const Eigen::VectorXd& u, double tolerance) const;
 

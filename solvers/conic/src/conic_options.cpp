@@ -28,6 +28,9 @@ const OptionTable<ConicOptions>& ConicOptions::table() {
            "how many of its last iterates a solve keeps as candidates for the next warm start"},
           {"warm_start_ratio", &O::warm_start_ratio, positive(),
            "a warm start is the latest kept iterate whose residual on the new numbers is at most this times its own"},
+          {"warm_start_centring", &O::warm_start_centring, halfOpenInterval(0.0, 1.0),
+           "a warm start's cone and orthant pairs whose complementarity is below this times mu are lifted onto it "
+           "(0: none)"},
           {"spare_rows", &O::spare_row_slots, atLeast(0),
            "spare row slots per interval of a session's conic view, so that re-solves keep the structure (one-off "
            "solves use none)"},

@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "catchopt/solvers/conic_solver.hpp"
@@ -110,6 +111,54 @@ TEST(ConicCones, StepOfTwoDirectionsIsTheLesserStepToTheBit) {
   }
   const Eigen::VectorXd u = interior(cones, rng);
   EXPECT_EQ(cones.maxStep(u, u, u), std::numeric_limits<double>::infinity());  // never leaves the cone
+}
+
+// ||u||_J = sqrt(u0^2 - ||u1||^2) of a cone, u_i of an orthant row.
+double jNorm(const Eigen::VectorXd& u, int b, int q) {
+  return q == 1 ? u[b] : std::sqrt(u[b] * u[b] - u.segment(b + 1, q - 1).squaredNorm());
+}
+
+TEST(ConicCones, LiftingMovesOnlyThePairsBelowThetaMuOntoIt) {
+  ConeScaling cones;
+  cones.setup(threeCones());
+  std::mt19937 rng(5);
+  // Blocks as (first row, rows): the two orthant rows, then the cones.
+  std::vector<std::pair<int, int>> blocks = {{0, 1}, {1, 1}};
+  for (int k = 0; k < cones.numCones(); ++k) blocks.emplace_back(cones.coneBegin(k), cones.coneDim(k));
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd s = interior(cones, rng), z = interior(cones, rng);
+    // One orthant row and one cone pushed close to their boundary.
+    s[trial % 2] *= 1e-6;
+    const int near = cones.coneBegin(trial % 3);
+    z[near] = z.segment(near + 1, cones.coneDim(trial % 3) - 1).norm() * (1.0 + 1e-9);
+    const double theta = 0.05, mu = 0.5 * s.dot(z) / cones.degree();
+    const Eigen::VectorXd s_before = s, z_before = z;
+    int below = 0;
+    for (const auto& [b, q] : blocks) below += jNorm(s, b, q) * jNorm(z, b, q) < theta * mu;
+    ASSERT_GE(below, 2);
+    EXPECT_EQ(cones.liftPairs(theta, mu, s, z), below);
+    for (const auto& [b, q] : blocks) {
+      const double before = jNorm(s_before, b, q) * jNorm(z_before, b, q);
+      if (before >= theta * mu) {
+        EXPECT_EQ(s.segment(b, q), s_before.segment(b, q));  // untouched, to the bit
+        EXPECT_EQ(z.segment(b, q), z_before.segment(b, q));
+      } else {
+        EXPECT_NEAR(jNorm(s, b, q) * jNorm(z, b, q), theta * mu, 1e-6 * theta * mu);
+        // One common factor: the same directions, larger.
+        const double factor = s[b] / s_before[b];
+        EXPECT_GT(factor, 1.0);
+        EXPECT_TRUE(s.segment(b, q).isApprox(factor * s_before.segment(b, q), 1e-14));
+        EXPECT_TRUE(z.segment(b, q).isApprox(factor * z_before.segment(b, q), 1e-14));
+      }
+    }
+    EXPECT_TRUE(cones.contains(s, 0.0));
+    EXPECT_TRUE(cones.contains(z, 0.0));
+  }
+  // theta 0 moves nothing.
+  Eigen::VectorXd s = interior(cones, rng), z = interior(cones, rng);
+  const Eigen::VectorXd s_before = s;
+  EXPECT_EQ(cones.liftPairs(0.0, 1.0, s, z), 0);
+  EXPECT_EQ(s, s_before);
 }
 
 // A program of n variables whose rows span `bandwidth` + 1 neighbours: one

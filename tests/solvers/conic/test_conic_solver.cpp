@@ -232,6 +232,42 @@ TEST(ConicSolver, WarmStartOnTheShiftedGridGivesTheSameOptimumInFewerIterations)
   }
 }
 
+TEST(ConicSolver, LiftedWarmStartsAlongAShrinkingHorizonReachTheColdOptima) {
+  // A closed loop's run of re-solves (s_begin advancing, b_init from the
+  // last profile, the default problem): with the warm start's pairs lifted
+  // (the default) and as they are, every re-solve is warm and optimal at the
+  // cold solve's optimum. The option's range is checked too.
+  for (const double centring : {0.0, 0.01}) {
+    PathParameterSettings settings;
+    auto problem = makePathParameterProblem(testing::referenceData(PathObjective::kEnergy, 20, settings),
+                                            {PathObjective::kEnergy});
+    ConicSolver conic;
+    conic.setOption("warm_start_centring", std::to_string(centring));
+    auto session = conic.prepare(*problem);
+    SolveResult last = session->solve();
+    ASSERT_EQ(last.status, SolveStatus::kOptimal) << last.message;
+    for (int sample = 1; sample <= 12; ++sample) {
+      Eigen::VectorXd a, b;
+      problem->unpack(last.x, a, b);
+      settings.s_begin += 0.3 / 19.0;
+      settings.b_init = 0.7 * b[0] + 0.3 * b[1];
+      const PathParameterData data = testing::referenceData(PathObjective::kEnergy, 20, settings);
+      ASSERT_TRUE(problem->update(data));
+      session->setWarmStart(last);
+      last = session->solve();
+      ASSERT_EQ(last.status, SolveStatus::kOptimal) << "sample " << sample << ": " << last.message;
+      EXPECT_EQ(last.diagnostics.at("conic.warm_start"), 1.0) << "sample " << sample;
+      auto fresh = makePathParameterProblem(data, {PathObjective::kEnergy});
+      const SolveResult cold = conic.solve(*fresh);
+      ASSERT_EQ(cold.status, SolveStatus::kOptimal);
+      EXPECT_NEAR(last.objective_value, cold.objective_value, 1e-8 * cold.objective_value) << "sample " << sample;
+    }
+  }
+  ConicSolver conic;
+  EXPECT_THROW(conic.setOption("warm_start_centring", "1"), InputError);
+  EXPECT_THROW(conic.setOption("warm_start_centring", "-0.01"), InputError);
+}
+
 TEST(ConicSolver, AWarmStartNoKeptIterateFitsIsTheColdSolve) {
   // The previous solve's iterates are candidates only while their residual
   // on the new numbers is at most warm_start_ratio times their own; with a

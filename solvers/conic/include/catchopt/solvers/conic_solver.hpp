@@ -73,6 +73,10 @@ struct ConicOptions : TableOptions<ConicOptions> {
   /// whose residual on the new numbers is at most this many times its own
   /// (the data's change does not dominate it), > 0.
   double warm_start_ratio = 200.0;
+  /// "warm_start_centring": a warm start's pairs (s_k, z_k) of a cone or
+  /// an orthant row whose complementarity is below this times mu are
+  /// lifted onto it (ConeScaling::liftPairs), in [0, 1); 0: the start as it is.
+  double warm_start_centring = 0.01;
   /// "spare_rows": spare linear-row slots per interval of a session's conic
   /// view beyond the supporting rows of its first problem (conic_program.hpp),
   /// so that a re-solve whose supporting rows grow by up to this many keeps
