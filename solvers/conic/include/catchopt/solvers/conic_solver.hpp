@@ -145,7 +145,8 @@ class ConicInteriorPoint {
   /// start. Allocates nothing.
   const ConicSolution& solve(const ConicProgram& program);
   /// The same from (x, z): s = h - G x and z pushed warm_start_push inside
-  /// their cones. Allocates nothing.
+  /// their cones, pairs far below mu lifted (warm_start_centring).
+  /// Allocates nothing.
   const ConicSolution& solve(const ConicProgram& program, const Eigen::VectorXd& x, const Eigen::VectorXd& z);
   /// True if the last solve ended optimal and kept its iterates.
   bool hasWarmPoint() const;
@@ -153,7 +154,7 @@ class ConicInteriorPoint {
   /// last solve (warm_start_ratio): its (s, z, kappa) as they are, its x
   /// or, if given (dim n), x. The embedding takes the point's residuals on
   /// program's numbers as they are (a start need not be feasible), so
-  /// nothing is pushed. Cold if there is no kept iterate, or if none fits
+  /// nothing is pushed; only pairs far below mu are lifted (warm_start_centring). Cold if there is no kept iterate, or if none fits
   /// (on program's numbers even the earliest has more than warm_start_ratio
   /// times its own residual: the data changed too much for any of them).
   /// Allocates nothing.
