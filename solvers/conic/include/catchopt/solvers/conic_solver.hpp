@@ -151,12 +151,13 @@ class ConicInteriorPoint {
   /// True if the last solve ended optimal and kept its iterates.
   bool hasWarmPoint() const;
   /// Solves program (of the prepared structure) from a kept iterate of the
-  /// last solve (warm_start_ratio): its (s, z, kappa) as they are, its x
-  /// or, if given (dim n), x. The embedding takes the point's residuals on
-  /// program's numbers as they are (a start need not be feasible), so
-  /// nothing is pushed; only pairs far below mu are lifted (warm_start_centring). Cold if there is no kept iterate, or if none fits
-  /// (on program's numbers even the earliest has more than warm_start_ratio
-  /// times its own residual: the data changed too much for any of them).
+  /// last solve (warm_start_ratio): its (s, z, kappa), its x or, if given
+  /// (dim n), x. The embedding takes the point's residuals on program's
+  /// numbers as they are (a start need not be feasible), so nothing is
+  /// pushed; only pairs far below mu are lifted (warm_start_centring). Cold
+  /// if there is no kept iterate, or if none fits (on program's numbers
+  /// even the earliest has more than warm_start_ratio times its own
+  /// residual: the data changed too much for any of them).
   /// Allocates nothing.
   const ConicSolution& solveWarm(const ConicProgram& program, const Eigen::VectorXd* x = nullptr);
 
