@@ -115,6 +115,7 @@ class PlantLoop {
   double t_motion_start_ = -1.0, t_hold_ = -1.0, energy_at_hold_ = 0.0;
   ClosedLoopResult result_;
   std::vector<double> solve_times_, solve_cpu_times_, step_cpu_times_;
+  std::vector<double> solver_iterations_;  ///< per solve, as the times
 };
 
 // A new target estimate: the first starts the motion, a moved one
@@ -232,6 +233,7 @@ ClosedLoopResult PlantLoop::run() {
     if (sample.grid_points > 0) {
       solve_times_.push_back(sample.solve_ms);
       solve_cpu_times_.push_back(sample.solve_cpu_ms);
+      solver_iterations_.push_back(sample.solver_iterations);
     }
     record(sample, command);
     catch_check_.advance(plant_, command, t, controller_.mode() != ControllerMode::kWait, controller_.target());
@@ -270,6 +272,8 @@ void PlantLoop::summarize() {
   if (!solve_times_.empty()) {
     percentiles(solve_times_, summary.median_solve_ms, summary.p99_solve_ms, summary.max_solve_ms);
     percentiles(solve_cpu_times_, summary.median_solve_cpu_ms, summary.p99_solve_cpu_ms, summary.max_solve_cpu_ms);
+    percentiles(solver_iterations_, summary.median_solver_iterations, summary.p99_solver_iterations,
+                summary.max_solver_iterations);
   }
   if (!step_cpu_times_.empty()) {
     std::vector<double> sorted = step_cpu_times_;

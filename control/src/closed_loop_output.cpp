@@ -12,14 +12,14 @@ void writeClosedLoopCsv(const ClosedLoopResult& result, std::ostream& out) {
   out << "t,s_now,s_estimated";
   for (const char* prefix : {"q", "qd", "q_ref", "qd_ref", "tau_ff", "tau_applied", "tau_nlp", "qd_err"})
     for (int j = 1; j <= n; ++j) out << "," << prefix << j;
-  out << ",b_inter,dt0,solve_ms,solve_cpu_ms,step_ms,step_cpu_ms,grid_N,mode,status\n" << std::setprecision(10);
+  out << ",b_inter,dt0,solve_ms,solve_cpu_ms,step_ms,step_cpu_ms,grid_N,mode,status,solver_iterations\n" << std::setprecision(10);
   for (const ClosedLoopSample& s : result.samples) {
     out << s.t << "," << s.s_true << "," << s.s_estimated;
     for (const Eigen::VectorXd* v :
          {&s.q, &s.qd, &s.q_ref, &s.qd_ref, &s.tau_ff, &s.tau_applied, &s.tau_nlp, &s.qd_error})
       for (int j = 0; j < n; ++j) out << "," << (j < v->size() ? (*v)[j] : 0.0);
     out << "," << s.b_inter << "," << s.first_interval_dt << "," << s.solve_ms << "," << s.solve_cpu_ms << "," << s.step_ms << "," << s.step_cpu_ms << ","
-        << s.grid_points << "," << s.mode << "," << s.status << "\n";
+        << s.grid_points << "," << s.mode << "," << s.status << "," << s.solver_iterations << "\n";
   }
 }
 
@@ -41,6 +41,9 @@ std::string closedLoopSummaryJson(const ClosedLoopSummary& s, int indent) {
   j["p99_solve_cpu_ms"] = s.p99_solve_cpu_ms;
   j["median_solve_cpu_ms"] = s.median_solve_cpu_ms;
   j["solves_over_sample_time"] = s.solves_over_sample_time;
+  j["median_solver_iterations"] = s.median_solver_iterations;
+  j["p99_solver_iterations"] = s.p99_solver_iterations;
+  j["max_solver_iterations"] = s.max_solver_iterations;
   j["median_step_cpu_ms"] = s.median_step_cpu_ms;
   j["p999_step_cpu_ms"] = s.p999_step_cpu_ms;
   j["max_step_cpu_ms"] = s.max_step_cpu_ms;

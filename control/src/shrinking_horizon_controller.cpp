@@ -151,7 +151,7 @@ const PlantCommand& ShrinkingHorizonController::step(double t, const Eigen::Vect
   sample.failure_b_init_excess = std::numeric_limits<double>::quiet_NaN();
   sample.s_estimated = sample.b_inter = sample.first_interval_dt = 0.0;
   sample.solve_ms = sample.solve_cpu_ms = sample.b_init = 0.0;
-  sample.grid_points = 0;
+  sample.grid_points = sample.solver_iterations = 0;
   tau_nlp_set_ = false;
   if (mode_ == ControllerMode::kTrack) track(t, q_measured, qd_measured, sample);
   if (mode_ == ControllerMode::kTerminate) {
@@ -358,6 +358,7 @@ bool ShrinkingHorizonController::solve(double s_now, double b_init, double t, Cl
     static const Eigen::VectorXd kProblemsOwnStart;
     result = &session_->solve(use_x0_ ? x0_ : kProblemsOwnStart);
     status = result->status;
+    sample.solver_iterations = std::max(result->iterations, 0);
   } catch (const InputError&) {
     // A problem that cannot be built here (e.g. an unreachable remaining
     // time) is a failed solve of this step, not of the run.

@@ -47,14 +47,16 @@ py::dict series(const std::vector<ClosedLoopSample>& samples) {
   out["solve_ms"] = column(samples, [](const ClosedLoopSample& x) { return x.solve_ms; });
   out["solve_cpu_ms"] = column(samples, [](const ClosedLoopSample& x) { return x.solve_cpu_ms; });
   out["step_ms"] = column(samples, [](const ClosedLoopSample& x) { return x.step_ms; });
-  Eigen::VectorXi grid(static_cast<Eigen::Index>(samples.size()));
+  Eigen::VectorXi grid(static_cast<Eigen::Index>(samples.size())), iterations(grid.size());
   std::vector<std::string> status, mode;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     grid[static_cast<Eigen::Index>(k)] = samples[k].grid_points;
+    iterations[static_cast<Eigen::Index>(k)] = samples[k].solver_iterations;
     status.push_back(samples[k].status);
     mode.push_back(samples[k].mode);
   }
   out["grid_N"] = grid;
+  out["solver_iterations"] = iterations;
   out["status"] = status;
   out["mode"] = mode;
   out["q"] = rows(samples, &ClosedLoopSample::q);

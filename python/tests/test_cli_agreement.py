@@ -122,8 +122,14 @@ def test_paths_match_cli_path_csv(catchopt, config):
 def test_simulate_matches_cli_json(catchopt):
     expected = cli_json("simulate", "--config", CLOSED_LOOP, "--solver", "ipm")
     summary, series = catchopt.simulate(CLOSED_LOOP, solver="ipm")
-    for key in ("caught", "solves", "failed_solves", "regenerations", "terminated"):
+    for key in ("caught", "solves", "failed_solves", "regenerations", "terminated", "median_solver_iterations",
+                "max_solver_iterations"):
         assert summary[key] == expected[key], key
     for key in ("duration_s", "energy", "catch_position_error_m", "t_catch", "final_joint_error_rad"):
         assert close(summary[key], expected[key]), key
     assert series["q"].shape == (len(series["t"]), 6)
+    # Every solve counted its iterations; a sample without a solve has none.
+    solved = series["grid_N"] > 0
+    assert (series["solver_iterations"][solved] >= 1).all()
+    assert (series["solver_iterations"][~solved] == 0).all()
+    assert series["solver_iterations"].max() == summary["max_solver_iterations"]

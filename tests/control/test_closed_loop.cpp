@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "catchopt/control/catch_simulation.hpp"
+#include "catchopt/control/closed_loop_output.hpp"
 #include "catchopt/experiments/catch_simulation_config.hpp"
 #include "catchopt/core/error.hpp"
 
@@ -86,6 +88,47 @@ TEST(ClosedLoop, WarmStartDoesNotChangeTheRun) {
   EXPECT_EQ(warm_run.summary.failed_solves, 0);
   EXPECT_EQ(cold_run.summary.failed_solves, 0);
   EXPECT_LT(largestPositionGap(warm_run, cold_run), 1e-6);
+  // ... and it ends there sooner: the recorded iterations of the run.
+  const auto iterations = [](const ClosedLoopResult& run) {
+    int total = 0;
+    for (const ClosedLoopSample& sample : run.samples) total += sample.solver_iterations;
+    return total;
+  };
+  EXPECT_LT(iterations(warm_run), iterations(cold_run));
+}
+
+// Every solve's iterations are kept: in the sample, in the summary's
+// median / p99 / maximum, and as the CSV's last column.
+TEST(ClosedLoop, EverySolveRecordsItsIterations) {
+  CatchSimulationConfig config = perfect();
+  config.solver = "conic";
+  const ClosedLoopResult run = simulateCatch(config);
+  ASSERT_GT(run.summary.solves, 0);
+  int largest = 0, solved = 0;
+  for (const ClosedLoopSample& sample : run.samples) {
+    if (sample.grid_points > 0) {
+      EXPECT_GE(sample.solver_iterations, 1) << "t = " << sample.t;
+      ++solved;
+    } else {
+      EXPECT_EQ(sample.solver_iterations, 0) << "t = " << sample.t;
+    }
+    largest = std::max(largest, sample.solver_iterations);
+  }
+  ASSERT_GT(solved, 0);
+  EXPECT_EQ(run.summary.max_solver_iterations, largest);
+  EXPECT_GE(run.summary.median_solver_iterations, 1.0);
+  EXPECT_LE(run.summary.median_solver_iterations, run.summary.p99_solver_iterations);
+  EXPECT_LE(run.summary.p99_solver_iterations, run.summary.max_solver_iterations);
+  std::ostringstream csv;
+  writeClosedLoopCsv(run, csv);
+  std::istringstream lines(csv.str());
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "solver_iterations");
+  for (const ClosedLoopSample& sample : run.samples) {
+    ASSERT_TRUE(std::getline(lines, row));
+    EXPECT_EQ(row.substr(row.rfind(',') + 1), std::to_string(sample.solver_iterations));
+  }
 }
 
 // Fails the calls in [first, last] (counting from 0) with a solver error,

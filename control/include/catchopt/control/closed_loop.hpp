@@ -253,6 +253,9 @@ struct ClosedLoopSample {
   double step_cpu_ms = 0.0;  ///< the same in CPU time of the calling thread
   double b_init = 0.0;       ///< b_init this step's solve was posed with (0: no solve) [1/s^2]
   int grid_points = 0;       ///< N of this step's solve (0: none)
+  /// The backend's iterations in this step's solve (SolveResult::iterations;
+  /// 0: no solve, or a backend that counts none).
+  int solver_iterations = 0;
   std::string status;        ///< solve status, or "termination" / "hold" / "wait" / "fallback:<status>"
   std::string mode;          ///< "track", "terminate", "hold", "wait"
   /// A failed solve only ("" otherwise): why its problem had no solution, by
@@ -279,6 +282,9 @@ struct ClosedLoopSummary {
   double energy = 0.0;                ///< integral of sum (tau_applied / tau_max)^2 over the motion [s]
   double max_solve_ms = 0.0, p99_solve_ms = 0.0, median_solve_ms = 0.0;  ///< wall time per solve
   double max_solve_cpu_ms = 0.0, p99_solve_cpu_ms = 0.0, median_solve_cpu_ms = 0.0;  ///< CPU time per solve
+  /// The backend's iterations per solve (ClosedLoopSample::solver_iterations):
+  /// median, 99th percentile, maximum.
+  double median_solver_iterations = 0.0, p99_solver_iterations = 0.0, max_solver_iterations = 0.0;
   /// Solves whose wall time exceeded the sample time Ts (missed deadlines).
   int solves_over_sample_time = 0;
   /// CPU time per controller step [ms] (every sample of the run, solve or
