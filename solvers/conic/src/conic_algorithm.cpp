@@ -35,7 +35,7 @@ struct ConicInteriorPoint::Workspace {
   int n = 0, m = 0;
   std::vector<int> outer, inner, cone_dims;  ///< the structure prepare() saw
   int num_linear = 0;
-  Eigen::VectorXd x, s, z, lambda;
+  Eigen::VectorXd x, s, z, lambda, lambda_squared;
   Eigen::VectorXd r1, r3, dx, dz, ds, x1, wz1, x2, wz2, rhs_n, rc, rz, tmp_m, tmp_m2;
   Eigen::VectorXd wds, wdz;  ///< W^-T ds and W dz of the last direction
   double tau = 1.0, kappa = 1.0;
@@ -61,18 +61,25 @@ struct ConicInteriorPoint::Workspace {
   /// [[0, G^T], [G, -W^T W]] (dx, dz) = (rx, rz), returning dx and W dz.
   void solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement, Eigen::VectorXd& out_x,
                 Eigen::VectorXd& out_wz);
+  /// The same with H^-1 rz given (hinv_rz may be tmp_m).
+  void solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, const Eigen::VectorXd& hinv_rz, int refinement,
+                Eigen::VectorXd& out_x, Eigen::VectorXd& out_wz);
 };
 
 void ConicInteriorPoint::Workspace::solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz, int refinement,
                                              Eigen::VectorXd& out_x, Eigen::VectorXd& out_wz) {
-  // M dx = rx + G^T W^-1 W^-1 rz,  W dz = W^-1 (G dx - rz)  (W symmetric).
   cones.applyHinv(rz, tmp_m);
-  g.multiplyTransposed(tmp_m, rhs_n);
-  rhs_n += rx;
+  solveKkt(rx, rz, tmp_m, refinement, out_x, out_wz);
+}
+
+void ConicInteriorPoint::Workspace::solveKkt(const Eigen::VectorXd& rx, const Eigen::VectorXd& rz,
+                                             const Eigen::VectorXd& hinv_rz, int refinement, Eigen::VectorXd& out_x,
+                                             Eigen::VectorXd& out_wz) {
+  // M dx = rx + G^T W^-1 W^-1 rz,  W dz = W^-1 (G dx - rz)  (W symmetric).
+  g.multiplyTransposedAdd(hinv_rz, 1.0, rx, rhs_n);
   kkt.solve(g, cones, rhs_n, refinement, out_x);
   g.multiply(out_x, tmp_m);
-  tmp_m -= rz;
-  cones.applyWinv(tmp_m, out_wz);
+  cones.applyWinvOfDifference(tmp_m, rz, out_wz);
 }
 
 void ConicInteriorPoint::Workspace::liftWarmPairs(double theta) {
@@ -150,7 +157,7 @@ void ConicInteriorPoint::prepare(const ConicProgram& program) {
   w.kkt.setup(program, w.cones);
   w.g.setup(program);
   for (Eigen::VectorXd* v : {&w.x, &w.dx, &w.x1, &w.x2, &w.rhs_n, &w.r1, &w.solution.x}) v->setZero(w.n);
-  for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc, &w.rz, &w.tmp_m,
+  for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.lambda_squared, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc, &w.rz, &w.tmp_m,
                              &w.tmp_m2, &w.wds, &w.wdz, &w.solution.s, &w.solution.z}) {
     v->setZero(w.m);
   }
@@ -193,9 +200,12 @@ class Iteration {
 
  private:
   /// The direction for centring sigma and the complementarity target in
-  /// w_.rc and r_kappa: fills dx, wdz, wds and returns dtau, dkappa.
-  void direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa);
-  double stepLength(double dtau, double dkappa) const;
+  /// w_.rc and r_kappa: fills dx, wdz, wds and dtau, dkappa, and returns
+  /// the step length to the boundary (stepLength).
+  double direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa);
+  /// The largest step with tau, kappa >= 0 and the scaled pair in K, given
+  /// the scaled pair's (cone_step).
+  double stepLength(double cone_step, double dtau, double dkappa) const;
   /// Corrects dz (W^-1 of the scaled direction) towards the first row.
   void correctDualRow(double sigma, double alpha, double dtau);
   bool converged(ConicStatus& status);
@@ -209,25 +219,23 @@ class Iteration {
   double h_norm_, c_norm_;  ///< max(1, ||h||), max(1, ||c||)
 };
 
-void Iteration::direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa) {
+double Iteration::direction(double sigma, double r4, double r_kappa, double& dtau, double& dkappa) {
   Workspace& w = w_;
   // rz = (1 - sigma) R3 - W (lambda \ rc), rx = -(1 - sigma) R1; lambda \ rc
   // kept in wds for the last line.
-  w.cones.divide(w.lambda, w.rc, w.wds);
-  w.cones.applyW(w.wds, w.rz);
-  w.rz = (1.0 - sigma) * w.r3 - w.rz;
+  w.cones.newtonRhs(w.lambda, w.rc, w.r3, 1.0 - sigma, w.wds, w.rz, w.tmp_m);
   w.dx = -(1.0 - sigma) * w.r1;
-  w.solveKkt(w.dx, w.rz, o_.refinement_steps, w.x1, w.wz1);
+  w.solveKkt(w.dx, w.rz, w.tmp_m, o_.refinement_steps, w.x1, w.wz1);
   // h^T z1 = x2^T rx - (W z2)^T (W z1), from h = G x2 - W^T W z2 and
   // G^T z1 = rx: no W^-1, whose condition near the optimum would swamp it.
   const double h_z1 = w.x2.dot(w.dx) - w.wz2.dot(w.wz1);
   const double denominator = w.kappa / w.tau + w.wz2.squaredNorm();
   dtau = (-(1.0 - sigma) * r4 + r_kappa / w.tau + p_.c.dot(w.x1) + h_z1) / denominator;
   w.dx = w.x1 + dtau * w.x2;
-  w.wdz = w.wz1 + dtau * w.wz2;
-  // W^-T ds = lambda \ rc - W dz.
-  w.wds -= w.wdz;
   dkappa = (r_kappa - w.kappa * dtau) / w.tau;
+  // W dz = W z1 + dtau W z2 and W^-T ds = lambda \ rc - W dz, with the
+  // scaled pair's step to the boundary in the same pass.
+  return stepLength(w.cones.combineAndMaxStep(w.lambda, w.wz1, w.wz2, dtau, w.wds, w.wdz), dtau, dkappa);
 }
 
 void Iteration::correctDualRow(double sigma, double alpha, double dtau) {
@@ -251,10 +259,10 @@ void Iteration::correctDualRow(double sigma, double alpha, double dtau) {
   }
 }
 
-double Iteration::stepLength(double dtau, double dkappa) const {
+double Iteration::stepLength(double cone_step, double dtau, double dkappa) const {
   // In the scaled space: s + a ds in K iff lambda + a W^-T ds in K (W^-T is
   // an automorphism of K), and likewise for z.
-  double alpha = w_.cones.maxStep(w_.lambda, w_.wds, w_.wdz);
+  double alpha = cone_step;
   if (dtau < 0.0) alpha = std::min(alpha, -w_.tau / dtau);
   if (dkappa < 0.0) alpha = std::min(alpha, -w_.kappa / dkappa);
   return alpha;
@@ -345,8 +353,7 @@ void Iteration::run() {
   Workspace& w = w_;
   const int degree = w.cones.degree();
   for (int iteration = 0;; ++iteration) {
-    w.g.multiplyTransposed(w.z, w.r1);
-    w.r1 += w.tau * p_.c;
+    w.g.multiplyTransposedAdd(w.z, w.tau, p_.c, w.r1);
     w.g.multiply(w.x, w.tmp_m);
     w.r3 = w.tau * p_.h - w.tmp_m - w.s;
     const double r4 = -p_.c.dot(w.x) - p_.h.dot(w.z) - w.kappa;
@@ -361,21 +368,16 @@ void Iteration::run() {
     w.dx = -p_.c;
     w.solveKkt(w.dx, p_.h, o_.refinement_steps, w.x2, w.wz2);
     // Predictor (affine scaling): rc = -lambda o lambda, r_k = -tau kappa.
-    w.cones.product(w.lambda, w.lambda, w.rc);
-    w.rc = -w.rc;
+    w.cones.product(w.lambda, w.lambda, w.lambda_squared);
+    w.rc = -w.lambda_squared;
     double dtau = 0.0, dkappa = 0.0;
-    direction(0.0, r4, -w.tau * w.kappa, dtau, dkappa);
-    const double alpha_affine = std::min(1.0, stepLength(dtau, dkappa));
+    const double alpha_affine = std::min(1.0, direction(0.0, r4, -w.tau * w.kappa, dtau, dkappa));
     const double sigma = std::clamp(std::pow(1.0 - alpha_affine, 3), 0.0, 1.0);
     const double mu = (w.s.dot(w.z) + w.tau * w.kappa) / (degree + 1);
     // Corrector: rc = -lambda o lambda - (W^-T ds_a) o (W dz_a) + sigma mu e.
-    w.cones.product(w.wds, w.wdz, w.tmp_m2);
-    w.cones.product(w.lambda, w.lambda, w.rc);
-    w.rc = -w.rc - w.tmp_m2;
-    w.cones.addIdentity(sigma * mu, w.rc);
+    w.cones.correctorTarget(w.lambda_squared, w.wds, w.wdz, sigma * mu, w.rc);
     const double r_kappa = -w.tau * w.kappa - dtau * dkappa + sigma * mu;
-    direction(sigma, r4, r_kappa, dtau, dkappa);
-    double alpha = std::min(1.0, o_.step_fraction * stepLength(dtau, dkappa));
+    double alpha = std::min(1.0, o_.step_fraction * direction(sigma, r4, r_kappa, dtau, dkappa));
     if (!(alpha > 1e-10) || !w.dx.allFinite() || !std::isfinite(dtau)) return finish(stalled(), iteration);
     // Back from the scaled space: dz = W^-1 (W dz); ds from the linearized
     // third row, -G dx + h dtau - ds = -(1 - sigma) R3, which keeps the

@@ -46,6 +46,43 @@ double coneMaxStep(int q_runtime, const double* up, double qc, const double* dp)
   }
   return alpha;
 }
+// out = W u on one cone (eta, its scaling point w); out must not alias u.
+template <int Q>
+void coneW(const double* w, double eta, int q_runtime, const double* uk, double* ok) {
+  const int q = fixedOr<Q>(q_runtime);
+  double t = 0.0;
+  for (int j = 1; j < q; ++j) t += w[j] * uk[j];
+  const double c = uk[0] + t / (1.0 + w[0]);
+  ok[0] = eta * (w[0] * uk[0] + t);
+  for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
+}
+
+// out = lambda \ r on one cone: Arrow(lambda) out = r,
+// out0 = (l0 r0 - l1^T r1) / (l0^2 - ||l1||^2), out1 = (r1 - out0 l1) / l0.
+template <int Q>
+void coneDivide(int q_runtime, const double* lp, const double* rp, double* op) {
+  const int q = fixedOr<Q>(q_runtime);
+  const double l0 = lp[0];
+  double tail = 0.0, dot = 0.0;
+  for (int j = 1; j < q; ++j) {
+    tail += lp[j] * lp[j];
+    dot += lp[j] * rp[j];
+  }
+  const double x0 = (l0 * rp[0] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
+  for (int j = 1; j < q; ++j) op[j] = (rp[j] - x0 * lp[j]) * inv_l0;
+  op[0] = x0;
+}
+
+// out = u o v on one cone: (u^T v, u0 v1 + v0 u1).
+template <int Q>
+void coneProduct(int q_runtime, const double* up, const double* vp, double* op) {
+  const int q = fixedOr<Q>(q_runtime);
+  const double u0 = up[0], v0 = vp[0];
+  double dot = u0 * v0;
+  for (int j = 1; j < q; ++j) dot += up[j] * vp[j];
+  for (int j = 1; j < q; ++j) op[j] = u0 * vp[j] + v0 * up[j];
+  op[0] = dot;
+}
 }  // namespace
 
 void ConeScaling::setup(const ConicProgram& program) {
@@ -133,16 +170,8 @@ void ConeScaling::applyW(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   const double* up = u.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = w_linear_[i] * up[i];
-  forEachCone([&](int k, int b, int q, auto) {
-    const double eta = eta_[static_cast<std::size_t>(k)];
-    const double* w = wbar_.data() + b;
-    const double* uk = up + b;
-    double* ok = op + b;
-    double t = 0.0;
-    for (int j = 1; j < q; ++j) t += w[j] * uk[j];
-    const double c = uk[0] + t / (1.0 + w[0]);
-    ok[0] = eta * (w[0] * uk[0] + t);
-    for (int j = 1; j < q; ++j) ok[j] = eta * (uk[j] + c * w[j]);
+  forEachCone([&](int k, int b, int q, auto fixed) {
+    coneW<decltype(fixed)::value>(wbar_.data() + b, eta_[static_cast<std::size_t>(k)], q, up + b, op + b);
   });
 }
 
@@ -170,13 +199,7 @@ void ConeScaling::product(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Ei
   const double* vp = v.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = up[i] * vp[i];
-  forEachCone([&](int, int b, int q, auto) {
-    const double u0 = up[b], v0 = vp[b];
-    double dot = u0 * v0;
-    for (int j = 1; j < q; ++j) dot += up[b + j] * vp[b + j];
-    for (int j = 1; j < q; ++j) op[b + j] = u0 * vp[b + j] + v0 * up[b + j];
-    op[b] = dot;
-  });
+  forEachCone([&](int, int b, int q, auto fixed) { coneProduct<decltype(fixed)::value>(q, up + b, vp + b, op + b); });
 }
 
 void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r, Eigen::VectorXd& out) const {
@@ -184,18 +207,60 @@ void ConeScaling::divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r
   const double* rp = r.data();
   double* op = out.data();
   for (int i = 0; i < l_; ++i) op[i] = rp[i] / lp[i];
-  // Arrow(lambda) out = r: out0 = (l0 r0 - l1^T r1) / (l0^2 - ||l1||^2),
-  // out1 = (r1 - out0 l1) / l0.
-  forEachCone([&](int, int b, int q, auto) {
-    const double l0 = lp[b];
-    double tail = 0.0, dot = 0.0;
-    for (int j = 1; j < q; ++j) {
-      tail += lp[b + j] * lp[b + j];
-      dot += lp[b + j] * rp[b + j];
-    }
-    const double x0 = (l0 * rp[b] - dot) / (l0 * l0 - tail), inv_l0 = 1.0 / l0;
-    for (int j = 1; j < q; ++j) op[b + j] = (rp[b + j] - x0 * lp[b + j]) * inv_l0;
-    op[b] = x0;
+  forEachCone([&](int, int b, int q, auto fixed) { coneDivide<decltype(fixed)::value>(q, lp + b, rp + b, op + b); });
+}
+
+// The fused passes below do per row or cone what the one-operation
+// passes would do in turn, in the same order, so their results are those
+// of the passes to the bit; each saves the memory traffic and loop set-up
+// of the passes it replaces (the path programs' cones have 3-8 rows).
+
+void ConeScaling::newtonRhs(const Eigen::VectorXd& lambda, const Eigen::VectorXd& rc, const Eigen::VectorXd& r3,
+                            double factor, Eigen::VectorXd& wds, Eigen::VectorXd& rz, Eigen::VectorXd& hinv_rz) const {
+  const double* lp = lambda.data();
+  const double* cp = rc.data();
+  const double* rp = r3.data();
+  double* dp = wds.data();
+  double* zp = rz.data();
+  double* hp = hinv_rz.data();
+  for (int i = 0; i < l_; ++i) {
+    dp[i] = cp[i] / lp[i];
+    zp[i] = factor * rp[i] - w_linear_[i] * dp[i];
+    hp[i] = winv_linear_[i] * (winv_linear_[i] * zp[i]);
+  }
+  forEachCone([&](int k, int b, int q, auto fixed) {
+    constexpr int kQ = decltype(fixed)::value;
+    coneDivide<kQ>(q, lp + b, cp + b, dp + b);
+    coneW<kQ>(wbar_.data() + b, eta_[static_cast<std::size_t>(k)], q, dp + b, zp + b);
+    for (int j = 0; j < q; ++j) zp[b + j] = factor * rp[b + j] - zp[b + j];
+    coneWinv<kQ>(coneWbar(k), coneEtaInv(k), q, zp + b, hp + b);
+    coneWinv<kQ>(coneWbar(k), coneEtaInv(k), q, hp + b, hp + b);
+  });
+}
+
+void ConeScaling::applyWinvOfDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                        Eigen::VectorXd& out) const {
+  const double* ap = a.data();
+  const double* bp = b.data();
+  double* op = out.data();
+  for (int i = 0; i < l_; ++i) op[i] = winv_linear_[i] * (ap[i] - bp[i]);
+  forEachCone([&](int k, int first, int q, auto fixed) {
+    for (int j = first; j < first + q; ++j) op[j] = ap[j] - bp[j];
+    coneWinv<decltype(fixed)::value>(coneWbar(k), coneEtaInv(k), q, op + first, op + first);
+  });
+}
+
+void ConeScaling::correctorTarget(const Eigen::VectorXd& lambda_squared, const Eigen::VectorXd& u,
+                                  const Eigen::VectorXd& v, double t, Eigen::VectorXd& rc) const {
+  const double* lp = lambda_squared.data();
+  const double* up = u.data();
+  const double* vp = v.data();
+  double* op = rc.data();
+  for (int i = 0; i < l_; ++i) op[i] = (-lp[i] - up[i] * vp[i]) + t;
+  forEachCone([&](int, int b, int q, auto fixed) {
+    coneProduct<decltype(fixed)::value>(q, up + b, vp + b, op + b);
+    for (int j = b; j < b + q; ++j) op[j] = -lp[j] - op[j];
+    op[b] += t;
   });
 }
 
@@ -234,6 +299,36 @@ double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du,
     const double u_residual = coneResidual<kQ>(q, up + b);
     alpha = std::min({alpha, coneMaxStep<kQ>(q, up + b, u_residual, dp + b),
                       coneMaxStep<kQ>(q, up + b, u_residual, vp + b)});
+  });
+  return alpha;
+}
+
+double ConeScaling::combineAndMaxStep(const Eigen::VectorXd& lambda, const Eigen::VectorXd& wz1,
+                                      const Eigen::VectorXd& wz2, double dtau, Eigen::VectorXd& wds,
+                                      Eigen::VectorXd& wdz) const {
+  // wdz = wz1 + dtau wz2, wds -= wdz, then maxStep(lambda, wds, wdz) (the
+  // same minima in the same order).
+  double alpha = std::numeric_limits<double>::infinity();
+  const double* up = lambda.data();
+  const double* ap = wz1.data();
+  const double* bp = wz2.data();
+  double* sp = wds.data();
+  double* zp = wdz.data();
+  for (int i = 0; i < l_; ++i) {
+    zp[i] = ap[i] + dtau * bp[i];
+    sp[i] = sp[i] - zp[i];
+    if (sp[i] < 0.0) alpha = std::min(alpha, -up[i] / sp[i]);
+    if (zp[i] < 0.0) alpha = std::min(alpha, -up[i] / zp[i]);
+  }
+  forEachCone([&](int, int b, int q, auto fixed) {
+    constexpr int kQ = decltype(fixed)::value;
+    for (int j = b; j < b + q; ++j) {
+      zp[j] = ap[j] + dtau * bp[j];
+      sp[j] = sp[j] - zp[j];
+    }
+    const double u_residual = coneResidual<kQ>(q, up + b);
+    alpha = std::min({alpha, coneMaxStep<kQ>(q, up + b, u_residual, sp + b),
+                      coneMaxStep<kQ>(q, up + b, u_residual, zp + b)});
   });
   return alpha;
 }

@@ -93,10 +93,22 @@ class ConeScaling {
   void divide(const Eigen::VectorXd& lambda, const Eigen::VectorXd& r, Eigen::VectorXd& out) const;
   /// out += t e.
   void addIdentity(double t, Eigen::VectorXd& out) const;
+  /// The Newton system's right side in one pass: wds = lambda \ rc,
+  /// rz = factor r3 - W wds, hinv_rz = H^-1 rz (no argument aliases another).
+  void newtonRhs(const Eigen::VectorXd& lambda, const Eigen::VectorXd& rc, const Eigen::VectorXd& r3, double factor,
+                 Eigen::VectorXd& wds, Eigen::VectorXd& rz, Eigen::VectorXd& hinv_rz) const;
+  /// out = W^-1 (a - b); out may alias a.
+  void applyWinvOfDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& out) const;
+  /// Mehrotra's corrector target rc = -lambda_squared - u o v + t e.
+  void correctorTarget(const Eigen::VectorXd& lambda_squared, const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                       double t, Eigen::VectorXd& rc) const;
   /// The largest alpha with u + alpha du in K (infinity if every alpha).
   double maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du) const;
   /// min(maxStep(u, du), maxStep(u, dv)) in one pass (u's cone norms once).
   double maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du, const Eigen::VectorXd& dv) const;
+  /// wdz = wz1 + dtau wz2 and wds -= wdz, then maxStep(lambda, wds, wdz), in one pass.
+  double combineAndMaxStep(const Eigen::VectorXd& lambda, const Eigen::VectorXd& wz1, const Eigen::VectorXd& wz2,
+                           double dtau, Eigen::VectorXd& wds, Eigen::VectorXd& wdz) const;
   /// The least t with u + t e in K (negative: u interior).
   double boundaryShift(const Eigen::VectorXd& u) const;
   /// Pushes u to at least `margin` inside every cone (u0 >= ||u1|| + margin,
@@ -149,8 +161,25 @@ class ConstraintMatrix {
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// y = G^T z.
   void multiplyTransposed(const Eigen::VectorXd& z, Eigen::VectorXd& y) const;
+  /// y = G^T z + scale add (each y_j the sum, then the term added).
+  void multiplyTransposedAdd(const Eigen::VectorXd& z, double scale, const Eigen::VectorXd& add,
+                             Eigen::VectorXd& y) const;
 
  private:
+  /// f(j, (G^T z)_j) for every column j.
+  template <class F>
+  void forEachColumnSum(const Eigen::VectorXd& z, F&& f) const {
+    const double* zp = z.data();
+    const int n = static_cast<int>(outer_.size()) - 1;
+    for (int j = 0; j < n; ++j) {
+      double sum = 0.0;
+      for (int e = outer_[static_cast<std::size_t>(j)]; e < outer_[static_cast<std::size_t>(j) + 1]; ++e) {
+        sum += value_[static_cast<std::size_t>(e)] * zp[row_[static_cast<std::size_t>(e)]];
+      }
+      f(j, sum);
+    }
+  }
+
   std::vector<int> padded_col_, padded_source_;  ///< per row kRowWidth: column, index in G (-1: padding)
   std::vector<double> padded_value_;
   std::vector<int> long_rows_;                         ///< rows of more than kRowWidth entries

@@ -93,15 +93,12 @@ void ConstraintMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) co
 }
 
 void ConstraintMatrix::multiplyTransposed(const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
-  const double* zp = z.data();
-  const int n = static_cast<int>(outer_.size()) - 1;
-  for (int j = 0; j < n; ++j) {
-    double sum = 0.0;
-    for (int e = outer_[static_cast<std::size_t>(j)]; e < outer_[static_cast<std::size_t>(j) + 1]; ++e) {
-      sum += value_[static_cast<std::size_t>(e)] * zp[row_[static_cast<std::size_t>(e)]];
-    }
-    y[j] = sum;
-  }
+  forEachColumnSum(z, [&](int j, double sum) { y[j] = sum; });
+}
+
+void ConstraintMatrix::multiplyTransposedAdd(const Eigen::VectorXd& z, double scale, const Eigen::VectorXd& add,
+                                             Eigen::VectorXd& y) const {
+  forEachColumnSum(z, [&](int j, double sum) { y[j] = sum + scale * add[j]; });
 }
 
 void BandedKkt::setup(const ConicProgram& program, const ConeScaling& cones) {

@@ -113,6 +113,58 @@ TEST(ConicCones, StepOfTwoDirectionsIsTheLesserStepToTheBit) {
   EXPECT_EQ(cones.maxStep(u, u, u), std::numeric_limits<double>::infinity());  // never leaves the cone
 }
 
+TEST(ConicCones, FusedPassesAreTheirOneOperationPassesToTheBit) {
+  // Each fused pass of the iteration replaces a sequence of one-operation
+  // passes; it must give their numbers to the last bit (the orthant rows,
+  // the fixed-size kernels of Q^3 and Q^5 and the run-time one of Q^12).
+  ConeScaling cones;
+  cones.setup(threeCones());
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd s = interior(cones, rng), z = interior(cones, rng);
+    Eigen::VectorXd lambda(kRows);
+    ASSERT_TRUE(cones.compute(s, z, lambda));
+    const Eigen::VectorXd rc = Eigen::VectorXd::Random(kRows), r3 = Eigen::VectorXd::Random(kRows);
+    const Eigen::VectorXd a = Eigen::VectorXd::Random(kRows), b = Eigen::VectorXd::Random(kRows);
+    const double factor = 0.25 + 0.03 * trial, t = 1e-3 * (trial + 1);
+    // newtonRhs: divide, applyW, factor r3 - (.), applyHinv.
+    Eigen::VectorXd wds(kRows), rz(kRows), hinv(kRows), rz_passes(kRows), hinv_passes(kRows), wds_passes(kRows);
+    cones.newtonRhs(lambda, rc, r3, factor, wds, rz, hinv);
+    cones.divide(lambda, rc, wds_passes);
+    cones.applyW(wds_passes, rz_passes);
+    rz_passes = factor * r3 - rz_passes;
+    cones.applyHinv(rz_passes, hinv_passes);
+    EXPECT_EQ(wds, wds_passes);
+    EXPECT_EQ(rz, rz_passes);
+    EXPECT_EQ(hinv, hinv_passes);
+    // applyWinvOfDifference: a - b, applyWinv (and in place on a).
+    Eigen::VectorXd out(kRows), difference = a - b, out_passes(kRows);
+    cones.applyWinvOfDifference(a, b, out);
+    cones.applyWinv(difference, out_passes);
+    EXPECT_EQ(out, out_passes);
+    Eigen::VectorXd in_place = a;
+    cones.applyWinvOfDifference(in_place, b, in_place);
+    EXPECT_EQ(in_place, out_passes);
+    // correctorTarget: -lambda o lambda - a o b + t e.
+    Eigen::VectorXd squared(kRows), target(kRows), product(kRows), target_passes(kRows);
+    cones.product(lambda, lambda, squared);
+    cones.correctorTarget(squared, a, b, t, target);
+    cones.product(a, b, product);
+    target_passes = -squared - product;
+    cones.addIdentity(t, target_passes);
+    EXPECT_EQ(target, target_passes);
+    // combineAndMaxStep: wdz = a + dtau b, wds -= wdz, maxStep(lambda, wds, wdz).
+    const double dtau = trial % 2 == 0 ? 0.7 : -1.3;
+    Eigen::VectorXd fused_s = -3.0 * interior(cones, rng), fused_z(kRows);
+    Eigen::VectorXd passes_s = fused_s, passes_z = a + dtau * b;
+    passes_s -= passes_z;
+    const double step = cones.combineAndMaxStep(lambda, a, b, dtau, fused_s, fused_z);
+    EXPECT_EQ(fused_s, passes_s);
+    EXPECT_EQ(fused_z, passes_z);
+    EXPECT_EQ(step, cones.maxStep(lambda, passes_s, passes_z));
+  }
+}
+
 // ||u||_J = sqrt(u0^2 - ||u1||^2) of a cone, u_i of an orthant row.
 double jNorm(const Eigen::VectorXd& u, int b, int q) {
   return q == 1 ? u[b] : std::sqrt(u[b] * u[b] - u.segment(b + 1, q - 1).squaredNorm());
@@ -210,6 +262,10 @@ TEST(ConicKkt, BandedSolveIsTheDenseSolveAtEveryBandwidth) {
       EXPECT_LT((gx - p.G * x).norm(), 1e-14 * gx.norm()) << n << " " << bandwidth;
       g.multiplyTransposed(z, gtz);
       EXPECT_LT((gtz - p.G.transpose() * z).norm(), 1e-14 * gtz.norm());
+      Eigen::VectorXd gtz_plus(n), gtz_passes = gtz;
+      g.multiplyTransposedAdd(z, 0.5, x, gtz_plus);
+      gtz_passes += 0.5 * x;
+      EXPECT_EQ(gtz_plus, gtz_passes);  // the sum, then the term: the two passes to the bit
       BandedKkt kkt;
       kkt.setup(p, cones);
       EXPECT_EQ(kkt.bandwidth(), bandwidth);
