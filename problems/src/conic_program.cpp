@@ -1,6 +1,7 @@
 // The conic view of the path-parameter problems (conic_program.hpp).
 #include "catchopt/problems/conic_program.hpp"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <span>
@@ -115,6 +116,11 @@ void PathConicView::placeVariables() {
   const int nq = data_.numJoints();
   tau_coef_.resize(nq, 2);
   tau_offset_.resize(nq);
+  for (int columns = 1; columns <= kMaxEnergyColumns; ++columns) {
+    const auto c = static_cast<std::size_t>(columns - 1);
+    energy_tail_[c].resize(nq, columns);
+    energy_qr_[c] = Eigen::HouseholderQR<Eigen::MatrixXd>(nq, columns);  // sized once: compute() allocates nothing
+  }
   pack_coef_.resize(nq, 2);
   pack_tau_.resize(nq);
 }
@@ -355,7 +361,7 @@ void PathConicView::emitLinearRows(RowWriter& w) {
 
 void PathConicView::emitCones(RowWriter& w) {
   // Stage by stage (file comment of conic_program.hpp).
-  const int N = data_.num_points, nq = data_.numJoints();
+  const int N = data_.num_points;
   const double k = 2.0 * std::sqrt(2.0 * data_.ds);
   program_.cone_dims.clear();
   for (int i = 0; i < N; ++i) {
@@ -387,16 +393,56 @@ void PathConicView::emitCones(RowWriter& w) {
     }
     if (wIndex(i) >= 0) {
       coneHead(wIndex(i));
-      energyTorque(i, tau_coef_, tau_offset_);
-      for (int j = 0; j < nq; ++j) {
-        const double scale = k / data_.tau_max[j];
-        w.beginRow(scale * tau_offset_[j]);
-        w.bEntry(bIndex(i), -scale * tau_coef_(j, 0), fixedB(i));
-        w.bEntry(bIndex(i + 1), -scale * tau_coef_(j, 1), fixedB(i + 1));
-      }
-      program_.cone_dims.push_back(nq + 2);
+      program_.cone_dims.push_back(2 + emitEnergyTail(w, i));
     }
   }
+}
+
+int PathConicView::emitEnergyTail(RowWriter& w, int i) {
+  // The tail 2 sqrt(2 ds) tau_i / tau_max is affine in the free b of
+  // (b_i, b_{i+1}): T y with T = [the free b's columns, the constant]
+  // (nq x r, r <= 3) and y = (free b's, 1). With T = Q R (Householder QR,
+  // Q^T Q = I) ||T y|| = ||R y||, so the r rows R y state the same cone in
+  // r instead of nq rows (for the IRB 120 the energy cone is a Q^5, not a
+  // Q^8). Each row of R is signed so that its diagonal is >= 0: the factor
+  // is then unique and moves smoothly with the numbers, so a warm start's
+  // dual tail, in R's row basis, stays meaningful from one sample to the next.
+  const int nq = data_.numJoints();
+  const double k = 2.0 * std::sqrt(2.0 * data_.ds);
+  energyTorque(i, tau_coef_, tau_offset_);
+  int free_columns[2], free = 0;
+  for (int e = 0; e < 2; ++e) {
+    if (bIndex(i + e) >= 0) free_columns[free++] = e;
+  }
+  const int r = free + 1;
+  if (nq <= r) {  // nothing to compress: the rows as they are
+    for (int j = 0; j < nq; ++j) {
+      const double scale = k / data_.tau_max[j];
+      w.beginRow(scale * tau_offset_[j]);
+      w.bEntry(bIndex(i), -scale * tau_coef_(j, 0), fixedB(i));
+      w.bEntry(bIndex(i + 1), -scale * tau_coef_(j, 1), fixedB(i + 1));
+    }
+    return nq;
+  }
+  Eigen::MatrixXd& tail = energy_tail_[static_cast<std::size_t>(r - 1)];
+  for (int j = 0; j < nq; ++j) {
+    const double scale = k / data_.tau_max[j];
+    double constant = tau_offset_[j];
+    for (int e = 0; e < 2; ++e) {
+      if (bIndex(i + e) < 0) constant += tau_coef_(j, e) * fixedB(i + e);
+    }
+    for (int c = 0; c < free; ++c) tail(j, c) = scale * tau_coef_(j, free_columns[c]);
+    tail(j, free) = scale * constant;
+  }
+  Eigen::HouseholderQR<Eigen::MatrixXd>& qr = energy_qr_[static_cast<std::size_t>(r - 1)];
+  qr.compute(tail);
+  const Eigen::MatrixXd& packed = qr.matrixQR();  // R in the upper triangle
+  for (int row = 0; row < r; ++row) {
+    const double sign = packed(row, row) < 0.0 ? -1.0 : 1.0;
+    w.beginRow(sign * packed(row, free));  // s = R y: the constant to h, the b's to -G
+    for (int c = row; c < free; ++c) w.entry(bIndex(i + free_columns[c]), -sign * packed(row, c));
+  }
+  return r;
 }
 
 void PathConicView::compressRows(int m, const std::vector<double>& h_sized) {

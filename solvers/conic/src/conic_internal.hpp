@@ -37,7 +37,8 @@ constexpr int fixedOr(int runtime) {
 }
 
 /// withFixedSize for a cone's dimension: 3 (the speed and time cones) to
-/// 10 (the energy cone, nq + 2, of up to 8 joints).
+/// 10 (the energy cone: 4 or 5 rows, or nq + 2 for nq <= 3 joints; the
+/// rest for programs of other sources).
 template <class F>
 inline void withConeDimension(int q, F&& f) {
   withFixedSize<3, 10>(q, std::forward<F>(f));

@@ -71,6 +71,44 @@ TEST(ConicView, OptimumOnRandomPathsIsTheNlpViews) {
   }
 }
 
+TEST(ConicView, EnergyConeStatesTheTorqueNormInAtMostThreeTailRows) {
+  // The energy cone's tail 2 sqrt(2 ds) tau_i / tau_max (six rows for the
+  // IRB 120) is stated by the triangular factor of its affine map, at most
+  // three rows (the free b's and the constant): at pack()'s point, where w_i
+  // lies on its cone's boundary, u0 = ||u1|| must hold on every energy cone,
+  // which it does only if the rows reproduce ||tau_i / tau_max|| (before and
+  // after an update of the numbers).
+  PathParameterSettings settings;  // the defaults: speed limits, safe scheme, viscous tangent
+  const int N = 20;
+  PathConicView view(testing::referenceData(PathObjective::kEnergy, N, settings), {PathObjective::kEnergy});
+  const auto check = [&](const char* when) {
+    const ConicProgram& p = view.program();
+    Eigen::VectorXd b(N);
+    for (int i = 0; i < N; ++i) b[i] = 0.5 + 4.0 * std::sin(3.14159265358979 * i / (N - 1.0));
+    b[0] = view.data().b_init;
+    if (view.data().b_end) b[N - 1] = *view.data().b_end;
+    Eigen::VectorXd x(p.numVariables());
+    view.pack(b, x);
+    const Eigen::VectorXd s = p.h - p.G * x;
+    int row = p.num_linear, energy_cones = 0;
+    for (const int dim : p.cone_dims) {
+      if (dim > 3) {  // the speed and time cones are Q^3
+        ++energy_cones;
+        EXPECT_LE(dim, 5) << when;
+        EXPECT_NEAR(s[row], s.segment(row + 1, dim - 1).norm(), 1e-12 * s[row]) << when << ", row " << row;
+      }
+      row += dim;
+    }
+    EXPECT_EQ(energy_cones, N - 1) << when;
+    EXPECT_EQ(row, p.numRows());
+  };
+  check("as built");
+  settings.s_begin = 0.05;
+  settings.b_init = 1.5;
+  ASSERT_TRUE(view.update(testing::referenceData(PathObjective::kEnergy, N, settings)));
+  check("updated");
+}
+
 TEST(ConicView, UpdateKeepsTheStructureAndRefusesAnother) {
   PathParameterSettings settings = testing::torqueOnlySettings();
   settings.t_catch = 0.2;

@@ -19,9 +19,15 @@
 //           (fixed b_i: the linear row e_i <= sqrt(b_i))
 //   time    dt_i (e_i + e_{i+1}) >= 2 ds      (dt_i + sig_i, dt_i - sig_i, 2 sqrt(2 ds)) in Q^3
 //   energy  w_i (e_i + e_{i+1}) >= 2 ds ||tau_i / tau_max||^2
-//                                             (w_i + sig_i, w_i - sig_i, 2 sqrt(2 ds) tau_i / tau_max) in Q^(nq+2)
+//                                             (w_i + sig_i, w_i - sig_i, R_i y_i) in Q^(r+2)
 // (sig_i = e_i + e_{i+1}; tau_i the energy's torque of the NLP view: the
 // midpoint torque, with viscous data its tangent at the reference). The
+// tail 2 sqrt(2 ds) tau_i / tau_max is affine in the free b of (b_i, b_{i+1}),
+// = T_i y_i with y_i = (those b's, 1) and T_i nq x r (r <= 3); R_i is the
+// triangular factor of T_i = Q_i R_i (Householder QR, each row signed so
+// that its diagonal is >= 0), so ||R_i y_i|| = ||T_i y_i||: the same cone in
+// r tail rows instead of nq (a Q^5 instead of a Q^8 for six joints; the
+// nq rows themselves when nq <= r). The
 // objective is alpha sum dt_i + beta sum w_i. Every stage's rows touch
 // only the variables of stages i and i + 1 (the band), except the one
 // T_catch row sum dt_i <= T_catch, listed in coupling_rows: a backend
@@ -53,7 +59,9 @@
 // cold solve of the reference problem at N = 50, docs/backends.md).
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 #include <Eigen/SparseCore>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -184,6 +192,8 @@ class PathConicView {
   bool selectRows(const PathParameterData& data, bool sizing, std::vector<HalfPlane>& planes,
                   std::vector<int>& selection);
   void energyTorque(int i, Eigen::Ref<Eigen::MatrixXd> coef, Eigen::Ref<Eigen::VectorXd> offset) const;
+  /// Interval i's energy-cone tail rows (the file comment); returns how many.
+  int emitEnergyTail(RowWriter& w, int i);
   /// ||tau_i / tau_max||^2 of the energy's torque at b (pack's scratch).
   double normalizedTorqueSquared(int i, const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
@@ -204,6 +214,10 @@ class PathConicView {
   std::vector<int> value_slot_;     ///< refill: k-th emitted entry -> G value index
   Eigen::MatrixXd tau_coef_;        ///< nq x 2, the energy torque's coefficients of (b_i, b_{i+1})
   Eigen::VectorXd tau_offset_;
+  /// The energy tail's columns: the free b's of an interval and the constant.
+  static constexpr int kMaxEnergyColumns = 3;
+  std::array<Eigen::MatrixXd, kMaxEnergyColumns> energy_tail_;  ///< nq x r, by r = 1 .. 3
+  std::array<Eigen::HouseholderQR<Eigen::MatrixXd>, kMaxEnergyColumns> energy_qr_;
   mutable Eigen::MatrixXd pack_coef_;  ///< pack() and objectiveAt(): no allocation
   mutable Eigen::VectorXd pack_tau_;
 };
