@@ -46,6 +46,19 @@ double coneMaxStep(int q_runtime, const double* up, double qc, const double* dp)
   }
   return alpha;
 }
+// alpha lowered to the steps from u along du and along dv to the boundary of
+// one orthant row (u, du, dv its entries) or of one cone (Q as coneMaxStep):
+// the step length of the iteration's two scaled directions.
+inline void lowerToRowSteps(double u, double du, double dv, double& alpha) {
+  if (du < 0.0) alpha = std::min(alpha, -u / du);
+  if (dv < 0.0) alpha = std::min(alpha, -u / dv);
+}
+template <int Q>
+void lowerToConeSteps(int q, const double* up, const double* dp, const double* vp, double& alpha) {
+  const double u_residual = coneResidual<Q>(q, up);
+  alpha = std::min({alpha, coneMaxStep<Q>(q, up, u_residual, dp), coneMaxStep<Q>(q, up, u_residual, vp)});
+}
+
 // out = W u on one cone (eta, its scaling point w); out must not alias u.
 template <int Q>
 void coneW(const double* w, double eta, int q_runtime, const double* uk, double* ok) {
@@ -290,15 +303,9 @@ double ConeScaling::maxStep(const Eigen::VectorXd& u, const Eigen::VectorXd& du,
   const double* up = u.data();
   const double* dp = du.data();
   const double* vp = dv.data();
-  for (int i = 0; i < l_; ++i) {
-    if (dp[i] < 0.0) alpha = std::min(alpha, -up[i] / dp[i]);
-    if (vp[i] < 0.0) alpha = std::min(alpha, -up[i] / vp[i]);
-  }
+  for (int i = 0; i < l_; ++i) lowerToRowSteps(up[i], dp[i], vp[i], alpha);
   forEachCone([&](int, int b, int q, auto fixed) {
-    constexpr int kQ = decltype(fixed)::value;
-    const double u_residual = coneResidual<kQ>(q, up + b);
-    alpha = std::min({alpha, coneMaxStep<kQ>(q, up + b, u_residual, dp + b),
-                      coneMaxStep<kQ>(q, up + b, u_residual, vp + b)});
+    lowerToConeSteps<decltype(fixed)::value>(q, up + b, dp + b, vp + b, alpha);
   });
   return alpha;
 }
@@ -317,18 +324,14 @@ double ConeScaling::combineAndMaxStep(const Eigen::VectorXd& lambda, const Eigen
   for (int i = 0; i < l_; ++i) {
     zp[i] = ap[i] + dtau * bp[i];
     sp[i] = sp[i] - zp[i];
-    if (sp[i] < 0.0) alpha = std::min(alpha, -up[i] / sp[i]);
-    if (zp[i] < 0.0) alpha = std::min(alpha, -up[i] / zp[i]);
+    lowerToRowSteps(up[i], sp[i], zp[i], alpha);
   }
   forEachCone([&](int, int b, int q, auto fixed) {
-    constexpr int kQ = decltype(fixed)::value;
     for (int j = b; j < b + q; ++j) {
       zp[j] = ap[j] + dtau * bp[j];
       sp[j] = sp[j] - zp[j];
     }
-    const double u_residual = coneResidual<kQ>(q, up + b);
-    alpha = std::min({alpha, coneMaxStep<kQ>(q, up + b, u_residual, sp + b),
-                      coneMaxStep<kQ>(q, up + b, u_residual, zp + b)});
+    lowerToConeSteps<decltype(fixed)::value>(q, up + b, sp + b, zp + b, alpha);
   });
   return alpha;
 }
