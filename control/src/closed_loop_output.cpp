@@ -12,7 +12,8 @@ void writeClosedLoopCsv(const ClosedLoopResult& result, std::ostream& out) {
   out << "t,s_now,s_estimated";
   for (const char* prefix : {"q", "qd", "q_ref", "qd_ref", "tau_ff", "tau_applied", "tau_nlp", "qd_err"})
     for (int j = 1; j <= n; ++j) out << "," << prefix << j;
-  out << ",b_inter,dt0,solve_ms,solve_cpu_ms,step_ms,step_cpu_ms,grid_N,mode,status,solver_iterations\n" << std::setprecision(10);
+  out << ",b_inter,dt0,solve_ms,solve_cpu_ms,step_ms,step_cpu_ms,grid_N,mode,status,solver_iterations\n"
+      << std::setprecision(10);
   for (const ClosedLoopSample& s : result.samples) {
     out << s.t << "," << s.s_true << "," << s.s_estimated;
     for (const Eigen::VectorXd* v :

@@ -157,8 +157,8 @@ void ConicInteriorPoint::prepare(const ConicProgram& program) {
   w.kkt.setup(program, w.cones);
   w.g.setup(program);
   for (Eigen::VectorXd* v : {&w.x, &w.dx, &w.x1, &w.x2, &w.rhs_n, &w.r1, &w.solution.x}) v->setZero(w.n);
-  for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.lambda_squared, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc, &w.rz, &w.tmp_m,
-                             &w.tmp_m2, &w.wds, &w.wdz, &w.solution.s, &w.solution.z}) {
+  for (Eigen::VectorXd* v : {&w.s, &w.z, &w.lambda, &w.lambda_squared, &w.r3, &w.dz, &w.ds, &w.wz1, &w.wz2, &w.rc,
+                             &w.rz, &w.tmp_m, &w.tmp_m2, &w.wds, &w.wdz, &w.solution.s, &w.solution.z}) {
     v->setZero(w.m);
   }
   const auto depth = static_cast<std::size_t>(options_.warm_start_depth);
